@@ -1,0 +1,93 @@
+"""Measurement-log datasets: upload, list, read, delete, and the built-in example."""
+
+from __future__ import annotations
+
+from typing import Annotated
+
+from fastapi import APIRouter, File, Form, Response, UploadFile, status
+
+from spinlab.api.dependencies import SessionDep, SettingsDep
+from spinlab.api.schemas.datasets import DatasetDetail, DatasetList, DatasetOut
+from spinlab.services import datasets as service
+
+router = APIRouter(prefix="/datasets", tags=["datasets"])
+
+_UPLOAD_DOC = """Upload a measurement log of ω₁ (CSV or JSON; formats in the API description).
+
+The original bytes are stored with their sha256. A rejected file stores nothing and gets a
+problem+json answer naming the line, column or field: 422 for content, 413 over the size limit.
+"""
+
+
+@router.post(
+    "",
+    status_code=status.HTTP_201_CREATED,
+    response_model=DatasetOut,
+    summary="Upload a measurement log",
+    description=_UPLOAD_DOC,
+)
+def upload_dataset(
+    session: SessionDep,
+    settings: SettingsDep,
+    file: Annotated[UploadFile, File(description="The log file: CSV or JSON")],
+    name: Annotated[str | None, Form(max_length=200)] = None,
+    spinup_threshold_deg_s: Annotated[
+        float | None,
+        Form(gt=0, description="ω₁ rise between consecutive samples that marks a spin-up"),
+    ] = None,
+    max_gap_days: Annotated[
+        float | None, Form(gt=0, description="A gap longer than this starts a new interval")
+    ] = None,
+) -> DatasetOut:
+    data = service.read_upload(file.file, settings.max_upload_bytes)
+    dataset = service.ingest_upload(
+        session,
+        settings,
+        data=data,
+        filename=file.filename,
+        name=name,
+        spinup_threshold_deg_s=spinup_threshold_deg_s,
+        max_gap_days=max_gap_days,
+    )
+    return service.dataset_out(dataset)
+
+
+@router.post(
+    "/examples/salyut7",
+    status_code=status.HTTP_201_CREATED,
+    response_model=DatasetOut,
+)
+def create_salyut7_example(session: SessionDep) -> DatasetOut:
+    """Store the six free-motion intervals of Salyut-7–Kosmos-1686 (1986) from the paper."""
+    return service.dataset_out(service.create_salyut7_example(session))
+
+
+@router.get("", response_model=DatasetList)
+def list_datasets(session: SessionDep) -> DatasetList:
+    """List stored datasets, newest first."""
+    return service.list_datasets(session)
+
+
+@router.get("/{dataset_id}", response_model=DatasetDetail)
+def get_dataset(session: SessionDep, dataset_id: str) -> DatasetDetail:
+    """One dataset with the points of every interval."""
+    return service.dataset_detail(service.require_dataset(session, dataset_id))
+
+
+@router.get("/{dataset_id}/original", response_class=Response)
+def get_original(session: SessionDep, dataset_id: str) -> Response:
+    """The uploaded file, byte for byte."""
+    dataset = service.require_dataset(session, dataset_id)
+    media = "application/json" if dataset.format == "json" else "text/csv"
+    return Response(
+        dataset.original,
+        media_type=media,
+        headers={"ETag": f'"{dataset.sha256}"', "X-Content-SHA256": dataset.sha256},
+    )
+
+
+@router.delete("/{dataset_id}", status_code=status.HTTP_204_NO_CONTENT)
+def delete_dataset(session: SessionDep, dataset_id: str) -> Response:
+    """Delete a dataset with its intervals and fits."""
+    service.delete_dataset(session, dataset_id)
+    return Response(status_code=status.HTTP_204_NO_CONTENT)

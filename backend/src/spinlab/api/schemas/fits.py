@@ -1,0 +1,126 @@
+"""Request and response bodies of the spin-decay fit routes."""
+
+from __future__ import annotations
+
+from datetime import datetime
+from typing import Any
+
+from pydantic import BaseModel, ConfigDict, Field
+
+from spinlab.api.schemas.common import FigureJSON
+
+
+class FitOptions(BaseModel):
+    """Options of a spin-decay fit; every field is optional."""
+
+    model_config = ConfigDict(populate_by_name=True, extra="forbid")
+
+    sigma_deg_s: float | None = Field(
+        None,
+        gt=0,
+        le=10,
+        description="Per-point measurement sigma for a weighted fit (the paper quotes about "
+        "0.005 deg/s); null: unweighted least squares as in the paper",
+    )
+    lam: float = Field(
+        0.056,
+        alias="lambda",
+        gt=0,
+        lt=1,
+        description="λ = A/C of the satellite, for the applicability domain",
+    )
+    omega0_deg_s: float = Field(
+        0.067, gt=0, le=10, description="Orbital rate ω₀, for the applicability domain"
+    )
+    threshold_deg_s: float | None = Field(
+        None,
+        gt=0,
+        le=100,
+        description="Rate below which a re-spin is due; null: the domain's lower bound",
+    )
+
+
+class DomainOut(BaseModel):
+    omega_min_deg_s: float
+    omega_max_deg_s: float
+    limited_by_min: str
+    limited_by_max: str
+
+
+class IntervalFitOut(BaseModel):
+    label: str
+    t0: datetime | None
+    n_points: int
+    t_days: list[float]
+    omega1_deg_s: list[float]
+    omega0_deg_s: float | None
+    omega0_stderr_deg_s: float | None
+    tau_days: float | None
+    tau_stderr_days: float | None
+    tau_ci95_days: list[float | None] = Field(
+        description="[lo, hi]; null where the profile is open"
+    )
+    ci_method: str
+    sigma_deg_s: float | None = Field(description="√(L/N), the paper's quality measure")
+    chi2_reduced: float | None
+    fitted_deg_s: list[float]
+    residuals_deg_s: list[float]
+    outside_domain: list[bool]
+    respin_after_days: float | None
+    respin_date: datetime | None
+    warnings: list[str]
+    success: bool
+    message: str
+    paper_tau_days: float | None = Field(None, description="Published τ (built-in example only)")
+    paper_sigma_deg_s: float | None = None
+
+
+class FitSummaryOut(BaseModel):
+    n_intervals: int
+    tau_mean_days: float | None
+    tau_std_days: float | None
+    tau_weighted_days: float | None
+    tau_weighted_stderr_days: float | None
+    chi2: float | None
+    dof: int | None
+    p_value: float | None
+    warnings: list[str]
+    paper_tau_mean_days: float | None = None
+    paper_tau_std_days: float | None = None
+
+
+class FitResultOut(BaseModel):
+    options: dict[str, Any]
+    domain: DomainOut
+    intervals: list[IntervalFitOut]
+    summary: FitSummaryOut
+    figures: dict[str, FigureJSON] | None = None
+
+
+class FitOut(FitResultOut):
+    id: str
+    dataset_id: str
+    created_at: datetime
+    spinlab_version: str
+
+
+class FitList(BaseModel):
+    items: list[FitOut]
+
+
+class FigureSet(BaseModel):
+    figures: dict[str, FigureJSON]
+
+
+class IntervalIn(BaseModel):
+    label: str = Field(max_length=200)
+    t0: str | None = Field(None, description="ISO 8601 date of the first sample, or null")
+    t_days: list[float]
+    omega1_deg_s: list[float]
+
+
+class StatelessFitRequest(FitOptions):
+    """The JSON upload shape plus the fit options."""
+
+    name: str = Field("request", max_length=200)
+    intervals: list[IntervalIn]

@@ -1,0 +1,30 @@
+"""Colours shared by every figure, so an interval or candidate keeps its colour everywhere."""
+
+from __future__ import annotations
+
+# A colour-blind-safe qualitative palette (Okabe–Ito), readable in print.
+QUALITATIVE = (
+    "#0072B2",
+    "#D55E00",
+    "#009E73",
+    "#CC79A7",
+    "#E69F00",
+    "#56B4E9",
+    "#000000",
+    "#F0E442",
+)
+BAND_FILL = "rgba(0, 158, 115, 0.10)"
+BAND_LINE = "rgba(0, 158, 115, 0.55)"
+
+
+def colour(index: int) -> str:
+    return QUALITATIVE[index % len(QUALITATIVE)]
+
+
+BASE_LAYOUT: dict[str, object] = {
+    "template": "plotly_white",
+    "font": {"family": "Inter, Segoe UI, Helvetica, Arial, sans-serif", "size": 13},
+    "margin": {"l": 70, "r": 20, "t": 60, "b": 60},
+    "hovermode": "closest",
+    "legend": {"orientation": "h", "yanchor": "bottom", "y": 1.02, "x": 0},
+}

@@ -1,0 +1,155 @@
+"""Dataset use cases: ingest an upload, store the built-in example, read and delete."""
+
+from __future__ import annotations
+
+import hashlib
+from typing import IO
+
+from sqlalchemy.orm import Session
+
+from spinlab import units
+from spinlab.api.schemas.datasets import (
+    DatasetDetail,
+    DatasetList,
+    DatasetOut,
+    IntervalOut,
+    IntervalPoints,
+    IntervalWithPoints,
+)
+from spinlab.errors import LimitExceeded, NotFound
+from spinlab.examples import salyut7
+from spinlab.ingest import parse_log
+from spinlab.settings import Settings
+from spinlab.storage import repository
+from spinlab.storage.models import Dataset, Interval
+
+SALYUT7_EXAMPLE = "salyut7"
+
+
+def read_upload(stream: IO[bytes], max_bytes: int) -> bytes:
+    """Read an uploaded file, refusing it (413) as soon as it passes ``max_bytes``."""
+    data = stream.read(max_bytes + 1)
+    if len(data) > max_bytes:
+        raise LimitExceeded(
+            f"The file is larger than the upload limit of {max_bytes} bytes.",
+            status=413,
+            limit="max_upload_bytes",
+            max_bytes=max_bytes,
+        )
+    return data
+
+
+def ingest_upload(
+    session: Session,
+    settings: Settings,
+    *,
+    data: bytes,
+    filename: str | None,
+    name: str | None,
+    spinup_threshold_deg_s: float | None = None,
+    max_gap_days: float | None = None,
+    ingest_options_extra: dict[str, str] | None = None,
+    created_by: str | None = None,
+) -> Dataset:
+    """Parse a log completely, then store it with its original bytes in one flush.
+
+    Parsing happens before anything touches the session, so a rejected file stores nothing.
+    """
+    options: dict[str, float] = {}
+    if spinup_threshold_deg_s is not None:
+        options["spinup_threshold_rad_s"] = units.deg_s_to_rad_s(spinup_threshold_deg_s)
+    if max_gap_days is not None:
+        options["max_gap_s"] = units.days_to_s(max_gap_days)
+    parsed = parse_log(
+        data,
+        filename=filename,
+        name=name,
+        max_points=settings.max_points_per_dataset,
+        max_intervals=settings.max_intervals_per_dataset,
+        **options,
+    )
+    stored_options: dict[str, object] = {
+        "spinup_threshold_deg_s": spinup_threshold_deg_s,
+        "max_gap_days": max_gap_days,
+    }
+    stored_options.update(ingest_options_extra or {})
+    return repository.add_dataset(
+        session,
+        name=parsed.name,
+        filename=filename,
+        format=parsed.format,
+        sha256=hashlib.sha256(data).hexdigest(),
+        original=data,
+        ingest_options=stored_options,
+        intervals=parsed.intervals,
+        created_by=created_by,
+    )
+
+
+def create_salyut7_example(session: Session, created_by: str | None = None) -> Dataset:
+    """The paper's six intervals, stored through the same path as an uploaded JSON log."""
+    data = salyut7.as_json_bytes()
+    return ingest_upload(
+        session,
+        Settings(),
+        data=data,
+        filename="salyut7-kosmos1686-1986.json",
+        name=None,
+        ingest_options_extra={"example": SALYUT7_EXAMPLE},
+        created_by=created_by,
+    )
+
+
+def require_dataset(session: Session, dataset_id: str) -> Dataset:
+    dataset = repository.get_dataset(session, dataset_id)
+    if dataset is None:
+        raise NotFound(f"No dataset with id {dataset_id!r}.", field="dataset_id")
+    return dataset
+
+
+def delete_dataset(session: Session, dataset_id: str) -> None:
+    if not repository.delete_dataset(session, dataset_id):
+        raise NotFound(f"No dataset with id {dataset_id!r}.", field="dataset_id")
+
+
+def list_datasets(session: Session) -> DatasetList:
+    items = [dataset_out(d) for d in repository.list_datasets(session)]
+    return DatasetList(items=items, total=repository.count_datasets(session))
+
+
+def _interval_out(iv: Interval) -> IntervalOut:
+    return IntervalOut(
+        label=iv.label,
+        t0=iv.t0,
+        n_points=iv.n_points,
+        start_offset_days=units.s_to_days(iv.start_offset_s),
+    )
+
+
+def dataset_out(dataset: Dataset) -> DatasetOut:
+    return DatasetOut(
+        id=dataset.id,
+        name=dataset.name,
+        filename=dataset.filename,
+        format=dataset.format,
+        sha256=dataset.sha256,
+        n_points=dataset.n_points,
+        created_at=dataset.created_at,
+        intervals=[_interval_out(iv) for iv in dataset.intervals],
+    )
+
+
+def dataset_detail(dataset: Dataset) -> DatasetDetail:
+    intervals = []
+    for iv in dataset.intervals:
+        t = repository.unpack_series(iv.t_s) / units.DAY
+        w = repository.unpack_series(iv.omega_rad_s) / units.DEG
+        intervals.append(
+            IntervalWithPoints(
+                **_interval_out(iv).model_dump(),
+                points=IntervalPoints(t_days=t.tolist(), omega1_deg_s=w.tolist()),
+            )
+        )
+    return DatasetDetail(
+        **dataset_out(dataset).model_dump(exclude={"intervals"}), intervals=intervals
+    )

@@ -1,0 +1,254 @@
+"""Spin-decay fit use cases: fit every interval of a dataset, store, read, and stateless fits.
+
+Units are converted here, at the boundary: requests and stored results speak deg/s and days,
+``spinlab.fitting`` works in rad/s and seconds.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+from datetime import datetime, timedelta
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+from sqlalchemy.orm import Session
+
+from spinlab import __version__, units
+from spinlab.api.schemas.fits import (
+    FigureSet,
+    FitList,
+    FitOptions,
+    FitOut,
+    FitResultOut,
+    StatelessFitRequest,
+)
+from spinlab.errors import ComputationFailed, InputError, NotFound
+from spinlab.examples import salyut7
+from spinlab.figures import spin_decay as spin_decay_figures
+from spinlab.fitting.spin_decay import IntervalFit, fit_interval
+from spinlab.fitting.tau_summary import summarize_taus
+from spinlab.ingest import parse_log
+from spinlab.physics.applicability import applicability_domain
+from spinlab.services.datasets import SALYUT7_EXAMPLE, require_dataset
+from spinlab.storage import repository
+from spinlab.storage.models import Fit
+
+
+@dataclass(frozen=True)
+class SeriesInput:
+    """One interval handed to the fitter, in SI units."""
+
+    label: str
+    t0: datetime | None
+    t_s: NDArray[np.float64]
+    omega_rad_s: NDArray[np.float64]
+
+
+def _finite_or_none(value: float | None) -> float | None:
+    if value is None or not math.isfinite(value):
+        return None
+    return float(value)
+
+
+def _scaled(value: float | None, scale: float) -> float | None:
+    v = _finite_or_none(value)
+    return None if v is None else v / scale
+
+
+def _interval_result(
+    series: SeriesInput, fit: IntervalFit, paper: salyut7.PaperInterval | None
+) -> dict[str, Any]:
+    lo, hi = fit.tau_ci95_s
+    respin_days = _scaled(fit.respin_after_s, units.DAY)
+    respin_date = (
+        series.t0 + timedelta(days=respin_days)
+        if series.t0 is not None and respin_days is not None
+        else None
+    )
+    return {
+        "label": series.label,
+        "t0": series.t0,
+        "n_points": int(series.t_s.size),
+        "t_days": (series.t_s / units.DAY).tolist(),
+        "omega1_deg_s": (series.omega_rad_s / units.DEG).tolist(),
+        "omega0_deg_s": _scaled(fit.omega0_rad_s, units.DEG),
+        "omega0_stderr_deg_s": _scaled(fit.omega0_stderr_rad_s, units.DEG),
+        "tau_days": _scaled(fit.tau_s, units.DAY),
+        "tau_stderr_days": _scaled(fit.tau_stderr_s, units.DAY),
+        "tau_ci95_days": [_scaled(lo, units.DAY), _scaled(hi, units.DAY)],
+        "ci_method": fit.ci_method,
+        "sigma_deg_s": _scaled(fit.sigma_rad_s, units.DEG),
+        "chi2_reduced": _finite_or_none(fit.chi2_reduced),
+        "fitted_deg_s": (np.asarray(fit.fitted_rad_s) / units.DEG).tolist(),
+        "residuals_deg_s": (np.asarray(fit.residuals_rad_s) / units.DEG).tolist(),
+        "outside_domain": [bool(x) for x in fit.outside_domain],
+        "respin_after_days": respin_days,
+        "respin_date": respin_date,
+        "warnings": list(fit.warnings),
+        "success": bool(fit.success),
+        "message": fit.message,
+        "paper_tau_days": paper.tau_days if paper else None,
+        "paper_sigma_deg_s": paper.sigma_deg_s if paper else None,
+    }
+
+
+def compute_fit(
+    intervals: Sequence[SeriesInput], options: FitOptions, *, example: str | None = None
+) -> dict[str, Any]:
+    """Fit every interval and summarise τ across them; the result in API units."""
+    omega0 = units.deg_s_to_rad_s(options.omega0_deg_s)
+    domain = applicability_domain(options.lam, omega0)
+    if domain.is_empty:
+        raise InputError(
+            "The applicability domain of the exponential law is empty for these λ and ω₀.",
+            field="lambda",
+        )
+    threshold = (
+        units.deg_s_to_rad_s(options.threshold_deg_s)
+        if options.threshold_deg_s is not None
+        else domain.omega_min_rad_s
+    )
+    sigma = units.deg_s_to_rad_s(options.sigma_deg_s) if options.sigma_deg_s else None
+    papers = salyut7.PAPER_INTERVALS if example == SALYUT7_EXAMPLE else {}
+
+    results = []
+    fits: list[IntervalFit] = []
+    for index, series in enumerate(intervals):
+        try:
+            fit = fit_interval(
+                series.t_s,
+                series.omega_rad_s,
+                sigma_rad_s=sigma,
+                domain_rad_s=(domain.omega_min_rad_s, domain.omega_max_rad_s),
+                threshold_rad_s=threshold,
+            )
+        except ValueError as exc:
+            raise InputError(
+                f"Interval {series.label!r}: {exc}", field=f"intervals[{index}]"
+            ) from exc
+        except RuntimeError as exc:
+            raise ComputationFailed(
+                f"The fit of interval {series.label!r} did not converge: {exc}",
+                field=f"intervals[{index}]",
+            ) from exc
+        fits.append(fit)
+        results.append(_interval_result(series, fit, papers.get(series.label)))
+
+    summary = summarize_taus([f.tau_s for f in fits], [f.tau_stderr_s for f in fits])
+    summary_out: dict[str, Any] = {
+        "n_intervals": len(fits),
+        "tau_mean_days": _scaled(summary.tau_mean_s, units.DAY),
+        "tau_std_days": _scaled(summary.tau_std_s, units.DAY),
+        "tau_weighted_days": _scaled(summary.tau_weighted_s, units.DAY),
+        "tau_weighted_stderr_days": _scaled(summary.tau_weighted_stderr_s, units.DAY),
+        "chi2": _finite_or_none(summary.chi2),
+        "dof": summary.dof,
+        "p_value": _finite_or_none(summary.p_value),
+        "warnings": list(summary.warnings),
+    }
+    if example == SALYUT7_EXAMPLE:
+        summary_out["paper_tau_mean_days"] = salyut7.PAPER_TAU_MEAN_DAYS
+        summary_out["paper_tau_std_days"] = salyut7.PAPER_TAU_STD_DAYS
+    return {
+        "options": options.model_dump(by_alias=True),
+        "domain": {
+            "omega_min_deg_s": domain.omega_min_rad_s / units.DEG,
+            "omega_max_deg_s": domain.omega_max_rad_s / units.DEG,
+            "limited_by_min": domain.limited_by_min,
+            "limited_by_max": domain.limited_by_max,
+        },
+        "intervals": results,
+        "summary": summary_out,
+    }
+
+
+def _jsonable(result: dict[str, Any]) -> dict[str, Any]:
+    """The result as plain JSON types (datetimes as ISO strings) for storage."""
+    loaded: dict[str, Any] = json.loads(json.dumps(result, default=_iso))
+    return loaded
+
+
+def _iso(value: object) -> str:
+    if isinstance(value, datetime):
+        return value.isoformat()
+    raise TypeError(f"not JSON serialisable: {type(value).__name__}")
+
+
+def _fit_out(fit: Fit, *, with_figures: bool) -> FitOut:
+    payload = dict(fit.result)
+    if with_figures:
+        payload["figures"] = spin_decay_figures.fit_figures(payload)
+    return FitOut(
+        id=fit.id,
+        dataset_id=fit.dataset_id,
+        created_at=fit.created_at,
+        spinlab_version=fit.spinlab_version,
+        **payload,
+    )
+
+
+def create_fit(
+    session: Session, dataset_id: str, options: FitOptions, *, figures: bool = False
+) -> FitOut:
+    dataset = require_dataset(session, dataset_id)
+    series = [
+        SeriesInput(
+            label=iv.label,
+            t0=iv.t0,
+            t_s=repository.unpack_series(iv.t_s),
+            omega_rad_s=repository.unpack_series(iv.omega_rad_s),
+        )
+        for iv in dataset.intervals
+    ]
+    example = dataset.ingest_options.get("example")
+    result = _jsonable(compute_fit(series, options, example=example))
+    fit = repository.add_fit(
+        session,
+        dataset_id=dataset.id,
+        options=result["options"],
+        result=result,
+        spinlab_version=__version__,
+    )
+    return _fit_out(fit, with_figures=figures)
+
+
+def list_fits(session: Session, dataset_id: str) -> FitList:
+    require_dataset(session, dataset_id)
+    return FitList(
+        items=[_fit_out(f, with_figures=False) for f in repository.list_fits(session, dataset_id)]
+    )
+
+
+def require_fit(session: Session, dataset_id: str, fit_id: str) -> Fit:
+    fit = repository.get_fit(session, dataset_id, fit_id)
+    if fit is None:
+        raise NotFound(f"No fit {fit_id!r} of dataset {dataset_id!r}.", field="fit_id")
+    return fit
+
+
+def get_fit(session: Session, dataset_id: str, fit_id: str, *, figures: bool = False) -> FitOut:
+    return _fit_out(require_fit(session, dataset_id, fit_id), with_figures=figures)
+
+
+def fit_figures(session: Session, dataset_id: str, fit_id: str) -> FigureSet:
+    fit = require_fit(session, dataset_id, fit_id)
+    return FigureSet(figures=spin_decay_figures.fit_figures(fit.result))
+
+
+def fit_stateless(request: StatelessFitRequest, *, figures: bool = False) -> FitResultOut:
+    """Validate the intervals exactly as an uploaded JSON log would be, then fit."""
+    body = request.model_dump(include={"name", "intervals"})
+    parsed = parse_log(json.dumps(body).encode(), filename="request.json")
+    series = [
+        SeriesInput(label=iv.label, t0=iv.t0, t_s=iv.t_s, omega_rad_s=iv.omega_rad_s)
+        for iv in parsed.intervals
+    ]
+    options = FitOptions.model_validate(request.model_dump(exclude={"name", "intervals"}))
+    result = _jsonable(compute_fit(series, options))
+    if figures:
+        result["figures"] = spin_decay_figures.fit_figures(result)
+    return FitResultOut(**result)

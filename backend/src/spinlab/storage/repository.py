@@ -1,0 +1,141 @@
+"""Small repository functions over the storage models.
+
+Every function takes the request's session and never commits: the caller owns the
+transaction (see ``spinlab.api.dependencies.get_session``).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from datetime import datetime
+from typing import Any, Protocol
+
+import numpy as np
+from numpy.typing import NDArray
+from sqlalchemy import delete, func, select
+from sqlalchemy.orm import Session, selectinload
+
+from spinlab.storage.models import Dataset, Fit, Interval
+
+
+class IntervalSeries(Protocol):
+    """What the repository needs to know of one parsed free-motion interval."""
+
+    @property
+    def label(self) -> str: ...
+    @property
+    def t0(self) -> datetime | None: ...
+    @property
+    def start_offset_s(self) -> float: ...
+    @property
+    def t_s(self) -> NDArray[np.float64]: ...
+    @property
+    def omega_rad_s(self) -> NDArray[np.float64]: ...
+
+
+def pack_series(values: NDArray[np.float64]) -> bytes:
+    """Little-endian float64 bytes: the storage format of point series."""
+    return np.ascontiguousarray(values, dtype="<f8").tobytes()
+
+
+def unpack_series(blob: bytes) -> NDArray[np.float64]:
+    return np.frombuffer(blob, dtype="<f8").astype(np.float64)
+
+
+def add_dataset(
+    session: Session,
+    *,
+    name: str,
+    filename: str | None,
+    format: str,
+    sha256: str,
+    original: bytes,
+    ingest_options: dict[str, Any],
+    intervals: Sequence[IntervalSeries],
+    created_by: str | None = None,
+) -> Dataset:
+    dataset = Dataset(
+        name=name,
+        filename=filename,
+        format=format,
+        sha256=sha256,
+        original=original,
+        ingest_options=ingest_options,
+        n_points=sum(len(iv.t_s) for iv in intervals),
+        created_by=created_by,
+    )
+    dataset.intervals = [
+        Interval(
+            position=position,
+            label=iv.label,
+            t0=iv.t0,
+            start_offset_s=float(iv.start_offset_s),
+            n_points=len(iv.t_s),
+            t_s=pack_series(iv.t_s),
+            omega_rad_s=pack_series(iv.omega_rad_s),
+        )
+        for position, iv in enumerate(intervals)
+    ]
+    session.add(dataset)
+    session.flush()
+    return dataset
+
+
+def list_datasets(session: Session, *, limit: int = 1000, offset: int = 0) -> list[Dataset]:
+    stmt = (
+        select(Dataset)
+        .options(selectinload(Dataset.intervals))
+        .order_by(Dataset.created_at.desc(), Dataset.id)
+        .limit(limit)
+        .offset(offset)
+    )
+    return list(session.scalars(stmt))
+
+
+def count_datasets(session: Session) -> int:
+    return int(session.scalar(select(func.count()).select_from(Dataset)) or 0)
+
+
+def get_dataset(session: Session, dataset_id: str) -> Dataset | None:
+    stmt = select(Dataset).options(selectinload(Dataset.intervals)).where(Dataset.id == dataset_id)
+    return session.scalars(stmt).first()
+
+
+def delete_dataset(session: Session, dataset_id: str) -> bool:
+    # Children go first explicitly so the delete is complete on SQLite connections that
+    # were opened without the foreign-key pragma (e.g. by external tools).
+    session.execute(delete(Fit).where(Fit.dataset_id == dataset_id))
+    session.execute(delete(Interval).where(Interval.dataset_id == dataset_id))
+    result = session.execute(delete(Dataset).where(Dataset.id == dataset_id))
+    return bool(result.rowcount)  # type: ignore[attr-defined]
+
+
+def add_fit(
+    session: Session,
+    *,
+    dataset_id: str,
+    options: dict[str, Any],
+    result: dict[str, Any],
+    spinlab_version: str,
+    created_by: str | None = None,
+) -> Fit:
+    fit = Fit(
+        dataset_id=dataset_id,
+        options=options,
+        result=result,
+        spinlab_version=spinlab_version,
+        created_by=created_by,
+    )
+    session.add(fit)
+    session.flush()
+    return fit
+
+
+def list_fits(session: Session, dataset_id: str) -> list[Fit]:
+    stmt = select(Fit).where(Fit.dataset_id == dataset_id).order_by(Fit.created_at, Fit.id)
+    return list(session.scalars(stmt))
+
+
+def get_fit(session: Session, dataset_id: str, fit_id: str) -> Fit | None:
+    stmt = select(Fit).where(Fit.dataset_id == dataset_id, Fit.id == fit_id)
+    return session.scalars(stmt).first()

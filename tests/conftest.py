@@ -1,0 +1,90 @@
+"""Fixtures shared by the whole suite: databases (SQLite and PostgreSQL) and API clients.
+
+PostgreSQL tests use ``SPINLAB_TEST_POSTGRES_URL`` (default: the local server's ``test``
+database). Each test session creates its own throw-away database there and drops it after.
+When the server cannot be reached the PostgreSQL cases are skipped, unless
+``SPINLAB_REQUIRE_POSTGRES=1`` (set by CI), where they fail instead.
+"""
+
+from __future__ import annotations
+
+import os
+import uuid
+from collections.abc import Iterator
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+import pytest
+from sqlalchemy import create_engine, text
+from sqlalchemy.engine import make_url
+
+from spinlab.settings import Settings
+
+if TYPE_CHECKING:
+    from fastapi.testclient import TestClient
+
+REPO_ROOT = Path(__file__).resolve().parents[1]
+POSTGRES_URL = os.environ.get(
+    "SPINLAB_TEST_POSTGRES_URL", "postgresql+psycopg://postgres@127.0.0.1:5432/test"
+)
+REQUIRE_POSTGRES = os.environ.get("SPINLAB_REQUIRE_POSTGRES") == "1"
+
+
+@pytest.fixture(scope="session")
+def postgres_url() -> Iterator[str]:
+    """URL of a fresh PostgreSQL database for this test session."""
+    admin_url = make_url(POSTGRES_URL)
+    try:
+        admin = create_engine(admin_url, isolation_level="AUTOCOMMIT")
+        with admin.connect() as conn:
+            conn.execute(text("SELECT 1"))
+    except Exception as exc:  # the driver raises several kinds for "cannot connect"
+        if REQUIRE_POSTGRES:
+            pytest.fail(f"PostgreSQL at {admin_url!r} is required but unreachable: {exc}")
+        pytest.skip(f"PostgreSQL unreachable ({exc.__class__.__name__}); set it up to run")
+    name = f"spinlab_test_{uuid.uuid4().hex[:12]}"
+    with admin.connect() as conn:
+        conn.execute(text(f'CREATE DATABASE "{name}"'))
+    try:
+        yield admin_url.set(database=name).render_as_string(hide_password=False)
+    finally:
+        with admin.connect() as conn:
+            conn.execute(text(f'DROP DATABASE IF EXISTS "{name}" WITH (FORCE)'))
+        admin.dispose()
+
+
+@pytest.fixture(params=["sqlite", "postgresql"])
+def database_url(request: pytest.FixtureRequest, tmp_path: Path) -> str:
+    """Each storage test runs once on SQLite and once on PostgreSQL."""
+    if request.param == "sqlite":
+        return f"sqlite:///{tmp_path / 'spinlab.sqlite3'}"
+    url: str = request.getfixturevalue("postgres_url")
+    _reset_postgres(url)
+    return url
+
+
+def _reset_postgres(url: str) -> None:
+    engine = create_engine(url)
+    with engine.begin() as conn:
+        conn.execute(text("DROP SCHEMA public CASCADE"))
+        conn.execute(text("CREATE SCHEMA public"))
+    engine.dispose()
+
+
+@pytest.fixture
+def settings(tmp_path: Path) -> Settings:
+    return Settings(
+        database_url=f"sqlite:///{tmp_path / 'api.sqlite3'}",
+        frontend_dist=tmp_path / "no-dist",
+    )
+
+
+@pytest.fixture
+def client(settings: Settings) -> Iterator[TestClient]:
+    # Imported here so that numerics tests do not need the web layer to import.
+    from fastapi.testclient import TestClient
+
+    from spinlab.api.app import create_app
+
+    with TestClient(create_app(settings), raise_server_exceptions=False) as c:
+        yield c
