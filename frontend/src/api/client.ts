@@ -1,0 +1,245 @@
+// Typed access to the Spinlab HTTP API. Every call resolves to the body the schema promises or
+// rejects with an ApiError built from the server's application/problem+json answer, so the
+// views only ever handle one error type.
+
+import type {
+  Dataset,
+  DatasetDetail,
+  DatasetList,
+  FigureSet,
+  Fit,
+  FitList,
+  FitOptions,
+  UploadOptions,
+} from "./types";
+
+export const API_PREFIX = "/api/v1";
+
+/** Where an error points in the request, as named by the server. */
+export interface ProblemLocation {
+  readonly line: number | null;
+  readonly column: string | null;
+  readonly field: string | null;
+}
+
+/** A failed request: the problem+json members that the views show to the analyst. */
+export class ApiError extends Error implements ProblemLocation {
+  readonly status: number;
+  readonly type: string;
+  readonly title: string;
+  readonly detail: string;
+  readonly line: number | null;
+  readonly column: string | null;
+  readonly field: string | null;
+  readonly limit: string | null;
+
+  constructor(init: {
+    status: number;
+    title: string;
+    detail: string;
+    type?: string;
+    line?: number | null;
+    column?: string | null;
+    field?: string | null;
+    limit?: string | null;
+  }) {
+    super(init.detail ? `${init.title}: ${init.detail}` : init.title);
+    this.name = "ApiError";
+    this.status = init.status;
+    this.type = init.type ?? "about:blank";
+    this.title = init.title;
+    this.detail = init.detail;
+    this.line = init.line ?? null;
+    this.column = init.column ?? null;
+    this.field = init.field ?? null;
+    this.limit = init.limit ?? null;
+  }
+}
+
+function isRecord(value: unknown): value is Record<string, unknown> {
+  return typeof value === "object" && value !== null && !Array.isArray(value);
+}
+
+function stringMember(body: Record<string, unknown>, key: string): string | null {
+  const value = body[key];
+  if (typeof value === "string" && value !== "") return value;
+  if (typeof value === "number" && Number.isFinite(value)) return String(value);
+  return null;
+}
+
+function lineMember(body: Record<string, unknown>): number | null {
+  const value = body["line"];
+  if (typeof value === "number" && Number.isInteger(value)) return value;
+  if (typeof value === "string" && /^\d+$/.test(value)) return Number(value);
+  return null;
+}
+
+function fallbackTitle(status: number, statusText: string): string {
+  if (status === 413) return "File too large";
+  if (status === 404) return "Not found";
+  if (status >= 500) return "Server error";
+  return statusText || `HTTP ${status}`;
+}
+
+/**
+ * Builds the ApiError for a non-2xx answer from its status and body text. A problem+json body
+ * gives title, detail and location; FastAPI's plain validation body (`{"detail": [...]}`) and
+ * non-JSON bodies (a proxy's HTML page) still give a readable message.
+ */
+export function problemFromResponse(
+  status: number,
+  statusText: string,
+  bodyText: string,
+): ApiError {
+  let body: unknown = null;
+  try {
+    body = bodyText ? JSON.parse(bodyText) : null;
+  } catch {
+    body = null;
+  }
+  const title = fallbackTitle(status, statusText);
+  if (!isRecord(body)) {
+    const detail =
+      status === 413
+        ? "The upload is larger than the server accepts."
+        : `The server answered ${status}${statusText ? ` ${statusText}` : ""}.`;
+    return new ApiError({ status, title, detail });
+  }
+  const rawDetail = body["detail"];
+  if (Array.isArray(rawDetail)) {
+    const first: unknown = rawDetail[0];
+    const message = isRecord(first) && typeof first["msg"] === "string" ? first["msg"] : "";
+    const loc = isRecord(first) && Array.isArray(first["loc"]) ? first["loc"] : [];
+    const field = loc.filter((part) => part !== "body").join(".") || null;
+    return new ApiError({
+      status,
+      title: "Invalid request",
+      detail: field ? `${field}: ${message}` : message,
+      field,
+    });
+  }
+  return new ApiError({
+    status: typeof body["status"] === "number" ? body["status"] : status,
+    type: stringMember(body, "type") ?? "about:blank",
+    title: stringMember(body, "title") ?? title,
+    detail: stringMember(body, "detail") ?? "",
+    line: lineMember(body),
+    column: stringMember(body, "column"),
+    field: stringMember(body, "field"),
+    limit: stringMember(body, "limit"),
+  });
+}
+
+/** The error for a request that never got an answer (server down, connection reset). */
+export function networkError(cause: unknown): ApiError {
+  const reason = cause instanceof Error ? cause.message : String(cause);
+  return new ApiError({
+    status: 0,
+    title: "Server unreachable",
+    detail: `The request did not reach the Spinlab server (${reason}).`,
+  });
+}
+
+type FetchLike = (input: string, init?: RequestInit) => Promise<Response>;
+
+interface RequestSpec {
+  readonly method: "GET" | "POST" | "DELETE";
+  readonly path: string;
+  readonly json?: unknown;
+  readonly form?: FormData;
+  readonly signal?: AbortSignal | undefined;
+}
+
+function segment(id: string): string {
+  return encodeURIComponent(id);
+}
+
+/** The API's operations, bound to a fetch implementation (the browser's, or a test double). */
+export class ApiClient {
+  readonly #fetch: FetchLike;
+  readonly #base: string;
+
+  constructor(fetchImpl: FetchLike = (input, init) => fetch(input, init), baseUrl = "") {
+    this.#fetch = fetchImpl;
+    this.#base = baseUrl;
+  }
+
+  async #send(spec: RequestSpec): Promise<Response> {
+    const headers: Record<string, string> = {
+      Accept: "application/json, application/problem+json",
+    };
+    let body: BodyInit | undefined;
+    if (spec.form !== undefined) {
+      body = spec.form;
+    } else if (spec.json !== undefined) {
+      headers["Content-Type"] = "application/json";
+      body = JSON.stringify(spec.json);
+    }
+    const init: RequestInit = { method: spec.method, headers };
+    if (body !== undefined) init.body = body;
+    if (spec.signal !== undefined) init.signal = spec.signal;
+    let response: Response;
+    try {
+      response = await this.#fetch(`${this.#base}${API_PREFIX}${spec.path}`, init);
+    } catch (cause) {
+      if (cause instanceof DOMException && cause.name === "AbortError") throw cause;
+      throw networkError(cause);
+    }
+    if (!response.ok) {
+      throw problemFromResponse(response.status, response.statusText, await response.text());
+    }
+    return response;
+  }
+
+  async #json<T>(spec: RequestSpec): Promise<T> {
+    const response = await this.#send(spec);
+    // The body's shape is the schema's promise; the generated types carry it from here on.
+    return (await response.json()) as T;
+  }
+
+  listDatasets(signal?: AbortSignal): Promise<DatasetList> {
+    return this.#json({ method: "GET", path: "/datasets", signal });
+  }
+
+  getDataset(id: string, signal?: AbortSignal): Promise<DatasetDetail> {
+    return this.#json({ method: "GET", path: `/datasets/${segment(id)}`, signal });
+  }
+
+  uploadDataset(file: Blob, fileName: string, options: UploadOptions = {}): Promise<Dataset> {
+    const form = new FormData();
+    form.append("file", file, fileName);
+    if (options.name) form.append("name", options.name);
+    if (options.spinupThresholdDegS !== undefined) {
+      form.append("spinup_threshold_deg_s", String(options.spinupThresholdDegS));
+    }
+    if (options.maxGapDays !== undefined) form.append("max_gap_days", String(options.maxGapDays));
+    return this.#json({ method: "POST", path: "/datasets", form });
+  }
+
+  createExampleDataset(): Promise<Dataset> {
+    return this.#json({ method: "POST", path: "/datasets/examples/salyut7" });
+  }
+
+  async deleteDataset(id: string): Promise<void> {
+    await this.#send({ method: "DELETE", path: `/datasets/${segment(id)}` });
+  }
+
+  createFit(datasetId: string, options: FitOptions): Promise<Fit> {
+    return this.#json({ method: "POST", path: `/datasets/${segment(datasetId)}/fits`, json: options });
+  }
+
+  listFits(datasetId: string, signal?: AbortSignal): Promise<FitList> {
+    return this.#json({ method: "GET", path: `/datasets/${segment(datasetId)}/fits`, signal });
+  }
+
+  getFitFigures(datasetId: string, fitId: string, signal?: AbortSignal): Promise<FigureSet> {
+    return this.#json({
+      method: "GET",
+      path: `/datasets/${segment(datasetId)}/fits/${segment(fitId)}/figures`,
+      signal,
+    });
+  }
+}
+
+/** The client the dashboard uses: same origin as the page. */
+export const api = new ApiClient();

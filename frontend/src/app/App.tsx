@@ -1,0 +1,91 @@
+import type { ComponentType } from "preact";
+import { useEffect, useState } from "preact/hooks";
+
+import { WORKSPACES } from "../workspaces/registry";
+import type { WorkspaceDefinition } from "../workspaces/workspace";
+import { hashFor, workspaceForHash } from "./routing";
+
+function useActiveWorkspace(): WorkspaceDefinition | undefined {
+  const [hash, setHash] = useState(() => window.location.hash);
+  useEffect(() => {
+    const onChange = () => setHash(window.location.hash);
+    window.addEventListener("hashchange", onChange);
+    return () => window.removeEventListener("hashchange", onChange);
+  }, []);
+  return workspaceForHash(hash, WORKSPACES);
+}
+
+type Loaded =
+  | { readonly state: "loading"; readonly id: string }
+  | { readonly state: "ready"; readonly id: string; readonly component: ComponentType }
+  | { readonly state: "failed"; readonly id: string; readonly message: string };
+
+function WorkspaceView({ workspace }: { readonly workspace: WorkspaceDefinition }) {
+  const [loaded, setLoaded] = useState<Loaded>({ state: "loading", id: workspace.id });
+  useEffect(() => {
+    let current = true;
+    setLoaded({ state: "loading", id: workspace.id });
+    workspace.load().then(
+      (module) => {
+        if (current) setLoaded({ state: "ready", id: workspace.id, component: module.default });
+      },
+      (error: unknown) => {
+        const message = error instanceof Error ? error.message : String(error);
+        if (current) setLoaded({ state: "failed", id: workspace.id, message });
+      },
+    );
+    return () => {
+      current = false;
+    };
+  }, [workspace]);
+
+  if (loaded.id !== workspace.id || loaded.state === "loading") {
+    return <p class="workspace-status">Loading {workspace.title}…</p>;
+  }
+  if (loaded.state === "failed") {
+    return (
+      <p class="workspace-status problem" role="alert">
+        {workspace.title} could not be loaded: {loaded.message}. Reload the page to retry.
+      </p>
+    );
+  }
+  const Workspace = loaded.component;
+  return <Workspace />;
+}
+
+export function App() {
+  const active = useActiveWorkspace();
+  useEffect(() => {
+    document.title = active ? `${active.title} · Spinlab` : "Spinlab";
+  }, [active]);
+
+  return (
+    <div class="app">
+      <header class="app-header">
+        <a class="brand" href={active ? hashFor(active) : "#/"}>
+          Spinlab
+        </a>
+        <nav class="workspace-switcher" aria-label="Workspaces">
+          {WORKSPACES.map((workspace) => (
+            <a
+              key={workspace.id}
+              href={hashFor(workspace)}
+              title={workspace.summary}
+              class={workspace === active ? "workspace-tab active" : "workspace-tab"}
+              aria-current={workspace === active ? "page" : undefined}
+              data-testid={`workspace-tab-${workspace.id}`}
+            >
+              {workspace.title}
+            </a>
+          ))}
+        </nav>
+        <a class="header-link" href="/docs" target="_blank" rel="noopener">
+          API docs
+        </a>
+      </header>
+      <main class="app-main">
+        {active ? <WorkspaceView workspace={active} /> : <p>No workspace is registered.</p>}
+      </main>
+    </div>
+  );
+}

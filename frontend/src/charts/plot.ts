@@ -1,0 +1,166 @@
+// Draws server-built plotly figures and reports the analyst's interactions. The figure JSON is
+// passed through unchanged except for view state: which legend groups are hidden, the linked
+// x range, and a UI revision that keeps zoom and pan across redraws of the same figure.
+
+import type { Config, Data, Datum, Layout, PlotlyHTMLElement } from "plotly.js-dist-min";
+
+import {
+  type Figure,
+  type FigureTrace,
+  type XRange,
+  traceGroup,
+  withHiddenGroups,
+  withUiRevision,
+  withXRange,
+  xRangeFromRelayout,
+} from "./figure";
+
+type Plotly = typeof import("plotly.js-dist-min").default;
+
+let plotlyModule: Promise<Plotly> | null = null;
+
+/** plotly.js is large; it is fetched once, the first time a chart is drawn. */
+function loadPlotly(): Promise<Plotly> {
+  plotlyModule ??= import("plotly.js-dist-min").then((module) => module.default);
+  return plotlyModule;
+}
+
+/** View state applied on top of the server's figure. */
+export interface PlotView {
+  /** Identity of the figure shown; a new value resets zoom and pan. */
+  readonly revision: string;
+  readonly hiddenGroups: ReadonlySet<string>;
+  /** Linked x range, or null for the figure's own. */
+  readonly xRange: XRange | null;
+  /** File name (without extension) for the mode bar's PNG download. */
+  readonly imageName: string;
+}
+
+/** A clicked data point. */
+export interface PlotPoint {
+  readonly group: string | null;
+  readonly traceName: string | null;
+  readonly x: Datum;
+  readonly y: Datum;
+  readonly pointIndex: number;
+}
+
+export interface PlotEvents {
+  readonly onPointClick?: (point: PlotPoint) => void;
+  /** Given: a legend click toggles through this callback instead of plotly's own toggle. */
+  readonly onLegendClick?: (group: string) => void;
+  readonly onLegendDoubleClick?: (group: string) => void;
+  /** The analyst zoomed, panned or reset the x axis. */
+  readonly onXRangeChange?: (range: XRange) => void;
+}
+
+function isTrace(value: unknown): value is FigureTrace {
+  return typeof value === "object" && value !== null && !Array.isArray(value);
+}
+
+function groupOfCurve(data: readonly unknown[], curveNumber: number): string | null {
+  const trace = data[curveNumber];
+  return isTrace(trace) ? traceGroup(trace) : null;
+}
+
+function plotConfig(imageName: string): Partial<Config> {
+  return {
+    responsive: true,
+    displaylogo: false,
+    modeBarButtonsToRemove: ["lasso2d", "select2d"],
+    toImageButtonOptions: { format: "png", filename: imageName, scale: 2 },
+  };
+}
+
+/** One chart bound to a DOM element; draws are serialized so the latest view always wins. */
+export class Chart {
+  readonly #root: HTMLElement;
+  #events: PlotEvents = {};
+  #graph: PlotlyHTMLElement | null = null;
+  #queue: Promise<void> = Promise.resolve();
+  #resizeObserver: ResizeObserver | null = null;
+  #destroyed = false;
+
+  constructor(root: HTMLElement) {
+    this.#root = root;
+  }
+
+  /** Replaces the interaction callbacks (they may change on every render of the view). */
+  setEvents(events: PlotEvents): void {
+    this.#events = events;
+  }
+
+  /** Draws `figure` with `view`; resolves once plotly has rendered it. */
+  draw(figure: Figure, view: PlotView): Promise<void> {
+    this.#queue = this.#queue.then(() => this.#draw(figure, view));
+    return this.#queue;
+  }
+
+  async #draw(figure: Figure, view: PlotView): Promise<void> {
+    const plotly = await loadPlotly();
+    if (this.#destroyed) return;
+    const data = withHiddenGroups(figure.data, view.hiddenGroups);
+    const layout = withXRange(withUiRevision(figure.layout, view.revision), view.xRange);
+    // The server's figure JSON comes from plotly's own Python figure classes, so it has the
+    // shape plotly.js expects; its attributes are only typed as open records on our side.
+    const graph = await plotly.react(
+      this.#root,
+      data as Data[],
+      layout as Partial<Layout>,
+      plotConfig(view.imageName),
+    );
+    if (this.#graph === null && !this.#destroyed) {
+      this.#graph = graph;
+      this.#listen(graph, plotly);
+    }
+  }
+
+  #listen(graph: PlotlyHTMLElement, plotly: Plotly): void {
+    graph.on("plotly_click", (event) => {
+      const point = event.points[0];
+      if (point === undefined) return;
+      const trace: unknown = point.data;
+      this.#events.onPointClick?.({
+        group: isTrace(trace) ? traceGroup(trace) : null,
+        traceName: isTrace(trace) && typeof trace["name"] === "string" ? trace["name"] : null,
+        x: point.x,
+        y: point.y,
+        pointIndex: point.pointIndex,
+      });
+    });
+    graph.on("plotly_legendclick", (event) => {
+      const group = groupOfCurve(event.data, event.curveNumber);
+      const handler = this.#events.onLegendClick;
+      if (group === null || handler === undefined) return true;
+      handler(group);
+      return false;
+    });
+    graph.on("plotly_legenddoubleclick", (event) => {
+      const group = groupOfCurve(event.data, event.curveNumber);
+      const handler = this.#events.onLegendDoubleClick;
+      if (group === null || handler === undefined) return true;
+      handler(group);
+      return false;
+    });
+    graph.on("plotly_relayout", (event) => {
+      const range = xRangeFromRelayout(event);
+      if (range !== null) this.#events.onXRangeChange?.(range);
+    });
+    if (typeof ResizeObserver !== "undefined") {
+      this.#resizeObserver = new ResizeObserver(() => {
+        if (!this.#destroyed) plotly.Plots.resize(graph);
+      });
+      this.#resizeObserver.observe(this.#root);
+    }
+  }
+
+  /** Releases plotly's listeners and DOM; the chart cannot be drawn again. */
+  destroy(): void {
+    this.#destroyed = true;
+    this.#resizeObserver?.disconnect();
+    const root = this.#root;
+    void this.#queue.then(async () => {
+      (await loadPlotly()).purge(root);
+    });
+  }
+}

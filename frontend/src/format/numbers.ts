@@ -1,0 +1,70 @@
+// Display formatting of the numbers and dates the API returns. Missing values (null: not
+// estimable, not applicable) show as an em dash so a table column never reads "null" or "NaN".
+
+export const MISSING = "—";
+
+type Maybe = number | null | undefined;
+
+function present(value: Maybe): value is number {
+  return typeof value === "number" && Number.isFinite(value);
+}
+
+/** `value` with a fixed number of decimals; minus sign as U+2212. */
+export function formatFixed(value: Maybe, decimals: number): string {
+  if (!present(value)) return MISSING;
+  const text = value.toFixed(decimals);
+  // -0.00 reads as a sign error in a table.
+  const zero = Number(text) === 0;
+  return (zero ? text.replace(/^-/, "") : text).replace(/^-/, "\u2212");
+}
+
+/** `value ± error`, or only the value when the error is not available. */
+export function formatWithError(value: Maybe, error: Maybe, decimals: number): string {
+  if (!present(value)) return MISSING;
+  if (!present(error)) return formatFixed(value, decimals);
+  return `${formatFixed(value, decimals)} ± ${formatFixed(error, decimals)}`;
+}
+
+/** A confidence interval `lo – hi`; an open end (null) reads "open". */
+export function formatRange(bounds: readonly (number | null)[], decimals: number): string {
+  const [lo, hi] = bounds;
+  if (!present(lo) && !present(hi)) return MISSING;
+  const end = (value: Maybe) => (present(value) ? formatFixed(value, decimals) : "open");
+  return `${end(lo)} – ${end(hi)}`;
+}
+
+/** A value to `digits` significant digits, in exponent form when very small or large. */
+export function formatSignificant(value: Maybe, digits = 3): string {
+  if (!present(value)) return MISSING;
+  if (value === 0) return "0";
+  const magnitude = Math.abs(value);
+  const text =
+    magnitude < 1e-3 || magnitude >= 1e6
+      ? value.toExponential(digits - 1)
+      : String(Number(value.toPrecision(digits)));
+  return text.replace(/^-/, "\u2212");
+}
+
+/** A p-value: three significant digits, "< 0.001" below that. */
+export function formatPValue(value: Maybe): string {
+  if (!present(value)) return MISSING;
+  if (value < 0.001) return "< 0.001";
+  return formatSignificant(value, 3);
+}
+
+const ISO_DATETIME = /^(\d{4}-\d{2}-\d{2})(?:[T ](\d{2}):(\d{2})(?::\d{2}(?:\.\d+)?)?)?/;
+
+/**
+ * An ISO 8601 date or datetime as `YYYY-MM-DD`, with `HH:MM` when the time is not midnight.
+ * The text is read as written (no time-zone conversion): the API's dates are the log's own.
+ */
+export function formatDate(value: string | null | undefined): string {
+  if (!value) return MISSING;
+  const match = ISO_DATETIME.exec(value);
+  if (match === null) return value;
+  const [, date, hours, minutes] = match;
+  if (hours === undefined || minutes === undefined || (hours === "00" && minutes === "00")) {
+    return date ?? value;
+  }
+  return `${date} ${hours}:${minutes}`;
+}

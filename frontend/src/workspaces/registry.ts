@@ -1,0 +1,13 @@
+// The dashboard's workspaces, in switcher order. Adding one is one entry here; its module
+// default-exports the workspace's root component.
+
+import type { WorkspaceDefinition } from "./workspace";
+
+export const WORKSPACES: readonly WorkspaceDefinition[] = [
+  {
+    id: "spin-decay",
+    title: "Spin decay",
+    summary: "Fit the spin-decay time constant τ of every free-motion interval of an ω₁ log",
+    load: () => import("./spin-decay/SpinDecayWorkspace"),
+  },
+];

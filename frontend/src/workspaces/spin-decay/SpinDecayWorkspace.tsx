@@ -1,0 +1,206 @@
+import { useMemo } from "preact/hooks";
+
+import { ProblemMessage } from "../../components/ProblemMessage";
+import { downloadText } from "../../browser/download";
+import { groupColours } from "../../charts/figure";
+import type { PlotEvents } from "../../charts/plot";
+import { PlotlyChart } from "../../charts/PlotlyChart";
+import { formatDate } from "../../format/numbers";
+import { DatasetList } from "./DatasetList";
+import { exportBaseName, fitToCsv, fitToJson } from "./fit-export";
+import { FitOptionsForm } from "./FitOptionsForm";
+import { IntervalTable } from "./IntervalTable";
+import { SummaryCard } from "./SummaryCard";
+import { UploadPanel } from "./UploadPanel";
+import { type ShownFit, type SpinDecayState, useSpinDecay } from "./useSpinDecay";
+
+function EmptyState() {
+  return (
+    <section class="card empty-state" data-testid="empty-state">
+      <h2>Spin decay</h2>
+      <p>
+        Upload a log of ω₁ measurements, or load the Salyut-7 example, to fit
+        Ω(t) = Ω₀·exp(−(t−t₀)/τ) to every free-motion interval.
+      </p>
+      <p class="muted">
+        CSV with a header row (<code>t_days</code>, <code>t_s</code> or <code>date</code>;{" "}
+        <code>omega1_deg_s</code> or <code>omega1_rad_s</code>; optional <code>interval</code>),
+        or JSON <code>{'{"name", "intervals": [{"label", "t0", "t_days", "omega1_deg_s"}]}'}</code>.
+      </p>
+    </section>
+  );
+}
+
+interface ResultsProps {
+  readonly state: SpinDecayState;
+  readonly shown: ShownFit;
+  readonly datasetName: string;
+}
+
+function Results({ state, shown, datasetName }: ResultsProps) {
+  const { fit, figures, figuresError } = shown;
+  const colours = useMemo(
+    () => (figures ? groupColours(figures.decay) : new Map<string, string>()),
+    [figures],
+  );
+  const baseName = exportBaseName(datasetName, fit);
+  const events: PlotEvents = {
+    onLegendClick: state.toggleGroup,
+    onLegendDoubleClick: state.isolateGroup,
+    onXRangeChange: state.setXRange,
+    onPointClick: (point) => state.setHighlighted(point.group),
+  };
+  const weighted = typeof fit.options["sigma_deg_s"] === "number";
+
+  return (
+    <div class="results" data-testid="fit-results" data-fit-id={fit.id}>
+      <div class="results-header">
+        <div>
+          <h1 class="results-title">{datasetName}</h1>
+          <p class="muted small">
+            Fit {fit.id.slice(0, 8)} · {formatDate(fit.created_at)} · Spinlab {fit.spinlab_version}
+          </p>
+        </div>
+        <div class="results-actions">
+          {state.fits.length > 1 && (
+            <label class="inline-field">
+              <span>Stored fit</span>
+              <select
+                value={fit.id}
+                data-testid="fit-history"
+                onChange={(event) => void state.showStoredFit(event.currentTarget.value)}
+              >
+                {state.fits.map((candidate, index) => (
+                  <option key={candidate.id} value={candidate.id}>
+                    #{index + 1} · {formatDate(candidate.created_at)}
+                  </option>
+                ))}
+              </select>
+            </label>
+          )}
+          <button
+            type="button"
+            class="button secondary"
+            data-testid="export-csv"
+            onClick={() => downloadText(`${baseName}.csv`, "text/csv", fitToCsv(fit))}
+          >
+            Export CSV
+          </button>
+          <button
+            type="button"
+            class="button secondary"
+            data-testid="export-json"
+            onClick={() => downloadText(`${baseName}.json`, "application/json", fitToJson(fit))}
+          >
+            Export JSON
+          </button>
+        </div>
+      </div>
+
+      <SummaryCard summary={fit.summary} domain={fit.domain} weighted={weighted} />
+
+      <div class="chart-grid">
+        <section class="card chart-card" aria-labelledby="decay-heading">
+          <h2 id="decay-heading">Decay of ω₁</h2>
+          {figures ? (
+            <PlotlyChart
+              figure={figures.decay}
+              testId="decay-chart"
+              label="Measured ω₁ and fitted decay curves of every interval"
+              view={{
+                revision: fit.id,
+                hiddenGroups: state.hiddenGroups,
+                xRange: state.xRange,
+                imageName: `${baseName}-decay`,
+              }}
+              events={events}
+            />
+          ) : (
+            <p class="chart-placeholder muted">{figuresError ?? "Loading chart…"}</p>
+          )}
+        </section>
+        <section class="card chart-card" aria-labelledby="residuals-heading">
+          <h2 id="residuals-heading">Residuals</h2>
+          {figures ? (
+            <PlotlyChart
+              figure={figures.residuals}
+              testId="residuals-chart"
+              label="Residuals of the fit, per interval"
+              view={{
+                revision: fit.id,
+                hiddenGroups: state.hiddenGroups,
+                xRange: state.xRange,
+                imageName: `${baseName}-residuals`,
+              }}
+              events={events}
+            />
+          ) : (
+            <p class="chart-placeholder muted">{figuresError ?? "Loading chart…"}</p>
+          )}
+        </section>
+      </div>
+
+      <IntervalTable
+        intervals={fit.intervals}
+        colours={colours}
+        hiddenGroups={state.hiddenGroups}
+        highlighted={state.highlighted}
+        onToggle={state.toggleGroup}
+        onHighlight={state.setHighlighted}
+      />
+    </div>
+  );
+}
+
+/** The Spin decay workspace: logs in, τ of every free-motion interval out. */
+export default function SpinDecayWorkspace() {
+  const state = useSpinDecay();
+  const { shown, selectedDataset, busy } = state;
+
+  return (
+    <div class="workspace spin-decay" data-testid="spin-decay-workspace">
+      <aside class="sidebar">
+        <UploadPanel
+          busy={busy}
+          failures={state.uploadFailures}
+          onUpload={(files, options) => void state.upload(files, options)}
+          onExample={() => void state.loadExample()}
+          onDismissFailure={state.dismissUploadFailure}
+        />
+        <DatasetList
+          datasets={state.datasets}
+          state={state.datasetsState}
+          error={state.datasetsError}
+          selectedId={state.selectedId}
+          deleting={busy === "delete"}
+          onSelect={(id) => void state.select(id)}
+          onDelete={(id) => void state.remove(id)}
+        />
+        <FitOptionsForm
+          draft={state.draft}
+          errors={state.fieldErrors}
+          domain={shown?.fit.domain ?? null}
+          disabled={state.selectedId === null || busy !== null}
+          fitting={busy === "fit"}
+          onChange={state.updateDraft}
+          onSubmit={() => void state.runFit()}
+          onReset={state.resetDraft}
+        />
+      </aside>
+      <div class="workspace-main" aria-live="polite" aria-busy={busy === "fit" || busy === "load"}>
+        {state.resultsError && (
+          <ProblemMessage error={state.resultsError} testId="fit-error" />
+        )}
+        {shown && selectedDataset ? (
+          <Results state={state} shown={shown} datasetName={selectedDataset.name} />
+        ) : state.selectedId !== null && busy !== null ? (
+          <p class="workspace-status" data-testid="fit-loading">
+            Fitting…
+          </p>
+        ) : (
+          state.selectedId === null && <EmptyState />
+        )}
+      </div>
+    </div>
+  );
+}

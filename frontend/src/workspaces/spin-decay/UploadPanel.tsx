@@ -1,0 +1,156 @@
+import { useRef, useState } from "preact/hooks";
+
+import type { UploadOptions } from "../../api/types";
+import { ProblemMessage } from "../../components/ProblemMessage";
+import type { Busy, UploadFailure } from "./useSpinDecay";
+
+interface UploadPanelProps {
+  readonly busy: Busy;
+  readonly failures: readonly UploadFailure[];
+  readonly onUpload: (files: readonly File[], options: UploadOptions) => void;
+  readonly onExample: () => void;
+  readonly onDismissFailure: (index: number) => void;
+}
+
+const ACCEPT = ".csv,.tsv,.txt,.json,text/csv,application/json,text/plain";
+
+/** The number in an optional positive field: undefined when empty, null when invalid. */
+function optionalPositive(text: string): number | undefined | null {
+  if (text.trim() === "") return undefined;
+  const value = Number(text.trim().replace(",", "."));
+  return Number.isFinite(value) && value > 0 ? value : null;
+}
+
+/** Upload of measurement logs (drop or pick a file) and the built-in example dataset. */
+export function UploadPanel({
+  busy,
+  failures,
+  onUpload,
+  onExample,
+  onDismissFailure,
+}: UploadPanelProps) {
+  const input = useRef<HTMLInputElement>(null);
+  const [dragging, setDragging] = useState(false);
+  const [name, setName] = useState("");
+  const [spinupThreshold, setSpinupThreshold] = useState("");
+  const [maxGap, setMaxGap] = useState("");
+  const disabled = busy === "upload" || busy === "example";
+
+
+  const threshold = optionalPositive(spinupThreshold);
+  const gap = optionalPositive(maxGap);
+  const invalidSplitting = threshold === null || gap === null;
+
+  const send = (fileList: FileList | null) => {
+    const files = fileList ? [...fileList] : [];
+    if (files.length === 0 || threshold === null || gap === null) return;
+    onUpload(files, {
+      name: name.trim() || undefined,
+      spinupThresholdDegS: threshold,
+      maxGapDays: gap,
+    });
+    if (input.current) input.current.value = "";
+  };
+
+  return (
+    <section class="card" aria-labelledby="upload-heading" data-testid="upload-panel">
+      <h2 id="upload-heading">Measurement log</h2>
+      <label
+        class={dragging ? "dropzone dragging" : "dropzone"}
+        data-testid="upload-dropzone"
+        onDragEnter={(event) => {
+          event.preventDefault();
+          setDragging(true);
+        }}
+        onDragOver={(event) => {
+          event.preventDefault();
+          if (event.dataTransfer) event.dataTransfer.dropEffect = "copy";
+        }}
+        onDragLeave={() => setDragging(false)}
+        onDrop={(event) => {
+          event.preventDefault();
+          setDragging(false);
+          if (!disabled) send(event.dataTransfer?.files ?? null);
+        }}
+      >
+        <input
+          ref={input}
+          type="file"
+          accept={ACCEPT}
+          multiple
+          class="visually-hidden"
+          disabled={disabled || invalidSplitting}
+          data-testid="upload-input"
+          onChange={(event) => send(event.currentTarget.files)}
+        />
+        <span class="dropzone-title">
+          {busy === "upload" ? "Uploading…" : "Drop a CSV or JSON log here"}
+        </span>
+        <span class="dropzone-hint">or click to choose a file</span>
+      </label>
+      <div class="field">
+        <label for="dataset-name">Dataset name</label>
+        <input
+          id="dataset-name"
+          type="text"
+          placeholder="from the file name"
+          value={name}
+          maxLength={200}
+          onInput={(event) => setName(event.currentTarget.value)}
+        />
+      </div>
+      <details class="advanced" open={invalidSplitting}>
+        <summary>Interval splitting</summary>
+        <p class="hint">
+          Logs without an <code>interval</code> column are split at spin-ups and at long gaps.
+          Empty fields use the server's defaults.
+        </p>
+        <div class="field">
+          <label for="spinup-threshold">Spin-up rise (deg/s)</label>
+          <input
+            id="spinup-threshold"
+            type="text"
+            inputMode="decimal"
+            placeholder="default"
+            value={spinupThreshold}
+            aria-invalid={threshold === null}
+            onInput={(event) => setSpinupThreshold(event.currentTarget.value)}
+          />
+          {threshold === null && <p class="field-error">Enter a rate greater than 0</p>}
+        </div>
+        <div class="field">
+          <label for="max-gap">Longest gap (days)</label>
+          <input
+            id="max-gap"
+            type="text"
+            inputMode="decimal"
+            placeholder="default"
+            value={maxGap}
+            aria-invalid={gap === null}
+            onInput={(event) => setMaxGap(event.currentTarget.value)}
+          />
+          {gap === null && <p class="field-error">Enter a duration greater than 0</p>}
+        </div>
+      </details>
+      <div class="or-divider">or</div>
+      <button
+        type="button"
+        class="button secondary wide"
+        disabled={disabled}
+        onClick={onExample}
+        data-testid="example-button"
+      >
+        {busy === "example" ? "Loading example…" : "Load the Salyut-7 example (1986)"}
+      </button>
+      {failures.map((failure, index) => (
+        <ProblemMessage
+          key={`${failure.fileName}-${index}`}
+          error={failure.error}
+          context={failure.fileName}
+          testId="upload-error"
+          onDismiss={() => onDismissFailure(index)}
+        />
+      ))}
+    </section>
+  );
+}

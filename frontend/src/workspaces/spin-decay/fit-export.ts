@@ -1,0 +1,91 @@
+// Export of a stored fit as CSV (one row per measurement, the interval's fitted parameters
+// repeated on each row, so the file loads as one tidy table) and as JSON (the API's own body).
+
+import type { Fit } from "../../api/types";
+
+export const CSV_COLUMNS = [
+  "interval",
+  "t0",
+  "t_days",
+  "omega1_deg_s",
+  "fitted_deg_s",
+  "residual_deg_s",
+  "outside_domain",
+  "omega0_deg_s",
+  "omega0_stderr_deg_s",
+  "tau_days",
+  "tau_stderr_days",
+  "tau_ci95_lo_days",
+  "tau_ci95_hi_days",
+  "ci_method",
+  "sigma_deg_s",
+  "chi2_reduced",
+  "respin_after_days",
+  "respin_date",
+] as const;
+
+type Cell = string | number | boolean | null | undefined;
+
+/** One CSV field per RFC 4180: quoted when it holds a separator, quote or line break. */
+export function csvField(value: Cell): string {
+  if (value === null || value === undefined) return "";
+  if (typeof value === "number") return Number.isFinite(value) ? String(value) : "";
+  const text = String(value);
+  return /[",\r\n]/.test(text) ? `"${text.replaceAll('"', '""')}"` : text;
+}
+
+function csvRow(cells: readonly Cell[]): string {
+  return cells.map(csvField).join(",");
+}
+
+/**
+ * The fit as CSV text: a header row of `CSV_COLUMNS`, then every measurement of every interval.
+ * Numbers are written in full precision (shortest round-trip form); missing values are empty.
+ */
+export function fitToCsv(fit: Fit): string {
+  const lines = [csvRow(CSV_COLUMNS)];
+  for (const interval of fit.intervals) {
+    const [ciLo, ciHi] = interval.tau_ci95_days;
+    interval.t_days.forEach((t, index) => {
+      lines.push(
+        csvRow([
+          interval.label,
+          interval.t0,
+          t,
+          interval.omega1_deg_s[index],
+          interval.fitted_deg_s[index],
+          interval.residuals_deg_s[index],
+          interval.outside_domain[index],
+          interval.omega0_deg_s,
+          interval.omega0_stderr_deg_s,
+          interval.tau_days,
+          interval.tau_stderr_days,
+          ciLo,
+          ciHi,
+          interval.ci_method,
+          interval.sigma_deg_s,
+          interval.chi2_reduced,
+          interval.respin_after_days,
+          interval.respin_date,
+        ]),
+      );
+    });
+  }
+  return `${lines.join("\r\n")}\r\n`;
+}
+
+/** The fit as indented JSON, without the figures (they are rebuilt by the server on demand). */
+export function fitToJson(fit: Fit): string {
+  const { figures: _figures, ...rest } = fit;
+  return `${JSON.stringify(rest, null, 2)}\n`;
+}
+
+/** A file-system-safe base name for the exports of `fit` of dataset `datasetName`. */
+export function exportBaseName(datasetName: string, fit: Pick<Fit, "id">): string {
+  const slug = datasetName
+    .normalize("NFKD")
+    .replace(/[^\w.-]+/g, "-")
+    .replace(/^-+|-+$/g, "")
+    .slice(0, 60);
+  return `${slug || "dataset"}-fit-${fit.id.slice(0, 12)}`;
+}
