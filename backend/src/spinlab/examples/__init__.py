@@ -1,0 +1,1 @@
+"""Built-in example datasets: published measurements the service can load and fit as they stand."""

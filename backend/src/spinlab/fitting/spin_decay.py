@@ -1,0 +1,536 @@
+"""Least-squares fit of the spin-decay law (4.2) to one free-motion interval (damping paper, §4).
+
+Between two spin-ups the rate ω₁ about the long axis follows τΩ̇ + Ω = 0 (4.1), whose solution
+
+    Ω(t) = Ω₀·exp(−(t − t₀)/τ)                                                    (4.2)
+
+is fitted by minimising L(Ω₀, τ) = Σᵢ [ω₁⁽ⁱ⁾ − Ω(tᵢ)]² (unweighted, as in the paper) or the χ² with
+a per-point measurement sigma. The paper's measure of fit quality is σ = [L(Ω̃₀, τ̃)/N]^½.
+
+Numerics
+--------
+The fit runs in dimensionless variables — time over the interval's span, rate over the largest
+|ω₁| — with parameters (A, b): the amplitude and the decay over the whole span in e-folds,
+b = span/τ. In these variables the problem is well scaled whatever the units, and the physical
+constraint τ > 0 becomes the simple bound b ≥ 0 (b = 0 is τ = ∞: no decay). The upper bound
+b_max is where exp(−b·u) has fallen by e⁻⁵⁰ at the second sample, so the curve has collapsed
+onto the first point and a faster decay changes nothing.
+
+The start comes from a log-linear fit of ln|ω₁| (weights ω₁²/σ², the first-order equivalent of
+the nonlinear objective) on the samples of the dominant sign; ``scipy.optimize.least_squares``
+(trust-region reflective, analytic Jacobian) then solves the nonlinear problem. For a fixed b the
+model is linear in A, so the profile of the objective over b is cheap
+(:mod:`spinlab.fitting.decay_profile`) and the confidence interval of τ is found by root finding
+on it rather than by refitting.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+from functools import lru_cache
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+from scipy.optimize import least_squares
+from scipy.stats import chi2 as chi2_dist
+from scipy.stats import f as f_dist
+
+from spinlab.fitting.decay_profile import (
+    best_amplitude,
+    decay_factor,
+    profile_interval,
+    profile_objective,
+)
+from spinlab.physics.parameter_checks import ParameterValueError, check_positive
+
+__all__ = [
+    "CI_NONE",
+    "CI_PROFILE_CHI2",
+    "CI_PROFILE_F",
+    "IntervalFit",
+    "fit_interval",
+]
+
+#: ``ci_method`` of a weighted fit: the set {τ : χ²_profile(τ) − χ²_min ≤ χ²₁(0.95) = 3.841},
+#: valid when the given sigma is the true measurement error.
+CI_PROFILE_CHI2 = "profile-likelihood-chi2"
+#: ``ci_method`` of an unweighted fit: the error variance is estimated from the residuals, so the
+#: set is {τ : (S(τ) − S_min)/(S_min/(N − 2)) ≤ F(1, N − 2; 0.95)}.
+CI_PROFILE_F = "profile-likelihood-F"
+#: ``ci_method`` when no interval can be computed (an unweighted fit through two points, or
+#: data that are exactly constant).
+CI_NONE = "none"
+
+_CONFIDENCE = 0.95
+_CHI2_1_95 = float(chi2_dist.ppf(_CONFIDENCE, 1))
+#: Decay, in e-folds, by the second sample at which the curve (4.2) counts as collapsed.
+_COLLAPSE_EFOLDS = 50.0
+#: Condition number of JᵀJ beyond which the covariance of (A, b) is not trusted.
+_MAX_CONDITION = 1e12
+_MAX_NFEV = 200
+#: Largest exponent of exp(b·t₁/span) carrying the amplitude back to t = 0 (overflow guard).
+_MAX_EXPONENT = 700.0
+
+_W_TWO_POINTS = (
+    "only 2 points: the curve (4.2) passes through both exactly, so there are no residual "
+    "degrees of freedom and the quality of the fit cannot be checked"
+)
+_W_TWO_POINTS_UNWEIGHTED = (
+    "no error bars: with 2 points and no measurement sigma the uncertainty of Ω₀ and τ cannot "
+    "be estimated (give sigma_rad_s for error bars from the measurement accuracy)"
+)
+_W_NO_DECAY = (
+    "no decay: the data are flat or increasing, the least-squares τ is at its bound τ = ∞ "
+    "(decay rate 0), so τ and Ω₀ have no error bars"
+)
+_W_COLLAPSED = (
+    "τ at its lower bound: the best curve (4.2) decays to zero before the second sample, "
+    "so τ and Ω₀ have no error bars"
+)
+_W_SINGULAR = "no error bars: the covariance of Ω₀ and τ cannot be estimated (singular Jacobian)"
+_W_CI_OPEN_ABOVE = (
+    "the 95% confidence interval of τ is open above: the data do not exclude zero decay (τ = ∞)"
+)
+_W_CI_OPEN_BELOW = (
+    "the 95% confidence interval of τ is open below: the data do not exclude an arbitrarily "
+    "fast decay (τ → 0)"
+)
+
+
+@dataclass(frozen=True)
+class IntervalFit:
+    """Result of :func:`fit_interval` for one free-motion interval. SI units throughout.
+
+    Attributes
+    ----------
+    n_points : int
+        Number of samples N.
+    omega0_rad_s : float
+        Fitted Ω₀ of (4.2): the curve's value at t = 0 (the interval start t₀), rad/s.
+    omega0_stderr_rad_s : float or None
+        Standard error of Ω₀ (rad/s); ``None`` when it cannot be estimated (see ``warnings``).
+    tau_s : float
+        Fitted decay time τ of (4.2), s; ``math.inf`` when the data show no decay.
+    tau_stderr_s : float or None
+        Standard error of τ from the linearised covariance (s), or ``None``.
+    tau_ci95_s : tuple of (float or None, float or None)
+        95% profile-likelihood confidence interval (lo, hi) of τ, s. An end is ``None`` when the
+        profile never reaches the threshold on that side, i.e. the interval is open: lo = None
+        means it extends down to τ → 0, hi = None up to τ = ∞ (a warning says so). Both ends
+        are ``None`` when no interval can be computed (then ``ci_method == CI_NONE``).
+    ci_method : str
+        :data:`CI_PROFILE_CHI2` (weighted fit, known sigma), :data:`CI_PROFILE_F` (unweighted
+        fit, sigma estimated from the residuals) or :data:`CI_NONE`.
+    covariance : ndarray of shape (2, 2) or None
+        Covariance of (Ω₀, τ), units (rad/s)², rad, s²; ``None`` together with the stderrs.
+        Unweighted fits scale (JᵀJ)⁻¹ by L/(N − 2); weighted fits take the sigma as exact.
+    sigma_rad_s : float
+        The paper's quality measure σ = [L/N]^½, with L the unweighted residual sum of squares
+        at the fitted parameters, rad/s (also for a weighted fit).
+    fitted_rad_s : ndarray of shape (N,)
+        Ω(tᵢ) of the fitted curve (4.2), rad/s.
+    residuals_rad_s : ndarray of shape (N,)
+        ω₁⁽ⁱ⁾ − Ω(tᵢ), rad/s.
+    weighted : bool
+        Whether a measurement sigma was given.
+    chi2 : float or None
+        Σ (residualᵢ/σᵢ)² of a weighted fit, ``None`` for an unweighted one.
+    chi2_reduced : float or None
+        chi2/(N − 2) of a weighted fit with N > 2, else ``None``.
+    dof : int
+        Residual degrees of freedom N − 2.
+    outside_domain : ndarray of bool, shape (N,)
+        True where |ω₁| lies outside the applicability domain (lo, hi) of (4.1) given as
+        ``domain_rad_s``; all False without a domain. Such points are still fitted.
+    respin_after_s : float or None
+        Time from t₀ at which |Ω(t)| of the fitted curve falls below ``threshold_rad_s`` (s):
+        0.0 if it starts below, ``None`` without a threshold or when the curve never falls
+        below it (no decay).
+    warnings : tuple of str
+        Why a result is weak: given instead of error bars when they cannot be estimated
+        (two points, flat or increasing data, τ at a bound), open confidence intervals, points
+        outside the domain.
+    success : bool
+        True: the solver converged (a fit that does not converge raises ``RuntimeError``).
+    message : str
+        The solver's termination message.
+    nfev : int
+        Number of residual evaluations of the nonlinear solver.
+    """
+
+    n_points: int
+    omega0_rad_s: float
+    omega0_stderr_rad_s: float | None
+    tau_s: float
+    tau_stderr_s: float | None
+    tau_ci95_s: tuple[float | None, float | None]
+    ci_method: str
+    covariance: NDArray[np.float64] | None
+    sigma_rad_s: float
+    fitted_rad_s: NDArray[np.float64]
+    residuals_rad_s: NDArray[np.float64]
+    weighted: bool
+    chi2: float | None
+    chi2_reduced: float | None
+    dof: int
+    outside_domain: NDArray[np.bool_]
+    respin_after_s: float | None
+    warnings: tuple[str, ...]
+    success: bool
+    message: str
+    nfev: int
+
+
+def _as_vector(field: str, values: ArrayLike) -> NDArray[np.float64]:
+    try:
+        x = np.asarray(values, dtype=np.float64)
+    except (TypeError, ValueError) as exc:
+        raise ParameterValueError(field, "must be an array of real numbers") from exc
+    if x.ndim != 1:
+        raise ParameterValueError(field, f"must be one-dimensional, got shape {x.shape}")
+    if not np.all(np.isfinite(x)):
+        raise ParameterValueError(field, "must contain only finite numbers (no NaN or inf)")
+    return x
+
+
+def _checked_sigma(sigma_rad_s: ArrayLike, n: int) -> NDArray[np.float64]:
+    try:
+        s = np.asarray(sigma_rad_s, dtype=np.float64)
+    except (TypeError, ValueError) as exc:
+        raise ParameterValueError("sigma_rad_s", "must be a number or an array of numbers") from exc
+    if s.ndim == 0:
+        s = np.full(n, float(s))
+    elif s.shape != (n,):
+        raise ParameterValueError(
+            "sigma_rad_s", f"must be a scalar or have shape ({n},) like omega_rad_s, got {s.shape}"
+        )
+    if not np.all(np.isfinite(s)):
+        raise ParameterValueError("sigma_rad_s", "must be finite")
+    if np.any(s <= 0.0):
+        raise ParameterValueError("sigma_rad_s", "must be positive")
+    return s
+
+
+def _checked_domain(domain_rad_s: Sequence[float]) -> tuple[float, float]:
+    try:
+        lo, hi = (float(v) for v in domain_rad_s)
+    except (TypeError, ValueError) as exc:
+        raise ParameterValueError("domain_rad_s", "must be a pair (lo, hi) of numbers") from exc
+    if not (math.isfinite(lo) and math.isfinite(hi)) or not 0.0 <= lo < hi:
+        raise ParameterValueError(
+            "domain_rad_s", f"must satisfy 0 <= lo < hi with finite ends, got ({lo!r}, {hi!r})"
+        )
+    return lo, hi
+
+
+def _log_linear_start(
+    u: NDArray[np.float64], y: NDArray[np.float64], w: NDArray[np.float64]
+) -> float:
+    """Scaled decay rate from a weighted straight-line fit of ln|y| against u.
+
+    Only samples of the dominant sign enter (the exponential keeps its sign); a non-positive
+    rate cannot be logged. Returns 1.0 (one e-fold over the span) when fewer than two such
+    samples remain.
+    """
+    sign = 1.0 if np.sum(y) >= 0.0 else -1.0
+    keep = sign * y > 0.0
+    if np.count_nonzero(keep) < 2:
+        return 1.0
+    uk = u[keep]
+    z = np.log(sign * y[keep])
+    # Var(ln y) ≈ s²/y², so weights y²/s² make the line fit the first-order image of (4.2).
+    wk = w[keep] * y[keep] ** 2
+    sw = wk.sum()
+    um = np.dot(wk, uk) / sw
+    zm = np.dot(wk, z) / sw
+    du = uk - um
+    suu = np.dot(wk * du, du)
+    if suu <= 0.0:
+        return 1.0
+    return float(-np.dot(wk * du, z - zm) / suu)
+
+
+def fit_interval(
+    t_s: ArrayLike,
+    omega_rad_s: ArrayLike,
+    *,
+    sigma_rad_s: ArrayLike | None = None,
+    domain_rad_s: Sequence[float] | None = None,
+    threshold_rad_s: float | None = None,
+) -> IntervalFit:
+    """Fit Ω(t) = Ω₀·exp(−t/τ), the solution (4.2) of (4.1), to one free-motion interval.
+
+    Minimises L(Ω₀, τ) = Σ [ω₁⁽ⁱ⁾ − Ω(tᵢ)]² as in §4 of the damping paper, or the χ² with the
+    given measurement sigma; reports σ = [L/N]^½ (the paper's measure, L unweighted), standard
+    errors, and a 95% profile-likelihood interval for τ.
+
+    Parameters
+    ----------
+    t_s : array_like, shape (N,)
+        Sample times measured from the interval start t₀ (s), strictly increasing; N >= 2.
+    omega_rad_s : array_like, shape (N,)
+        Measured rates ω₁ (rad/s). Either sign; the curve keeps the sign of Ω₀.
+    sigma_rad_s : float or array_like of shape (N,), optional
+        Measurement standard deviation (rad/s) for a weighted fit. ``None`` (default) gives the
+        paper's unweighted fit, with the error variance estimated from the residuals.
+    domain_rad_s : (float, float), optional
+        Applicability domain (lo, hi) on |Ω| (rad/s), used only to flag ``outside_domain``.
+    threshold_rad_s : float, optional
+        Rate (rad/s, > 0) whose crossing by the fitted |Ω(t)| gives ``respin_after_s``.
+
+    Returns
+    -------
+    IntervalFit
+        The fitted parameters, their uncertainties, and per-point values.
+
+    Raises
+    ------
+    ParameterValueError
+        (a ``ValueError``) for non-finite or non-numeric input, shapes that differ, fewer than
+        two points, times that do not strictly increase, sigma <= 0, a domain that is not
+        0 <= lo < hi, or a threshold <= 0; ``field`` names the argument.
+    RuntimeError
+        When the nonlinear least-squares solver does not converge.
+    """
+    t = _as_vector("t_s", t_s)
+    omega = _as_vector("omega_rad_s", omega_rad_s)
+    if t.shape != omega.shape:
+        raise ParameterValueError(
+            "omega_rad_s", f"must have the same shape as t_s, got {omega.shape} and {t.shape}"
+        )
+    n = t.size
+    if n < 2:
+        raise ParameterValueError("t_s", f"a fit needs at least 2 points, got {n}")
+    if np.any(np.diff(t) <= 0.0):
+        raise ParameterValueError("t_s", "times must be strictly increasing")
+    sigma = None if sigma_rad_s is None else _checked_sigma(sigma_rad_s, n)
+    domain = None if domain_rad_s is None else _checked_domain(domain_rad_s)
+    threshold = (
+        None if threshold_rad_s is None else check_positive("threshold_rad_s", threshold_rad_s)
+    )
+
+    span = float(t[-1] - t[0])
+    u = (t - t[0]) / span
+    rate_scale = float(np.max(np.abs(omega)))
+    if rate_scale == 0.0:
+        rate_scale = 1.0
+    y = omega / rate_scale
+    sqrt_w = np.ones(n) if sigma is None else rate_scale / sigma
+    w = sqrt_w**2
+    b_max = _COLLAPSE_EFOLDS / float(u[1])
+
+    def residuals(p: NDArray[np.float64]) -> NDArray[np.float64]:
+        result: NDArray[np.float64] = sqrt_w * (p[0] * decay_factor(float(p[1]), u) - y)
+        return result
+
+    def jacobian(p: NDArray[np.float64]) -> NDArray[np.float64]:
+        e = sqrt_w * decay_factor(float(p[1]), u)
+        return np.column_stack((e, -p[0] * u * e))
+
+    b_start = min(max(_log_linear_start(u, y, w), 0.0), b_max)
+    solution = least_squares(
+        residuals,
+        np.array([best_amplitude(b_start, u, y, w), b_start]),
+        jac=jacobian,
+        bounds=(np.array([-np.inf, 0.0]), np.array([np.inf, b_max])),
+        method="trf",
+        x_scale="jac",
+        max_nfev=_MAX_NFEV,
+    )
+    if solution.status <= 0 or not np.all(np.isfinite(solution.x)):
+        raise RuntimeError(f"the spin-decay fit did not converge: {solution.message}")
+
+    b = float(solution.x[1])
+    s_min = profile_objective(b, u, y, w)
+    # Where the objective flattens out towards a bound the solver stops at an arbitrary point of
+    # the plateau; a bound that fits as well is reported instead, so that flat data get τ = ∞
+    # and a curve that collapses onto the first sample gets τ at its lower bound.
+    tolerance = 1e-13 * float(np.dot(w, y * y))
+    for bound in (0.0, b_max):
+        s_bound = profile_objective(bound, u, y, w)
+        if bound != b and s_bound <= s_min + tolerance:
+            b, s_min = bound, min(s_bound, s_min)
+            break
+    amplitude = best_amplitude(b, u, y, w)
+
+    warnings: list[str] = []
+    at_zero = b == 0.0
+    at_collapse = b >= b_max * (1.0 - 1e-9)
+    if n == 2:
+        warnings.append(_W_TWO_POINTS)
+    if at_zero:
+        warnings.append(_W_NO_DECAY)
+    elif at_collapse:
+        warnings.append(_W_COLLAPSED)
+
+    tau = math.inf if at_zero else span / b
+    growth_exponent = b * float(t[0]) / span
+    if growth_exponent > _MAX_EXPONENT:
+        raise ParameterValueError(
+            "t_s",
+            "the first sample lies so many decay times after t = 0 that Ω₀ = Ω(0) overflows; "
+            "measure the times from the interval start",
+        )
+    omega0 = rate_scale * amplitude * math.exp(growth_exponent)
+    e = decay_factor(b, u)
+    fitted = rate_scale * amplitude * e
+    resid = omega - fitted
+    dof = n - 2
+
+    covariance = _covariance(
+        amplitude,
+        b,
+        u,
+        sqrt_w,
+        s_min,
+        dof,
+        weighted=sigma is not None,
+        rate_scale=rate_scale,
+        span=span,
+        t_first=float(t[0]),
+    )
+    if at_zero or at_collapse:
+        covariance = None
+    elif n == 2 and sigma is None:
+        warnings.append(_W_TWO_POINTS_UNWEIGHTED)
+    elif covariance is None:
+        warnings.append(_W_SINGULAR)
+
+    ci, ci_method = _tau_interval(b, s_min, b_max, span, n, u, y, w, weighted=sigma is not None)
+    if ci_method != CI_NONE:
+        if ci[1] is None:
+            warnings.append(_W_CI_OPEN_ABOVE)
+        if ci[0] is None:
+            warnings.append(_W_CI_OPEN_BELOW)
+
+    if domain is None:
+        outside = np.zeros(n, dtype=np.bool_)
+    else:
+        magnitude = np.abs(omega)
+        outside = (magnitude < domain[0]) | (magnitude > domain[1])
+        n_out = int(np.count_nonzero(outside))
+        if n_out:
+            warnings.append(
+                f"{n_out} of {n} points lie outside the applicability domain of the decay "
+                "law (4.1); they are fitted all the same"
+            )
+
+    chi2 = None if sigma is None else float(np.sum((resid / sigma) ** 2))
+    return IntervalFit(
+        n_points=n,
+        omega0_rad_s=omega0,
+        omega0_stderr_rad_s=None if covariance is None else math.sqrt(covariance[0, 0]),
+        tau_s=tau,
+        tau_stderr_s=None if covariance is None else math.sqrt(covariance[1, 1]),
+        tau_ci95_s=ci,
+        ci_method=ci_method,
+        covariance=covariance,
+        sigma_rad_s=math.sqrt(float(np.dot(resid, resid)) / n),
+        fitted_rad_s=fitted,
+        residuals_rad_s=resid,
+        weighted=sigma is not None,
+        chi2=chi2,
+        chi2_reduced=None if chi2 is None or dof == 0 else chi2 / dof,
+        dof=dof,
+        outside_domain=outside,
+        respin_after_s=_respin_time(omega0, tau, threshold),
+        warnings=tuple(warnings),
+        success=True,
+        message=str(solution.message),
+        nfev=int(solution.nfev),
+    )
+
+
+def _covariance(
+    amplitude: float,
+    b: float,
+    u: NDArray[np.float64],
+    sqrt_w: NDArray[np.float64],
+    s_min: float,
+    dof: int,
+    *,
+    weighted: bool,
+    rate_scale: float,
+    span: float,
+    t_first: float,
+) -> NDArray[np.float64] | None:
+    """Linearised covariance of (Ω₀, τ), or None when it cannot be estimated.
+
+    cov(A, b) = s²·(JᵀJ)⁻¹ in the scaled variables, with s² = 1 for a weighted fit (sigma taken
+    as exact) and s² = S_min/(N − 2) for an unweighted one; it is then carried to (Ω₀, τ) with
+    the Jacobian of Ω₀ = A·exp(b·t₁/span)·scale, τ = span/b.
+    """
+    if b <= 0.0 or (not weighted and dof == 0):
+        return None
+    e = sqrt_w * decay_factor(b, u)
+    jac = np.column_stack((e, -amplitude * u * e))
+    jtj = jac.T @ jac
+    if not np.all(np.isfinite(jtj)) or np.linalg.cond(jtj) > _MAX_CONDITION:
+        return None
+    variance = 1.0 if weighted else s_min / dof
+    cov_ab = variance * np.linalg.inv(jtj)
+    growth = math.exp(b * t_first / span)
+    g = np.array(
+        [
+            [rate_scale * growth, rate_scale * amplitude * growth * t_first / span],
+            [0.0, -span / b**2],
+        ]
+    )
+    cov: NDArray[np.float64] = g @ cov_ab @ g.T
+    return cov
+
+
+def _tau_interval(
+    b: float,
+    s_min: float,
+    b_max: float,
+    span: float,
+    n: int,
+    u: NDArray[np.float64],
+    y: NDArray[np.float64],
+    w: NDArray[np.float64],
+    *,
+    weighted: bool,
+) -> tuple[tuple[float | None, float | None], str]:
+    """95% profile-likelihood interval of τ and the name of the method.
+
+    Weighted (sigma known): {τ : S(τ) − S_min ≤ χ²₁(0.95)} with S the χ² profile.
+    Unweighted: {τ : (S(τ) − S_min)/(S_min/(N − 2)) ≤ F(1, N − 2; 0.95)}, the exact interval
+    for a linear model, and the standard choice when the error variance is estimated.
+    """
+    if weighted:
+        threshold = s_min + _CHI2_1_95
+        method = CI_PROFILE_CHI2
+    elif n > 2:
+        threshold = s_min * (1.0 + _f_quantile(n - 2) / (n - 2))
+        method = CI_PROFILE_F
+    else:
+        return (None, None), CI_NONE
+    if threshold <= s_min:
+        # Residuals are exactly zero: the profile set is the single point b (for b = 0 that is
+        # τ = ∞, which has no interval to report).
+        if b == 0.0:
+            return (None, None), CI_NONE
+        return (span / b, span / b), method
+    ends = profile_interval(b, threshold, b_max, u, y, w)
+    tau_lo = None if ends.b_hi is None else span / ends.b_hi
+    tau_hi = None if ends.b_lo is None or ends.b_lo <= 0.0 else span / ends.b_lo
+    return (tau_lo, tau_hi), method
+
+
+@lru_cache(maxsize=256)
+def _f_quantile(dof: int) -> float:
+    """F(1, dof; 0.95), cached: the distribution call costs more than a small fit."""
+    return float(f_dist.ppf(_CONFIDENCE, 1, dof))
+
+
+def _respin_time(omega0: float, tau: float, threshold: float | None) -> float | None:
+    """Time from t₀ at which |Ω₀|·exp(−t/τ) of (4.2) falls below the threshold."""
+    if threshold is None or math.isinf(tau):
+        return None
+    magnitude = abs(omega0)
+    if magnitude <= threshold:
+        return 0.0
+    return tau * math.log(magnitude / threshold)
