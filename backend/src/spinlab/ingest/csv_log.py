@@ -1,0 +1,429 @@
+"""Reading CSV measurement logs; the format is described in :mod:`spinlab.ingest`.
+
+The reader never builds a Python object per row when the file is well formed: lines are split
+once, the cells of all rows are joined into one flat list, and each column is a slice of it
+converted to floats by NumPy in one call. Errors are located afterwards, by scanning only the
+column that failed.
+"""
+
+from __future__ import annotations
+
+import csv
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from operator import methodcaller
+
+import numpy as np
+from numpy.typing import NDArray
+
+from spinlab.errors import LimitExceeded, ParseError
+from spinlab.ingest.calendar_dates import calendar_column_seconds, parse_calendar_time
+from spinlab.ingest.diagnostics import (
+    BadCell,
+    describe_bad_number,
+    numeric_column,
+    parse_error,
+    quote,
+)
+from spinlab.ingest.log_model import (
+    INTERVAL_COLUMN,
+    MAX_LABEL_LENGTH,
+    RATE_COLUMNS,
+    TIME_COLUMNS,
+    ParsedInterval,
+    ParsedLog,
+)
+from spinlab.ingest.segmentation import (
+    first_unordered_sample,
+    free_motion_starts,
+    interval_bounds,
+    label_run_starts,
+)
+
+_SEPARATOR_NAMES = {"\t": "tab", ";": "';'", ",": "','"}
+_EXPECTED_HEADER = (
+    "a header row naming one time column (t_days, t_s or date), one rate column "
+    "(omega1_deg_s or omega1_rad_s) and optionally an interval column, e.g. t_days,omega1_deg_s"
+)
+_EXPECTED_TIME_COLUMN = "one time column: t_days (days), t_s (seconds) or date (calendar date)"
+_EXPECTED_RATE_COLUMN = "one rate column: omega1_deg_s (deg/s) or omega1_rad_s (rad/s)"
+_EXPECTED_LABEL = f"a non-empty interval label of at most {MAX_LABEL_LENGTH} characters"
+
+
+@dataclass(frozen=True)
+class _Header:
+    line: int
+    names: list[str]  # as written (stripped), for messages
+    time: int
+    rate: int
+    interval: int | None
+
+    @property
+    def width(self) -> int:
+        return len(self.names)
+
+    @property
+    def time_key(self) -> str:
+        return self.names[self.time].lower()
+
+    @property
+    def rate_key(self) -> str:
+        return self.names[self.rate].lower()
+
+
+def parse_csv(
+    text: str,
+    *,
+    name: str,
+    spinup_threshold_rad_s: float,
+    max_gap_s: float,
+    max_points: int,
+    max_intervals: int,
+) -> ParsedLog:
+    """Parse the decoded text of a CSV log into intervals in SI units.
+
+    Raises
+    ------
+    ParseError
+        For anything that does not follow the format, naming ``line`` and ``column``.
+    LimitExceeded
+        When the log has more than ``max_points`` rows or ``max_intervals`` intervals.
+    """
+    if "\r" in text:
+        text = text.replace("\r\n", "\n").replace("\r", "\n")
+    lines = text.split("\n")
+    header_index = next((i for i, line in enumerate(lines) if line.strip()), None)
+    if header_index is None:
+        raise parse_error("the file is empty", expected=_EXPECTED_HEADER, line=1)
+    header_text = lines[header_index]
+    separator = _detect_separator(header_text)
+    header_line = header_index + 1
+    header = _read_header(
+        _split_row(header_text, separator, '"' in header_text, header_line), header_line
+    )
+
+    body = lines[header_index + 1 :]
+    while body and not body[-1].strip():
+        body.pop()
+    if not body:
+        raise parse_error(
+            "the file has a header but no data rows",
+            expected="at least one data row after the header",
+            line=header_line + 1,
+        )
+    if len(body) > max_points:
+        raise LimitExceeded(
+            f"the log has {len(body)} data rows, more than the limit of {max_points} points",
+            limit="max_points",
+            maximum=max_points,
+            actual=len(body),
+        )
+    quoted = '"' in text and '"' in "\n".join(body)
+    cells, line_numbers = _cells(body, header_line + 1, separator, quoted, header.width)
+    return _build_log(
+        name,
+        header,
+        cells,
+        line_numbers,
+        decimal_comma=separator == ";",
+        spinup_threshold_rad_s=spinup_threshold_rad_s,
+        max_gap_s=max_gap_s,
+        max_intervals=max_intervals,
+    )
+
+
+def _detect_separator(header_text: str) -> str:
+    # Header names hold no separator characters, so the header shows which one the file uses;
+    # tab and ';' outrank ',' because their files may carry decimal commas in the data rows.
+    for separator in ("\t", ";", ","):
+        if separator in header_text:
+            return separator
+    return ","
+
+
+def _split_row(text: str, separator: str, quoted: bool, line: int) -> list[str]:
+    if not quoted:
+        return text.split(separator)
+    try:
+        return next(csv.reader((text,), delimiter=separator, skipinitialspace=True, strict=True))
+    except csv.Error as exc:
+        raise parse_error(
+            f"line {line}: malformed quoting ({exc})",
+            expected='fields either unquoted or wholly enclosed in double quotes ("...")',
+            line=line,
+        ) from exc
+
+
+def _read_header(cells: list[str], line: int) -> _Header:
+    names = [cell.strip() for cell in cells]
+    keys = [name.lower() for name in names]
+    if all(describe_bad_number(key, decimal_comma=True) is None for key in keys):
+        raise parse_error(
+            f"line {line} holds numbers, not column names: the file has no header row",
+            expected=_EXPECTED_HEADER,
+            line=line,
+        )
+    seen: set[str] = set()
+    for position, (name, key) in enumerate(zip(names, keys, strict=True), start=1):
+        if not key:
+            raise parse_error(
+                f"column {position} of the header has no name",
+                expected=_EXPECTED_HEADER,
+                line=line,
+                column=name,
+            )
+        if key in seen:
+            raise parse_error(
+                f"column {quote(name)} appears twice in the header",
+                expected="each column once",
+                line=line,
+                column=name,
+            )
+        seen.add(key)
+        if key in TIME_COLUMNS or key in RATE_COLUMNS or key == INTERVAL_COLUMN:
+            continue
+        if key.startswith("omega"):
+            detail = f"column {quote(name)} has an unknown unit or axis"
+            expected = f"{_EXPECTED_RATE_COLUMN}; rates in other units must be converted"
+        elif key.startswith("t_") or key in ("t", "time", "datetime", "timestamp"):
+            detail = f"column {quote(name)} has an unknown time unit"
+            expected = _EXPECTED_TIME_COLUMN
+        else:
+            detail = f"unknown column {quote(name)}"
+            expected = _EXPECTED_HEADER
+        raise parse_error(detail, expected=expected, line=line, column=name)
+
+    time = _only_one(names, keys, TIME_COLUMNS, "time", _EXPECTED_TIME_COLUMN, line)
+    rate = _only_one(names, keys, RATE_COLUMNS, "rate", _EXPECTED_RATE_COLUMN, line)
+    interval = keys.index(INTERVAL_COLUMN) if INTERVAL_COLUMN in keys else None
+    return _Header(line=line, names=names, time=time, rate=rate, interval=interval)
+
+
+def _only_one(
+    names: list[str],
+    keys: list[str],
+    accepted: Mapping[str, object],
+    kind: str,
+    expected: str,
+    line: int,
+) -> int:
+    present = [i for i, key in enumerate(keys) if key in accepted]
+    if not present:
+        raise parse_error(f"the header has no {kind} column", expected=expected, line=line)
+    if len(present) > 1:
+        both = " and ".join(quote(names[i]) for i in present)
+        raise parse_error(
+            f"the header has more than one {kind} column: {both}",
+            expected=expected,
+            line=line,
+            column=names[present[1]],
+        )
+    return present[0]
+
+
+def _cells(
+    body: list[str], first_line: int, separator: str, quoted: bool, width: int
+) -> tuple[list[str], NDArray[np.int64]]:
+    """All cells of the data rows as one flat row-major list, and each row's line number."""
+    positions: list[int] | None = None
+    if quoted:
+        flat, positions = _quoted_cells(body, first_line, separator, width)
+    else:
+        counts = list(map(methodcaller("count", separator), body))
+        if counts.count(width - 1) != len(body):
+            positions = []
+            for i, (text, count) in enumerate(zip(body, counts, strict=True)):
+                if count == width - 1:
+                    positions.append(i)
+                elif text.strip():
+                    raise _ragged(first_line + i, count + 1, width, separator)
+            body = [body[i] for i in positions]
+        flat = separator.join(body).split(separator)
+    if positions is None:
+        line_numbers = np.arange(first_line, first_line + len(body), dtype=np.int64)
+    else:
+        line_numbers = np.asarray(positions, dtype=np.int64) + first_line
+    return flat, line_numbers
+
+
+def _quoted_cells(
+    body: list[str], first_line: int, separator: str, width: int
+) -> tuple[list[str], list[int]]:
+    # One reader over all lines; a quoted field running into the next line shows as a jump of
+    # the reader's line counter and is rejected, so that every row stays one line.
+    reader = csv.reader(body, delimiter=separator, skipinitialspace=True, strict=True)
+    flat: list[str] = []
+    positions: list[int] = []
+    consumed = 0
+    try:
+        for row in reader:
+            if reader.line_num != consumed + 1:
+                raise parse_error(
+                    f"line {first_line + consumed}: a quoted field is not closed on its line",
+                    expected="every quoted field closed on the line where it opens",
+                    line=first_line + consumed,
+                )
+            position = consumed
+            consumed = reader.line_num
+            if not any(cell.strip() for cell in row):
+                continue
+            if len(row) != width:
+                raise _ragged(first_line + position, len(row), width, separator)
+            flat.extend(row)
+            positions.append(position)
+    except csv.Error as exc:
+        line = first_line + max(reader.line_num - 1, consumed)
+        raise parse_error(
+            f"line {line}: malformed quoting ({exc})",
+            expected='fields either unquoted or wholly enclosed in double quotes ("...")',
+            line=line,
+        ) from exc
+    return flat, positions
+
+
+def _ragged(line: int, found: int, width: int, separator: str) -> ParseError:
+    name = _SEPARATOR_NAMES[separator]
+    detail = f"line {line} has {found} fields, the header has {width} (separator {name})"
+    if separator == "," and found > width:
+        detail += "; decimal commas need ';' as the separator"
+    return parse_error(detail, expected=f"{width} fields separated by {name}", line=line)
+
+
+def _build_log(
+    name: str,
+    header: _Header,
+    cells: list[str],
+    line_numbers: NDArray[np.int64],
+    *,
+    decimal_comma: bool,
+    spinup_threshold_rad_s: float,
+    max_gap_s: float,
+    max_intervals: int,
+) -> ParsedLog:
+    time_cells = cells[header.time :: header.width]
+    t, omega, labels = _read_columns(header, cells, line_numbers, decimal_comma=decimal_comma)
+    if labels is None:
+        starts = free_motion_starts(
+            t, omega, spinup_threshold_rad_s=spinup_threshold_rad_s, max_gap_s=max_gap_s
+        )
+    else:
+        starts, repeated = label_run_starts(labels)
+        if repeated is not None:
+            line = int(line_numbers[repeated])
+            raise parse_error(
+                f"line {line}: the rows of interval {quote(labels[repeated])} are not "
+                "contiguous (the label appears again after another interval)",
+                expected="the rows of each interval together, intervals one after another",
+                line=line,
+                column=header.names[header.interval or 0],
+            )
+    if starts.shape[0] > max_intervals:
+        raise LimitExceeded(
+            f"the log splits into {starts.shape[0]} intervals, more than the limit of "
+            f"{max_intervals}",
+            limit="max_intervals",
+            maximum=max_intervals,
+            actual=int(starts.shape[0]),
+        )
+    unordered = first_unordered_sample(t, starts)
+    if unordered is not None:
+        index, step = unordered
+        line = int(line_numbers[index])
+        problem = "repeats the time of" if step == 0.0 else "is earlier than"
+        raise parse_error(
+            f"line {line}, column {quote(header.names[header.time])}: the time {problem} the "
+            f"previous row (line {int(line_numbers[index - 1])}) of the same interval",
+            expected="strictly increasing times inside an interval",
+            line=line,
+            column=header.names[header.time],
+        )
+    return ParsedLog(
+        name=name,
+        format="csv",
+        intervals=_intervals(header, time_cells, t, omega, labels, starts, line_numbers),
+    )
+
+
+def _read_columns(
+    header: _Header, cells: list[str], line_numbers: NDArray[np.int64], *, decimal_comma: bool
+) -> tuple[NDArray[np.float64], NDArray[np.float64], list[str] | None]:
+    """Times (s, or s since the epoch for dates), rates (rad/s) and labels of all rows."""
+    width = header.width
+    failures: list[tuple[BadCell, int]] = []
+    t = omega = np.zeros(0)
+    try:
+        time_factor = TIME_COLUMNS[header.time_key]
+        time_cells = cells[header.time :: width]
+        if time_factor is None:
+            t = calendar_column_seconds(time_cells)
+        else:
+            t = numeric_column(time_cells, decimal_comma=decimal_comma, scale=time_factor)
+    except BadCell as exc:
+        failures.append((exc, header.time))
+    try:
+        omega = numeric_column(
+            cells[header.rate :: width],
+            decimal_comma=decimal_comma,
+            scale=RATE_COLUMNS[header.rate_key],
+        )
+    except BadCell as exc:
+        failures.append((exc, header.rate))
+    labels: list[str] | None = None
+    if header.interval is not None:
+        labels = [cell.strip() for cell in cells[header.interval :: width]]
+        bad_label = next(
+            (i for i, label in enumerate(labels) if not label or len(label) > MAX_LABEL_LENGTH),
+            None,
+        )
+        if bad_label is not None:
+            reason = "empty interval label" if not labels[bad_label] else "interval label too long"
+            failures.append((BadCell(bad_label, reason, _EXPECTED_LABEL), header.interval))
+    if failures:
+        # Report the bad cell nearest the top of the file, as a reader scanning it would.
+        first, column = min(failures, key=lambda failure: (failure[0].index, failure[1]))
+        line = int(line_numbers[first.index])
+        raise parse_error(
+            f"line {line}, column {quote(header.names[column])}: {first.reason}",
+            expected=first.expected,
+            line=line,
+            column=header.names[column],
+        )
+    return t, omega, labels
+
+
+def _intervals(
+    header: _Header,
+    time_cells: Sequence[str],
+    t: NDArray[np.float64],
+    omega: NDArray[np.float64],
+    labels: list[str] | None,
+    starts: NDArray[np.intp],
+    line_numbers: NDArray[np.int64],
+) -> list[ParsedInterval]:
+    dated = TIME_COLUMNS[header.time_key] is None
+    # Calendar times become log time relative to the first row, like a t_s column would be.
+    origin = float(t[0]) if dated else 0.0
+    intervals = []
+    for number, (begin, end) in enumerate(interval_bounds(starts, t.shape[0]), start=1):
+        first = float(t[begin])
+        with np.errstate(over="ignore"):
+            t_s = t[begin:end] - first
+        if not np.isfinite(t_s[-1]):
+            line = int(line_numbers[end - 1])
+            raise parse_error(
+                f"line {line}: the interval spans more time than a double can hold",
+                expected="times of a physically meaningful range",
+                line=line,
+                column=header.names[header.time],
+            )
+        intervals.append(
+            ParsedInterval(
+                label=labels[begin] if labels is not None else str(number),
+                t0=parse_calendar_time(time_cells[begin]) if dated else None,
+                t_s=t_s,
+                omega_rad_s=omega[begin:end].copy(),
+                source_lines=line_numbers[begin:end].tolist(),
+                start_offset_s=first - origin,
+            )
+        )
+    return intervals
