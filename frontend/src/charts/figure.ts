@@ -123,20 +123,6 @@ export function xRangeFromRelayout(event: object): XRange | null {
   return null;
 }
 
-function sameValue(a: AxisValue, b: AxisValue, tolerance: number): boolean {
-  if (typeof a === "number" && typeof b === "number") return Math.abs(a - b) <= tolerance;
-  return a === b;
-}
-
-/** Whether two x ranges are the same, numbers to within `rtol` of the span. */
-export function sameXRange(a: XRange | null, b: XRange | null, rtol = 1e-9): boolean {
-  if (a === null || b === null || a === "auto" || b === "auto") return a === b;
-  const span =
-    typeof a[0] === "number" && typeof a[1] === "number" ? Math.abs(a[1] - a[0]) : 0;
-  const tolerance = rtol * Math.max(span, Number.MIN_VALUE);
-  return sameValue(a[0], b[0], tolerance) && sameValue(a[1], b[1], tolerance);
-}
-
 /**
  * A layout copy whose x axis shows `range` (linked zoom between charts); the server's other
  * x-axis attributes are kept. With a null range the layout is returned as it was sent.
