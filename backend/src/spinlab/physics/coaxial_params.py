@@ -1,0 +1,245 @@
+"""Parameters of two coaxial bodies of variable mass: inertia laws (3.1) and the rate ω of (3.2).
+
+Body 1 (a spinning solid-rocket motor) loses mass during the burn, body 2 keeps its inertia.
+All numerics of the coaxial paper take a :class:`CoaxialParameters`; it is validated once, when
+it is built, so that every later function can trust it. The names of the fields are the names
+the web layer uses (``a1``, ``delta_a``, ``sigma0_rad_s``, ...), and every rejection is a
+:class:`~spinlab.physics.parameter_checks.ParameterValueError` whose ``field`` is one of them.
+
+The initial transverse motion is given either as the dimensionless amplitude ``g0`` = G(0) of
+(3.2) or as the initial transverse rate √(p₂² + q₂²) in rad/s; the paper's example
+("L₀ = 1.1 rad/s") is the second reading. Both are stored as the signed G(0), with
+p₂(0) = ω G(0) sin s₀, q₂(0) = ω G(0) cos s₀, so that a transverse rate w gives
+p₂(0) = w sin s₀, q₂(0) = w cos s₀ (s₀ is the angle of the transverse rate from Oy) and
+G(0) = w/ω, which is negative when ω < 0.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from spinlab.physics.parameter_checks import (
+    ParameterValueError,
+    check_finite,
+    check_nonnegative,
+    check_positive,
+)
+
+__all__ = [
+    "CoaxialParameters",
+    "ParameterValueError",
+    "characteristic_rate",
+    "coaxial_parameters",
+]
+
+#: |γ| must stay below this (rad): the kinematic equations (2.14) divide by cos γ.
+GAMMA_LIMIT_RAD = 1.5
+
+
+def characteristic_rate(
+    a1: float, a2: float, c1: float, c2: float, sigma0: float, r0: float
+) -> float:
+    """Characteristic rate ω = (r₀(A₁ + A₂ − C₁ − C₂) − C₁σ₀)/(A₁ + A₂) of (3.2), in rad/s.
+
+    With r₀ = 0 it is (4.7), ω = −C₁σ₀/A, negative for σ₀ > 0.
+    """
+    return (r0 * (a1 + a2 - c1 - c2) - c1 * sigma0) / (a1 + a2)
+
+
+@dataclass(frozen=True)
+class CoaxialParameters:
+    """Inertias, burn and initial state of the coaxial system, in SI units (kg·m², s, rad).
+
+    Build it with :func:`coaxial_parameters`, which validates every field; constructing it
+    directly runs the same checks.
+
+    Attributes
+    ----------
+    a1, c1 : float
+        Equatorial and axial moments of inertia of body 1 at t = 0, kg·m².
+    a2, c2 : float
+        Equatorial and axial moments of inertia of body 2 (constant), kg·m².
+    delta_a, delta_c : float
+        Δ_A = A₁ − A₁f and Δ_C = C₁ − C₁f, the changes over the burn of the laws (3.1), kg·m².
+        Positive for a burn that lowers the inertias; the final inertias must stay positive.
+    burn_time_s : float
+        Burn duration T, s.
+    sigma0_rad_s, r0_rad_s : float
+        Initial relative spin σ₀ = δ̇(0) of body 1 and axial rate r₂(0) = r₀ of body 2, rad/s.
+    gamma0_rad, psi0_rad, phi0_rad, delta0_rad : float
+        Initial angles γ, ψ, φ of (2.14) and relative angle δ, rad.
+    g0 : float
+        Signed dimensionless amplitude G(0) = L₀ of (3.2).
+    s0_rad : float
+        Initial phase F(0) = s₀ of (3.2), rad.
+    m_delta_n_m : float
+        Constant internal torque M_δ between the bodies, N·m (0 in the paper's §3–4).
+    """
+
+    a1: float
+    a2: float
+    c1: float
+    c2: float
+    delta_a: float
+    delta_c: float
+    burn_time_s: float
+    sigma0_rad_s: float
+    r0_rad_s: float
+    gamma0_rad: float
+    psi0_rad: float
+    g0: float
+    s0_rad: float
+    phi0_rad: float = 0.0
+    delta0_rad: float = 0.0
+    m_delta_n_m: float = 0.0
+
+    def __post_init__(self) -> None:
+        # Coerce to float once so that later numerics never see ints, numpy scalars or bools.
+        for name in ("a1", "a2", "c1", "c2", "burn_time_s"):
+            object.__setattr__(self, name, check_positive(name, getattr(self, name)))
+        for name in (
+            "delta_a",
+            "delta_c",
+            "sigma0_rad_s",
+            "r0_rad_s",
+            "gamma0_rad",
+            "psi0_rad",
+            "g0",
+            "s0_rad",
+            "phi0_rad",
+            "delta0_rad",
+            "m_delta_n_m",
+        ):
+            object.__setattr__(self, name, check_finite(name, getattr(self, name)))
+        if self.a1 - self.delta_a <= 0.0:
+            raise ParameterValueError(
+                "delta_a",
+                f"the final inertia A1f = a1 - delta_a = {self.a1 - self.delta_a!r} must stay "
+                "positive (condition (4.2))",
+            )
+        if self.c1 - self.delta_c <= 0.0:
+            raise ParameterValueError(
+                "delta_c",
+                f"the final inertia C1f = c1 - delta_c = {self.c1 - self.delta_c!r} must stay "
+                "positive (condition (4.2))",
+            )
+        if abs(self.gamma0_rad) >= GAMMA_LIMIT_RAD:
+            raise ParameterValueError(
+                "gamma0_rad",
+                f"|gamma0| must be below {GAMMA_LIMIT_RAD} rad: the angles (2.14) are singular "
+                "at |gamma| = pi/2",
+            )
+        if self.omega == 0.0:
+            raise ParameterValueError(
+                "sigma0_rad_s",
+                "the characteristic rate omega of (3.2) is zero, so the amplitude G is undefined",
+            )
+
+    @property
+    def a_total(self) -> float:
+        """A = A₁ + A₂, the initial equatorial inertia of the system (3.3), kg·m²."""
+        return self.a1 + self.a2
+
+    @property
+    def omega(self) -> float:
+        """Characteristic rate ω of (3.2), rad/s."""
+        return characteristic_rate(
+            self.a1, self.a2, self.c1, self.c2, self.sigma0_rad_s, self.r0_rad_s
+        )
+
+    @property
+    def a_rate(self) -> float:
+        """a = Δ_A/T of the linear law (3.1), kg·m²/s."""
+        return self.delta_a / self.burn_time_s
+
+    @property
+    def c_rate(self) -> float:
+        """c = Δ_C/T of the linear law (3.1), kg·m²/s."""
+        return self.delta_c / self.burn_time_s
+
+    @property
+    def transverse_rate_rad_s(self) -> float:
+        """Initial transverse rate √(p₂² + q₂²) = |ω G(0)|, rad/s."""
+        return abs(self.omega * self.g0)
+
+    @property
+    def p2_0(self) -> float:
+        """p₂(0) = ω G(0) sin s₀ of (3.2), rad/s."""
+        return self.omega * self.g0 * math.sin(self.s0_rad)
+
+    @property
+    def q2_0(self) -> float:
+        """q₂(0) = ω G(0) cos s₀ of (3.2), rad/s."""
+        return self.omega * self.g0 * math.cos(self.s0_rad)
+
+
+def coaxial_parameters(
+    *,
+    a1: float,
+    a2: float,
+    c1: float,
+    c2: float,
+    delta_a: float,
+    delta_c: float,
+    burn_time_s: float,
+    sigma0_rad_s: float,
+    gamma0_rad: float,
+    psi0_rad: float,
+    r0_rad_s: float = 0.0,
+    transverse_rate_rad_s: float | None = None,
+    g0: float | None = None,
+    s0_rad: float = 0.0,
+    phi0_rad: float = 0.0,
+    delta0_rad: float = 0.0,
+    m_delta_n_m: float = 0.0,
+) -> CoaxialParameters:
+    """Validated :class:`CoaxialParameters` from the inputs a user gives.
+
+    Exactly one of ``transverse_rate_rad_s`` (√(p₂² + q₂²) at t = 0, rad/s, ≥ 0) and ``g0``
+    (the signed G(0) of (3.2)) must be given. A transverse rate w is stored as G(0) = w/ω, so
+    that p₂(0) = w sin s₀ and q₂(0) = w cos s₀ whatever the sign of ω.
+
+    Raises
+    ------
+    ParameterValueError
+        With ``field`` naming the first offending input.
+    """
+    if (transverse_rate_rad_s is None) == (g0 is None):
+        raise ParameterValueError(
+            "transverse_rate_rad_s",
+            "give exactly one of transverse_rate_rad_s (rad/s) and g0 (dimensionless G(0))",
+        )
+    for name, value in (("a1", a1), ("a2", a2), ("c1", c1), ("c2", c2)):
+        check_positive(name, value)
+    sigma0 = check_finite("sigma0_rad_s", sigma0_rad_s)
+    r0 = check_finite("r0_rad_s", r0_rad_s)
+    omega = characteristic_rate(a1, a2, c1, c2, sigma0, r0)
+    if omega == 0.0:
+        raise ParameterValueError(
+            "sigma0_rad_s",
+            "the characteristic rate omega of (3.2) is zero, so the amplitude G is undefined",
+        )
+    if transverse_rate_rad_s is not None:
+        g = check_nonnegative("transverse_rate_rad_s", transverse_rate_rad_s) / omega
+    else:
+        assert g0 is not None
+        g = check_finite("g0", g0)
+    return CoaxialParameters(
+        a1=a1,
+        a2=a2,
+        c1=c1,
+        c2=c2,
+        delta_a=delta_a,
+        delta_c=delta_c,
+        burn_time_s=burn_time_s,
+        sigma0_rad_s=sigma0,
+        r0_rad_s=r0,
+        gamma0_rad=gamma0_rad,
+        psi0_rad=psi0_rad,
+        g0=g,
+        s0_rad=s0_rad,
+        phi0_rad=phi0_rad,
+        delta0_rad=delta0_rad,
+        m_delta_n_m=m_delta_n_m,
+    )
