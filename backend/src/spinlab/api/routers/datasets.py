@@ -6,6 +6,7 @@ from typing import Annotated
 
 from fastapi import APIRouter, File, Form, Response, UploadFile, status
 
+from spinlab import ingest
 from spinlab.api.dependencies import SessionDep, SettingsDep
 from spinlab.api.schemas.datasets import DatasetDetail, DatasetList, DatasetOut
 from spinlab.services import datasets as service
@@ -16,7 +17,9 @@ _UPLOAD_DOC = """Upload a measurement log of ω₁ (CSV or JSON; formats in the 
 
 The original bytes are stored with their sha256. A rejected file stores nothing and gets a
 problem+json answer naming the line, column or field: 422 for content, 413 over the size limit.
+
 """
+_UPLOAD_DOC += (ingest.__doc__ or "").split("\n", 2)[-1]
 
 
 @router.post(
