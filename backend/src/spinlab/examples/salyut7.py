@@ -8,9 +8,13 @@ the result of fitting (4.2), Ω(t) = Ω₀·exp(−(t − t₀)/τ), by unweight
 σ = [L/N]^½ (deg/s) and the fitted values Ω̃(tᵢ) (deg/s). Mean τ̃ 8.5 d, standard deviation
 1.46 d.
 
-The numbers below are transcribed as printed, in the paper's units, including the published
-results, so that the service can show them beside its own fit. Where the published results are
-not consistent with the published measurements, SALYUT7_NOTES.md next to this module says how.
+The numbers below are transcribed in the paper's units, including the published results, so
+that the service can show them beside its own fit. They follow the text of the paper except for
+one digit misread in two places (:data:`OCR_CORRECTIONS`): interval 2 starts at 0.410 deg/s,
+with fitted value 0.414, where the text reads 0.440 and 0.444. Only the corrected values
+reproduce the printed τ̃ = 8.33 d, the other three printed fitted values of that interval, and the
+printed mean and deviation of τ̃. SALYUT7_NOTES.md next to this module lists this and the places
+where the published results are not consistent with the measurements.
 """
 
 from __future__ import annotations
@@ -27,10 +31,12 @@ __all__ = [
     "INTERVALS",
     "LAMBDA",
     "MEASUREMENT_ACCURACY_DEG_S",
+    "OCR_CORRECTIONS",
     "OMEGA0_DEG_S",
     "PAPER_INTERVALS",
     "PAPER_TAU_MEAN_DAYS",
     "PAPER_TAU_STD_DAYS",
+    "OcrCorrection",
     "PaperInterval",
     "as_json_bytes",
     "as_json_document",
@@ -56,6 +62,8 @@ PAPER_TAU_STD_DAYS = 1.46
 @dataclass(frozen=True)
 class PaperInterval:
     """One free-motion interval as listed in §4: measurements and the published fit.
+
+    Values are those of the paper with :data:`OCR_CORRECTIONS` applied.
 
     Attributes
     ----------
@@ -98,10 +106,10 @@ INTERVALS: tuple[PaperInterval, ...] = (
         label="interval 2",
         t0=date(1986, 10, 7),
         t_days=(0.0, 2.0, 3.0, 5.0),
-        omega1_deg_s=(0.440, 0.340, 0.278, 0.227),
+        omega1_deg_s=(0.410, 0.340, 0.278, 0.227),
         tau_days=8.33,
         sigma_deg_s=0.022,
-        fitted_deg_s=(0.444, 0.326, 0.289, 0.227),
+        fitted_deg_s=(0.414, 0.326, 0.289, 0.227),
     ),
     PaperInterval(
         label="interval 3",
@@ -139,6 +147,49 @@ INTERVALS: tuple[PaperInterval, ...] = (
         sigma_deg_s=0.004,
         fitted_deg_s=(0.438, 0.209, 0.163),
     ),
+)
+
+
+@dataclass(frozen=True)
+class OcrCorrection:
+    """A value of the table that differs from the text of the paper, and why.
+
+    Attributes
+    ----------
+    label : str
+        Interval.
+    field : str
+        ``"omega1_deg_s"`` or ``"fitted_deg_s"``.
+    index : int
+        Position in that field.
+    as_read : float
+        The value in the text.
+    corrected : float
+        The value in :data:`INTERVALS`.
+    reason : str
+        The evidence for the correction.
+    """
+
+    label: str
+    field: str
+    index: int
+    as_read: float
+    corrected: float
+    reason: str
+
+
+_INTERVAL_2_EVIDENCE = (
+    "a 1 read as 4: with ω₁(0) = 0.410 the least-squares fit gives τ = 8.333 d and fitted "
+    "values 0.414, 0.326, 0.289, 0.227, i.e. the printed τ̃ = 8.33 d, the last three printed "
+    "values, and the first with the same misreading; the six refitted τ then have the printed "
+    "mean 8.50 d and deviation 1.46 d. As read (0.440), the fit gives τ = 7.26 d and the printed "
+    "fitted values do not lie on any one curve (4.2)."
+)
+
+#: Departures of :data:`INTERVALS` from the text of the paper.
+OCR_CORRECTIONS: tuple[OcrCorrection, ...] = (
+    OcrCorrection("interval 2", "omega1_deg_s", 0, 0.440, 0.410, _INTERVAL_2_EVIDENCE),
+    OcrCorrection("interval 2", "fitted_deg_s", 0, 0.444, 0.414, _INTERVAL_2_EVIDENCE),
 )
 
 #: The intervals by label, read-only.
