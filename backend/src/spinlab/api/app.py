@@ -11,7 +11,7 @@ from fastapi.staticfiles import StaticFiles
 
 from spinlab import __version__
 from spinlab.api.problems import install_problem_handlers
-from spinlab.api.routers import datasets, fits, health
+from spinlab.api.routers import datasets, fits, health, reports
 from spinlab.settings import Settings, get_settings
 from spinlab.storage.database import make_engine, make_session_factory, migrate
 
@@ -54,6 +54,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.include_router(health.router)
     app.include_router(datasets.router, prefix=API_PREFIX)
     app.include_router(fits.router, prefix=API_PREFIX)
+    app.include_router(reports.router, prefix=API_PREFIX)
     _mount_frontend(app, settings)
     return app
 

@@ -205,7 +205,7 @@ def create_fit(
         for iv in dataset.intervals
     ]
     example = dataset.ingest_options.get("example")
-    result = _jsonable(compute_fit(series, options, example=example))
+    result = compute_fit_json(series, options, example=example)
     fit = repository.add_fit(
         session,
         dataset_id=dataset.id,
@@ -239,16 +239,27 @@ def fit_figures(session: Session, dataset_id: str, fit_id: str) -> FigureSet:
     return FigureSet(figures=spin_decay_figures.fit_figures(fit.result))
 
 
-def fit_stateless(request: StatelessFitRequest, *, figures: bool = False) -> FitResultOut:
-    """Validate the intervals exactly as an uploaded JSON log would be, then fit."""
+def series_from_request(request: StatelessFitRequest) -> list[SeriesInput]:
+    """Validate intervals in the JSON upload shape exactly as an uploaded log would be."""
     body = request.model_dump(include={"name", "intervals"})
     parsed = parse_log(json.dumps(body).encode(), filename="request.json")
-    series = [
+    return [
         SeriesInput(label=iv.label, t0=iv.t0, t_s=iv.t_s, omega_rad_s=iv.omega_rad_s)
         for iv in parsed.intervals
     ]
+
+
+def compute_fit_json(
+    intervals: Sequence[SeriesInput], options: FitOptions, *, example: str | None = None
+) -> dict[str, Any]:
+    """:func:`compute_fit` with plain JSON types, as stored and as replayed."""
+    return _jsonable(compute_fit(intervals, options, example=example))
+
+
+def fit_stateless(request: StatelessFitRequest, *, figures: bool = False) -> FitResultOut:
+    """Validate the intervals exactly as an uploaded JSON log would be, then fit."""
     options = FitOptions.model_validate(request.model_dump(exclude={"name", "intervals"}))
-    result = _jsonable(compute_fit(series, options))
+    result = compute_fit_json(series_from_request(request), options)
     if figures:
         result["figures"] = spin_decay_figures.fit_figures(result)
     return FitResultOut(**result)

@@ -1,0 +1,48 @@
+"""Self-contained HTML reports of stored results, and replay of their embedded inputs."""
+
+from __future__ import annotations
+
+from typing import Annotated
+
+from fastapi import APIRouter, Query
+from fastapi.responses import HTMLResponse
+
+from spinlab.api.dependencies import SessionDep
+from spinlab.api.schemas.reports import ReplayRequest, ReplayResult
+from spinlab.reports.html_report import content_security_policy, render
+from spinlab.services import fit_reports, replay
+
+router = APIRouter(tags=["reports"])
+
+
+def report_response(html: str, filename: str, download: bool) -> HTMLResponse:
+    disposition = "attachment" if download else "inline"
+    return HTMLResponse(
+        html,
+        headers={
+            "Content-Security-Policy": content_security_policy(),
+            "Content-Disposition": f'{disposition}; filename="{filename}"',
+        },
+    )
+
+
+@router.get(
+    "/datasets/{dataset_id}/fits/{fit_id}/report.html",
+    response_class=HTMLResponse,
+)
+def fit_report(
+    session: SessionDep,
+    dataset_id: str,
+    fit_id: str,
+    download: Annotated[bool, Query(description="Send as an attachment")] = False,
+) -> HTMLResponse:
+    """A self-contained HTML report of a stored fit (opens with no network access)."""
+    report = fit_reports.build_report(session, dataset_id, fit_id)
+    return report_response(render(report), f"spinlab-fit-{fit_id}.html", download)
+
+
+@router.post("/replay", response_model=ReplayResult)
+def replay_result(request: ReplayRequest) -> ReplayResult:
+    """Recompute a result from the replay JSON embedded in its report."""
+    payload = request.model_dump()
+    return ReplayResult(kind=request.kind, result=replay.replay(payload))

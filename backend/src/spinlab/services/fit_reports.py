@@ -1,0 +1,133 @@
+"""Report and replay of spin-decay fits."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from sqlalchemy.orm import Session
+
+from spinlab.api.schemas.fits import FitOptions, StatelessFitRequest
+from spinlab.figures import spin_decay as spin_decay_figures
+from spinlab.reports.html_report import Report, Table
+from spinlab.services import fits
+from spinlab.services.datasets import require_dataset
+
+KIND = "spin-decay-fit"
+
+
+def _num(value: float | None, digits: int = 4) -> str:
+    return "—" if value is None else f"{value:.{digits}g}"
+
+
+def replay_inputs(session: Session, dataset_id: str, fit_id: str) -> dict[str, Any]:
+    """The stateless request that recomputes a stored fit."""
+    dataset = require_dataset(session, dataset_id)
+    fit = fits.require_fit(session, dataset_id, fit_id)
+    intervals = [
+        {
+            "label": iv["label"],
+            "t0": iv["t0"],
+            "t_days": iv["t_days"],
+            "omega1_deg_s": iv["omega1_deg_s"],
+        }
+        for iv in fit.result["intervals"]
+    ]
+    inputs: dict[str, Any] = {"name": dataset.name, "intervals": intervals}
+    inputs.update(fit.result["options"])
+    example = dataset.ingest_options.get("example")
+    return {"kind": KIND, "inputs": inputs, "example": example}
+
+
+def replay(payload: dict[str, Any]) -> dict[str, Any]:
+    request = StatelessFitRequest.model_validate(payload["inputs"])
+    options = FitOptions.model_validate(request.model_dump(exclude={"name", "intervals"}))
+    series = fits.series_from_request(request)
+    return fits.compute_fit_json(series, options, example=payload.get("example"))
+
+
+def build_report(session: Session, dataset_id: str, fit_id: str) -> Report:
+    dataset = require_dataset(session, dataset_id)
+    fit = fits.require_fit(session, dataset_id, fit_id)
+    result = fit.result
+    options = result["options"]
+    domain = result["domain"]
+    sigma = options.get("sigma_deg_s")
+    inputs = [
+        ("dataset", dataset.name),
+        ("file", dataset.filename or "—"),
+        ("fit method", "weighted, σ = %s deg/s" % sigma if sigma else "unweighted (as the paper)"),
+        ("λ = A/C", f"{options['lambda']}"),
+        ("ω₀ (deg/s)", f"{options['omega0_deg_s']}"),
+        (
+            "re-spin threshold (deg/s)",
+            _num(options.get("threshold_deg_s"))
+            if options.get("threshold_deg_s")
+            else f"domain lower bound, {domain['omega_min_deg_s']:.4f}",
+        ),
+        (
+            "applicability domain (deg/s)",
+            f"{domain['omega_min_deg_s']:.4f} … {domain['omega_max_deg_s']:.4f}",
+        ),
+    ]
+    rows = []
+    warnings: list[str] = []
+    has_paper = any(iv.get("paper_tau_days") is not None for iv in result["intervals"])
+    for iv in result["intervals"]:
+        lo, hi = iv["tau_ci95_days"]
+        row = [
+            iv["label"],
+            (iv["t0"] or "—")[:10],
+            str(iv["n_points"]),
+            _num(iv["tau_days"]),
+            _num(iv["tau_stderr_days"], 2),
+            f"[{_num(lo)}, {_num(hi)}]",
+            _num(iv["omega0_deg_s"]),
+            _num(iv["sigma_deg_s"], 3),
+            (iv["respin_date"] or "—")[:10] if iv["respin_date"] else _num(iv["respin_after_days"]),
+        ]
+        if has_paper:
+            row.append(_num(iv.get("paper_tau_days")))
+        rows.append(row)
+        warnings.extend(f"interval {iv['label']}: {w}" for w in iv["warnings"])
+    columns = [
+        "interval",
+        "t₀",
+        "N",
+        "τ (days)",
+        "± (days)",
+        "95% CI τ (days)",
+        "Ω₀ (deg/s)",
+        "σ = √(L/N) (deg/s)",
+        "re-spin",
+    ]
+    if has_paper:
+        columns.append("paper τ (days)")
+    s = result["summary"]
+    summary = Table(
+        "Across intervals",
+        ["statistic", "value"],
+        [
+            ["mean τ (days)", _num(s["tau_mean_days"])],
+            ["sample std of τ, n − 1 (days)", _num(s["tau_std_days"])],
+            [
+                "weighted mean τ (days)",
+                f"{_num(s['tau_weighted_days'])} ± {_num(s['tau_weighted_stderr_days'], 2)}",
+            ],
+            [
+                "χ² of one common τ",
+                f"{_num(s['chi2'])} on {s['dof']} dof, p = {_num(s['p_value'], 3)}",
+            ],
+        ],
+    )
+    warnings.extend(s["warnings"])
+    return Report(
+        title=f"Spin-decay fit — {dataset.name}",
+        subtitle="Ω(t) = Ω₀·exp(−(t − t₀)/τ) (4.2) fitted by least squares to each free-motion "
+        "interval of ω₁",
+        inputs=inputs,
+        tables=[Table("Per interval", columns, rows), summary],
+        figures=spin_decay_figures.fit_figures(result),
+        replay=replay_inputs(session, dataset_id, fit_id),
+        warnings=warnings,
+        sha256=dataset.sha256,
+    )
