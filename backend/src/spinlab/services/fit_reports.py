@@ -55,7 +55,7 @@ def build_report(session: Session, dataset_id: str, fit_id: str) -> Report:
     inputs = [
         ("dataset", dataset.name),
         ("file", dataset.filename or "—"),
-        ("fit method", "weighted, σ = %s deg/s" % sigma if sigma else "unweighted (as the paper)"),
+        ("fit method", f"weighted, σ = {sigma} deg/s" if sigma else "unweighted (as the paper)"),
         ("λ = A/C", f"{options['lambda']}"),
         ("ω₀ (deg/s)", f"{options['omega0_deg_s']}"),
         (
