@@ -1,0 +1,158 @@
+"""Damper models of §3 of the damping paper: viscous-fluid cavity and elastic flywheel.
+
+Both are described per unit axial moment of inertia A of the carrier body, so no absolute
+inertia is needed anywhere in the orientation-regime numerics.
+
+* :class:`FluidDamper` — a cavity with viscous fluid at small Reynolds numbers (example 1,
+  Chernousko's model). Only R₂₂ + R₃₃ enters the averaged evolution; it is given divided by A
+  (unit: s), with the small parameter ε absorbed in it.
+* :class:`FlywheelDamper` — a symmetric flywheel of axial moment J on an axis n, with viscous
+  friction g₁ and spring g₂ (example 2): ε = J/A, κ₁ = g₁/J (1/s), κ₂ = g₂/J (1/s²). Its
+  equation (ERRATA: dots restored) is q̈ + κ₁q̇ + κ₂q + n·ω̇ = 0, and along the conical
+  precession (2.3) it has the periodic solution (3.2).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from spinlab.physics.parameter_checks import (
+    ParameterValueError,
+    check_nonnegative,
+    check_unit_axis,
+)
+
+__all__ = [
+    "Damper",
+    "FluidDamper",
+    "FlywheelDamper",
+    "fluid_damper",
+    "flywheel_damper",
+    "flywheel_periodic_solution",
+]
+
+
+@dataclass(frozen=True)
+class FluidDamper:
+    """Viscous-fluid damper of example 1, §3.
+
+    Attributes
+    ----------
+    r22_plus_r33_over_a_s : float
+        (R₂₂ + R₃₃)/A of Chernousko's matrix R, s (≥ 0; ε absorbed).
+    """
+
+    r22_plus_r33_over_a_s: float
+
+
+@dataclass(frozen=True)
+class FlywheelDamper:
+    """Elastic flywheel damper of example 2, §3.
+
+    Attributes
+    ----------
+    j_over_a : float
+        ε = J/A, flywheel axial moment over the carrier's axial moment, 0 ≤ ε < 1.
+    kappa1_per_s : float
+        κ₁ = g₁/J, viscous friction, 1/s (≥ 0; 0 switches dissipation off).
+    kappa2_per_s2 : float
+        κ₂ = g₂/J, spring stiffness, 1/s² (≥ 0).
+    axis : tuple of float
+        Unit vector n of the flywheel axis in the body frame Ox₁x₂x₃.
+    """
+
+    j_over_a: float
+    kappa1_per_s: float
+    kappa2_per_s2: float
+    axis: tuple[float, float, float]
+
+    @property
+    def axis_array(self) -> NDArray[np.float64]:
+        """n as an array of shape (3,)."""
+        return np.array(self.axis, dtype=np.float64)
+
+    @property
+    def transverse_axis2(self) -> float:
+        """n₂² + n₃², the part of the axis that the precession (2.3) excites."""
+        return self.axis[1] ** 2 + self.axis[2] ** 2
+
+
+Damper = FluidDamper | FlywheelDamper
+
+
+def fluid_damper(r22_plus_r33_over_a_s: float) -> FluidDamper:
+    """Validated :class:`FluidDamper`; raises ParameterValueError for negative damping."""
+    return FluidDamper(check_nonnegative("r22_plus_r33_over_a_s", r22_plus_r33_over_a_s))
+
+
+def flywheel_damper(
+    j_over_a: float,
+    kappa1_per_s: float,
+    kappa2_per_s2: float,
+    axis: Sequence[float] | NDArray[np.float64],
+) -> FlywheelDamper:
+    """Validated :class:`FlywheelDamper`.
+
+    Raises
+    ------
+    ParameterValueError
+        ``field`` is "j_over_a" (outside [0, 1)), "kappa1_per_s" / "kappa2_per_s2" (negative
+        or not finite) or "axis" (not three finite components, zero, or not of unit length).
+    """
+    eps = check_nonnegative("j_over_a", j_over_a)
+    if eps >= 1.0:
+        # With ε ≥ 1 the flywheel outweighs the body: the mass matrix of (1.1) can be singular.
+        raise ParameterValueError("j_over_a", f"must satisfy 0 <= J/A < 1, got {eps!r}")
+    k1 = check_nonnegative("kappa1_per_s", kappa1_per_s)
+    k2 = check_nonnegative("kappa2_per_s2", kappa2_per_s2)
+    n = check_unit_axis(axis)
+    return FlywheelDamper(eps, k1, k2, (float(n[0]), float(n[1]), float(n[2])))
+
+
+def flywheel_periodic_solution(
+    damper: FlywheelDamper, omega0_rad_s: float, p0_rad_s: float, beta0_rad: float, gamma: float
+) -> tuple[float, float]:
+    """The flywheel angle and rate on the conical precession, solution (3.2).
+
+    q = φ₀(γ, Ω) = ω₀P₀cos β₀ {[(κ₂ − P₀²)n₃ − κ₁P₀n₂] cos γ + [(κ₂ − P₀²)n₂ + κ₁P₀n₃] sin γ} / D,
+    D = (κ₂ − P₀²)² + κ₁²P₀², and q̇ = P₀ ∂φ₀/∂γ.
+
+    Parameters
+    ----------
+    damper : FlywheelDamper
+    omega0_rad_s : float
+        Orbital rate ω₀, rad/s.
+    p0_rad_s, beta0_rad : float
+        P₀(Ω) (rad/s) and β₀(Ω) (rad) of the precession (2.3).
+    gamma : float
+        Spin angle γ, rad.
+
+    Returns
+    -------
+    (float, float)
+        q (rad) and q̇ (rad/s).
+
+    Raises
+    ------
+    ValueError
+        At exact resonance of an undamped spring (κ₁ = 0 and κ₂ = P₀²), where (3.2) has no
+        periodic solution.
+    """
+    k1, k2 = damper.kappa1_per_s, damper.kappa2_per_s2
+    _, n2, n3 = damper.axis
+    p0 = p0_rad_s
+    detune = k2 - p0 * p0
+    den = detune * detune + (k1 * p0) ** 2
+    if den == 0.0:
+        raise ValueError("no periodic damper solution (3.2): κ₁ = 0 and κ₂ = P₀²")
+    amp = omega0_rad_s * p0 * math.cos(beta0_rad) / den
+    x = amp * (detune * n3 - k1 * p0 * n2)
+    y = amp * (detune * n2 + k1 * p0 * n3)
+    q = x * math.cos(gamma) + y * math.sin(gamma)
+    qdot = p0 * (-x * math.sin(gamma) + y * math.cos(gamma))
+    return q, qdot

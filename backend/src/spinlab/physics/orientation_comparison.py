@@ -1,0 +1,188 @@
+"""Full equations against the averaged theory, and input validation for the orientation regime.
+
+:func:`compare_with_averaged` sets the slow trend of a full simulation (per-revolution mean of
+ω₁) beside the averaged law (2.8)/(2.9) and the closed form (3.4), and the decay time τ that the
+spin-decay fitter (4.2) finds on the simulated ω₁ beside the τ the averaged theory predicts:
+the local −Ω/Ω̇ of (3.3) and, for κ₂ = 0, the exponential limit 1/(εα), α = a/b².
+
+:func:`validate_orientation_inputs` runs every physical check of one request before any solver:
+it raises :class:`~spinlab.physics.parameter_checks.ParameterValueError` whose ``field`` names
+the offending parameter.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from spinlab.fitting.spin_decay import fit_interval
+from spinlab.physics.averaged_decay import (
+    decay_law,
+    flywheel_coefficients,
+    rate_33,
+    synchronous_limit_s,
+)
+from spinlab.physics.conical_precession import check_precession_exists
+from spinlab.physics.dampers import Damper, FlywheelDamper
+from spinlab.physics.parameter_checks import (
+    ParameterValueError,
+    check_inertia_ratio,
+    check_positive,
+)
+from spinlab.physics.satellite_motion import SimulationResult
+
+__all__ = ["AveragedComparison", "compare_with_averaged", "validate_orientation_inputs"]
+
+
+@dataclass(frozen=True)
+class AveragedComparison:
+    """Full solution against the averaged theory, on the simulation's samples.
+
+    Attributes
+    ----------
+    t_s : ndarray, shape (m,)
+        The simulation's sample times, s.
+    trend_rad_s : ndarray, shape (m,)
+        Slow trend of ω₁ (one-revolution running mean), rad/s.
+    averaged_rad_s : ndarray, shape (m,)
+        Ω(t) of the exact averaged law (cos²β₀ kept) from Ω(0) = ω₁(0), rad/s.
+    closed_form_rad_s : ndarray, shape (m,)
+        Ω(t) of (3.4) (cos²β₀ ≈ 1) from the same start, rad/s.
+    residual_rad_s : ndarray, shape (m,)
+        trend − averaged, rad/s.
+    max_relative_deviation : float
+        max |trend − averaged| / |averaged| over the samples where the trend is defined.
+    tau_fit_s : float
+        τ of the least-squares fit of (4.2) to the simulated ω₁ samples, s.
+    tau_fit_averaged_s : float
+        τ of the same fit to the averaged law on the same samples, s.
+    tau_local_start_s, tau_local_end_s : float
+        −Ω/Ω̇ of (3.3) at the averaged Ω at the start and at the end, s.
+    tau_exponential_s : float or None
+        1/(εα) with α = a/b², the κ₂ = 0, |Ω| ≪ b limit; None when κ₂ > 0.
+    """
+
+    t_s: NDArray[np.float64]
+    trend_rad_s: NDArray[np.float64]
+    averaged_rad_s: NDArray[np.float64]
+    closed_form_rad_s: NDArray[np.float64]
+    residual_rad_s: NDArray[np.float64]
+    max_relative_deviation: float
+    tau_fit_s: float
+    tau_fit_averaged_s: float
+    tau_local_start_s: float
+    tau_local_end_s: float
+    tau_exponential_s: float | None
+
+
+def compare_with_averaged(sim: SimulationResult) -> AveragedComparison:
+    """Compare a full simulation with the averaged law (2.8)/(2.9), (3.3)/(3.4) and the fit (4.2).
+
+    Raises
+    ------
+    ValueError
+        If the simulation did not succeed (nothing to compare).
+    """
+    if not sim.success:
+        raise ValueError(f"the simulation failed: {sim.message}")
+    t = sim.t_s
+    w_start = float(sim.omega1_rad_s[0])
+    avg = decay_law(sim.lam, sim.omega0_rad_s, sim.damper, w_start, t, law="exact-average")
+    closed = decay_law(sim.lam, sim.omega0_rad_s, sim.damper, w_start, t, law="closed-form")
+    trend = sim.omega1_trend_rad_s
+    residual = trend - avg.omega_rad_s
+    ok = np.isfinite(residual)
+    max_rel = (
+        float(np.max(np.abs(residual[ok]) / np.abs(avg.omega_rad_s[ok]))) if ok.any() else math.nan
+    )
+    fit = fit_interval(t, sim.omega1_rad_s)
+    fit_avg = fit_interval(t, avg.omega_rad_s)
+    coef = flywheel_coefficients(sim.lam, sim.omega0_rad_s, sim.damper)
+
+    def tau_33(w: float) -> float:
+        r = rate_33(coef, w)
+        return math.inf if r == 0.0 else -w / r
+
+    tau_exp: float | None = None
+    if sim.damper.kappa2_per_s2 == 0.0 and coef.a * coef.eps > 0.0:
+        tau_exp = coef.b**2 / (coef.eps * coef.a)
+    return AveragedComparison(
+        t_s=t,
+        trend_rad_s=trend,
+        averaged_rad_s=avg.omega_rad_s,
+        closed_form_rad_s=closed.omega_rad_s,
+        residual_rad_s=residual,
+        max_relative_deviation=max_rel,
+        tau_fit_s=fit.tau_s,
+        tau_fit_averaged_s=fit_avg.tau_s,
+        tau_local_start_s=tau_33(float(avg.omega_rad_s[0])),
+        tau_local_end_s=tau_33(float(avg.omega_rad_s[-1])),
+        tau_exponential_s=tau_exp,
+    )
+
+
+def validate_orientation_inputs(
+    lam: float,
+    omega0_rad_s: float,
+    *,
+    damper: Damper | None = None,
+    omega_initial_rad_s: float | None = None,
+    duration_s: float | None = None,
+    l_max: int = 8,
+) -> None:
+    """Check the inputs of an orientation-regime computation before any solver runs.
+
+    Dampers are validated when they are built (:func:`~spinlab.physics.dampers.flywheel_damper`
+    rejects a zero or non-unit axis, negative κ₁/κ₂ and J/A outside [0, 1);
+    :func:`~spinlab.physics.dampers.fluid_damper` negative damping); this checks the rest.
+
+    Parameters
+    ----------
+    lam : float
+        λ = A/C; must satisfy 0 < λ < 1 (field "lam").
+    omega0_rad_s : float
+        ω₀ > 0 (field "omega0_rad_s").
+    damper : FluidDamper or FlywheelDamper, optional
+    omega_initial_rad_s : float, optional
+        Initial Ω; the conical precession (2.3) must exist there, |λΩ| < ω₀|4 − 3λ|, and
+        (when a duration is given) |Ω| must lie above the largest resonance of (2.7)
+        (field "omega_initial_rad_s").
+    duration_s : float, optional
+        Must be > 0 and, with a damper and an initial Ω, within the synchronous limit
+        (:func:`~spinlab.physics.averaged_decay.synchronous_limit_s`): the time the averaged
+        law takes to bring |Ω| down to the largest resonance (field "duration_s").
+
+    Raises
+    ------
+    ParameterValueError
+        The first failed check; ``field`` names the parameter.
+    """
+    lam = check_inertia_ratio(lam)
+    omega0 = check_positive("omega0_rad_s", omega0_rad_s)
+    if omega_initial_rad_s is not None:
+        check_precession_exists(lam, omega0, omega_initial_rad_s, field="omega_initial_rad_s")
+        if omega_initial_rad_s == 0.0:
+            raise ParameterValueError("omega_initial_rad_s", "Ω = 0 is a resonance (P₀ ≠ 0, (2.7))")
+    if duration_s is None:
+        return
+    duration = check_positive("duration_s", duration_s)
+    if damper is None or omega_initial_rad_s is None:
+        return
+    if isinstance(damper, FlywheelDamper) and damper.j_over_a == 0.0:
+        return
+    limit = synchronous_limit_s(lam, omega0, damper, omega_initial_rad_s, l_max=l_max)
+    if limit == 0.0:
+        raise ParameterValueError(
+            "omega_initial_rad_s",
+            "|Ω| is at or below the largest resonance of (2.7): the quasi-stationary "
+            "rotation of the averaged theory does not exist there",
+        )
+    if duration > limit:
+        raise ParameterValueError(
+            "duration_s",
+            f"beyond the synchronous limit: the averaged law reaches the largest resonance "
+            f"of (2.7) after {limit:.6g} s ({limit / 86400.0:.4g} days)",
+        )

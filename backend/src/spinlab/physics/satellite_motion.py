@@ -1,0 +1,455 @@
+"""Full equations of motion (1.1)–(1.2) of the satellite with the flywheel damper.
+
+The carrier is a rigid body with principal moments A, C + εB, C (λ = A/C) on a circular orbit
+with rate ω₀, under the gravity-gradient torque; the flywheel (example 2 of §3) has axial moment
+J = εA on the body-fixed unit axis n, friction κ₁ and spring κ₂. Everything is written per unit
+A. With K = Iω + εq̇n the absolute angular momentum (I = diag(1, (1 + εB/C)/λ, 1/λ)):
+
+    γ̇ = ω₁ − tan β (ω₂ cos γ − ω₃ sin γ)
+    δ̇ = (ω₂ cos γ − ω₃ sin γ)/cos β − ω₀                 kinematics (1.1)
+    β̇ = ω₂ sin γ + ω₃ cos γ
+    K̇ + ω × K = 3ω₀² e × Ie,   e = (a₃₁, a₃₂, a₃₃)      Euler–Lagrange (1.1) with (1.2)
+    q̈ + κ₁q̇ + κ₂q + n·ω̇ = 0                             damper (ERRATA form)
+
+The state also carries the energy dissipated by the damper, E_d with Ė_d = εκ₁q̇², and
+∫ω₁dt, from which the per-revolution means of ω₁ are exact differences. The Jacobi integral
+
+    h = ½ω·Iω + ½εq̇² + εq̇(n·ω) − ω₀K·e₂ + (3/2)ω₀² e·Ie + ½εκ₂q²,  e₂ = (a₂₁, a₂₂, a₂₃)
+
+(T − ω₀K·X₂ − U in the orbital frame, which turns uniformly about X₂) obeys ḣ = −εκ₁q̇², so
+h + E_d is conserved. The loop runs compiled (:mod:`spinlab.physics.rk_dop853`).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any
+
+import numba
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from spinlab.physics.conical_precession import conical_precession
+from spinlab.physics.dampers import FlywheelDamper, flywheel_periodic_solution
+from spinlab.physics.parameter_checks import (
+    ParameterValueError,
+    check_finite,
+    check_inertia_ratio,
+    check_positive,
+)
+from spinlab.physics.rk_dop853 import (
+    TQ,
+    Dop853Work,
+    dop853_advance,
+    dop853_result,
+    dop853_workspace,
+)
+
+__all__ = [
+    "N_STATE",
+    "SimulationResult",
+    "initial_state_on_precession",
+    "jacobi_integral",
+    "orientation_error_rad",
+    "pack_parameters",
+    "satellite_rhs",
+    "simulate",
+]
+
+#: Physical state: γ, δ, β, ω₁, ω₂, ω₃, q, q̇.
+N_STATE = 8
+#: Integrated state: the physical state plus E_d and ∫ω₁dt.
+N_INTEGRATED = 10
+#: Largest accepted εB/C: the theory treats the asymmetry as a small perturbation.
+MAX_ASYMMETRY = 0.5
+
+
+def pack_parameters(
+    lam: float, omega0_rad_s: float, damper: FlywheelDamper, epsilon_b_over_c: float = 0.0
+) -> NDArray[np.float64]:
+    """Parameter vector of :func:`satellite_rhs`: [λ, ω₀, ε, κ₁, κ₂, n₁, n₂, n₃, εB/C]."""
+    n = damper.axis
+    return np.array(
+        [
+            lam,
+            omega0_rad_s,
+            damper.j_over_a,
+            damper.kappa1_per_s,
+            damper.kappa2_per_s2,
+            n[0],
+            n[1],
+            n[2],
+            epsilon_b_over_c,
+        ]
+    )
+
+
+@numba.njit(cache=True)
+def satellite_rhs(
+    t: float, y: NDArray[np.float64], p: NDArray[np.float64], out: NDArray[np.float64]
+) -> None:  # pragma: no cover - compiled; the same code runs as the plain-Python baseline
+    """Right-hand side of (1.1)–(1.2) with the flywheel damper, written into ``out``.
+
+    Parameters
+    ----------
+    t : float
+        Time, s (the system is autonomous in the orbital frame).
+    y : ndarray, shape (10,)
+        γ, δ, β (rad), ω₁, ω₂, ω₃ (rad/s), q (rad), q̇ (rad/s), E_d (1/s²), ∫ω₁dt (rad).
+    p : ndarray, shape (9,)
+        From :func:`pack_parameters`.
+    out : ndarray, shape (10,)
+        dy/dt.
+    """
+    lam = p[0]
+    w0 = p[1]
+    eps = p[2]
+    k1 = p[3]
+    k2 = p[4]
+    n1 = p[5]
+    n2 = p[6]
+    n3 = p[7]
+    i1 = 1.0
+    i2 = (1.0 + p[8]) / lam
+    i3 = 1.0 / lam
+    g = y[0]
+    d = y[1]
+    b = y[2]
+    w1 = y[3]
+    w2 = y[4]
+    w3 = y[5]
+    q = y[6]
+    qd = y[7]
+    sg = math.sin(g)
+    cg = math.cos(g)
+    sd = math.sin(d)
+    cd = math.cos(d)
+    sb = math.sin(b)
+    cb = math.cos(b)
+    a31 = -cd * cb
+    a32 = -sd * sg + cd * sb * cg
+    a33 = -sd * cg - cd * sb * sg
+    tt = w2 * cg - w3 * sg
+    out[0] = w1 - sb / cb * tt
+    out[1] = tt / cb - w0
+    out[2] = w2 * sg + w3 * cg
+    k_1 = i1 * w1 + eps * qd * n1
+    k_2 = i2 * w2 + eps * qd * n2
+    k_3 = i3 * w3 + eps * qd * n3
+    g3 = 3.0 * w0 * w0
+    r1 = g3 * (i3 - i2) * a32 * a33 - (w2 * k_3 - w3 * k_2)
+    r2 = g3 * (i1 - i3) * a33 * a31 - (w3 * k_1 - w1 * k_3)
+    r3 = g3 * (i2 - i1) * a31 * a32 - (w1 * k_2 - w2 * k_1)
+    fq = -k1 * qd - k2 * q
+    # (I − ε n nᵀ) ω̇ = R − ε n f_q, solved by Sherman–Morrison: I is diagonal.
+    v1 = (r1 - eps * n1 * fq) / i1
+    v2 = (r2 - eps * n2 * fq) / i2
+    v3 = (r3 - eps * n3 * fq) / i3
+    nu = n1 * n1 / i1 + n2 * n2 / i2 + n3 * n3 / i3
+    coef = eps * (n1 * v1 + n2 * v2 + n3 * v3) / (1.0 - eps * nu)
+    dw1 = v1 + coef * n1 / i1
+    dw2 = v2 + coef * n2 / i2
+    dw3 = v3 + coef * n3 / i3
+    out[3] = dw1
+    out[4] = dw2
+    out[5] = dw3
+    out[6] = qd
+    out[7] = fq - (n1 * dw1 + n2 * dw2 + n3 * dw3)
+    out[8] = eps * k1 * qd * qd
+    out[9] = w1
+
+
+@numba.njit(cache=True)
+def _drive(work: Dop853Work, p: NDArray[np.float64]) -> None:  # pragma: no cover - compiled
+    while dop853_advance(work):
+        satellite_rhs(work.fw[TQ], work.yq, p, work.fq)
+
+
+def _direction_cosines(
+    gamma: NDArray[np.float64], delta: NDArray[np.float64], beta: NDArray[np.float64]
+) -> tuple[NDArray[np.float64], ...]:
+    sg, cg = np.sin(gamma), np.cos(gamma)
+    sd, cd = np.sin(delta), np.cos(delta)
+    sb, cb = np.sin(beta), np.cos(beta)
+    a11 = -sd * cb
+    a21 = sb
+    a22 = cb * cg
+    a23 = -cb * sg
+    a31 = -cd * cb
+    a32 = -sd * sg + cd * sb * cg
+    a33 = -sd * cg - cd * sb * sg
+    return a11, a21, a22, a23, a31, a32, a33
+
+
+def orientation_error_rad(delta: ArrayLike, beta: ArrayLike) -> NDArray[np.float64]:
+    """Angle between Ox₁ and the local vertical −OX₃, arccos(cos δ cos β), rad (shape kept)."""
+    d = np.asarray(delta, dtype=np.float64)
+    b = np.asarray(beta, dtype=np.float64)
+    # atan2 form: accurate for the small angles of the orientation regime
+    a11 = -np.sin(d) * np.cos(b)
+    a21 = np.sin(b)
+    return np.asarray(np.arctan2(np.hypot(a11, a21), np.cos(d) * np.cos(b)), dtype=np.float64)
+
+
+def jacobi_integral(states: ArrayLike, p: NDArray[np.float64]) -> NDArray[np.float64]:
+    """Jacobi integral h per unit A (1/s²) of the states, shape (8 or 10, m) → (m,)."""
+    y = np.asarray(states, dtype=np.float64)
+    lam, w0, eps, _, k2 = p[0], p[1], p[2], p[3], p[4]
+    n = p[5:8]
+    inertia = np.array([1.0, (1.0 + p[8]) / lam, 1.0 / lam])
+    _, a21, a22, a23, a31, a32, a33 = _direction_cosines(y[0], y[1], y[2])
+    w = y[3:6]
+    q, qd = y[6], y[7]
+    kin = 0.5 * np.einsum("i,im->m", inertia, w * w) + 0.5 * eps * qd**2 + eps * qd * (n @ w)
+    k = inertia[:, None] * w + eps * qd[None, :] * n[:, None]
+    e = np.vstack([a31, a32, a33])
+    e2 = np.vstack([a21, a22, a23])
+    grav = 1.5 * w0**2 * np.einsum("i,im->m", inertia, e * e)
+    result: NDArray[np.float64] = (
+        kin - w0 * np.einsum("im,im->m", k, e2) + grav + 0.5 * eps * k2 * q**2
+    )
+    return result
+
+
+def initial_state_on_precession(
+    lam: float,
+    omega0_rad_s: float,
+    damper: FlywheelDamper,
+    omega_rad_s: float,
+    gamma0_rad: float = 0.0,
+) -> NDArray[np.float64]:
+    """State on the conical precession (2.3) with the flywheel on its periodic solution (3.2).
+
+    Returns
+    -------
+    ndarray, shape (8,)
+        γ, δ, β (rad), ω₁, ω₂, ω₃ (rad/s), q (rad), q̇ (rad/s).
+    """
+    cp = conical_precession(lam, omega0_rad_s, omega_rad_s, gamma0_rad)
+    body = cp.state([0.0])[:, 0]
+    q, qd = flywheel_periodic_solution(damper, omega0_rad_s, cp.p0_rad_s, cp.beta0_rad, gamma0_rad)
+    return np.concatenate([body, [q, qd]])
+
+
+@dataclass(frozen=True)
+class SimulationResult:
+    """Solution of (1.1)–(1.2) with the flywheel damper, sampled on a uniform grid.
+
+    All series have shape (m,) and share ``t_s``. Angles in rad, rates in rad/s, energies per
+    unit axial moment A in 1/s² (rad²/s²).
+
+    Attributes
+    ----------
+    t_s : ndarray
+        Sample times from the start, s.
+    gamma_rad, delta_rad, beta_rad, omega1_rad_s, omega2_rad_s, omega3_rad_s, q_rad, qdot_rad_s
+        The state.
+    orientation_error_rad : ndarray
+        Angle between Ox₁ and −OX₃.
+    omega1_trend_rad_s : ndarray
+        Mean of ω₁ over one orbital revolution 2π/ω₀ centred on each sample (the window is
+        shifted inside [0, duration] near the ends); NaN if the run is shorter than a revolution.
+    revolution_mid_s, revolution_mean_omega1_rad_s : ndarray, shape (k,)
+        Mid-times and means of ω₁ over the consecutive complete revolutions [jT, (j + 1)T].
+    jacobi : ndarray
+        Jacobi integral h(t).
+    dissipated : ndarray
+        Energy E_d(t) dissipated by the damper since the start.
+    invariant_drift : float
+        max |h + E_d − h(0)| / max(|h(0)|, ω₀²): relative drift of the conserved combination.
+    lam, omega0_rad_s, epsilon_b_over_c : float
+        The parameters.
+    damper : FlywheelDamper
+    rtol : float
+    success : bool
+    message : str
+    nfev, nsteps, nrejected : int
+        Integrator counts.
+    """
+
+    t_s: NDArray[np.float64]
+    gamma_rad: NDArray[np.float64]
+    delta_rad: NDArray[np.float64]
+    beta_rad: NDArray[np.float64]
+    omega1_rad_s: NDArray[np.float64]
+    omega2_rad_s: NDArray[np.float64]
+    omega3_rad_s: NDArray[np.float64]
+    q_rad: NDArray[np.float64]
+    qdot_rad_s: NDArray[np.float64]
+    orientation_error_rad: NDArray[np.float64]
+    omega1_trend_rad_s: NDArray[np.float64]
+    revolution_mid_s: NDArray[np.float64]
+    revolution_mean_omega1_rad_s: NDArray[np.float64]
+    jacobi: NDArray[np.float64]
+    dissipated: NDArray[np.float64]
+    invariant_drift: float
+    lam: float
+    omega0_rad_s: float
+    epsilon_b_over_c: float
+    damper: FlywheelDamper
+    rtol: float
+    success: bool
+    message: str
+    nfev: int
+    nsteps: int
+    nrejected: int
+
+
+def default_atol(
+    state0: NDArray[np.float64], omega0_rad_s: float, damper: FlywheelDamper, rtol: float
+) -> NDArray[np.float64]:
+    """Absolute tolerances rtol × (typical size of each component), shape (10,).
+
+    Angles are measured against 1 rad, rates against max(|ω|, ω₀), the flywheel angle against
+    the rate scale over the fastest of P₀, κ₁, √κ₂, the energy against the rate scale squared
+    and ∫ω₁dt against one orbital revolution's worth of it.
+    """
+    w_ref = max(float(np.max(np.abs(state0[3:6]))), omega0_rad_s)
+    fast = max(abs(state0[3]), damper.kappa1_per_s, math.sqrt(damper.kappa2_per_s2), omega0_rad_s)
+    q_ref = max(w_ref / fast, abs(state0[6]))
+    scales = [1.0, 1.0, 1.0, w_ref, w_ref, w_ref, q_ref, max(w_ref, abs(state0[7])), w_ref**2]
+    scales.append(w_ref * 2.0 * math.pi / omega0_rad_s)
+    return rtol * np.array(scales)
+
+
+def simulate(
+    lam: float,
+    omega0_rad_s: float,
+    damper: FlywheelDamper,
+    duration_s: float,
+    *,
+    omega_initial_rad_s: float | None = None,
+    state0: ArrayLike | None = None,
+    gamma0_rad: float = 0.0,
+    epsilon_b_over_c: float = 0.0,
+    n_samples: int = 2001,
+    rtol: float = 1e-10,
+) -> SimulationResult:
+    """Integrate (1.1)–(1.2) with the flywheel damper over [0, duration_s].
+
+    Parameters
+    ----------
+    lam : float
+        λ = A/C, 0 < λ < 1.
+    omega0_rad_s : float
+        Orbital rate ω₀ > 0, rad/s.
+    damper : FlywheelDamper
+        From :func:`spinlab.physics.dampers.flywheel_damper` (κ₁ = 0 switches dissipation off,
+        ε = 0 decouples it).
+    duration_s : float
+        Length of the run, s (> 0).
+    omega_initial_rad_s : float, optional
+        Start on the conical precession (2.3) with this Ω and the flywheel on (3.2).
+    state0 : array_like of shape (8,), optional
+        Or start from this state (γ, δ, β, ω₁, ω₂, ω₃, q, q̇); exactly one of the two is given.
+    gamma0_rad : float, optional
+        Initial spin angle for the precession start.
+    epsilon_b_over_c : float, optional
+        Asymmetry εB/C: the moment about Ox₂ is C + εB. |εB/C| ≤ 0.5.
+    n_samples : int, optional
+        Number of uniformly spaced output samples, 2 ≤ n ≤ 200001.
+    rtol : float, optional
+        Relative tolerance of DOP853, 1e-13 ≤ rtol ≤ 1e-3.
+
+    Returns
+    -------
+    SimulationResult
+        ``success`` False (with ``message``) when the integrator stopped early.
+
+    Raises
+    ------
+    ParameterValueError
+        For impossible inputs; ``field`` names the parameter.
+    """
+    lam = check_inertia_ratio(lam)
+    omega0 = check_positive("omega0_rad_s", omega0_rad_s)
+    duration = check_positive("duration_s", duration_s)
+    asym = check_finite("epsilon_b_over_c", epsilon_b_over_c)
+    if abs(asym) > MAX_ASYMMETRY:
+        raise ParameterValueError("epsilon_b_over_c", f"|εB/C| must be <= {MAX_ASYMMETRY}")
+    if isinstance(n_samples, bool) or int(n_samples) != n_samples or not 2 <= n_samples <= 200_001:
+        raise ParameterValueError("n_samples", "must be an integer in [2, 200001]")
+    rt = check_finite("rtol", rtol)
+    if not 1e-13 <= rt <= 1e-3:
+        raise ParameterValueError("rtol", f"must lie in [1e-13, 1e-3], got {rt!r}")
+    if (omega_initial_rad_s is None) == (state0 is None):
+        raise ParameterValueError(
+            "omega_initial_rad_s", "give exactly one of omega_initial_rad_s and state0"
+        )
+    if state0 is None:
+        assert omega_initial_rad_s is not None
+        y0 = initial_state_on_precession(lam, omega0, damper, omega_initial_rad_s, gamma0_rad)
+    else:
+        y0 = np.asarray(state0, dtype=np.float64).ravel()
+        if y0.shape != (N_STATE,) or not np.all(np.isfinite(y0)):
+            raise ParameterValueError("state0", "must be 8 finite numbers γ, δ, β, ω₁..ω₃, q, q̇")
+        if abs(math.cos(y0[2])) < 1e-6:
+            raise ParameterValueError("state0", "β = ±90° is singular for the angles of (1.1)")
+    p = pack_parameters(lam, omega0, damper, asym)
+    y_full = np.concatenate([y0, [0.0, 0.0]])
+    t_samples = np.linspace(0.0, duration, int(n_samples))
+    period = 2.0 * math.pi / omega0
+    n_rev = math.floor(duration / period * (1 + 1e-12))
+    boundaries = period * np.arange(n_rev + 1)
+    if duration >= period:
+        start = np.clip(t_samples - 0.5 * period, 0.0, duration - period)
+        window = np.concatenate([start, start + period])
+    else:
+        window = np.empty(0)
+    t_all = np.unique(np.concatenate([t_samples, boundaries, window]))
+    t_all = t_all[t_all <= duration]
+    work = dop853_workspace(
+        y_full, 0.0, duration, t_all, rtol=rt, atol=default_atol(y0, omega0, damper, rt)
+    )
+    _drive(work, p)
+    res = dop853_result(work)
+    y_all = res.y
+
+    def at(times: NDArray[np.floating[Any]]) -> NDArray[np.float64]:
+        idx = np.searchsorted(t_all, times)
+        out: NDArray[np.float64] = y_all[:, idx]
+        return out
+
+    ys = at(t_samples)
+    if window.size:
+        i_lo = at(start)[9]
+        i_hi = at(start + period)[9]
+        trend = (i_hi - i_lo) / period
+    else:
+        trend = np.full(t_samples.shape, np.nan)
+    i_b = at(boundaries)[9]
+    rev_mean = np.diff(i_b) / period
+    rev_mid: NDArray[np.float64] = np.asarray(boundaries[:-1] + 0.5 * period, dtype=np.float64)
+    h = jacobi_integral(ys, p)
+    e_d = ys[8]
+    scale = max(abs(float(h[0])), omega0**2)
+    drift = float(np.nanmax(np.abs(h + e_d - h[0]))) / scale if res.success else math.nan
+    return SimulationResult(
+        t_s=t_samples,
+        gamma_rad=ys[0],
+        delta_rad=ys[1],
+        beta_rad=ys[2],
+        omega1_rad_s=ys[3],
+        omega2_rad_s=ys[4],
+        omega3_rad_s=ys[5],
+        q_rad=ys[6],
+        qdot_rad_s=ys[7],
+        orientation_error_rad=orientation_error_rad(ys[1], ys[2]),
+        omega1_trend_rad_s=trend,
+        revolution_mid_s=rev_mid,
+        revolution_mean_omega1_rad_s=rev_mean,
+        jacobi=h,
+        dissipated=e_d,
+        invariant_drift=drift,
+        lam=lam,
+        omega0_rad_s=omega0,
+        epsilon_b_over_c=asym,
+        damper=damper,
+        rtol=rt,
+        success=res.success,
+        message=res.message,
+        nfev=res.nfev,
+        nsteps=res.nsteps,
+        nrejected=res.nrejected,
+    )
