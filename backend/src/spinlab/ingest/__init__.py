@@ -76,10 +76,12 @@ JSON
                     "t_days": [0, 1, 3, 4, 6],
                     "omega1_deg_s": [0.420, 0.350, 0.242, 0.226, 0.148]}]}
 
-- `name` (optional string): the log's name; an upload's explicit name overrides it.
+- `name` (optional string of at most 200 characters): the log's name; an upload's explicit
+  name overrides it. Without either, the log is named after the file.
 - `intervals` (non-empty list), each with `t_days` (days since `t0`, strictly increasing) and
   `omega1_deg_s` (as many values), both lists of finite numbers; `label` (optional string,
-  default the position `1`, `2`, ..., distinct across intervals) and `t0` (optional, an ISO
+  default (also for null) the position `1`, `2`, ..., at most 100 characters, distinct across
+  intervals) and `t0` (optional, an ISO
   8601 or `dd.mm.yyyy` date or date-time, or null).
 - No other keys are accepted, and no key may appear twice.
 - An interval's times are counted from its first sample: when `t_days[0]` is not 0 the
@@ -112,6 +114,7 @@ from spinlab.ingest.log_model import (
     DEFAULT_MAX_POINTS,
     DEFAULT_SPINUP_THRESHOLD_RAD_S,
     MAX_LABEL_LENGTH,
+    MAX_NAME_LENGTH,
     MEASUREMENT_ACCURACY_DEG_S,
     LogFormat,
     ParsedInterval,
@@ -126,6 +129,7 @@ __all__ = [
     "DEFAULT_MAX_POINTS",
     "DEFAULT_SPINUP_THRESHOLD_RAD_S",
     "MAX_LABEL_LENGTH",
+    "MAX_NAME_LENGTH",
     "MEASUREMENT_ACCURACY_DEG_S",
     "LogFormat",
     "ParsedInterval",

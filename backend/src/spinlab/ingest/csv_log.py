@@ -38,6 +38,7 @@ from spinlab.ingest.segmentation import (
     free_motion_starts,
     interval_bounds,
     label_run_starts,
+    times_since_interval_start,
 )
 
 _SEPARATOR_NAMES = {"\t": "tab", ";": "';'", ",": "','"}
@@ -106,11 +107,7 @@ def parse_csv(
     while body and not body[-1].strip():
         body.pop()
     if not body:
-        raise parse_error(
-            "the file has a header but no data rows",
-            expected="at least one data row after the header",
-            line=header_line + 1,
-        )
+        raise _no_rows(header_line)
     if len(body) > max_points:
         raise LimitExceeded(
             f"the log has {len(body)} data rows, more than the limit of {max_points} points",
@@ -120,6 +117,8 @@ def parse_csv(
         )
     quoted = '"' in text and '"' in "\n".join(body)
     cells, line_numbers = _cells(body, header_line + 1, separator, quoted, header.width)
+    if line_numbers.shape[0] == 0:  # defensive: the last line is never blank here
+        raise _no_rows(header_line)
     return _build_log(
         name,
         header,
@@ -129,6 +128,14 @@ def parse_csv(
         spinup_threshold_rad_s=spinup_threshold_rad_s,
         max_gap_s=max_gap_s,
         max_intervals=max_intervals,
+    )
+
+
+def _no_rows(header_line: int) -> ParseError:
+    return parse_error(
+        "the file has a header but no data rows",
+        expected="at least one data row after the header",
+        line=header_line + 1,
     )
 
 
@@ -258,27 +265,33 @@ def _quoted_cells(
     try:
         for row in reader:
             if reader.line_num != consumed + 1:
-                raise parse_error(
-                    f"line {first_line + consumed}: a quoted field is not closed on its line",
-                    expected="every quoted field closed on the line where it opens",
-                    line=first_line + consumed,
-                )
+                raise _unclosed_quote(first_line + consumed)
             position = consumed
             consumed = reader.line_num
-            if not any(cell.strip() for cell in row):
+            if not body[position].strip():
                 continue
             if len(row) != width:
                 raise _ragged(first_line + position, len(row), width, separator)
             flat.extend(row)
             positions.append(position)
     except csv.Error as exc:
-        line = first_line + max(reader.line_num - 1, consumed)
+        line = first_line + consumed  # the line where the failing row began
+        if reader.line_num > consumed + 1:
+            raise _unclosed_quote(line) from exc
         raise parse_error(
             f"line {line}: malformed quoting ({exc})",
             expected='fields either unquoted or wholly enclosed in double quotes ("...")',
             line=line,
         ) from exc
     return flat, positions
+
+
+def _unclosed_quote(line: int) -> ParseError:
+    return parse_error(
+        f"line {line}: a quoted field is not closed on its line",
+        expected="every quoted field closed on the line where it opens",
+        line=line,
+    )
 
 
 def _ragged(line: int, found: int, width: int, separator: str) -> ParseError:
@@ -325,11 +338,27 @@ def _build_log(
             maximum=max_intervals,
             actual=int(starts.shape[0]),
         )
-    unordered = first_unordered_sample(t, starts)
+    relative = times_since_interval_start(t, starts)
+    overflow = np.flatnonzero(~np.isfinite(relative))
+    if overflow.shape[0]:
+        line = int(line_numbers[overflow[0]])
+        raise parse_error(
+            f"line {line}: the interval spans more time than a double can hold",
+            expected="times of a physically meaningful range",
+            line=line,
+            column=header.names[header.time],
+        )
+    # Checked on the times handed on, so that a step lost to rounding counts as a repeat.
+    unordered = first_unordered_sample(relative, starts)
     if unordered is not None:
         index, step = unordered
         line = int(line_numbers[index])
-        problem = "repeats the time of" if step == 0.0 else "is earlier than"
+        if step < 0.0:
+            problem = "is earlier than"
+        elif t[index] == t[index - 1]:
+            problem = "repeats the time of"
+        else:
+            problem = "cannot be told apart (in double precision) from the time of"
         raise parse_error(
             f"line {line}, column {quote(header.names[header.time])}: the time {problem} the "
             f"previous row (line {int(line_numbers[index - 1])}) of the same interval",
@@ -340,7 +369,7 @@ def _build_log(
     return ParsedLog(
         name=name,
         format="csv",
-        intervals=_intervals(header, time_cells, t, omega, labels, starts, line_numbers),
+        intervals=_intervals(header, time_cells, t, relative, omega, labels, starts, line_numbers),
     )
 
 
@@ -395,6 +424,7 @@ def _intervals(
     header: _Header,
     time_cells: Sequence[str],
     t: NDArray[np.float64],
+    relative: NDArray[np.float64],
     omega: NDArray[np.float64],
     labels: list[str] | None,
     starts: NDArray[np.intp],
@@ -405,25 +435,14 @@ def _intervals(
     origin = float(t[0]) if dated else 0.0
     intervals = []
     for number, (begin, end) in enumerate(interval_bounds(starts, t.shape[0]), start=1):
-        first = float(t[begin])
-        with np.errstate(over="ignore"):
-            t_s = t[begin:end] - first
-        if not np.isfinite(t_s[-1]):
-            line = int(line_numbers[end - 1])
-            raise parse_error(
-                f"line {line}: the interval spans more time than a double can hold",
-                expected="times of a physically meaningful range",
-                line=line,
-                column=header.names[header.time],
-            )
         intervals.append(
             ParsedInterval(
                 label=labels[begin] if labels is not None else str(number),
                 t0=parse_calendar_time(time_cells[begin]) if dated else None,
-                t_s=t_s,
+                t_s=relative[begin:end].copy(),
                 omega_rad_s=omega[begin:end].copy(),
                 source_lines=line_numbers[begin:end].tolist(),
-                start_offset_s=first - origin,
+                start_offset_s=float(t[begin]) - origin,
             )
         )
     return intervals

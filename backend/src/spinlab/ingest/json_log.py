@@ -19,6 +19,7 @@ from spinlab.ingest.calendar_dates import EXPECTED_DATE, parse_calendar_time
 from spinlab.ingest.diagnostics import parse_error, quote
 from spinlab.ingest.log_model import (
     MAX_LABEL_LENGTH,
+    MAX_NAME_LENGTH,
     RAD_PER_DEG,
     SECONDS_PER_DAY,
     ParsedInterval,
@@ -92,6 +93,12 @@ def parse_json(
     log_name = document.get("name")
     if log_name is not None and not isinstance(log_name, str):
         raise _wrong_type("name", "a string", log_name)
+    if log_name is not None and len(log_name.strip()) > MAX_NAME_LENGTH:
+        raise parse_error(
+            f"the name is {len(log_name.strip())} characters long",
+            expected=f"a name of at most {MAX_NAME_LENGTH} characters",
+            field="name",
+        )
     raw_intervals = document.get("intervals")
     if raw_intervals is None:
         raise parse_error(
@@ -191,7 +198,9 @@ def _interval_columns(raw: Any, path: str) -> tuple[list[Any], list[Any]]:
 def _interval(
     raw: dict[str, Any], t_days: list[Any], omega: list[Any], path: str, *, default_label: str
 ) -> ParsedInterval:
-    label = raw.get("label", default_label)
+    label = raw.get("label")
+    if label is None:
+        label = default_label
     if not isinstance(label, str):
         raise _wrong_type(f"{path}.label", "a string", label)
     label = label.strip()
@@ -216,22 +225,28 @@ def _interval(
     times_s = _numbers(t_days, f"{path}.t_days", SECONDS_PER_DAY)
     rates = _numbers(omega, f"{path}.omega1_deg_s", RAD_PER_DEG)
     with np.errstate(over="ignore", invalid="ignore"):
-        step = np.diff(times_s)
         t_s = times_s - times_s[0]
-    unordered = np.flatnonzero(step <= 0.0)
-    if unordered.shape[0]:
-        i = int(unordered[0]) + 1
-        problem = "repeats" if step[i - 1] == 0.0 else "is earlier than"
-        raise parse_error(
-            f"{path}.t_days[{i}] {problem} the previous time",
-            expected="strictly increasing times inside an interval",
-            field=f"{path}.t_days[{i}]",
-        )
-    if not np.isfinite(t_s[-1]):
+        step = np.diff(t_s)
+    if not np.isfinite(t_s).all():
         raise parse_error(
             f"{path}.t_days spans more time than a double can hold",
             expected="times of a physically meaningful range",
             field=f"{path}.t_days",
+        )
+    # Checked on the times handed on, so that a step lost to rounding counts as a repeat.
+    unordered = np.flatnonzero(step <= 0.0)
+    if unordered.shape[0]:
+        i = int(unordered[0]) + 1
+        if step[i - 1] < 0.0:
+            problem = "is earlier than"
+        elif times_s[i] == times_s[i - 1]:
+            problem = "repeats"
+        else:
+            problem = "cannot be told apart (in double precision) from"
+        raise parse_error(
+            f"{path}.t_days[{i}] {problem} the previous time",
+            expected="strictly increasing times inside an interval",
+            field=f"{path}.t_days[{i}]",
         )
     start_offset_s = float(times_s[0])
     if t0 is not None and start_offset_s != 0.0:

@@ -52,6 +52,9 @@ INTERVAL_COLUMN = "interval"
 MAX_LABEL_LENGTH = 100
 """Longest accepted interval label, in characters."""
 
+MAX_NAME_LENGTH = 200
+"""Longest accepted log name, in characters (a longer file name is shortened instead)."""
+
 
 def _read_only(values: NDArray[np.float64]) -> NDArray[np.float64]:
     # A view, so that the caller's own array stays writable.

@@ -14,6 +14,7 @@ from spinlab.ingest.log_model import (
     DEFAULT_MAX_INTERVALS,
     DEFAULT_MAX_POINTS,
     DEFAULT_SPINUP_THRESHOLD_RAD_S,
+    MAX_NAME_LENGTH,
     LogFormat,
     ParsedLog,
 )
@@ -45,7 +46,8 @@ def parse_log(
         The uploaded file's name: ``.json`` selects JSON, ``.csv``/``.tsv``/``.tab``/``.txt``
         select CSV, anything else lets the content decide. Its stem is the default name.
     name : str, optional
-        Name of the log; overrides the JSON ``name`` and the file name.
+        Name of the log (at most 200 characters); overrides the JSON ``name`` and the file
+        name. Blank counts as not given.
     spinup_threshold_rad_s : float
         Rise of |ω₁| between consecutive samples (rad/s) that starts a new interval in a CSV
         log without an ``interval`` column; ``inf`` disables the rule.
@@ -77,7 +79,12 @@ def parse_log(
             "the file is empty", expected="a CSV log with a header row, or a JSON log", line=1
         )
     explicit_name = name.strip() if name is not None and name.strip() else None
-    fallback_name = _stem(filename) or DEFAULT_LOG_NAME
+    if explicit_name is not None and len(explicit_name) > MAX_NAME_LENGTH:
+        raise ParameterError(
+            f"name must be at most {MAX_NAME_LENGTH} characters, got {len(explicit_name)}",
+            field="name",
+        )
+    fallback_name = (_stem(filename) or DEFAULT_LOG_NAME)[:MAX_NAME_LENGTH].strip()
     if _format(text, filename) == "json":
         return parse_json(
             text,

@@ -90,6 +90,29 @@ def label_run_starts(labels: Sequence[str]) -> tuple[NDArray[np.intp], int | Non
     return starts, None
 
 
+def times_since_interval_start(
+    t_s: NDArray[np.float64], starts: NDArray[np.intp]
+) -> NDArray[np.float64]:
+    """Each sample's time minus the time of its interval's first sample.
+
+    Parameters
+    ----------
+    t_s : ndarray, shape (n,)
+        Log time of each sample (any unit).
+    starts : ndarray of intp, shape (k,)
+        First sample of each interval, increasing, starting with 0.
+
+    Returns
+    -------
+    ndarray, shape (n,)
+        Zero at every interval start. Entries overflow to ±inf when an interval spans more
+        than a double can hold; the caller checks.
+    """
+    lengths = np.diff(np.append(starts, t_s.shape[0]))
+    with np.errstate(over="ignore", invalid="ignore"):
+        return t_s - np.repeat(t_s[starts], lengths)
+
+
 def first_unordered_sample(
     t_s: NDArray[np.float64], starts: NDArray[np.intp]
 ) -> tuple[int, float] | None:
@@ -98,7 +121,8 @@ def first_unordered_sample(
     Parameters
     ----------
     t_s : ndarray, shape (n,)
-        Log time of each sample (any unit).
+        Time of each sample (any unit), best relative to its interval's start: a step that
+        only vanishes in that form, by rounding, is caught too.
     starts : ndarray of intp, shape (k,)
         First sample of each interval, increasing, starting with 0.
 
