@@ -30,20 +30,35 @@ def test_fast_map_matches_per_cell_solve_ivp_on_a_small_grid() -> None:
     assert dmap.success
     for i, da in enumerate(dmap.delta_a):
         for j, dc in enumerate(dmap.delta_c):
-            ref = simulate_coaxial(paper_example(da, dc), n_samples=2, rtol=1e-10, atol=1e-12)
-            assert dmap.metrics_full["max_theta"][i, j] == pytest.approx(ref.max_theta, abs=1e-7)
-            assert dmap.metrics_full["final_theta"][i, j] == pytest.approx(ref.final_theta, abs=1e-7)
-            assert dmap.metrics_full["mean_theta2"][i, j] == pytest.approx(ref.mean_theta2, abs=1e-9)
+            ref = simulate_coaxial(
+                paper_example(da, dc), n_samples=2, rtol=1e-10, atol=1e-12
+            )
+            assert dmap.metrics_full["max_theta"][i, j] == pytest.approx(
+                ref.max_theta, abs=1e-7
+            )
+            assert dmap.metrics_full["final_theta"][i, j] == pytest.approx(
+                ref.final_theta, abs=1e-7
+            )
+            assert dmap.metrics_full["mean_theta2"][i, j] == pytest.approx(
+                ref.mean_theta2, abs=1e-9
+            )
             tb = phase_coefficients(paper_example(da, dc)).tau_bar
             avg = averaged_mean_theta2(base.g0, tb, 0.0, 0.1, 0.1)
-            assert dmap.metrics_averaged["mean_theta2"][i, j] == pytest.approx(float(avg), rel=1e-13)
+            assert dmap.metrics_averaged["mean_theta2"][i, j] == pytest.approx(
+                float(avg), rel=1e-13
+            )
     np.testing.assert_array_equal(dmap.metric_full, dmap.metrics_full["max_theta"])
 
 
 def test_map_classifies_cells_and_candidates_by_the_line_4_10() -> None:
     base = paper_example()
     dmap = compute_design_map(
-        base, PAPER_DELTA_A_RANGE, PAPER_DELTA_C_RANGE, 5, 7, candidates=illustrative_candidates()
+        base,
+        PAPER_DELTA_A_RANGE,
+        PAPER_DELTA_C_RANGE,
+        5,
+        7,
+        candidates=illustrative_candidates(),
     )
     k = 5.0 / 0.9
     assert dmap.k == pytest.approx(k)
@@ -64,7 +79,9 @@ def test_ranking_numbers_points_from_farthest_above_to_farthest_below() -> None:
     assert [c.region for c in ranked] == ["D"] * 4 + ["N"] * 3
     dist = [c.signed_distance for c in ranked]
     assert dist == sorted(dist, reverse=True)
-    assert ranked[0].signed_distance == pytest.approx((0.9 - 0.02 * 5 / 0.9) / math.hypot(1, 5 / 0.9))
+    assert ranked[0].signed_distance == pytest.approx(
+        (0.9 - 0.02 * 5 / 0.9) / math.hypot(1, 5 / 0.9)
+    )
     # Input order does not matter, only the criterion (4.9).
     again = rank_candidates(list(reversed(illustrative_candidates())), 5.0, 0.9)
     assert [c.label for c in again] == [c.label for c in ranked]
@@ -81,7 +98,9 @@ def test_small_mu_points_in_d_beat_constant_inertia_and_points_in_n_lose() -> No
     ]
     dmap = compute_design_map(base, (0.0, 0.25), (0.0, 0.04), 2, 2, candidates=cands)
     ref = dmap.constant_inertia_full
-    assert ref == pytest.approx(simulate_coaxial(base, n_samples=2).mean_theta2, rel=1e-9)
+    assert ref == pytest.approx(
+        simulate_coaxial(base, n_samples=2).mean_theta2, rel=1e-9
+    )
     by_label = {c.label: c for c in dmap.candidates}
     for label in ("d1", "d2"):
         assert by_label[label].region == "D"
@@ -123,7 +142,10 @@ def test_candidate_curves_hold_the_full_and_approximate_theta() -> None:
         ({"n_a": 2048, "n_c": 1024}, "n_a"),
         ({"metric": "mean_theta"}, "metric"),
         ({"candidates": [Candidate("a", 2.6, 0.0)]}, "candidates"),
-        ({"candidates": [Candidate("a", 0.1, 0.0), Candidate("a", 0.2, 0.0)]}, "candidates"),
+        (
+            {"candidates": [Candidate("a", 0.1, 0.0), Candidate("a", 0.2, 0.0)]},
+            "candidates",
+        ),
         ({"candidates": [Candidate("", 0.1, 0.0)]}, "candidates"),
     ],
 )

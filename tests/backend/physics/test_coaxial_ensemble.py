@@ -25,14 +25,19 @@ def test_ensemble_matches_solve_ivp_cell_by_cell(changes: dict[str, float]) -> N
     assert ens.states is not None
     for i in range(da.size):
         ref = simulate_coaxial(
-            replace(base, delta_a=da[i], delta_c=dc[i]), n_samples=251, rtol=1e-12, atol=1e-14
+            replace(base, delta_a=da[i], delta_c=dc[i]),
+            n_samples=251,
+            rtol=1e-12,
+            atol=1e-14,
         )
         np.testing.assert_allclose(ens.theta[i], ref.theta, atol=5e-9)
         np.testing.assert_allclose(ens.states[i, :, 4], ref.gamma, atol=5e-9)
         np.testing.assert_allclose(ens.states[i, :, 0], ref.p2, atol=5e-9)
         np.testing.assert_allclose(ens.states[i, :, 3], ref.sigma, rtol=1e-9)
         assert ens.mean_theta2[i] == pytest.approx(ref.mean_theta2, abs=1e-10)
-        assert ens.mean_theta2_small_angle[i] == pytest.approx(ref.mean_theta2_small_angle, abs=1e-10)
+        assert ens.mean_theta2_small_angle[i] == pytest.approx(
+            ref.mean_theta2_small_angle, abs=1e-10
+        )
         assert ens.final_theta[i] == pytest.approx(ref.final_theta, abs=5e-9)
         assert ens.max_theta[i] == pytest.approx(ref.max_theta, abs=5e-9)
         # Equal peaks recur every nutation period, so only the peak value is compared.
@@ -52,8 +57,12 @@ def test_metrics_only_run_equals_sampled_run() -> None:
 
 def test_tighter_tolerance_converges() -> None:
     base = paper_example()
-    loose = integrate_ensemble(base, [0.5], [0.05], n_samples=101, rtol=1e-8, atol=1e-10)
-    tight = integrate_ensemble(base, [0.5], [0.05], n_samples=101, rtol=1e-12, atol=1e-14)
+    loose = integrate_ensemble(
+        base, [0.5], [0.05], n_samples=101, rtol=1e-8, atol=1e-10
+    )
+    tight = integrate_ensemble(
+        base, [0.5], [0.05], n_samples=101, rtol=1e-12, atol=1e-14
+    )
     default = integrate_ensemble(base, [0.5], [0.05], n_samples=101)
     e_loose = np.max(np.abs(loose.theta - tight.theta))
     e_default = np.max(np.abs(default.theta - tight.theta))
@@ -64,9 +73,16 @@ def test_tighter_tolerance_converges() -> None:
 
 @pytest.mark.parametrize(
     ("da", "dc", "field"),
-    [([2.5], [0.0], "delta_a"), ([0.0], [0.9], "delta_c"), ([np.nan], [0.0], "delta_a"), ([0.1, 0.2], [0.0], "delta_c")],
+    [
+        ([2.5], [0.0], "delta_a"),
+        ([0.0], [0.9], "delta_c"),
+        ([np.nan], [0.0], "delta_a"),
+        ([0.1, 0.2], [0.0], "delta_c"),
+    ],
 )
-def test_bad_design_points_name_the_field(da: list[float], dc: list[float], field: str) -> None:
+def test_bad_design_points_name_the_field(
+    da: list[float], dc: list[float], field: str
+) -> None:
     with pytest.raises(ParameterValueError) as info:
         integrate_ensemble(paper_example(), da, dc)
     assert info.value.field == field

@@ -55,10 +55,15 @@ def test_transverse_rate_is_conserved_under_2_12_with_a_centre_of_mass_shift() -
     shift = linear_centre_of_mass_shift(60.0, 40.0, 0.15, p.burn_time_s)
     sim = simulate_coaxial(p, n_samples=401, m_rho_c2=shift)
     np.testing.assert_allclose(np.hypot(sim.p2, sim.q2), 1.1, rtol=1e-8)
+
     # The phase of (p₂, q₂) turns at Λ(t) = C₁(t)σ₀/(A₃(t) − mρ_C²(t)) (r₀ = 0): the reduced
     # inertia of (2.12) speeds the nutation up.
     def rate(t: float) -> float:
-        return -(p.c1 - p.c_rate * t) * p.sigma0_rad_s / (p.a_total - p.a_rate * t - shift(t))
+        return (
+            -(p.c1 - p.c_rate * t)
+            * p.sigma0_rad_s
+            / (p.a_total - p.a_rate * t - shift(t))
+        )
 
     phase_end = quad(rate, 0.0, p.burn_time_s, epsabs=1e-12, epsrel=1e-12)[0]
     expected = (p.omega * p.g0) * np.array([math.sin(phase_end), math.cos(phase_end)])
@@ -83,7 +88,9 @@ def test_constant_internal_torque_gives_closed_form_r2_and_sigma() -> None:
     np.testing.assert_allclose(sim.r2, 0.3 - 0.05 * t / p.c2, rtol=1e-10, atol=1e-12)
     sigma = 20.0 + 0.05 * t / p.c2 - 0.05 / c * np.log1p(-c * t / p.c1)
     np.testing.assert_allclose(sim.sigma, sigma, rtol=1e-10)
-    np.testing.assert_allclose(np.gradient(sim.delta, t)[1:-1], sim.sigma[1:-1], rtol=1e-4)
+    np.testing.assert_allclose(
+        np.gradient(sim.delta, t)[1:-1], sim.sigma[1:-1], rtol=1e-4
+    )
 
 
 def test_exact_theta_matches_a_directly_integrated_body_axis() -> None:
@@ -104,7 +111,13 @@ def test_exact_theta_matches_a_directly_integrated_body_axis() -> None:
     z0 = np.concatenate([[p.p2_0, p.q2_0, p.r0_rad_s, p.sigma0_rad_s], R0.ravel()])
     sim = simulate_coaxial(p, n_samples=301)
     direct = solve_ivp(
-        rhs, (0.0, p.burn_time_s), z0, method="DOP853", t_eval=sim.t_s, rtol=1e-11, atol=1e-13
+        rhs,
+        (0.0, p.burn_time_s),
+        z0,
+        method="DOP853",
+        t_eval=sim.t_s,
+        rtol=1e-11,
+        atol=1e-13,
     )
     R = direct.y[4:].T.reshape(-1, 3, 3)
     theta_direct = np.arctan2(np.hypot(R[:, 0, 2], R[:, 1, 2]), R[:, 2, 2])
@@ -126,15 +139,21 @@ def test_small_angle_form_3_8_is_close_to_exact_theta_for_small_angles() -> None
 
 
 @pytest.mark.parametrize("delta_c", [0.05, 0.12, 0.17])
-def test_points_on_the_line_4_10_give_exactly_the_constant_inertia_motion(delta_c: float) -> None:
+def test_points_on_the_line_4_10_give_exactly_the_constant_inertia_motion(
+    delta_c: float,
+) -> None:
     # With r₀ = 0 only C₁(t)/A₃(t) enters (2.15); on Δ_A = kΔ_C, k = A/C₁, the ratio is constant.
     base = paper_example()
     k = boundary_slope(base.a_total, base.c1)
     const = simulate_coaxial(base, n_samples=501)
     on_line = simulate_coaxial(paper_example(k * delta_c, delta_c), n_samples=501)
-    off_line = simulate_coaxial(paper_example(k * delta_c, 0.5 * delta_c), n_samples=501)
+    off_line = simulate_coaxial(
+        paper_example(k * delta_c, 0.5 * delta_c), n_samples=501
+    )
     for name in ("p2", "q2", "gamma", "psi", "phi", "theta"):
-        np.testing.assert_allclose(getattr(on_line, name), getattr(const, name), atol=2e-8)
+        np.testing.assert_allclose(
+            getattr(on_line, name), getattr(const, name), atol=2e-8
+        )
     assert on_line.mean_theta2 == pytest.approx(const.mean_theta2, rel=1e-8)
     assert np.max(np.abs(off_line.theta - const.theta)) > 1e-2
 

@@ -1,4 +1,4 @@
-"""Closed-form results of §3–4 of the coaxial paper: phases (3.4)–(3.6), angles (3.10), (4.4)–(4.10).
+"""Closed forms of §3–4 of the coaxial paper: phases (3.4)–(3.6), angles (3.10), (4.4)–(4.10).
 
 All formulas hold for M_δ = 0 and no centre-of-mass term; (3.9)–(4.5) further assume r₀ = 0
 and small angles, (3.7). Where the OCR'd text is wrong the corrected form is used:
@@ -320,8 +320,7 @@ def design_criterion(
 ) -> NDArray[np.float64]:
     """Criterion Δ_A/A − Δ_C/C₁ of (4.9); larger is better, positive means region D (4.8)."""
     return np.asarray(
-        np.asarray(delta_a, dtype=np.float64) / a_total
-        - np.asarray(delta_c, dtype=np.float64) / c1
+        np.asarray(delta_a, dtype=np.float64) / a_total - np.asarray(delta_c, dtype=np.float64) / c1
     )
 
 

@@ -19,13 +19,13 @@ import numpy as np
 from numpy.typing import NDArray
 
 from spinlab.physics.coaxial_analytic import (
+    averaged_angles,
     averaged_final_theta,
     averaged_max_theta,
     averaged_mean_theta2,
     boundary_slope,
     design_criterion,
     fresnel_angles,
-    averaged_angles,
 )
 from spinlab.physics.coaxial_ensemble import integrate_ensemble
 from spinlab.physics.coaxial_equations import check_n_samples, nutation_angle
@@ -208,9 +208,14 @@ def _check_candidates(base: CoaxialParameters, candidates: Sequence[Candidate]) 
     seen: set[str] = set()
     for c in candidates:
         if not c.label or c.label in seen:
-            raise ParameterValueError("candidates", f"labels must be unique and non-empty: {c.label!r}")
+            raise ParameterValueError(
+                "candidates", f"labels must be unique and non-empty: {c.label!r}"
+            )
         seen.add(c.label)
-        for name, value, initial in (("delta_a", c.delta_a, base.a1), ("delta_c", c.delta_c, base.c1)):
+        for name, value, initial in (
+            ("delta_a", c.delta_a, base.a1),
+            ("delta_c", c.delta_c, base.c1),
+        ):
             if not math.isfinite(value) or initial - value <= 0.0:
                 raise ParameterValueError(
                     "candidates",
@@ -219,7 +224,9 @@ def _check_candidates(base: CoaxialParameters, candidates: Sequence[Candidate]) 
                 )
 
 
-def _tau_bar(base: CoaxialParameters, delta_a: NDArray[np.float64], delta_c: NDArray[np.float64]) -> NDArray[np.float64]:
+def _tau_bar(
+    base: CoaxialParameters, delta_a: NDArray[np.float64], delta_c: NDArray[np.float64]
+) -> NDArray[np.float64]:
     """τ̄ = κT/(2ω) of every design point, with κ of (3.5) (vectorised phase_coefficients)."""
     t_end = base.burn_time_s
     a = delta_a / t_end

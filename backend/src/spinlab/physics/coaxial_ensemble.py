@@ -59,7 +59,9 @@ _ERR_EXP = -1.0 / 8.0  # −1/(error estimator order + 1)
 
 
 @nb.njit(cache=True)
-def _rhs(t: float, y: NDArray[np.float64], par: NDArray[np.float64], out: NDArray[np.float64]) -> None:
+def _rhs(
+    t: float, y: NDArray[np.float64], par: NDArray[np.float64], out: NDArray[np.float64]
+) -> None:
     """(2.15) with (2.13), (2.14) and the two θ² quadratures; par = (A₁, A₂, C₁, C₂, a, c, M_δ)."""
     p = y[0]
     q = y[1]
@@ -108,11 +110,14 @@ def _cos_theta_rate(y: NDArray[np.float64]) -> float:
     phi = y[6]
     gamma_dot = p * math.sin(phi) + q * math.cos(phi)
     u = p * math.cos(phi) - q * math.sin(phi)
-    return -math.sin(y[4]) * math.cos(y[5]) * gamma_dot - math.sin(y[5]) * u
+    rate: float = -math.sin(y[4]) * math.cos(y[5]) * gamma_dot - math.sin(y[5]) * u
+    return rate
 
 
 @nb.njit(cache=True)
-def _dense_eval(x: float, y_old: NDArray[np.float64], F: NDArray[np.float64], out: NDArray[np.float64]) -> None:
+def _dense_eval(
+    x: float, y_old: NDArray[np.float64], F: NDArray[np.float64], out: NDArray[np.float64]
+) -> None:
     """Evaluate SciPy's DOP853 dense output at the fraction x of the step."""
     n = y_old.shape[0]
     k_last = F.shape[0] - 1
@@ -472,7 +477,7 @@ def integrate_ensemble(
     da, dc = _design_points(base, delta_a, delta_c)
     if n_samples != 0:
         check_n_samples(n_samples)
-    if not (0.0 < rtol < 1.0 and 0.0 < atol):
+    if not (0.0 < rtol < 1.0 and atol > 0.0):
         raise ParameterValueError("rtol", "need 0 < rtol < 1 and atol > 0")
     n = da.size
     t_end = base.burn_time_s
@@ -494,8 +499,20 @@ def integrate_ensemble(
     status = np.empty(n, dtype=np.int64)
     nfev = np.empty(n, dtype=np.int64)
     _integrate_cells(
-        par, y0, t_end, t_s, rtol, atol, keep_states, theta, states, final, th_max, t_max,
-        status, nfev,
+        par,
+        y0,
+        t_end,
+        t_s,
+        rtol,
+        atol,
+        keep_states,
+        theta,
+        states,
+        final,
+        th_max,
+        t_max,
+        status,
+        nfev,
     )
     failed = np.flatnonzero(status != STATUS_OK)
     if failed.size:
@@ -516,7 +533,9 @@ def integrate_ensemble(
         mean_theta2_small_angle=final[:, 9] / t_end,
         final_theta=np.asarray(
             np.arctan2(
-                np.sqrt(np.sin(final[:, 4]) ** 2 + (np.cos(final[:, 4]) * np.sin(final[:, 5])) ** 2),
+                np.sqrt(
+                    np.sin(final[:, 4]) ** 2 + (np.cos(final[:, 4]) * np.sin(final[:, 5])) ** 2
+                ),
                 np.cos(final[:, 4]) * np.cos(final[:, 5]),
             )
         ),
@@ -533,7 +552,18 @@ def integrate_ensemble(
 def warm_up() -> None:
     """Compile (or load from numba's cache) the kernels on a two-cell ensemble."""
     base = CoaxialParameters(
-        a1=2.5, a2=2.5, c1=0.9, c2=0.3, delta_a=0.0, delta_c=0.0, burn_time_s=0.1,
-        sigma0_rad_s=20.0, r0_rad_s=0.0, gamma0_rad=0.1, psi0_rad=0.1, g0=-0.3, s0_rad=0.0,
+        a1=2.5,
+        a2=2.5,
+        c1=0.9,
+        c2=0.3,
+        delta_a=0.0,
+        delta_c=0.0,
+        burn_time_s=0.1,
+        sigma0_rad_s=20.0,
+        r0_rad_s=0.0,
+        gamma0_rad=0.1,
+        psi0_rad=0.1,
+        g0=-0.3,
+        s0_rad=0.0,
     )
     integrate_ensemble(base, [0.0, 0.1], [0.0, 0.01], n_samples=3, keep_states=True)

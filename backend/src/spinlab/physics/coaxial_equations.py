@@ -197,10 +197,7 @@ def _theta_rate_event(
     gamma_dot = p * math.sin(phi) + q * math.cos(phi)
     u = p * math.cos(phi) - q * math.sin(phi)
     # ψ̇ cos γ = u, so the 1/cos γ of (2.14) cancels here.
-    return -math.sin(gamma) * math.cos(psi) * gamma_dot - math.sin(psi) * u
-
-
-_theta_rate_event.direction = 1.0  # type: ignore[attr-defined]
+    return float(-math.sin(gamma) * math.cos(psi) * gamma_dot - math.sin(psi) * u)
 
 
 @dataclass(frozen=True)
@@ -323,14 +320,21 @@ def simulate_coaxial(
         params.m_delta_n_m,
         m_rho_c2,
     )
+
+    def fun(t: float, y: NDArray[np.float64]) -> NDArray[np.float64]:
+        return coaxial_rhs(t, y, *args)
+
+    def theta_peak(t: float, y: NDArray[np.float64]) -> float:
+        return _theta_rate_event(t, y, *args)
+
+    theta_peak.direction = 1.0  # type: ignore[attr-defined]
     sol = solve_ivp(
-        coaxial_rhs,
+        fun,
         (0.0, t_end),
         initial_state(params),
         method="DOP853",
         t_eval=t_eval,
-        events=_theta_rate_event,
-        args=args,
+        events=theta_peak,
         rtol=rtol,
         atol=atol,
     )
@@ -343,7 +347,7 @@ def simulate_coaxial(
     if success:
         candidates_t.append(t_end)
         candidates_theta.append(float(theta[-1]))
-    if sol.t_events is not None and len(sol.t_events[0]) > 0:
+    if sol.t_events is not None and sol.y_events is not None and len(sol.t_events[0]) > 0:
         ye = sol.y_events[0]
         candidates_t.extend(float(v) for v in sol.t_events[0])
         candidates_theta.extend(float(v) for v in nutation_angle(ye[:, 4], ye[:, 5]))
