@@ -225,7 +225,11 @@ export class ApiClient {
   }
 
   createFit(datasetId: string, options: FitOptions): Promise<Fit> {
-    return this.#json({ method: "POST", path: `/datasets/${segment(datasetId)}/fits`, json: options });
+    return this.#json({
+      method: "POST",
+      path: `/datasets/${segment(datasetId)}/fits`,
+      json: options,
+    });
   }
 
   listFits(datasetId: string, signal?: AbortSignal): Promise<FitList> {
@@ -239,6 +243,11 @@ export class ApiClient {
       signal,
     });
   }
+}
+
+/** Address of the self-contained HTML report of a stored fit (opened by the browser). */
+export function fitReportUrl(datasetId: string, fitId: string): string {
+  return `${API_PREFIX}/datasets/${segment(datasetId)}/fits/${segment(fitId)}/report.html`;
 }
 
 /** The client the dashboard uses: same origin as the page. */

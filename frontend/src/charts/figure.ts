@@ -135,7 +135,10 @@ export function withXRange(
   const axis = isRecord(layout["xaxis"]) ? layout["xaxis"] : {};
   const xaxis: Record<string, unknown> =
     range === "auto"
-      ? { ...Object.fromEntries(Object.entries(axis).filter(([key]) => key !== "range")), autorange: true }
+      ? {
+          ...Object.fromEntries(Object.entries(axis).filter(([key]) => key !== "range")),
+          autorange: true,
+        }
       : { ...axis, autorange: false, range: [range[0], range[1]] };
   return { ...layout, xaxis };
 }

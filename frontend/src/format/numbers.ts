@@ -55,15 +55,20 @@ export function formatPValue(value: Maybe): string {
 const ISO_DATETIME = /^(\d{4}-\d{2}-\d{2})(?:[T ](\d{2}):(\d{2})(?::\d{2}(?:\.\d+)?)?)?/;
 
 /**
- * An ISO 8601 date or datetime as `YYYY-MM-DD`, with `HH:MM` when the time is not midnight.
+ * An ISO 8601 date or datetime as `YYYY-MM-DD`, with `HH:MM` when the time is not midnight
+ * (unless `time` is false).
  * The text is read as written (no time-zone conversion): the API's dates are the log's own.
  */
-export function formatDate(value: string | null | undefined): string {
+export function formatDate(
+  value: string | null | undefined,
+  options: { readonly time?: boolean } = {},
+): string {
   if (!value) return MISSING;
   const match = ISO_DATETIME.exec(value);
   if (match === null) return value;
   const [, date, hours, minutes] = match;
-  if (hours === undefined || minutes === undefined || (hours === "00" && minutes === "00")) {
+  const midnight = hours === "00" && minutes === "00";
+  if (options.time === false || hours === undefined || minutes === undefined || midnight) {
     return date ?? value;
   }
   return `${date} ${hours}:${minutes}`;

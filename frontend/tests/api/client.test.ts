@@ -1,6 +1,12 @@
 import { describe, expect, it } from "vitest";
 
-import { ApiClient, ApiError, networkError, problemFromResponse } from "../../src/api/client";
+import {
+  ApiClient,
+  ApiError,
+  fitReportUrl,
+  networkError,
+  problemFromResponse,
+} from "../../src/api/client";
 import { fit } from "../fixtures";
 
 interface Recorded {
@@ -151,7 +157,12 @@ describe("ApiClient", () => {
 
   it("rejects with the server's problem on a 422", async () => {
     const double = fakeFetch(() =>
-      problemResponse(422, { title: "Unreadable measurement log", status: 422, detail: "x", line: 7 }),
+      problemResponse(422, {
+        title: "Unreadable measurement log",
+        status: 422,
+        detail: "x",
+        line: 7,
+      }),
     );
     const upload = new ApiClient(double.fetch).uploadDataset(new Blob(["x"]), "bad.csv");
     await expect(upload).rejects.toMatchObject({
@@ -186,5 +197,11 @@ describe("ApiClient", () => {
     const set = await new ApiClient(double.fetch, "http://host:8000").getFitFigures("d1", "f1");
     expect(double.calls[0]?.url).toBe("http://host:8000/api/v1/datasets/d1/fits/f1/figures");
     expect(Object.keys(set.figures)).toEqual(["decay"]);
+  });
+});
+
+describe("fitReportUrl", () => {
+  it("points at the stored fit's HTML report with escaped ids", () => {
+    expect(fitReportUrl("d 1", "f/2")).toBe("/api/v1/datasets/d%201/fits/f%2F2/report.html");
   });
 });

@@ -91,7 +91,10 @@ describe("xRangeFromRelayout", () => {
   it.each([
     [{ "xaxis.range[0]": 1.5, "xaxis.range[1]": 7 }, [1.5, 7]],
     [{ "xaxis.range": [0, 2] }, [0, 2]],
-    [{ "xaxis.range[0]": "1986-10-01", "xaxis.range[1]": "1986-10-09" }, ["1986-10-01", "1986-10-09"]],
+    [
+      { "xaxis.range[0]": "1986-10-01", "xaxis.range[1]": "1986-10-09" },
+      ["1986-10-01", "1986-10-09"],
+    ],
     [{ "xaxis.autorange": true }, "auto"],
     [{ "yaxis.range[0]": 0, "yaxis.range[1]": 1 }, null],
     [{ "xaxis.range[0]": Number.NaN, "xaxis.range[1]": 1 }, null],

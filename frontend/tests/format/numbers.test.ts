@@ -60,4 +60,8 @@ describe("formatDate", () => {
   ])("formats %j as %j without time-zone conversion", (value, expected) => {
     expect(formatDate(value)).toBe(expected);
   });
+
+  it("leaves the time out on request", () => {
+    expect(formatDate("1986-10-08T07:12:30", { time: false })).toBe("1986-10-08");
+  });
 });

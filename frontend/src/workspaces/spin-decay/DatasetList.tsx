@@ -42,7 +42,7 @@ export function DatasetList(props: DatasetListProps) {
           No datasets stored yet.
         </p>
       )}
-      <ul class="dataset-list" data-testid="dataset-list">
+      <ul class="dataset-list" data-testid="dataset-list" data-state={state}>
         {datasets.map((dataset) => {
           const selected = dataset.id === selectedId;
           return (
@@ -62,7 +62,7 @@ export function DatasetList(props: DatasetListProps) {
                 <span class="dataset-meta">
                   {plural(dataset.intervals.length, "interval", "intervals")} ·{" "}
                   {plural(dataset.n_points, "point", "points")} · {dataset.format.toUpperCase()} ·{" "}
-                  {formatDate(dataset.created_at)}
+                  <span class="nowrap">{formatDate(dataset.created_at)}</span>
                 </span>
               </button>
               <button

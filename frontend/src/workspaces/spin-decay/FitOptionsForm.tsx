@@ -122,12 +122,7 @@ export function FitOptionsForm(props: FitOptionsFormProps) {
           onInput={(threshold) => onChange({ threshold })}
         />
         <div class="form-actions">
-          <button
-            type="submit"
-            class="button primary"
-            disabled={disabled}
-            data-testid="fit-submit"
-          >
+          <button type="submit" class="button primary" disabled={disabled} data-testid="fit-submit">
             {fitting ? "Fitting…" : "Fit"}
           </button>
           <button type="button" class="button secondary" onClick={onReset}>

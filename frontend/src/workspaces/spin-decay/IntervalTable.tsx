@@ -1,3 +1,5 @@
+import { Fragment } from "preact";
+
 import type { IntervalFit } from "../../api/types";
 import {
   MISSING,
@@ -21,12 +23,20 @@ function outsideCount(interval: IntervalFit): string {
   return outside === 0 ? "none" : `${outside} of ${interval.outside_domain.length}`;
 }
 
-function respin(interval: IntervalFit): string {
-  if (interval.respin_date) return formatDate(interval.respin_date);
-  if (interval.respin_after_days !== null) {
-    return `day ${formatFixed(interval.respin_after_days, 1)}`;
+function Respin({ interval }: { readonly interval: IntervalFit }) {
+  const day = interval.respin_after_days;
+  const dayText = day === null ? null : `day ${formatFixed(day, 1)}`;
+  if (interval.respin_date) {
+    return (
+      <>
+        <span title={formatDate(interval.respin_date)}>
+          {formatDate(interval.respin_date, { time: false })}
+        </span>
+        {dayText && <span class="sub">{dayText}</span>}
+      </>
+    );
   }
-  return MISSING;
+  return <>{dayText ?? MISSING}</>;
 }
 
 function ciMethods(intervals: readonly IntervalFit[]): string {
@@ -37,8 +47,10 @@ function ciMethods(intervals: readonly IntervalFit[]): string {
 export function IntervalTable(props: IntervalTableProps) {
   const { intervals, colours, hiddenGroups, highlighted, onToggle, onHighlight } = props;
   const withPaper = intervals.some((interval) => interval.paper_tau_days != null);
+  const withDates = intervals.some((interval) => interval.t0 !== null);
   const weighted = intervals.some((interval) => interval.chi2_reduced !== null);
   const methods = ciMethods(intervals);
+  const columns = 8 + Number(withDates) + Number(withPaper) + Number(weighted);
 
   return (
     <section class="card table-card" aria-labelledby="intervals-heading">
@@ -48,8 +60,10 @@ export function IntervalTable(props: IntervalTableProps) {
           <thead>
             <tr>
               <th scope="col">Interval</th>
-              <th scope="col">t₀</th>
-              <th scope="col" class="num">N</th>
+              {withDates && <th scope="col">t₀</th>}
+              <th scope="col" class="num">
+                N
+              </th>
               <th scope="col" class="num">
                 Ω₀ <span class="unit">deg/s</span>
               </th>
@@ -72,9 +86,12 @@ export function IntervalTable(props: IntervalTableProps) {
                   χ²/dof
                 </th>
               )}
-              <th scope="col" class="num">Outside domain</th>
-              <th scope="col">Re-spin</th>
-              <th scope="col">Warnings</th>
+              <th scope="col" class="num">
+                Outside domain
+              </th>
+              <th scope="col" title="When the fitted rate falls below the re-spin threshold">
+                Re-spin
+              </th>
             </tr>
           </thead>
           <tbody>
@@ -87,66 +104,79 @@ export function IntervalTable(props: IntervalTableProps) {
                 visible ? "" : "hidden-interval",
                 interval.success ? "" : "failed",
               ].filter(Boolean);
+              const notes = [
+                ...(!interval.success && interval.message ? [interval.message] : []),
+                ...interval.warnings,
+              ];
               return (
-                <tr
-                  key={interval.label}
-                  class={classes.join(" ")}
-                  data-testid="interval-row"
-                  data-label={interval.label}
-                  onMouseEnter={() => onHighlight(interval.label)}
-                  onMouseLeave={() => onHighlight(null)}
-                >
-                  <th scope="row">
-                    <label class="interval-toggle">
-                      <input
-                        type="checkbox"
-                        checked={visible}
-                        aria-label={`Show interval ${interval.label} in the charts`}
-                        data-testid="interval-visible"
-                        onChange={() => onToggle(interval.label)}
-                      />
-                      <span
-                        class="swatch"
-                        style={colour ? { backgroundColor: colour } : undefined}
-                        aria-hidden="true"
-                      />
-                      {interval.label}
-                    </label>
-                  </th>
-                  <td>{formatDate(interval.t0)}</td>
-                  <td class="num">{interval.n_points}</td>
-                  <td class="num">
-                    {formatWithError(interval.omega0_deg_s, interval.omega0_stderr_deg_s, 3)}
-                  </td>
-                  <td class="num tau" data-testid="tau-value">
-                    {formatWithError(interval.tau_days, interval.tau_stderr_days, 2)}
-                  </td>
-                  <td class="num">{formatRange(interval.tau_ci95_days, 2)}</td>
-                  {withPaper && (
-                    <td class="num paper" data-testid="paper-tau-value">
-                      {formatFixed(interval.paper_tau_days, 2)}
+                <Fragment key={interval.label}>
+                  <tr
+                    class={classes.join(" ")}
+                    data-testid="interval-row"
+                    data-label={interval.label}
+                    onMouseEnter={() => onHighlight(interval.label)}
+                    onMouseLeave={() => onHighlight(null)}
+                  >
+                    <th scope="row">
+                      <label class="interval-toggle">
+                        <input
+                          type="checkbox"
+                          checked={visible}
+                          aria-label={`Show interval ${interval.label} in the charts`}
+                          data-testid="interval-visible"
+                          onChange={() => onToggle(interval.label)}
+                        />
+                        <span
+                          class="swatch"
+                          style={colour ? { backgroundColor: colour } : undefined}
+                          aria-hidden="true"
+                        />
+                        {interval.label}
+                      </label>
+                    </th>
+                    {withDates && <td>{formatDate(interval.t0)}</td>}
+                    <td class="num">{interval.n_points}</td>
+                    <td class="num">
+                      {formatWithError(interval.omega0_deg_s, interval.omega0_stderr_deg_s, 3)}
                     </td>
+                    <td class="num tau" data-testid="tau-value">
+                      {formatWithError(interval.tau_days, interval.tau_stderr_days, 2)}
+                    </td>
+                    <td class="num">{formatRange(interval.tau_ci95_days, 2)}</td>
+                    {withPaper && (
+                      <td class="num paper" data-testid="paper-tau-value">
+                        {formatFixed(interval.paper_tau_days, 2)}
+                      </td>
+                    )}
+                    <td class="num">
+                      {formatFixed(interval.sigma_deg_s, 3)}
+                      {interval.paper_sigma_deg_s != null && (
+                        <span class="paper-note">
+                          paper {formatFixed(interval.paper_sigma_deg_s, 3)}
+                        </span>
+                      )}
+                    </td>
+                    {weighted && <td class="num">{formatFixed(interval.chi2_reduced, 2)}</td>}
+                    <td class="num">{outsideCount(interval)}</td>
+                    <td class="respin" data-testid="respin-value">
+                      <Respin interval={interval} />
+                    </td>
+                  </tr>
+                  {notes.length > 0 && (
+                    <tr class={`${classes.join(" ")} notes-row`} data-testid="interval-warnings">
+                      <td colSpan={columns}>
+                        {notes.map((note) => (
+                          <span
+                            key={note}
+                            class={interval.success ? "warning" : "warning error-text"}
+                          >
+                            {note}
+                          </span>
+                        ))}
+                      </td>
+                    </tr>
                   )}
-                  <td class="num">
-                    {formatFixed(interval.sigma_deg_s, 3)}
-                    {interval.paper_sigma_deg_s != null && (
-                      <span class="paper-note"> (paper {formatFixed(interval.paper_sigma_deg_s, 3)})</span>
-                    )}
-                  </td>
-                  {weighted && <td class="num">{formatFixed(interval.chi2_reduced, 2)}</td>}
-                  <td class="num">{outsideCount(interval)}</td>
-                  <td data-testid="respin-value">{respin(interval)}</td>
-                  <td class="warnings">
-                    {!interval.success && interval.message && (
-                      <span class="warning error-text">{interval.message}</span>
-                    )}
-                    {interval.warnings.map((warning) => (
-                      <span key={warning} class="warning">
-                        {warning}
-                      </span>
-                    ))}
-                  </td>
-                </tr>
+                </Fragment>
               );
             })}
           </tbody>

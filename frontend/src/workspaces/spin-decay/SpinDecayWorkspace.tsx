@@ -1,5 +1,6 @@
 import { useMemo } from "preact/hooks";
 
+import { fitReportUrl } from "../../api/client";
 import { ProblemMessage } from "../../components/ProblemMessage";
 import { downloadText } from "../../browser/download";
 import { groupColours } from "../../charts/figure";
@@ -19,13 +20,13 @@ function EmptyState() {
     <section class="card empty-state" data-testid="empty-state">
       <h2>Spin decay</h2>
       <p>
-        Upload a log of ω₁ measurements, or load the Salyut-7 example, to fit
-        Ω(t) = Ω₀·exp(−(t−t₀)/τ) to every free-motion interval.
+        Upload a log of ω₁ measurements, or load the Salyut-7 example, to fit Ω(t) =
+        Ω₀·exp(−(t−t₀)/τ) to every free-motion interval.
       </p>
       <p class="muted">
         CSV with a header row (<code>t_days</code>, <code>t_s</code> or <code>date</code>;{" "}
-        <code>omega1_deg_s</code> or <code>omega1_rad_s</code>; optional <code>interval</code>),
-        or JSON <code>{'{"name", "intervals": [{"label", "t0", "t_days", "omega1_deg_s"}]}'}</code>.
+        <code>omega1_deg_s</code> or <code>omega1_rad_s</code>; optional <code>interval</code>), or
+        JSON <code>{'{"name", "intervals": [{"label", "t0", "t_days", "omega1_deg_s"}]}'}</code>.
       </p>
     </section>
   );
@@ -78,6 +79,15 @@ function Results({ state, shown, datasetName }: ResultsProps) {
               </select>
             </label>
           )}
+          <a
+            class="button secondary"
+            href={fitReportUrl(fit.dataset_id, fit.id)}
+            target="_blank"
+            rel="noopener"
+            data-testid="fit-report"
+          >
+            HTML report
+          </a>
           <button
             type="button"
             class="button secondary"
@@ -188,9 +198,7 @@ export default function SpinDecayWorkspace() {
         />
       </aside>
       <div class="workspace-main" aria-live="polite" aria-busy={busy === "fit" || busy === "load"}>
-        {state.resultsError && (
-          <ProblemMessage error={state.resultsError} testId="fit-error" />
-        )}
+        {state.resultsError && <ProblemMessage error={state.resultsError} testId="fit-error" />}
         {shown && selectedDataset ? (
           <Results state={state} shown={shown} datasetName={selectedDataset.name} />
         ) : state.selectedId !== null && busy !== null ? (

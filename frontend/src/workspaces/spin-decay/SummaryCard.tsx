@@ -12,6 +12,10 @@ interface SummaryCardProps {
   readonly weighted: boolean;
 }
 
+function pText(formatted: string): string {
+  return formatted.startsWith("<") ? `p ${formatted}` : `p = ${formatted}`;
+}
+
 /** The χ² test's reading: is one τ enough for all intervals? */
 function consistency(summary: FitSummary): string | null {
   if (summary.p_value === null) return null;
@@ -53,13 +57,13 @@ export function SummaryCard({ summary, domain, weighted }: SummaryCardProps) {
           <dd>
             {formatSignificant(summary.chi2, 3)} / {summary.dof ?? "—"}
           </dd>
-          <dd class="muted">p = {formatPValue(summary.p_value)}</dd>
+          <dd class="muted">{pText(formatPValue(summary.p_value))}</dd>
         </div>
         <div class="stat">
           <dt>Applicability domain</dt>
           <dd>
-            {formatFixed(domain.omega_min_deg_s, 3)} ≤ |Ω| ≤ {formatFixed(domain.omega_max_deg_s, 3)}{" "}
-            <span class="unit">deg/s</span>
+            {formatFixed(domain.omega_min_deg_s, 3)} ≤ |Ω| ≤{" "}
+            {formatFixed(domain.omega_max_deg_s, 3)} <span class="unit">deg/s</span>
           </dd>
           <dd class="muted">
             {domain.limited_by_min}; {domain.limited_by_max}

@@ -36,7 +36,6 @@ export function UploadPanel({
   const [maxGap, setMaxGap] = useState("");
   const disabled = busy === "upload" || busy === "example";
 
-
   const threshold = optionalPositive(spinupThreshold);
   const gap = optionalPositive(maxGap);
   const invalidSplitting = threshold === null || gap === null;
@@ -102,8 +101,8 @@ export function UploadPanel({
       <details class="advanced" open={invalidSplitting}>
         <summary>Interval splitting</summary>
         <p class="hint">
-          Logs without an <code>interval</code> column are split at spin-ups and at long gaps.
-          Empty fields use the server's defaults.
+          Logs without an <code>interval</code> column are split at spin-ups and at long gaps. Empty
+          fields use the server's defaults.
         </p>
         <div class="field">
           <label for="spinup-threshold">Spin-up rise (deg/s)</label>
@@ -140,7 +139,7 @@ export function UploadPanel({
         onClick={onExample}
         data-testid="example-button"
       >
-        {busy === "example" ? "Loading example…" : "Load the Salyut-7 example (1986)"}
+        {busy === "example" ? "Loading example…" : "Load the Salyut-7 example"}
       </button>
       {failures.map((failure, index) => (
         <ProblemMessage

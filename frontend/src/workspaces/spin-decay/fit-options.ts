@@ -80,7 +80,9 @@ export function parseFitOptions(draft: FitOptionsDraft): ParsedOptions {
   const lambda = take("lambda", positive(draft.lambda, "λ", 1));
   const omega0 = take("omega0", positive(draft.omega0, "ω₀"));
   const threshold =
-    draft.threshold.trim() === "" ? null : take("threshold", positive(draft.threshold, "Threshold"));
+    draft.threshold.trim() === ""
+      ? null
+      : take("threshold", positive(draft.threshold, "Threshold"));
   if (Object.keys(errors).length > 0 || lambda === null || omega0 === null) {
     return { ok: false, errors };
   }

@@ -87,7 +87,19 @@ describe("fitToCsv", () => {
   });
 
   it("ends every line with CRLF and keeps full precision", () => {
-    const text = fitToCsv(fit({ intervals: [intervalFit({ t_days: [1 / 3], omega1_deg_s: [0.1], fitted_deg_s: [0.1], residuals_deg_s: [0], outside_domain: [false] })] }));
+    const text = fitToCsv(
+      fit({
+        intervals: [
+          intervalFit({
+            t_days: [1 / 3],
+            omega1_deg_s: [0.1],
+            fitted_deg_s: [0.1],
+            residuals_deg_s: [0],
+            outside_domain: [false],
+          }),
+        ],
+      }),
+    );
     expect(text.endsWith("\r\n")).toBe(true);
     expect(text.split("\r\n")[1]?.split(",")[2]).toBe(String(1 / 3));
   });

@@ -56,7 +56,12 @@ describe("server fields and stored options", () => {
 
   it("restores the form from a stored fit's options", () => {
     expect(
-      draftFromOptions({ sigma_deg_s: null, lambda: 0.1, omega0_deg_s: 0.06, threshold_deg_s: 0.2 }),
+      draftFromOptions({
+        sigma_deg_s: null,
+        lambda: 0.1,
+        omega0_deg_s: 0.06,
+        threshold_deg_s: 0.2,
+      }),
     ).toEqual({ weighted: false, sigma: "0.005", lambda: "0.1", omega0: "0.06", threshold: "0.2" });
   });
 });

@@ -1,0 +1,168 @@
+"""Fixtures of the browser end-to-end tests: the real Spinlab server and headless Chromium.
+
+The server runs as a subprocess (``uvicorn spinlab.api.app:create_app --factory``) on a free
+port, with a throw-away SQLite database and the built dashboard from ``frontend/dist``; it is
+started once per session and stopped after. Chromium is the system's (``/usr/bin/chromium``,
+or ``SPINLAB_CHROMIUM``): Playwright's own browser downloads are not used.
+
+Without a built dashboard the tests are skipped, except under CI (``CI`` set), where they fail:
+there the build is part of ``make test``.
+"""
+
+from __future__ import annotations
+
+import os
+import socket
+import subprocess
+import sys
+import time
+import urllib.error
+import urllib.request
+from collections.abc import Iterator
+from pathlib import Path
+
+import pytest
+from playwright.sync_api import Browser, ConsoleMessage, Page, sync_playwright
+
+REPO_ROOT = Path(__file__).resolve().parents[2]
+FRONTEND_DIST = REPO_ROOT / "frontend" / "dist"
+ARTIFACTS = REPO_ROOT / "artifacts" / "e2e"
+CHROMIUM = Path(os.environ.get("SPINLAB_CHROMIUM", "/usr/bin/chromium"))
+CHROMIUM_ARGS = [
+    "--headless",
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+    "--no-first-run",
+]
+SERVER_START_TIMEOUT_S = 60.0
+
+
+def _free_port() -> int:
+    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as sock:
+        sock.bind(("127.0.0.1", 0))
+        port: int = sock.getsockname()[1]
+        return port
+
+
+def _healthy(base_url: str) -> bool:
+    try:
+        with urllib.request.urlopen(f"{base_url}/healthz", timeout=2) as response:
+            return bool(response.status == 200)
+    except (urllib.error.URLError, OSError):
+        return False
+
+
+@pytest.fixture(scope="session")
+def frontend_dist() -> Path:
+    """The built dashboard; skipped (failed under CI) when it has not been built."""
+    if not (FRONTEND_DIST / "index.html").is_file():
+        reason = (
+            f"{FRONTEND_DIST.relative_to(REPO_ROOT)}/index.html is missing: "
+            "build the dashboard with `npm --prefix frontend run build`"
+        )
+        if os.environ.get("CI"):
+            pytest.fail(reason)
+        pytest.skip(reason)
+    return FRONTEND_DIST
+
+
+@pytest.fixture(scope="session")
+def live_server(frontend_dist: Path, tmp_path_factory: pytest.TempPathFactory) -> Iterator[str]:
+    """Base URL of a Spinlab server serving the built dashboard and the API."""
+    workdir = tmp_path_factory.mktemp("e2e-server")
+    port = _free_port()
+    base_url = f"http://127.0.0.1:{port}"
+    env = {
+        **os.environ,
+        "SPINLAB_DATABASE_URL": f"sqlite:///{workdir / 'e2e.sqlite3'}",
+        "SPINLAB_FRONTEND_DIST": str(frontend_dist),
+    }
+    log_path = workdir / "server.log"
+    command = [
+        sys.executable,
+        "-m",
+        "uvicorn",
+        "spinlab.api.app:create_app",
+        "--factory",
+        "--host",
+        "127.0.0.1",
+        "--port",
+        str(port),
+        "--log-level",
+        "warning",
+    ]
+    with log_path.open("wb") as log:
+        server = subprocess.Popen(
+            command, env=env, cwd=REPO_ROOT, stdout=log, stderr=subprocess.STDOUT
+        )
+        try:
+            deadline = time.monotonic() + SERVER_START_TIMEOUT_S
+            while not _healthy(base_url):
+                if server.poll() is not None or time.monotonic() > deadline:
+                    log.flush()
+                    output = log_path.read_text(errors="replace")[-4000:]
+                    pytest.fail(
+                        f"the server did not answer {base_url}/healthz "
+                        f"(exit code {server.poll()}):\n{output}"
+                    )
+                time.sleep(0.2)
+            yield base_url
+        finally:
+            server.terminate()
+            try:
+                server.wait(timeout=15)
+            except subprocess.TimeoutExpired:
+                server.kill()
+                server.wait()
+
+
+@pytest.fixture(scope="session")
+def browser() -> Iterator[Browser]:
+    """Headless system Chromium, shared by all tests of the session."""
+    if not CHROMIUM.is_file():
+        pytest.fail(f"Chromium not found at {CHROMIUM}: install the Debian `chromium` package")
+    with sync_playwright() as playwright:
+        chromium = playwright.chromium.launch(
+            executable_path=str(CHROMIUM), args=CHROMIUM_ARGS, headless=True
+        )
+        try:
+            yield chromium
+        finally:
+            chromium.close()
+
+
+@pytest.fixture(scope="session")
+def artifacts_dir() -> Path:
+    """``artifacts/e2e`` at the repository root, for screenshots."""
+    ARTIFACTS.mkdir(parents=True, exist_ok=True)
+    return ARTIFACTS
+
+
+@pytest.fixture
+def page(browser: Browser, live_server: str) -> Iterator[Page]:
+    """A fresh browser context on the live server; uncaught page errors fail the test."""
+    context = browser.new_context(
+        base_url=live_server,
+        viewport={"width": 1440, "height": 1000},
+        accept_downloads=True,
+    )
+    context.set_default_timeout(20_000)
+    page = context.new_page()
+    problems: list[str] = []
+
+    def on_console(message: ConsoleMessage) -> None:
+        # A rejected request is logged by Chromium as "Failed to load resource"; the page
+        # shows it to the analyst, which is what the tests check.
+        if message.type == "error" and not message.text.startswith("Failed to load resource"):
+            problems.append(f"console error: {message.text}")
+
+    page.on("console", on_console)
+    page.on("pageerror", lambda error: problems.append(f"uncaught page error: {error}"))
+    try:
+        yield page
+    finally:
+        context.close()
+    assert not problems, "\n".join(problems)
