@@ -8,15 +8,14 @@ from datetime import date, timedelta
 
 import numpy as np
 import pytest
+
 from spinlab.examples import salyut7
 from spinlab.physics.applicability import applicability_domain
 
 
 def test_six_intervals_with_matching_lengths_and_unique_labels() -> None:
     assert len(salyut7.INTERVALS) == 6
-    assert [iv.label for iv in salyut7.INTERVALS] == [
-        f"interval {i}" for i in range(1, 7)
-    ]
+    assert [iv.label for iv in salyut7.INTERVALS] == [f"interval {i}" for i in range(1, 7)]
     for iv in salyut7.INTERVALS:
         assert len(iv.t_days) == len(iv.omega1_deg_s) == len(iv.fitted_deg_s) >= 3
         assert iv.t_days[0] == 0.0
@@ -55,10 +54,7 @@ def test_almost_all_measurements_lie_in_the_domain() -> None:
     1 November) lies above it."""
     lo, hi = salyut7.DOMAIN_DEG_S
     outside = [
-        (iv.label, w)
-        for iv in salyut7.INTERVALS
-        for w in iv.omega1_deg_s
-        if not lo <= abs(w) <= hi
+        (iv.label, w) for iv in salyut7.INTERVALS for w in iv.omega1_deg_s if not lo <= abs(w) <= hi
     ]
     assert outside == [("interval 5", 0.468)]
 

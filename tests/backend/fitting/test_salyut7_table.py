@@ -28,6 +28,7 @@ from dataclasses import replace
 import numpy as np
 import pytest
 from numpy.typing import NDArray
+
 from spinlab.examples.salyut7 import (
     INTERVALS,
     MEASUREMENT_ACCURACY_DEG_S,
@@ -156,18 +157,12 @@ def test_interval_4_last_printed_fitted_value_is_off_the_curve() -> None:
     fit = _fit(iv)
     assert fit.tau_s / DAY == pytest.approx(iv.tau_days, abs=TAU_ATOL_DAYS)
     fitted = _deg(fit.fitted_rad_s)
-    np.testing.assert_allclose(
-        fitted[:-1], iv.fitted_deg_s[:-1], rtol=0, atol=OMEGA_ATOL_DEG_S
-    )
+    np.testing.assert_allclose(fitted[:-1], iv.fitted_deg_s[:-1], rtol=0, atol=OMEGA_ATOL_DEG_S)
     assert fitted[-1] == pytest.approx(0.1579, abs=1e-4)
     assert iv.fitted_deg_s[-1] == 0.142
     omega0 = fit.omega0_rad_s / DEG
-    assert omega0 * math.exp(-10.0 / iv.tau_days) == pytest.approx(
-        0.142, abs=OMEGA_ATOL_DEG_S
-    )
-    shifted = fit_interval(
-        np.array([*iv.t_days[:-1], 10.0]) * DAY, np.array(iv.omega1_deg_s) * DEG
-    )
+    assert omega0 * math.exp(-10.0 / iv.tau_days) == pytest.approx(0.142, abs=OMEGA_ATOL_DEG_S)
+    shifted = fit_interval(np.array([*iv.t_days[:-1], 10.0]) * DAY, np.array(iv.omega1_deg_s) * DEG)
     assert shifted.tau_s / DAY == pytest.approx(10.01, abs=TAU_ATOL_DAYS)
 
 
@@ -187,9 +182,7 @@ def test_printed_sigma_is_not_the_root_mean_square_residual() -> None:
     np.testing.assert_allclose(ours, SIGMA_COMPUTED, rtol=0, atol=1e-5)
     theirs = np.array(
         [
-            math.sqrt(
-                np.mean((np.array(iv.omega1_deg_s) - np.array(iv.fitted_deg_s)) ** 2)
-            )
+            math.sqrt(np.mean((np.array(iv.omega1_deg_s) - np.array(iv.fitted_deg_s)) ** 2))
             for iv in INTERVALS
         ]
     )

@@ -11,6 +11,7 @@ from scipy.integrate import solve_ivp
 from scipy.optimize import brentq, curve_fit, minimize_scalar
 from scipy.stats import chi2 as chi2_dist
 from scipy.stats import f as f_dist
+
 from spinlab.fitting import spin_decay
 from spinlab.fitting.spin_decay import (
     CI_NONE,
@@ -88,9 +89,7 @@ def test_weighted_fit_with_known_sigma_matches_curve_fit_absolute_sigma() -> Non
     np.testing.assert_allclose(fit.covariance, pcov, rtol=1e-5)
     assert fit.weighted
     assert fit.chi2 is not None
-    assert fit.chi2 == pytest.approx(
-        float(np.sum((fit.residuals_rad_s / sigma) ** 2)), rel=1e-12
-    )
+    assert fit.chi2 == pytest.approx(float(np.sum((fit.residuals_rad_s / sigma) ** 2)), rel=1e-12)
     assert fit.chi2_reduced == pytest.approx(fit.chi2 / (t.size - 2), rel=1e-12)
     assert fit.ci_method == CI_PROFILE_CHI2
 
@@ -119,12 +118,8 @@ def test_sigma_is_the_papers_root_mean_square_residual() -> None:
     ):
         residuals = omega - _decay(t, fit.omega0_rad_s, fit.tau_s)
         np.testing.assert_allclose(fit.residuals_rad_s, residuals, rtol=0, atol=1e-15)
-        np.testing.assert_allclose(
-            fit.fitted_rad_s, omega - residuals, rtol=0, atol=1e-15
-        )
-        assert fit.sigma_rad_s == pytest.approx(
-            math.sqrt(np.mean(residuals**2)), rel=1e-12
-        )
+        np.testing.assert_allclose(fit.fitted_rad_s, omega - residuals, rtol=0, atol=1e-15)
+        assert fit.sigma_rad_s == pytest.approx(math.sqrt(np.mean(residuals**2)), rel=1e-12)
 
 
 def _brute_force_profile(
@@ -175,10 +170,7 @@ def test_negative_spin_decays_in_magnitude() -> None:
 def test_non_positive_samples_do_not_break_the_start() -> None:
     """ln ω₁ is undefined for ω₁ <= 0: the log-linear start must skip those samples."""
     t = np.arange(8.0) * DAY
-    omega = (
-        _decay(t, 0.05 * DEG, 1.5 * DAY)
-        + np.array([0, 0, 0, 0, -1, 1, -2, 0]) * 1e-4 * DEG
-    )
+    omega = _decay(t, 0.05 * DEG, 1.5 * DAY) + np.array([0, 0, 0, 0, -1, 1, -2, 0]) * 1e-4 * DEG
     fit = fit_interval(t, omega)
     assert fit.tau_s == pytest.approx(1.5 * DAY, rel=0.02)
 
@@ -281,9 +273,7 @@ def test_points_outside_domain_are_flagged_and_still_fitted() -> None:
     omega = _decay(t, 0.50 * DEG, 3.0 * DAY)
     fit = fit_interval(t, omega, domain_rad_s=(0.13 * DEG, 0.46 * DEG))
     # |ω₁| = 0.500, 0.358, 0.257, 0.184, 0.132 deg/s: only the first lies outside.
-    np.testing.assert_array_equal(
-        fit.outside_domain, [True, False, False, False, False]
-    )
+    np.testing.assert_array_equal(fit.outside_domain, [True, False, False, False, False])
     assert fit.tau_s == pytest.approx(3.0 * DAY, rel=1e-9)
     assert any("outside the applicability domain" in w for w in fit.warnings)
     assert not fit_interval(t, omega).outside_domain.any()
@@ -293,13 +283,9 @@ def test_respin_time_is_where_the_curve_falls_below_the_threshold() -> None:
     t = np.arange(6.0) * DAY
     fit = fit_interval(t, _decay(t, 0.42 * DEG, 8.0 * DAY), threshold_rad_s=0.13 * DEG)
     assert fit.respin_after_s is not None
-    assert fit.respin_after_s == pytest.approx(
-        8.0 * DAY * math.log(0.42 / 0.13), rel=1e-9
-    )
+    assert fit.respin_after_s == pytest.approx(8.0 * DAY * math.log(0.42 / 0.13), rel=1e-9)
     assert fit_interval(t, _decay(t, 0.42 * DEG, 8.0 * DAY)).respin_after_s is None
-    below = fit_interval(
-        t, _decay(t, 0.10 * DEG, 8.0 * DAY), threshold_rad_s=0.13 * DEG
-    )
+    below = fit_interval(t, _decay(t, 0.10 * DEG, 8.0 * DAY), threshold_rad_s=0.13 * DEG)
     assert below.respin_after_s == 0.0
 
 

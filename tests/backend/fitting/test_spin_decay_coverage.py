@@ -17,6 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 import pytest
 from numpy.typing import NDArray
+
 from spinlab.fitting.spin_decay import IntervalFit, fit_interval
 
 DAY = 86_400.0
@@ -43,9 +44,7 @@ def _run(weighted: bool) -> Trials:
     taus, stderrs, covered = [], [], []
     for _ in range(N_TRIALS):
         omega = clean + rng.normal(0.0, NOISE, N_POINTS)
-        fit: IntervalFit = fit_interval(
-            t, omega, sigma_rad_s=NOISE if weighted else None
-        )
+        fit: IntervalFit = fit_interval(t, omega, sigma_rad_s=NOISE if weighted else None)
         lo, hi = fit.tau_ci95_s
         assert lo is not None and hi is not None and fit.tau_stderr_s is not None
         assert fit.warnings == ()

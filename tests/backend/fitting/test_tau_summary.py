@@ -7,6 +7,7 @@ import math
 import numpy as np
 import pytest
 from scipy.stats import chi2 as chi2_dist
+
 from spinlab.fitting.tau_summary import summarize_taus
 from spinlab.physics.parameter_checks import ParameterValueError
 
@@ -28,9 +29,7 @@ def test_inverse_variance_weighted_mean_and_chi2_test() -> None:
     w = 1.0 / np.array(ERRS) ** 2
     mean_w = float(np.sum(w * TAUS) / np.sum(w))
     assert s.tau_weighted_s == pytest.approx(mean_w, rel=1e-14)
-    assert s.tau_weighted_stderr_s == pytest.approx(
-        1.0 / math.sqrt(np.sum(w)), rel=1e-14
-    )
+    assert s.tau_weighted_stderr_s == pytest.approx(1.0 / math.sqrt(np.sum(w)), rel=1e-14)
     chi2 = float(np.sum(w * (np.array(TAUS) - mean_w) ** 2))
     assert s.chi2 == pytest.approx(chi2, rel=1e-12)
     assert s.dof == 3
@@ -45,9 +44,7 @@ def test_consistent_taus_are_not_rejected_and_scattered_ones_are() -> None:
     assert p_scattered is not None and p_scattered < 1e-10
 
 
-def test_intervals_without_stderr_are_left_out_of_weighted_statistics_with_a_warning() -> (
-    None
-):
+def test_intervals_without_stderr_are_left_out_of_weighted_statistics_with_a_warning() -> None:
     s = summarize_taus([5.0, 8.0, 9.5], [0.5, None, math.nan], labels=["a", "b", "c"])
     assert s.tau_mean_s == pytest.approx(np.mean([5.0, 8.0, 9.5]), rel=1e-14)
     assert s.used_in_weighted == (0,)

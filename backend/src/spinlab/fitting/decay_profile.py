@@ -16,6 +16,7 @@ divided by a rate scale and ``b`` = span/τ is the decay over the whole interval
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -26,38 +27,54 @@ __all__ = [
     "ProfileInterval",
     "best_amplitude",
     "decay_factor",
+    "inner",
     "profile_interval",
     "profile_objective",
 ]
 
-#: Largest exponent b·u evaluated: exp(−700) ≈ 1e-304 is still a normal double, and stopping
-#: there keeps the sums out of subnormal arithmetic, which is two orders of magnitude slower
-#: and changes nothing at this level.
-_MAX_EFOLDS = 700.0
+#: Largest |b·u| evaluated. Beyond exp(−300) ≈ 5e-131 the curve is zero for every purpose, and
+#: capping there keeps the factors and their squares normal doubles: subnormal arithmetic is two
+#: orders of magnitude slower. The cap also keeps exp(+b·u) finite for the negative b an
+#: unconstrained solver may try.
+_MAX_EFOLDS = 300.0
 
-#: The spacing of trial points on each side of the optimum, as fractions of the distance scale:
-#: the first crossing of the threshold nearest to the optimum is bracketed on this geometric grid
-#: before Brent's method refines it.
+#: Trial points on each side of the optimum lie at geometrically growing distances (ratio 2),
+#: so that the crossing nearest to the optimum is bracketed before Brent's method refines it;
+#: without a linearised half-width the first distance is 1/64 of max(b, 1).
 _GRID_RATIO = 2.0
 _GRID_FIRST = 1.0 / 64.0
 
 
+#: Length from which :func:`inner` avoids BLAS. OpenBLAS splits long dot products over threads;
+#: on a machine whose cores are busy the threads wait for each other and one 100,000-element
+#: dot product takes milliseconds instead of tens of microseconds.
+_BLAS_FREE_FROM = 4096
+
+
+def inner(a: NDArray[np.float64], b: NDArray[np.float64]) -> float:
+    """Σ aᵢbᵢ of two vectors of equal length, without multithreaded BLAS for long vectors."""
+    if a.size < _BLAS_FREE_FROM:
+        return float(np.dot(a, b))
+    return float(np.einsum("i,i->", a, b))
+
+
 def decay_factor(b: float, u: NDArray[np.float64]) -> NDArray[np.float64]:
-    """exp(−b·u) of (4.2), with the exponent capped at :data:`_MAX_EFOLDS`.
+    """exp(−b·u) of (4.2), with |b·u| capped at :data:`_MAX_EFOLDS`.
 
     Parameters
     ----------
     b : float
-        Scaled decay rate, ``b >= 0``.
+        Scaled decay rate; ``b >= 0`` for the model, negative values occur only inside the
+        unconstrained solver.
     u : ndarray, shape (N,)
         Scaled times, ``u >= 0``.
 
     Returns
     -------
     ndarray, shape (N,)
-        The decay factors, in (0, 1].
+        The decay factors, in (0, 1] for b >= 0.
     """
-    e: NDArray[np.float64] = np.exp(-np.minimum(b * u, _MAX_EFOLDS))
+    e: NDArray[np.float64] = np.exp(-np.clip(b * u, -_MAX_EFOLDS, _MAX_EFOLDS))
     return e
 
 
@@ -99,7 +116,7 @@ def best_amplitude(
     """
     e = decay_factor(b, u)
     we = w * e
-    return float(np.dot(we, y) / np.dot(we, e))
+    return inner(we, y) / inner(we, e)
 
 
 def profile_objective(
@@ -124,58 +141,72 @@ def profile_objective(
     """
     e = decay_factor(b, u)
     we = w * e
-    amplitude = np.dot(we, y) / np.dot(we, e)
+    amplitude = inner(we, y) / inner(we, e)
     r = y - amplitude * e
-    return float(np.dot(w * r, r))
+    return inner(w * r, r)
 
 
 def profile_interval(
     b_hat: float,
-    threshold: float,
+    s_min: float,
+    delta: float,
     b_max: float,
     u: NDArray[np.float64],
     y: NDArray[np.float64],
     w: NDArray[np.float64],
+    *,
+    step: float | None = None,
 ) -> ProfileInterval:
-    """Ends of the set {b : S(b) <= threshold} that contains the optimum ``b_hat``.
+    """Ends of the set {b : S(b) − s_min <= delta} that contains the optimum ``b_hat``.
 
-    On each side of ``b_hat`` the profile is sampled on a geometric grid of distances until it
-    exceeds ``threshold``; the crossing nearest to the optimum is then located with Brent's
-    method. A side on which the profile never exceeds the threshold inside [0, b_max] is open.
+    The root is sought in g(b) = √(S(b) − s_min) − √delta, which is close to linear in b near
+    the optimum (S is close to quadratic there), so Brent's method needs only a few profile
+    evaluations. On each side of ``b_hat`` trial points at distances step, 2·step, 4·step, …
+    bracket the crossing nearest to the optimum; a side on which the profile never exceeds the
+    threshold inside [0, b_max] is open.
 
     Parameters
     ----------
     b_hat : float
         Scaled decay rate at the minimum of the profile, ``0 <= b_hat <= b_max``.
-    threshold : float
-        Level of the profile that bounds the confidence set; must exceed S(b_hat).
+    s_min : float
+        S(b_hat).
+    delta : float
+        Rise of the profile above ``s_min`` that bounds the confidence set, > 0.
     b_max : float
         Largest scaled decay rate considered (beyond it the curve (4.2) has collapsed onto
         the first sample and the profile is flat).
     u, y, w : ndarray, shape (N,)
         Scaled times, rates and weights.
+    step : float, optional
+        First trial distance from ``b_hat``, ideally the linearised half-width
+        √(delta·[(JᵀWJ)⁻¹]_bb); max(b_hat, 1)/64 when not given.
 
     Returns
     -------
     ProfileInterval
         The ends in scaled decay rate, ``None`` for an open side.
     """
+    root_delta = math.sqrt(delta)
 
     def excess(b: float) -> float:
-        return profile_objective(b, u, y, w) - threshold
+        return math.sqrt(max(profile_objective(b, u, y, w) - s_min, 0.0)) - root_delta
 
     scale = max(b_hat, 1.0)
+    first = step if step is not None and math.isfinite(step) and step > 0.0 else None
+    if first is None:
+        first = _GRID_FIRST * scale
     xtol = 1e-12 * scale
 
-    # Lower side: distances b_hat·2⁻⁶ … b_hat, the last trial point being b = 0 itself.
+    # Lower side: the trial points stop at b = 0 itself.
     b_lo: float | None = None
     if b_hat > 0.0:
         inner = b_hat
-        distance = _GRID_FIRST * b_hat
+        distance = first
         while True:
             trial = max(b_hat - distance, 0.0)
             if excess(trial) > 0.0:
-                b_lo = float(brentq(excess, trial, inner, xtol=xtol, rtol=1e-12))
+                b_lo = float(brentq(excess, trial, inner, xtol=xtol, rtol=1e-10))
                 break
             if trial == 0.0:
                 break
@@ -184,11 +215,11 @@ def profile_interval(
 
     b_hi: float | None = None
     inner = b_hat
-    distance = _GRID_FIRST * scale
+    distance = first
     while True:
         trial = min(b_hat + distance, b_max)
         if excess(trial) > 0.0:
-            b_hi = float(brentq(excess, inner, trial, xtol=xtol, rtol=1e-12))
+            b_hi = float(brentq(excess, inner, trial, xtol=xtol, rtol=1e-10))
             break
         if trial == b_max:
             break

@@ -18,7 +18,8 @@ onto the first point and a faster decay changes nothing.
 
 The start comes from a log-linear fit of ln|ω₁| (weights ω₁²/σ², the first-order equivalent of
 the nonlinear objective) on the samples of the dominant sign; ``scipy.optimize.least_squares``
-(trust-region reflective, analytic Jacobian) then solves the nonlinear problem. For a fixed b the
+with the analytic Jacobian then solves the nonlinear problem — Levenberg–Marquardt, and the
+bounded trust-region reflective method when the optimum lies on a bound. For a fixed b the
 model is linear in A, so the profile of the objective over b is cheap
 (:mod:`spinlab.fitting.decay_profile`) and the confidence interval of τ is found by root finding
 on it rather than by refitting.
@@ -40,6 +41,7 @@ from scipy.stats import f as f_dist
 from spinlab.fitting.decay_profile import (
     best_amplitude,
     decay_factor,
+    inner,
     profile_interval,
     profile_objective,
 )
@@ -242,14 +244,14 @@ def _log_linear_start(
     z = np.log(sign * y[keep])
     # Var(ln y) ≈ s²/y², so weights y²/s² make the line fit the first-order image of (4.2).
     wk = w[keep] * y[keep] ** 2
-    sw = wk.sum()
-    um = np.dot(wk, uk) / sw
-    zm = np.dot(wk, z) / sw
+    sw = float(wk.sum())
+    um = inner(wk, uk) / sw
+    zm = inner(wk, z) / sw
     du = uk - um
-    suu = np.dot(wk * du, du)
+    suu = inner(wk * du, du)
     if suu <= 0.0:
         return 1.0
-    return float(-np.dot(wk * du, z - zm) / suu)
+    return -inner(wk * du, z - zm) / suu
 
 
 def fit_interval(
@@ -330,24 +332,33 @@ def fit_interval(
         return np.column_stack((e, -p[0] * u * e))
 
     b_start = min(max(_log_linear_start(u, y, w), 0.0), b_max)
+    start = np.array([best_amplitude(b_start, u, y, w), b_start])
+    # Levenberg–Marquardt (MINPACK) first: it needs no BLAS, so it stays fast on long intervals
+    # when the cores are busy, and it is the cheaper solver for small ones. Only when its
+    # optimum leaves 0 <= b <= b_max (no decay, growth, or a curve collapsed onto the first
+    # sample) or it fails is the problem solved again with the bounds (trust-region reflective).
     solution = least_squares(
-        residuals,
-        np.array([best_amplitude(b_start, u, y, w), b_start]),
-        jac=jacobian,
-        bounds=(np.array([-np.inf, 0.0]), np.array([np.inf, b_max])),
-        method="trf",
-        x_scale="jac",
-        max_nfev=_MAX_NFEV,
+        residuals, start, jac=jacobian, method="lm", x_scale="jac", max_nfev=_MAX_NFEV
     )
-    if solution.status <= 0 or not np.all(np.isfinite(solution.x)):
-        raise RuntimeError(f"the spin-decay fit did not converge: {solution.message}")
+    if not (_converged(solution.status, solution.x) and 0.0 <= solution.x[1] <= b_max):
+        solution = least_squares(
+            residuals,
+            start,
+            jac=jacobian,
+            bounds=(np.array([-np.inf, 0.0]), np.array([np.inf, b_max])),
+            method="trf",
+            x_scale="jac",
+            max_nfev=_MAX_NFEV,
+        )
+        if not _converged(solution.status, solution.x):
+            raise RuntimeError(f"the spin-decay fit did not converge: {solution.message}")
 
     b = float(solution.x[1])
     s_min = profile_objective(b, u, y, w)
     # Where the objective flattens out towards a bound the solver stops at an arbitrary point of
     # the plateau; a bound that fits as well is reported instead, so that flat data get τ = ∞
     # and a curve that collapses onto the first sample gets τ at its lower bound.
-    tolerance = 1e-13 * float(np.dot(w, y * y))
+    tolerance = 1e-13 * inner(w, y * y)
     for bound in (0.0, b_max):
         s_bound = profile_objective(bound, u, y, w)
         if bound != b and s_bound <= s_min + tolerance:
@@ -379,11 +390,11 @@ def fit_interval(
     resid = omega - fitted
     dof = n - 2
 
+    normal_inverse = _normal_inverse(amplitude, b, u, sqrt_w)
     covariance = _covariance(
+        normal_inverse,
         amplitude,
         b,
-        u,
-        sqrt_w,
         s_min,
         dof,
         weighted=sigma is not None,
@@ -398,7 +409,9 @@ def fit_interval(
     elif covariance is None:
         warnings.append(_W_SINGULAR)
 
-    ci, ci_method = _tau_interval(b, s_min, b_max, span, n, u, y, w, weighted=sigma is not None)
+    ci, ci_method = _tau_interval(
+        b, s_min, b_max, span, n, u, y, w, weighted=sigma is not None, normal_inverse=normal_inverse
+    )
     if ci_method != CI_NONE:
         if ci[1] is None:
             warnings.append(_W_CI_OPEN_ABOVE)
@@ -427,7 +440,7 @@ def fit_interval(
         tau_ci95_s=ci,
         ci_method=ci_method,
         covariance=covariance,
-        sigma_rad_s=math.sqrt(float(np.dot(resid, resid)) / n),
+        sigma_rad_s=math.sqrt(inner(resid, resid) / n),
         fitted_rad_s=fitted,
         residuals_rad_s=resid,
         weighted=sigma is not None,
@@ -443,11 +456,28 @@ def fit_interval(
     )
 
 
+def _converged(status: int, x: NDArray[np.float64]) -> bool:
+    """Whether ``least_squares`` stopped on a convergence test at a finite point."""
+    return status > 0 and bool(np.all(np.isfinite(x)))
+
+
+def _normal_inverse(
+    amplitude: float, b: float, u: NDArray[np.float64], sqrt_w: NDArray[np.float64]
+) -> NDArray[np.float64] | None:
+    """(JᵀWJ)⁻¹ of the scaled model A·exp(−b·u) at (A, b), or None when it is ill-conditioned."""
+    e = sqrt_w * decay_factor(b, u)
+    g = -amplitude * u * e
+    jtj = np.array([[inner(e, e), inner(e, g)], [inner(e, g), inner(g, g)]])
+    if not np.all(np.isfinite(jtj)) or np.linalg.cond(jtj) > _MAX_CONDITION:
+        return None
+    inverse: NDArray[np.float64] = np.linalg.inv(jtj)
+    return inverse
+
+
 def _covariance(
+    normal_inverse: NDArray[np.float64] | None,
     amplitude: float,
     b: float,
-    u: NDArray[np.float64],
-    sqrt_w: NDArray[np.float64],
     s_min: float,
     dof: int,
     *,
@@ -458,19 +488,14 @@ def _covariance(
 ) -> NDArray[np.float64] | None:
     """Linearised covariance of (Ω₀, τ), or None when it cannot be estimated.
 
-    cov(A, b) = s²·(JᵀJ)⁻¹ in the scaled variables, with s² = 1 for a weighted fit (sigma taken
-    as exact) and s² = S_min/(N − 2) for an unweighted one; it is then carried to (Ω₀, τ) with
-    the Jacobian of Ω₀ = A·exp(b·t₁/span)·scale, τ = span/b.
+    cov(A, b) = s²·(JᵀWJ)⁻¹ in the scaled variables, with s² = 1 for a weighted fit (sigma
+    taken as exact) and s² = S_min/(N − 2) for an unweighted one; it is then carried to (Ω₀, τ)
+    with the Jacobian of Ω₀ = A·exp(b·t₁/span)·scale, τ = span/b.
     """
-    if b <= 0.0 or (not weighted and dof == 0):
-        return None
-    e = sqrt_w * decay_factor(b, u)
-    jac = np.column_stack((e, -amplitude * u * e))
-    jtj = jac.T @ jac
-    if not np.all(np.isfinite(jtj)) or np.linalg.cond(jtj) > _MAX_CONDITION:
+    if normal_inverse is None or b <= 0.0 or (not weighted and dof == 0):
         return None
     variance = 1.0 if weighted else s_min / dof
-    cov_ab = variance * np.linalg.inv(jtj)
+    cov_ab = variance * normal_inverse
     growth = math.exp(b * t_first / span)
     g = np.array(
         [
@@ -493,6 +518,7 @@ def _tau_interval(
     w: NDArray[np.float64],
     *,
     weighted: bool,
+    normal_inverse: NDArray[np.float64] | None,
 ) -> tuple[tuple[float | None, float | None], str]:
     """95% profile-likelihood interval of τ and the name of the method.
 
@@ -501,20 +527,21 @@ def _tau_interval(
     for a linear model, and the standard choice when the error variance is estimated.
     """
     if weighted:
-        threshold = s_min + _CHI2_1_95
+        delta = _CHI2_1_95
         method = CI_PROFILE_CHI2
     elif n > 2:
-        threshold = s_min * (1.0 + _f_quantile(n - 2) / (n - 2))
+        delta = s_min * _f_quantile(n - 2) / (n - 2)
         method = CI_PROFILE_F
     else:
         return (None, None), CI_NONE
-    if threshold <= s_min:
+    if delta <= 0.0:
         # Residuals are exactly zero: the profile set is the single point b (for b = 0 that is
         # τ = ∞, which has no interval to report).
         if b == 0.0:
             return (None, None), CI_NONE
         return (span / b, span / b), method
-    ends = profile_interval(b, threshold, b_max, u, y, w)
+    step = None if normal_inverse is None else math.sqrt(delta * normal_inverse[1, 1])
+    ends = profile_interval(b, s_min, delta, b_max, u, y, w, step=step)
     tau_lo = None if ends.b_hi is None else span / ends.b_hi
     tau_hi = None if ends.b_lo is None or ends.b_lo <= 0.0 else span / ends.b_lo
     return (tau_lo, tau_hi), method
