@@ -59,8 +59,9 @@ class AveragedComparison:
         τ of the least-squares fit of (4.2) to the simulated ω₁ samples, s.
     tau_fit_averaged_s : float
         τ of the same fit to the averaged law on the same samples, s.
-    tau_local_start_s, tau_local_end_s : float
-        −Ω/Ω̇ of (3.3) at the averaged Ω at the start and at the end, s.
+    tau_local_s : ndarray, shape (m,)
+        −Ω/Ω̇ of (3.3) along the averaged Ω(t), s. Not monotonic in general: it dips to
+        b²/(εa) where Ω crosses c.
     tau_exponential_s : float or None
         1/(εα) with α = a/b², the κ₂ = 0, |Ω| ≪ b limit; None when κ₂ > 0.
     """
@@ -73,8 +74,7 @@ class AveragedComparison:
     max_relative_deviation: float
     tau_fit_s: float
     tau_fit_averaged_s: float
-    tau_local_start_s: float
-    tau_local_end_s: float
+    tau_local_s: NDArray[np.float64]
     tau_exponential_s: float | None
 
 
@@ -118,8 +118,7 @@ def compare_with_averaged(sim: SimulationResult) -> AveragedComparison:
         max_relative_deviation=max_rel,
         tau_fit_s=fit.tau_s,
         tau_fit_averaged_s=fit_avg.tau_s,
-        tau_local_start_s=tau_33(float(avg.omega_rad_s[0])),
-        tau_local_end_s=tau_33(float(avg.omega_rad_s[-1])),
+        tau_local_s=np.array([tau_33(float(w)) for w in avg.omega_rad_s]),
         tau_exponential_s=tau_exp,
     )
 
