@@ -247,3 +247,9 @@ def test_error_line_counts_skipped_blank_lines() -> None:
 def test_binary_garbage_in_a_message_is_shortened() -> None:
     error = error_of("t_days,omega1_deg_s\n0," + "x" * 10_000 + "\n")
     assert len(error.detail) < 200
+
+
+def test_control_character_in_a_label_is_rejected() -> None:
+    error = error_of("interval,t_days,omega1_deg_s\nA,0,0.4\nB\x00,1,0.3\n")
+    assert (error.extra["line"], error.extra["column"]) == (3, "interval")
+    assert "control character" in error.detail

@@ -281,3 +281,15 @@ def test_first_sample_pushed_out_of_the_calendar() -> None:
 def test_name_must_be_a_short_string() -> None:
     assert error_of({**PAPER_FIRST_TWO, "name": 7}).extra["field"] == "name"
     assert error_of({**PAPER_FIRST_TWO, "name": "n" * 201}).extra["field"] == "name"
+
+
+def test_lone_surrogate_in_a_label_is_rejected() -> None:
+    data = json.dumps(with_interval(label="\ud800")).encode()
+    assert b"\\ud800" in data
+    error = error_of(data)
+    assert error.extra["field"] == "intervals[1].label"
+    assert "control character" in error.detail
+
+
+def test_control_character_in_the_name_is_rejected() -> None:
+    assert error_of({**PAPER_FIRST_TWO, "name": "a\x00b"}).extra["field"] == "name"

@@ -103,3 +103,10 @@ def test_overlong_explicit_name_is_rejected_and_long_file_name_shortened() -> No
         parse_log(CSV, name="n" * 201)
     assert info.value.extra["field"] == "name"
     assert parse_log(CSV, filename="f" * 300 + ".csv").name == "f" * 200
+
+
+def test_control_characters_are_removed_from_a_file_name() -> None:
+    assert parse_log(CSV, filename="run\x001\x1f.csv").name == "run1"
+    with pytest.raises(ParameterError) as info:
+        parse_log(CSV, name="run\x00")
+    assert info.value.extra["field"] == "name"

@@ -11,7 +11,6 @@ from __future__ import annotations
 import csv
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from operator import methodcaller
 
 import numpy as np
 from numpy.typing import NDArray
@@ -21,6 +20,7 @@ from spinlab.ingest.calendar_dates import calendar_column_seconds, parse_calenda
 from spinlab.ingest.diagnostics import (
     BadCell,
     describe_bad_number,
+    first_bad_text,
     numeric_column,
     parse_error,
     quote,
@@ -48,7 +48,10 @@ _EXPECTED_HEADER = (
 )
 _EXPECTED_TIME_COLUMN = "one time column: t_days (days), t_s (seconds) or date (calendar date)"
 _EXPECTED_RATE_COLUMN = "one rate column: omega1_deg_s (deg/s) or omega1_rad_s (rad/s)"
-_EXPECTED_LABEL = f"a non-empty interval label of at most {MAX_LABEL_LENGTH} characters"
+_EXPECTED_LABEL = (
+    f"a non-empty interval label of at most {MAX_LABEL_LENGTH} characters, "
+    "without control characters"
+)
 
 
 @dataclass(frozen=True)
@@ -236,21 +239,39 @@ def _cells(
     if quoted:
         flat, positions = _quoted_cells(body, first_line, separator, width)
     else:
-        counts = list(map(methodcaller("count", separator), body))
-        if counts.count(width - 1) != len(body):
-            positions = []
-            for i, (text, count) in enumerate(zip(body, counts, strict=True)):
-                if count == width - 1:
-                    positions.append(i)
-                elif text.strip():
-                    raise _ragged(first_line + i, count + 1, width, separator)
+        joined = "\n".join(body)
+        counts = _separators_per_line(joined, separator)
+        mismatched = np.flatnonzero(counts != width - 1)
+        if mismatched.shape[0]:
+            for i in mismatched.tolist():
+                if body[i].strip():
+                    raise _ragged(first_line + i, int(counts[i]) + 1, width, separator)
+            # Only blank lines differ: drop them, keeping every other line's number.
+            keep = np.ones(len(body), dtype=bool)
+            keep[mismatched] = False
+            positions = np.flatnonzero(keep).tolist()
             body = [body[i] for i in positions]
-        flat = separator.join(body).split(separator)
+            joined = "\n".join(body)
+        flat = joined.replace("\n", separator).split(separator)
     if positions is None:
         line_numbers = np.arange(first_line, first_line + len(body), dtype=np.int64)
     else:
         line_numbers = np.asarray(positions, dtype=np.int64) + first_line
     return flat, line_numbers
+
+
+def _separators_per_line(joined: str, separator: str) -> NDArray[np.int64]:
+    """How many separators each ``\\n``-delimited line of ``joined`` holds, counted by NumPy.
+
+    In UTF-8 the bytes of ``\\n``, tab, ',' and ';' never occur inside a multi-byte character,
+    so counting bytes counts characters.
+    """
+    raw = np.frombuffer(joined.encode(), dtype=np.uint8)
+    separators = np.flatnonzero(raw == ord(separator))
+    line_ends = np.append(np.flatnonzero(raw == ord("\n")), raw.shape[0])
+    # Separators before each line's end, then per line.
+    before_end = np.searchsorted(separators, line_ends)
+    return np.diff(before_end, prepend=0).astype(np.int64)
 
 
 def _quoted_cells(
@@ -400,13 +421,10 @@ def _read_columns(
     labels: list[str] | None = None
     if header.interval is not None:
         labels = [cell.strip() for cell in cells[header.interval :: width]]
-        bad_label = next(
-            (i for i, label in enumerate(labels) if not label or len(label) > MAX_LABEL_LENGTH),
-            None,
-        )
+        bad_label = first_bad_text(labels, what="interval label", max_length=MAX_LABEL_LENGTH)
         if bad_label is not None:
-            reason = "empty interval label" if not labels[bad_label] else "interval label too long"
-            failures.append((BadCell(bad_label, reason, _EXPECTED_LABEL), header.interval))
+            index, reason = bad_label
+            failures.append((BadCell(index, reason, _EXPECTED_LABEL), header.interval))
     if failures:
         # Report the bad cell nearest the top of the file, as a reader scanning it would.
         first, column = min(failures, key=lambda failure: (failure[0].index, failure[1]))

@@ -24,6 +24,10 @@ _NON_FINITE = frozenset(
     sign + word for sign in ("", "+", "-") for word in ("nan", "inf", "infinity", "snan")
 )
 
+# Control characters and lone surrogates (possible through JSON escapes) cannot be stored as
+# text by every database; a line feed cannot occur inside a CSV cell, so it is left out here.
+_UNPRINTABLE = re.compile("[\x00-\x09\x0b-\x1f\x7f-\x9f\ud800-\udfff]")
+
 EXPECTED_NUMBER = "a finite decimal number such as 0.42 or 4.2e-1"
 EXPECTED_NUMBER_DECIMAL_COMMA = "a finite decimal number such as 0.42, 0,42 or 4,2e-1"
 
@@ -62,6 +66,35 @@ def quote(text: str, limit: int = 40) -> str:
     if len(text) > limit:
         text = text[: limit - 1] + "…"
     return repr(text)
+
+
+def describe_bad_text(text: str, *, what: str, max_length: int) -> str | None:
+    """Why a stripped label or name is unacceptable, or ``None`` when it is fine."""
+    if not text:
+        return f"empty {what}"
+    if len(text) > max_length:
+        return f"{what} of {len(text)} characters, longer than {max_length}"
+    if _UNPRINTABLE.search(text):
+        return f"{what} {quote(text)} contains a control character"
+    return None
+
+
+def first_bad_text(texts: Sequence[str], *, what: str, max_length: int) -> tuple[int, str] | None:
+    """Index and description of the first unacceptable label in ``texts``, if any.
+
+    The common all-good case costs three C-level passes over the column, not a loop.
+    """
+    if (
+        "" not in texts
+        and max(map(len, texts), default=0) <= max_length
+        and _UNPRINTABLE.search("\n".join(texts)) is None
+    ):
+        return None
+    for index, text in enumerate(texts):
+        reason = describe_bad_text(text, what=what, max_length=max_length)
+        if reason is not None:
+            return index, reason
+    return None
 
 
 def describe_bad_number(cell: str, *, decimal_comma: bool) -> str | None:

@@ -16,7 +16,7 @@ from numpy.typing import NDArray
 
 from spinlab.errors import LimitExceeded, ParseError
 from spinlab.ingest.calendar_dates import EXPECTED_DATE, parse_calendar_time
-from spinlab.ingest.diagnostics import parse_error, quote
+from spinlab.ingest.diagnostics import describe_bad_text, parse_error, quote
 from spinlab.ingest.log_model import (
     MAX_LABEL_LENGTH,
     MAX_NAME_LENGTH,
@@ -93,12 +93,15 @@ def parse_json(
     log_name = document.get("name")
     if log_name is not None and not isinstance(log_name, str):
         raise _wrong_type("name", "a string", log_name)
-    if log_name is not None and len(log_name.strip()) > MAX_NAME_LENGTH:
-        raise parse_error(
-            f"the name is {len(log_name.strip())} characters long",
-            expected=f"a name of at most {MAX_NAME_LENGTH} characters",
-            field="name",
-        )
+    if log_name is not None and log_name.strip():
+        reason = describe_bad_text(log_name.strip(), what="name", max_length=MAX_NAME_LENGTH)
+        if reason is not None:
+            raise parse_error(
+                f"name: {reason}",
+                expected=f"a name of at most {MAX_NAME_LENGTH} characters, "
+                "without control characters",
+                field="name",
+            )
     raw_intervals = document.get("intervals")
     if raw_intervals is None:
         raise parse_error(
@@ -204,10 +207,12 @@ def _interval(
     if not isinstance(label, str):
         raise _wrong_type(f"{path}.label", "a string", label)
     label = label.strip()
-    if not label or len(label) > MAX_LABEL_LENGTH:
+    reason = describe_bad_text(label, what="label", max_length=MAX_LABEL_LENGTH)
+    if reason is not None:
         raise parse_error(
-            f"{path}.label is {'empty' if not label else 'too long'}",
-            expected=f"a non-empty label of at most {MAX_LABEL_LENGTH} characters",
+            f"{path}.label: {reason}",
+            expected=f"a non-empty label of at most {MAX_LABEL_LENGTH} characters, "
+            "without control characters",
             field=f"{path}.label",
         )
     t0: datetime | None = None

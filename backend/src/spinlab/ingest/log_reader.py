@@ -7,7 +7,7 @@ import re
 
 from spinlab.errors import ParameterError
 from spinlab.ingest.csv_log import parse_csv
-from spinlab.ingest.diagnostics import parse_error
+from spinlab.ingest.diagnostics import describe_bad_text, parse_error
 from spinlab.ingest.json_log import parse_json
 from spinlab.ingest.log_model import (
     DEFAULT_MAX_GAP_S,
@@ -21,6 +21,8 @@ from spinlab.ingest.log_model import (
 
 DEFAULT_LOG_NAME = "measurement log"
 _CSV_SUFFIXES = (".csv", ".tsv", ".tab", ".txt")
+_FIRST_VISIBLE = re.compile(r"\s*(\S)")
+_UNPRINTABLE_IN_NAME = re.compile("[\x00-\x1f\x7f-\x9f\ud800-\udfff]")
 
 
 def parse_log(
@@ -74,17 +76,16 @@ def parse_log(
     """
     _check_parameters(spinup_threshold_rad_s, max_gap_s, max_points, max_intervals)
     text = _decode(data)
-    if not text.strip():
+    if not text or text.isspace():
         raise parse_error(
             "the file is empty", expected="a CSV log with a header row, or a JSON log", line=1
         )
     explicit_name = name.strip() if name is not None and name.strip() else None
-    if explicit_name is not None and len(explicit_name) > MAX_NAME_LENGTH:
-        raise ParameterError(
-            f"name must be at most {MAX_NAME_LENGTH} characters, got {len(explicit_name)}",
-            field="name",
-        )
-    fallback_name = (_stem(filename) or DEFAULT_LOG_NAME)[:MAX_NAME_LENGTH].strip()
+    if explicit_name is not None:
+        reason = describe_bad_text(explicit_name, what="name", max_length=MAX_NAME_LENGTH)
+        if reason is not None:
+            raise ParameterError(reason, field="name")
+    fallback_name = _stem(filename) or DEFAULT_LOG_NAME
     if _format(text, filename) == "json":
         return parse_json(
             text,
@@ -140,7 +141,8 @@ def _format(text: str, filename: str | None) -> LogFormat:
     if suffix.endswith(_CSV_SUFFIXES):
         return "csv"
     # A CSV header starts with a column name, a JSON log with an object.
-    return "json" if text.lstrip()[:1] in ("{", "[") else "csv"
+    first = _FIRST_VISIBLE.match(text)
+    return "json" if first is not None and first.group(1) in ("{", "[") else "csv"
 
 
 def _stem(filename: str | None) -> str | None:
@@ -149,4 +151,6 @@ def _stem(filename: str | None) -> str | None:
     # Browsers send a bare name, some clients a Windows or POSIX path.
     base = re.split(r"[\\/]", filename.strip())[-1]
     stem = base.rsplit(".", 1)[0] if "." in base.lstrip(".") else base
-    return stem.strip() or None
+    # A file name is not chosen as a log name, so it is tidied rather than rejected.
+    stem = _UNPRINTABLE_IN_NAME.sub("", stem)[:MAX_NAME_LENGTH].strip()
+    return stem or None
