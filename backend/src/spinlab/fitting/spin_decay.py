@@ -45,7 +45,8 @@ from spinlab.fitting.decay_profile import (
     profile_interval,
     profile_objective,
 )
-from spinlab.physics.parameter_checks import ParameterValueError, check_positive
+from spinlab.fitting.fit_inputs import checked_fit_inputs
+from spinlab.physics.parameter_checks import ParameterValueError
 
 __all__ = [
     "CI_NONE",
@@ -81,7 +82,7 @@ _W_TWO_POINTS = (
 )
 _W_TWO_POINTS_UNWEIGHTED = (
     "no error bars: with 2 points and no measurement sigma the uncertainty of Ω₀ and τ cannot "
-    "be estimated (give sigma_rad_s for error bars from the measurement accuracy)"
+    "be estimated (a measurement sigma gives error bars from the measurement accuracy)"
 )
 _W_NO_DECAY = (
     "no decay: the data are flat or increasing, the least-squares τ is at its bound τ = ∞ "
@@ -185,48 +186,6 @@ class IntervalFit:
     nfev: int
 
 
-def _as_vector(field: str, values: ArrayLike) -> NDArray[np.float64]:
-    try:
-        x = np.asarray(values, dtype=np.float64)
-    except (TypeError, ValueError) as exc:
-        raise ParameterValueError(field, "must be an array of real numbers") from exc
-    if x.ndim != 1:
-        raise ParameterValueError(field, f"must be one-dimensional, got shape {x.shape}")
-    if not np.all(np.isfinite(x)):
-        raise ParameterValueError(field, "must contain only finite numbers (no NaN or inf)")
-    return x
-
-
-def _checked_sigma(sigma_rad_s: ArrayLike, n: int) -> NDArray[np.float64]:
-    try:
-        s = np.asarray(sigma_rad_s, dtype=np.float64)
-    except (TypeError, ValueError) as exc:
-        raise ParameterValueError("sigma_rad_s", "must be a number or an array of numbers") from exc
-    if s.ndim == 0:
-        s = np.full(n, float(s))
-    elif s.shape != (n,):
-        raise ParameterValueError(
-            "sigma_rad_s", f"must be a scalar or have shape ({n},) like omega_rad_s, got {s.shape}"
-        )
-    if not np.all(np.isfinite(s)):
-        raise ParameterValueError("sigma_rad_s", "must be finite")
-    if np.any(s <= 0.0):
-        raise ParameterValueError("sigma_rad_s", "must be positive")
-    return s
-
-
-def _checked_domain(domain_rad_s: Sequence[float]) -> tuple[float, float]:
-    try:
-        lo, hi = (float(v) for v in domain_rad_s)
-    except (TypeError, ValueError) as exc:
-        raise ParameterValueError("domain_rad_s", "must be a pair (lo, hi) of numbers") from exc
-    if not (math.isfinite(lo) and math.isfinite(hi)) or not 0.0 <= lo < hi:
-        raise ParameterValueError(
-            "domain_rad_s", f"must satisfy 0 <= lo < hi with finite ends, got ({lo!r}, {hi!r})"
-        )
-    return lo, hi
-
-
 def _log_linear_start(
     u: NDArray[np.float64], y: NDArray[np.float64], w: NDArray[np.float64]
 ) -> float:
@@ -296,22 +255,10 @@ def fit_interval(
     RuntimeError
         When the nonlinear least-squares solver does not converge.
     """
-    t = _as_vector("t_s", t_s)
-    omega = _as_vector("omega_rad_s", omega_rad_s)
-    if t.shape != omega.shape:
-        raise ParameterValueError(
-            "omega_rad_s", f"must have the same shape as t_s, got {omega.shape} and {t.shape}"
-        )
-    n = t.size
-    if n < 2:
-        raise ParameterValueError("t_s", f"a fit needs at least 2 points, got {n}")
-    if np.any(np.diff(t) <= 0.0):
-        raise ParameterValueError("t_s", "times must be strictly increasing")
-    sigma = None if sigma_rad_s is None else _checked_sigma(sigma_rad_s, n)
-    domain = None if domain_rad_s is None else _checked_domain(domain_rad_s)
-    threshold = (
-        None if threshold_rad_s is None else check_positive("threshold_rad_s", threshold_rad_s)
+    t, omega, sigma, domain, threshold = checked_fit_inputs(
+        t_s, omega_rad_s, sigma_rad_s, domain_rad_s, threshold_rad_s
     )
+    n = t.size
 
     span = float(t[-1] - t[0])
     u = (t - t[0]) / span
