@@ -110,3 +110,8 @@ def test_control_characters_are_removed_from_a_file_name() -> None:
     with pytest.raises(ParameterError) as info:
         parse_log(CSV, name="run\x00")
     assert info.value.extra["field"] == "name"
+
+
+def test_blank_lines_do_not_count_towards_max_points() -> None:
+    data = b"t_days,omega1_deg_s\n0,0.42\n\n\n\n1,0.35\n\n\n"
+    assert parse_log(data, max_points=2).n_points == 2

@@ -4,8 +4,9 @@
 A log holds ω₁, the spin rate about the longitudinal axis, measured over one or more
 free-motion intervals (stretches between two consecutive spin-ups). Upload it as CSV or JSON,
 encoded as UTF-8 (a byte-order mark is accepted). A file whose name ends in `.json` is read as
-JSON, one ending in `.csv`, `.tsv`, `.tab` or `.txt` as CSV; otherwise a file that starts with
-`{` is JSON and anything else CSV.
+JSON, one ending in `.csv`, `.tsv`, `.tab` or `.txt` as CSV; otherwise a file whose first
+visible character is `{` or `[` is JSON and anything else CSV. Without an explicit name a log
+is named after its file (without the extension), a JSON log after its `name` first.
 
 CSV
 ---
@@ -13,7 +14,8 @@ The first non-blank line is a header naming the columns; column names are case-i
 and surrounding whitespace is ignored. Every data row has exactly as many fields as the header.
 
 - Separator: `,`, `;` or tab, detected from the header line (tab, then `;`, then `,`).
-- Decimal mark: `.`; with the `;` separator a decimal comma (`0,42`) is accepted as well.
+- Decimal mark: `.`; with the `;` separator a decimal comma (`0,42`) is accepted as well
+  (either mark, cell by cell; no thousands separators).
 - Fields may be enclosed in double quotes. Numbers are plain decimals (`0.42`, `4.2e-1`);
   NaN and infinite values are rejected.
 - Line endings LF, CRLF or CR; blank lines (also at the end) are skipped; line numbers in
@@ -24,25 +26,27 @@ Columns (exactly one time column and one rate column, no other columns):
 
 | column         | content                                                                  |
 |----------------|--------------------------------------------------------------------------|
-| `t_days`       | time in days                                                             |
-| `t_s`          | time in seconds                                                          |
+| `t_days`       | time in days (any origin, e.g. days since the interval's start)          |
+| `t_s`          | time in seconds (any origin)                                             |
 | `date`         | calendar date: ISO 8601 date or date-time (`1986-10-01`,                 |
 |                | `1986-10-01T06:30:00Z`, `1986-10-01 06:30+03:00`) or `dd.mm.yyyy` as in  |
-|                | the paper (`1.10.1986`, optionally followed by `HH:MM[:SS]`); dates      |
-|                | without a UTC offset are taken as UTC                                    |
+|                | the paper (`1.10.1986`, optionally followed by a space or `T` and an ISO |
+|                | time `HH:MM[:SS]`); dates without a UTC offset are taken as UTC          |
 | `omega1_deg_s` | ω₁ in deg/s                                                              |
 | `omega1_rad_s` | ω₁ in rad/s                                                              |
-| `interval`     | optional: a label (any text, up to 100 characters) naming the interval   |
-|                | of the row                                                               |
+| `interval`     | optional: a label naming the interval of the row (any text of up to 100  |
+|                | characters without control characters; surrounding spaces are dropped)   |
 
-Rows are in time order. With an `interval` column the rows of one interval must be
+Rows are in time order within each interval. With an `interval` column the rows of one
+interval must be
 contiguous (a label that reappears after another interval is an error, because regrouping
 would silently reorder the file); intervals keep the order of their first row.
 
 Without an `interval` column the log is split automatically into free-motion intervals. The
 sample after a boundary starts a new interval; a boundary lies between two consecutive rows
 
-- at a spin-up: |ω₁| rises by more than the spin-up threshold, by default
+- at a spin-up: |ω₁| (the magnitude, so that either spin direction works) rises by more
+  than the spin-up threshold, by default
   3·√2·0.005 deg/s ≈ 0.0212 deg/s (3.70e-4 rad/s) — three standard deviations of the
   difference of two measurements with the accuracy of 0.005 deg/s quoted in the paper, while
   inside a free-motion interval ω₁ only decays; or
@@ -50,9 +54,10 @@ sample after a boundary starts a new interval; a boundary lies between two conse
   complex was re-spun about every 7–10 days, so a week without measurements probably hides a
   spin-up; the longest silence inside one of the paper's intervals is 6 days.
 
-Both are parameters of the upload. Automatic intervals are labelled `1`, `2`, ... The splitting
-comes first and the checks apply to each interval, so one day may end an interval and start
-the next (as 7.10.1986 does in the paper). Inside an interval times must be strictly
+Both are parameters of the upload; an `interval` column switches both rules off. Automatic
+intervals are labelled `1`, `2`, ... The splitting comes first and the checks apply to each
+interval, so one day may end an interval and start the next (as 7.10.1986 does in the paper),
+and `t_days` may restart at each spin-up. Inside an interval times must be strictly
 increasing: a repeated or earlier time is an error.
 
 Times inside an interval are counted from its first sample. For `t_days` and `t_s` that
@@ -79,10 +84,9 @@ JSON
 - `name` (optional string of at most 200 characters): the log's name; an upload's explicit
   name overrides it. Without either, the log is named after the file.
 - `intervals` (non-empty list), each with `t_days` (days since `t0`, strictly increasing) and
-  `omega1_deg_s` (as many values), both lists of finite numbers; `label` (optional string,
-  default (also for null) the position `1`, `2`, ..., at most 100 characters, distinct across
-  intervals) and `t0` (optional, an ISO
-  8601 or `dd.mm.yyyy` date or date-time, or null).
+  `omega1_deg_s` (as many values), both lists of finite numbers; `label` (optional string of
+  up to 100 characters, distinct across intervals; absent or null means the position `1`,
+  `2`, ...) and `t0` (optional: an ISO 8601 or `dd.mm.yyyy` date or date-time, or null).
 - No other keys are accepted, and no key may appear twice.
 - An interval's times are counted from its first sample: when `t_days[0]` is not 0 the
   interval's `t0` becomes `t0 + t_days[0]` and `t_days[0]` is kept as its start offset.
@@ -100,8 +104,10 @@ JSON value, e.g. `intervals[2].t_days[5]`; `$` is the document) and `expected` (
 been accepted). Rejected: a file that is not UTF-8; an empty file, a header without rows or a
 JSON interval without points; a missing, unknown, duplicated or unnamed column; a rate or time
 column in an unknown unit (e.g. `omega1_rpm`); two time or two rate columns; rows with more or
-fewer fields than the header; a value that is not a number or date; NaN or infinity; an empty
-interval label; a repeated or decreasing time inside an interval; invalid JSON, unknown or
+fewer fields than the header; a value that is not a number or date; NaN or infinity; a value
+that overflows on conversion to SI units; an empty, overlong or non-contiguous interval label
+or one with control characters; a repeated or decreasing time inside an interval (also two
+times that differ by less than double precision can resolve); invalid JSON, unknown or
 repeated JSON keys, values of the wrong JSON type, unequal lengths of `t_days` and
 `omega1_deg_s`, repeated interval labels. Either the whole log is returned or nothing is.
 

@@ -111,17 +111,18 @@ def parse_csv(
         body.pop()
     if not body:
         raise _no_rows(header_line)
-    if len(body) > max_points:
-        raise LimitExceeded(
-            f"the log has {len(body)} data rows, more than the limit of {max_points} points",
-            limit="max_points",
-            maximum=max_points,
-            actual=len(body),
-        )
     quoted = '"' in text and '"' in "\n".join(body)
     cells, line_numbers = _cells(body, header_line + 1, separator, quoted, header.width)
-    if line_numbers.shape[0] == 0:  # defensive: the last line is never blank here
+    n_rows = int(line_numbers.shape[0])
+    if n_rows == 0:  # defensive: the last line is never blank here
         raise _no_rows(header_line)
+    if n_rows > max_points:
+        raise LimitExceeded(
+            f"the log has {n_rows} data rows, more than the limit of {max_points} points",
+            limit="max_points",
+            maximum=max_points,
+            actual=n_rows,
+        )
     return _build_log(
         name,
         header,
