@@ -1,5 +1,9 @@
 """Fixtures shared by the whole suite: databases (SQLite and PostgreSQL) and API clients.
 
+API clients carry a bearer token: ``client`` sends the admin token that ``settings``
+configures (``ADMIN_TOKEN``); ``role_headers`` gives the headers of a fresh viewer, analyst
+and admin token of that client's server.
+
 PostgreSQL tests use ``SPINLAB_TEST_POSTGRES_URL`` (default: the local server's ``test``
 database). Each test session creates its own throw-away database there and drops it after.
 When the server cannot be reached the PostgreSQL cases are skipped, unless
@@ -15,6 +19,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 import pytest
+from pydantic import SecretStr
 from sqlalchemy import create_engine, text
 from sqlalchemy.engine import make_url
 
@@ -28,6 +33,8 @@ POSTGRES_URL = os.environ.get(
     "SPINLAB_TEST_POSTGRES_URL", "postgresql+psycopg://postgres@127.0.0.1:5432/test"
 )
 REQUIRE_POSTGRES = os.environ.get("SPINLAB_REQUIRE_POSTGRES") == "1"
+ADMIN_TOKEN = "test-admin-token-0123456789abcdefghijklmnop"
+"""The initial admin token of the test servers (``Settings.admin_token``)."""
 
 
 @pytest.fixture(scope="session")
@@ -76,15 +83,35 @@ def settings(tmp_path: Path) -> Settings:
     return Settings(
         database_url=f"sqlite:///{tmp_path / 'api.sqlite3'}",
         frontend_dist=tmp_path / "no-dist",
+        admin_token=SecretStr(ADMIN_TOKEN),
     )
 
 
 @pytest.fixture
-def client(settings: Settings) -> Iterator[TestClient]:
+def admin_headers() -> dict[str, str]:
+    """The ``Authorization`` header of the configured admin token."""
+    return {"Authorization": f"Bearer {ADMIN_TOKEN}"}
+
+
+@pytest.fixture
+def client(settings: Settings, admin_headers: dict[str, str]) -> Iterator[TestClient]:
     # Imported here so that numerics tests do not need the web layer to import.
     from fastapi.testclient import TestClient
 
     from spinlab.api.app import create_app
 
-    with TestClient(create_app(settings), raise_server_exceptions=False) as c:
+    with TestClient(
+        create_app(settings), raise_server_exceptions=False, headers=admin_headers
+    ) as c:
         yield c
+
+
+@pytest.fixture
+def role_headers(client: TestClient) -> dict[str, dict[str, str]]:
+    """``Authorization`` headers of a new token per role, created through the API."""
+    headers = {}
+    for role in ("viewer", "analyst", "admin"):
+        r = client.post("/api/v1/tokens", json={"name": f"test-{role}", "role": role})
+        assert r.status_code == 201, r.text
+        headers[role] = {"Authorization": f"Bearer {r.json()['token']}"}
+    return headers

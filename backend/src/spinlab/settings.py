@@ -4,9 +4,10 @@ from __future__ import annotations
 
 from functools import lru_cache
 from pathlib import Path
+from typing import Annotated
 
-from pydantic import Field
-from pydantic_settings import BaseSettings, SettingsConfigDict
+from pydantic import Field, SecretStr, field_validator
+from pydantic_settings import BaseSettings, NoDecode, SettingsConfigDict
 
 _REPO_ROOT = Path(__file__).resolve().parents[3]
 
@@ -23,6 +24,57 @@ class Settings(BaseSettings):
     max_points_per_dataset: int = Field(default=2_000_000)
     max_intervals_per_dataset: int = Field(default=10_000)
     dask_address: str | None = Field(default=None, description="Dask scheduler; None = local")
+
+    # Authentication (see docs/security.md).
+    admin_token: SecretStr | None = Field(
+        default=None,
+        description="Initial admin bearer token, stored (hashed) at start-up if not yet known",
+    )
+    admin_token_file: Path | None = Field(
+        default=None, description="File holding the initial admin token (e.g. a Docker secret)"
+    )
+    cors_allow_origins: Annotated[list[str], NoDecode] = Field(
+        default_factory=list,
+        description="Origins allowed to call the API from a browser (comma-separated); "
+        "empty: CORS off",
+    )
+
+    # Bounds of a single request (see docs/security.md); beyond them the request is refused
+    # before any work starts, and the answer names the limit.
+    max_request_bytes: int = Field(
+        default=21 * 1024 * 1024,
+        description="413 for a request body above this; leaves room for the multipart framing "
+        "of an upload of max_upload_bytes",
+    )
+    max_json_bytes: int = Field(
+        default=8 * 1024 * 1024,
+        description="413 for a JSON request body above this (about 400,000 points)",
+    )
+    sync_time_budget_s: float = Field(
+        default=30.0, gt=0, description="Wall-clock budget of one synchronous computation"
+    )
+    max_sync_grid_points: int = Field(
+        default=40_000, description="Grid cells of one synchronous map (e.g. 200 x 200)"
+    )
+    max_sync_samples: int = Field(
+        default=100_001, description="Output samples of one synchronous simulation"
+    )
+    max_sync_duration_s: float = Field(
+        default=30 * 86_400.0, description="Simulated time of one synchronous simulation, s"
+    )
+    max_sync_ensemble: int = Field(
+        default=1_000, description="Trajectories (ensemble members) of one synchronous request"
+    )
+    min_sync_rtol: float = Field(
+        default=1e-12, description="Smallest relative tolerance of a synchronous integration"
+    )
+
+    @field_validator("cors_allow_origins", mode="before")
+    @classmethod
+    def _split_origins(cls, value: object) -> object:
+        if isinstance(value, str):
+            return [origin.strip() for origin in value.split(",") if origin.strip()]
+        return value
 
 
 @lru_cache

@@ -71,11 +71,13 @@ def test_rejected_upload_names_the_line_and_stores_nothing(client: TestClient) -
     assert client.get("/api/v1/datasets").json()["total"] == 0
 
 
-def test_oversized_upload_gets_413_and_stores_nothing(settings: Settings) -> None:
+def test_oversized_upload_gets_413_and_stores_nothing(
+    settings: Settings, admin_headers: dict[str, str]
+) -> None:
     small = settings.model_copy(update={"max_upload_bytes": 1000})
     big = b"t_days,omega1_deg_s\n" + b"".join(b"%d,0.4\n" % i for i in range(400))
     assert len(big) > 1000
-    with TestClient(create_app(small)) as client:
+    with TestClient(create_app(small), headers=admin_headers) as client:
         r = client.post("/api/v1/datasets", files={"file": ("big.csv", big, "text/csv")})
         assert r.status_code == 413
         assert r.json()["limit"] == "max_upload_bytes"

@@ -5,17 +5,25 @@ from __future__ import annotations
 from collections.abc import AsyncIterator
 from contextlib import asynccontextmanager
 
-from fastapi import FastAPI
+from fastapi import APIRouter, Depends, FastAPI
 from fastapi.responses import HTMLResponse
 from fastapi.staticfiles import StaticFiles
 
 from spinlab import __version__
+from spinlab.api import docs_page
+from spinlab.api.limits import RequestLimitsMiddleware
+from spinlab.api.openapi_problems import install_problem_openapi
 from spinlab.api.problems import install_problem_handlers
-from spinlab.api.routers import datasets, fits, health, reports
+from spinlab.api.routers import datasets, fits, health, reports, tokens
+from spinlab.api.security_headers import SecurityHeadersMiddleware, install_cors
+from spinlab.auth.bootstrap import ensure_configured_admin
+from spinlab.auth.gate import AuthGateMiddleware
+from spinlab.auth.guard import install_auth_handlers, require_access
 from spinlab.settings import Settings, get_settings
 from spinlab.storage.database import make_engine, make_session_factory, migrate
 
 API_PREFIX = "/api/v1"
+OPENAPI_URL = f"{API_PREFIX}/openapi.json"
 
 DESCRIPTION = """
 Spin-decay fitting and attitude-dynamics simulation for spacecraft mission analysts.
@@ -35,6 +43,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         migrate(engine)
         app.state.engine = engine
         app.state.session_factory = make_session_factory(engine)
+        ensure_configured_admin(app.state.session_factory, settings)
         try:
             yield
         finally:
@@ -45,18 +54,40 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         version=__version__,
         description=DESCRIPTION,
         lifespan=lifespan,
-        openapi_url=f"{API_PREFIX}/openapi.json",
-        docs_url="/docs",
+        openapi_url=OPENAPI_URL,
+        docs_url=None,
         redoc_url=None,
     )
     app.dependency_overrides[get_settings] = lambda: settings
     install_problem_handlers(app)
+    install_auth_handlers(app)
     app.include_router(health.router)
-    app.include_router(datasets.router, prefix=API_PREFIX)
-    app.include_router(fits.router, prefix=API_PREFIX)
-    app.include_router(reports.router, prefix=API_PREFIX)
+    # Every /api/v1 route needs a token (spinlab.auth): include new routers through `api`.
+    api = APIRouter(prefix=API_PREFIX, dependencies=[Depends(require_access)])
+    for router in (datasets.router, fits.router, reports.router, tokens.router):
+        api.include_router(router)
+    app.include_router(api)
+    docs_page.install_docs(app, OPENAPI_URL)
+    install_problem_openapi(app, API_PREFIX)
+    _install_security_middleware(app, settings)
     _mount_frontend(app, settings)
     return app
+
+
+def _install_security_middleware(app: FastAPI, settings: Settings) -> None:
+    # Each add wraps the previous ones: the token gate is innermost (after the body-size
+    # check, before any body is read), CORS answers preflights before the gate, and the
+    # security headers go on every answer, refusals included.
+    app.add_middleware(AuthGateMiddleware, api_prefix=API_PREFIX, public_paths={OPENAPI_URL})
+    app.add_middleware(
+        RequestLimitsMiddleware,
+        max_request_bytes=settings.max_request_bytes,
+        max_json_bytes=settings.max_json_bytes,
+        sync_time_budget_s=settings.sync_time_budget_s,
+        api_prefix=API_PREFIX,
+    )
+    install_cors(app, settings.cors_allow_origins)
+    app.add_middleware(SecurityHeadersMiddleware, api_prefix=API_PREFIX)
 
 
 def _mount_frontend(app: FastAPI, settings: Settings) -> None:

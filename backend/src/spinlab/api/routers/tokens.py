@@ -1,0 +1,30 @@
+"""API tokens (admin only): create one (shown once), list them, revoke one."""
+
+from __future__ import annotations
+
+from fastapi import APIRouter, Depends, status
+
+from spinlab.api.dependencies import SessionDep
+from spinlab.api.schemas.tokens import TokenCreate, TokenCreated, TokenList, TokenOut
+from spinlab.auth.guard import require_admin
+from spinlab.services import tokens as service
+
+router = APIRouter(prefix="/tokens", tags=["tokens"], dependencies=[Depends(require_admin)])
+
+
+@router.post("", status_code=status.HTTP_201_CREATED, response_model=TokenCreated)
+def create_token(session: SessionDep, request: TokenCreate) -> TokenCreated:
+    """Create a token. The answer is the only place the token appears: store it now."""
+    return service.create_token(session, request)
+
+
+@router.get("", response_model=TokenList)
+def list_tokens(session: SessionDep) -> TokenList:
+    """Every token, revoked ones included, oldest first (never the token itself)."""
+    return service.list_tokens(session)
+
+
+@router.delete("/{token_id}", response_model=TokenOut)
+def revoke_token(session: SessionDep, token_id: str) -> TokenOut:
+    """Revoke a token: from now on it is refused with 401. Revoking twice is harmless."""
+    return service.revoke_token(session, token_id)
