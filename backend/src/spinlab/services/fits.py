@@ -192,7 +192,12 @@ def _fit_out(fit: Fit, *, with_figures: bool) -> FitOut:
 
 
 def create_fit(
-    session: Session, dataset_id: str, options: FitOptions, *, figures: bool = False
+    session: Session,
+    dataset_id: str,
+    options: FitOptions,
+    *,
+    figures: bool = False,
+    created_by: str | None = None,
 ) -> FitOut:
     dataset = require_dataset(session, dataset_id)
     series = [
@@ -212,6 +217,7 @@ def create_fit(
         options=result["options"],
         result=result,
         spinlab_version=__version__,
+        created_by=created_by,
     )
     return _fit_out(fit, with_figures=figures)
 

@@ -9,6 +9,7 @@ from fastapi import APIRouter, File, Form, Response, UploadFile, status
 from spinlab import ingest
 from spinlab.api.dependencies import SessionDep, SettingsDep
 from spinlab.api.schemas.datasets import DatasetDetail, DatasetList, DatasetOut
+from spinlab.auth.guard import PrincipalDep
 from spinlab.services import datasets as service
 
 router = APIRouter(prefix="/datasets", tags=["datasets"])
@@ -32,6 +33,7 @@ _UPLOAD_DOC += (ingest.__doc__ or "").split("\n", 2)[-1]
 def upload_dataset(
     session: SessionDep,
     settings: SettingsDep,
+    principal: PrincipalDep,
     file: Annotated[UploadFile, File(description="The log file: CSV or JSON")],
     name: Annotated[str | None, Form(max_length=200)] = None,
     spinup_threshold_deg_s: Annotated[
@@ -51,6 +53,7 @@ def upload_dataset(
         name=name,
         spinup_threshold_deg_s=spinup_threshold_deg_s,
         max_gap_days=max_gap_days,
+        created_by=principal.name,
     )
     return service.dataset_out(dataset)
 
@@ -60,9 +63,9 @@ def upload_dataset(
     status_code=status.HTTP_201_CREATED,
     response_model=DatasetOut,
 )
-def create_salyut7_example(session: SessionDep) -> DatasetOut:
+def create_salyut7_example(session: SessionDep, principal: PrincipalDep) -> DatasetOut:
     """Store the six free-motion intervals of Salyut-7–Kosmos-1686 (1986) from the paper."""
-    return service.dataset_out(service.create_salyut7_example(session))
+    return service.dataset_out(service.create_salyut7_example(session, created_by=principal.name))
 
 
 @router.get("", response_model=DatasetList)

@@ -15,6 +15,7 @@ from spinlab.api.schemas.fits import (
     FitResultOut,
     StatelessFitRequest,
 )
+from spinlab.auth.guard import PrincipalDep
 from spinlab.services import fits as service
 
 router = APIRouter(tags=["fits"])
@@ -27,12 +28,15 @@ router = APIRouter(tags=["fits"])
 )
 def create_fit(
     session: SessionDep,
+    principal: PrincipalDep,
     dataset_id: str,
     options: Annotated[FitOptions | None, Body()] = None,
     figures: Annotated[bool, Query(description="Include plotly figure JSON")] = False,
 ) -> FitOut:
     """Fit Ω(t)=Ω₀·exp(−(t−t₀)/τ) (4.2) to every interval of a dataset and store the fit."""
-    return service.create_fit(session, dataset_id, options or FitOptions(), figures=figures)
+    return service.create_fit(
+        session, dataset_id, options or FitOptions(), figures=figures, created_by=principal.name
+    )
 
 
 @router.get("/datasets/{dataset_id}/fits", response_model=FitList)
