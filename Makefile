@@ -61,8 +61,8 @@ check-api-types: backend-deps frontend-deps
 
 # --- checks ---------------------------------------------------------------------------
 lint: backend-deps
-	cd backend && .venv/bin/ruff check src ../tests ../bench
-	cd backend && .venv/bin/ruff format --check src ../tests ../bench
+	$(VENV)/bin/ruff check backend/src tests bench
+	$(VENV)/bin/ruff format --check backend/src tests bench
 	cd backend && .venv/bin/lint-imports
 
 typecheck: backend-deps frontend-deps
