@@ -49,6 +49,10 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
+    # Requests already run in parallel threads; a multithreaded BLAS inside each one only
+    # oversubscribes the cores (a 100,000-element dot product took 5-10 ms instead of 15 µs).
+    # Set before numpy is first imported, which the subcommands do lazily.
+    os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
     args = build_parser().parse_args(argv)
     result: int = args.func(args)
     return result
