@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Literal, get_args
 
 import numpy as np
@@ -424,6 +424,4 @@ def candidate_curves(
 
 
 def _with_design(base: CoaxialParameters, delta_a: float, delta_c: float) -> CoaxialParameters:
-    from dataclasses import replace
-
     return replace(base, delta_a=float(delta_a), delta_c=float(delta_c))
