@@ -1,4 +1,5 @@
-"""The ``spinlab`` command line: serve the dashboard, migrate the database."""
+"""The ``spinlab`` command line: serve the dashboard, manage API tokens, back up and restore
+all data, migrate the database."""
 
 from __future__ import annotations
 
@@ -6,18 +7,174 @@ import argparse
 import os
 import sys
 from collections.abc import Sequence
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from sqlalchemy import Engine
+    from sqlalchemy.orm import Session, sessionmaker
+
+ROLES = ("viewer", "analyst", "admin")
+
+
+def _migrated_engine() -> Engine:
+    from spinlab.settings import get_settings
+    from spinlab.storage.database import make_engine, migrate
+
+    engine = make_engine(get_settings().database_url)
+    migrate(engine)
+    return engine
+
+
+def _factory(engine: Engine) -> sessionmaker[Session]:
+    from spinlab.storage.database import make_session_factory
+
+    return make_session_factory(engine)
 
 
 def _serve(args: argparse.Namespace) -> int:
     import uvicorn
+    from sqlalchemy.engine import make_url
 
     from spinlab.api.app import create_app
+    from spinlab.auth.bootstrap import (
+        configured_admin_token,
+        create_first_admin,
+        ensure_configured_admin,
+        login_url,
+    )
     from spinlab.settings import get_settings
 
     settings = get_settings()
-    print(f"Spinlab dashboard: http://{args.host}:{args.port}/  (API docs: /docs)", flush=True)
-    print(f"Database: {settings.database_url}", flush=True)
+    engine = _migrated_engine()
+    try:
+        factory = _factory(engine)
+        if configured_admin_token(settings) is not None:
+            ensure_configured_admin(factory, settings)
+            first_token = None
+        else:
+            first_token = create_first_admin(factory)
+    except ValueError as exc:
+        print(f"spinlab: {exc}", file=sys.stderr)
+        return 2
+    finally:
+        engine.dispose()
+    database = make_url(settings.database_url).render_as_string(hide_password=True)
+    print(f"Spinlab dashboard: {login_url(args.host, args.port)}  (API docs: /docs)", flush=True)
+    print(f"Database: {database}", flush=True)
+    if first_token is not None:
+        # Shown once, like Jupyter's login link: only the token's hash is stored.
+        print(
+            "\nCreated the first admin token. Open the dashboard with it (this link logs the"
+            " browser in for its session; keep it private, it is not shown again):\n\n"
+            f"    {login_url(args.host, args.port, first_token)}\n\n"
+            "More tokens: `spinlab token create --role analyst --name NAME`.\n",
+            flush=True,
+        )
     uvicorn.run(create_app(settings), host=args.host, port=args.port, log_level="info")
+    return 0
+
+
+def _token_create(args: argparse.Namespace) -> int:
+    from spinlab.auth.store import create_token
+    from spinlab.auth.tokens import Role
+    from spinlab.errors import InputError
+    from spinlab.storage.database import transaction
+
+    engine = _migrated_engine()
+    try:
+        with transaction(_factory(engine)) as session:
+            row, token = create_token(session, name=args.name, role=Role(args.role))
+            token_id = row.id
+    except InputError as exc:
+        print(f"spinlab: {exc.detail}", file=sys.stderr)
+        return 2
+    finally:
+        engine.dispose()
+    print(
+        f"created {args.role} token {token_id} ({args.name}); it is shown only now:",
+        file=sys.stderr,
+    )
+    print(token, flush=True)
+    return 0
+
+
+def _token_list(_args: argparse.Namespace) -> int:
+    from spinlab.auth.store import list_tokens
+    from spinlab.storage.database import transaction
+
+    engine = _migrated_engine()
+    try:
+        with transaction(_factory(engine)) as session:
+            rows = [
+                (r.id, r.role, r.name, r.created_at, r.last_used_at, r.revoked_at)
+                for r in list_tokens(session)
+            ]
+    finally:
+        engine.dispose()
+
+    def when(value: object) -> str:
+        return "-" if value is None else str(value)[:19]
+
+    print(f"{'id':32}  {'role':7}  {'created':19}  {'last used':19}  {'revoked':19}  name")
+    for token_id, role, name, created, used, revoked in rows:
+        print(
+            f"{token_id:32}  {role:7}  {when(created):19}  {when(used):19}  "
+            f"{when(revoked):19}  {name}"
+        )
+    return 0
+
+
+def _token_revoke(args: argparse.Namespace) -> int:
+    from spinlab.auth.store import revoke_token
+    from spinlab.errors import NotFound
+    from spinlab.storage.database import transaction
+
+    engine = _migrated_engine()
+    try:
+        with transaction(_factory(engine)) as session:
+            row = revoke_token(session, args.token_id)
+            print(f"revoked token {row.id} ({row.name}, {row.role}) at {row.revoked_at}")
+    except NotFound as exc:
+        print(f"spinlab: {exc.detail}", file=sys.stderr)
+        return 1
+    finally:
+        engine.dispose()
+    return 0
+
+
+def _export(args: argparse.Namespace) -> int:
+    from spinlab.settings import get_settings
+    from spinlab.storage.database import make_engine
+    from spinlab.transfer.archive import export_to_file
+
+    engine = make_engine(get_settings().database_url)
+    try:
+        summary = export_to_file(engine, args.file)
+    finally:
+        engine.dispose()
+    tables = ", ".join(f"{n} {t}" for t, n in summary.counts.items())
+    print(
+        f"exported {summary.rows} rows to {args.file} (schema {summary.schema_revision}): {tables}"
+    )
+    return 0
+
+
+def _import(args: argparse.Namespace) -> int:
+    from spinlab.settings import get_settings
+    from spinlab.storage.database import make_engine
+    from spinlab.transfer.archive import ArchiveError, import_from_file
+
+    engine = make_engine(get_settings().database_url)
+    try:
+        summary = import_from_file(engine, args.file)
+    except (ArchiveError, OSError) as exc:
+        print(f"spinlab: import failed, nothing was stored: {exc}", file=sys.stderr)
+        return 1
+    finally:
+        engine.dispose()
+    tables = ", ".join(f"{n} {t}" for t, n in summary.counts.items())
+    print(f"imported {summary.rows} rows from {args.file}: {tables}")
     return 0
 
 
@@ -45,6 +202,25 @@ def build_parser() -> argparse.ArgumentParser:
     db_sub = db.add_subparsers(dest="db_command", required=True)
     upgrade = db_sub.add_parser("upgrade", help="create or migrate the schema")
     upgrade.set_defaults(func=_db_upgrade)
+
+    token = sub.add_parser("token", help="API tokens (roles: viewer < analyst < admin)")
+    token_sub = token.add_subparsers(dest="token_command", required=True)
+    create = token_sub.add_parser("create", help="create a token and print it (once)")
+    create.add_argument("--role", choices=ROLES, required=True)
+    create.add_argument("--name", required=True, help="who or what uses it")
+    create.set_defaults(func=_token_create)
+    listing = token_sub.add_parser("list", help="list tokens (never the tokens themselves)")
+    listing.set_defaults(func=_token_list)
+    revoke = token_sub.add_parser("revoke", help="revoke a token by its id")
+    revoke.add_argument("token_id")
+    revoke.set_defaults(func=_token_revoke)
+
+    export = sub.add_parser("export", help="write all data to FILE (gzip JSON Lines)")
+    export.add_argument("file", type=Path)
+    export.set_defaults(func=_export)
+    restore = sub.add_parser("import", help="restore an export into an empty database")
+    restore.add_argument("file", type=Path)
+    restore.set_defaults(func=_import)
     return parser
 
 
