@@ -30,6 +30,7 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "backend" / "src"))
 
 import numba
+
 from spinlab.physics.coaxial_design_map import compute_design_map
 from spinlab.physics.coaxial_ensemble import integrate_ensemble, warm_up
 from spinlab.physics.coaxial_equations import simulate_coaxial
@@ -304,7 +305,8 @@ def main() -> int:
     worst = _accuracy(base, da, dc, idx_r)
     scope = "every cell" if idx_r.size == n_cells else f"{idx_r.size} of {n_cells} cells"
     print(
-        f"accuracy   vs solve_ivp(DOP853, rtol=1e-10) on {scope} ({time.perf_counter() - t0:.0f} s): "
+        f"accuracy   vs solve_ivp(DOP853, rtol=1e-10) on {scope} "
+        f"({time.perf_counter() - t0:.0f} s): "
         f"max|dtheta(t)| = {worst['theta(t)']:.2e} rad over {N_THETA_SAMPLES} samples, "
         f"final {worst['final_theta']:.2e}, max-theta {worst['max_theta']:.2e} rad, "
         f"mean theta^2 {worst['mean_theta2']:.2e} rad^2 (target < 1e-7 rad)"
