@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 
 import pytest
+
 from spinlab.physics.applicability import applicability_domain, cos2_bound_rad_s
 from spinlab.physics.conical_precession import beta0_rad
 from spinlab.physics.parameter_checks import ParameterValueError
@@ -37,9 +38,7 @@ def test_lambda_005_upper_bound_is_77_omega0() -> None:
 def test_upper_bound_is_where_cos2_beta0_reaches_threshold(cos2_min: float) -> None:
     lam, omega0 = 0.02, 1.1e-3
     bound = cos2_bound_rad_s(lam, omega0, cos2_min)
-    assert math.cos(beta0_rad(lam, omega0, bound)) ** 2 == pytest.approx(
-        cos2_min, rel=1e-13
-    )
+    assert math.cos(beta0_rad(lam, omega0, bound)) ** 2 == pytest.approx(cos2_min, rel=1e-13)
 
 
 def test_lower_bound_zeroes_condition_27() -> None:
@@ -66,9 +65,7 @@ def test_domain_is_empty_for_large_lambda() -> None:
         ((0.05, 1e-3, 0.0), "cos2_min"),
     ],
 )
-def test_impossible_inputs_name_their_parameter(
-    args: tuple[float, ...], field: str
-) -> None:
+def test_impossible_inputs_name_their_parameter(args: tuple[float, ...], field: str) -> None:
     with pytest.raises(ParameterValueError) as info:
         applicability_domain(*args)
     assert info.value.field == field

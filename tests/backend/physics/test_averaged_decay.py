@@ -8,6 +8,7 @@ from collections.abc import Callable
 import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
+
 from spinlab.physics.averaged_decay import (
     FlywheelCoefficients,
     averaged_rate,
@@ -78,9 +79,7 @@ def test_large_omega_35_solves_its_ode_and_is_the_limit_of_34() -> None:
     ref = _integrate(lambda w: -coef.eps * coef.a / w, w0, t)
     np.testing.assert_allclose(large_omega_35(coef, w0, t), ref, rtol=1e-10)
     # |Ω| ≫ max(b, c): (3.4) and (3.5) agree to O((b/Ω)², (c/Ω)²)
-    np.testing.assert_allclose(
-        closed_form_34(coef, w0, t), large_omega_35(coef, w0, t), rtol=1e-5
-    )
+    np.testing.assert_allclose(closed_form_34(coef, w0, t), large_omega_35(coef, w0, t), rtol=1e-5)
 
 
 def test_small_omega_power_law_solves_its_ode_and_is_the_limit_of_34() -> None:
@@ -116,9 +115,7 @@ def test_fluid_exponential_31_solves_its_ode() -> None:
     w0 = math.radians(0.4)
     t = np.linspace(0.0, 20 * DAY, 21)
     law = decay_law(LAM, OMEGA0, FLUID, w0, t, law="closed-form")
-    np.testing.assert_allclose(
-        law.omega_rad_s, _integrate(lambda w: -ea * w, w0, t), rtol=1e-10
-    )
+    np.testing.assert_allclose(law.omega_rad_s, _integrate(lambda w: -ea * w, w0, t), rtol=1e-10)
     np.testing.assert_allclose(law.tau_local_s, 1.0 / ea, rtol=1e-12)
     # α of (3.1) is the exact average with cos²β₀ set to 1
     assert averaged_rate(LAM, OMEGA0, FLUID, w0, exact_cos2=False) == pytest.approx(
@@ -131,9 +128,7 @@ def test_fluid_exact_average_closed_form_solves_its_ode(w0_deg: float) -> None:
     w0 = math.radians(w0_deg)
     t = np.linspace(0.0, 20 * DAY, 21)
     ref = _integrate(lambda w: averaged_rate(LAM, OMEGA0, FLUID, w), w0, t)
-    np.testing.assert_allclose(
-        fluid_exact_closed_form(LAM, OMEGA0, FLUID, w0, t), ref, rtol=1e-10
-    )
+    np.testing.assert_allclose(fluid_exact_closed_form(LAM, OMEGA0, FLUID, w0, t), ref, rtol=1e-10)
 
 
 def test_flywheel_exact_average_law_and_local_tau() -> None:

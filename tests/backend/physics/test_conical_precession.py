@@ -6,6 +6,7 @@ import math
 
 import numpy as np
 import pytest
+
 from spinlab.physics.conical_precession import (
     beta0_curve_rad,
     beta0_rad,
@@ -20,16 +21,10 @@ from spinlab.physics.parameter_checks import ParameterValueError
 OMEGA0 = math.radians(0.067)
 
 
-def _direction_cosines_row3(
-    gamma: float, delta: float, beta: float
-) -> tuple[float, float, float]:
+def _direction_cosines_row3(gamma: float, delta: float, beta: float) -> tuple[float, float, float]:
     a31 = -math.cos(delta) * math.cos(beta)
-    a32 = -math.sin(delta) * math.sin(gamma) + math.cos(delta) * math.sin(
-        beta
-    ) * math.cos(gamma)
-    a33 = -math.sin(delta) * math.cos(gamma) - math.cos(delta) * math.sin(
-        beta
-    ) * math.sin(gamma)
+    a32 = -math.sin(delta) * math.sin(gamma) + math.cos(delta) * math.sin(beta) * math.cos(gamma)
+    a33 = -math.sin(delta) * math.cos(gamma) - math.cos(delta) * math.sin(beta) * math.sin(gamma)
     return a31, a32, a33
 
 
@@ -52,9 +47,7 @@ def _rhs_21(y: np.ndarray, lam: float, omega0: float) -> np.ndarray:
 
 @pytest.mark.parametrize("lam", [0.05, 0.056, 0.3, 0.9])
 @pytest.mark.parametrize("fraction_of_limit", [-0.9, 0.05, 0.6])
-def test_precession_satisfies_equations_21(
-    lam: float, fraction_of_limit: float
-) -> None:
+def test_precession_satisfies_equations_21(lam: float, fraction_of_limit: float) -> None:
     omega = fraction_of_limit * existence_limit_rad_s(lam, OMEGA0)
     cp = conical_precession(lam, OMEGA0, omega, gamma0_rad=0.4)
     t = np.linspace(0.0, 3.0e4, 7)
@@ -82,9 +75,7 @@ def test_beta0_and_p0_closed_forms() -> None:
     assert beta0_rad(lam, OMEGA0, omega) == pytest.approx(
         math.asin(lam * omega / (OMEGA0 * (4 - 3 * lam))), rel=1e-15
     )
-    assert p0_rad_s(lam, omega) == pytest.approx(
-        4 * (1 - lam) * omega / (4 - 3 * lam), rel=1e-15
-    )
+    assert p0_rad_s(lam, omega) == pytest.approx(4 * (1 - lam) * omega / (4 - 3 * lam), rel=1e-15)
     assert beta0_rad(lam, OMEGA0, -omega) == -beta0_rad(lam, OMEGA0, omega)
 
 
@@ -107,9 +98,7 @@ def test_beta0_curve_is_nan_outside_existence() -> None:
     omegas = np.array([-2 * limit, -0.5 * limit, 0.0, 0.5 * limit, limit])
     curve = beta0_curve_rad(lam, OMEGA0, omegas)
     assert np.isnan(curve[0]) and np.isnan(curve[-1])
-    np.testing.assert_allclose(
-        curve[1:4], [-math.asin(0.5), 0.0, math.asin(0.5)], rtol=1e-14
-    )
+    np.testing.assert_allclose(curve[1:4], [-math.asin(0.5), 0.0, math.asin(0.5)], rtol=1e-14)
 
 
 @pytest.mark.parametrize("lam", [0.0, -0.1, 1.0, 1.5, math.nan])

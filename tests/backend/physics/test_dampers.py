@@ -7,6 +7,7 @@ import math
 import numpy as np
 import pytest
 from scipy.integrate import quad, solve_ivp
+
 from spinlab.physics.averaged_decay import averaged_rate
 from spinlab.physics.conical_precession import conical_precession
 from spinlab.physics.dampers import (
@@ -21,9 +22,7 @@ OMEGA0 = math.radians(0.067)
 
 
 @pytest.mark.parametrize(("k1", "k2"), [(0.008, 2e-5), (0.05, 0.0), (1e-3, 1e-4)])
-def test_periodic_solution_32_solves_damper_equation_along_precession(
-    k1: float, k2: float
-) -> None:
+def test_periodic_solution_32_solves_damper_equation_along_precession(k1: float, k2: float) -> None:
     d = flywheel_damper(0.02, k1, k2, (0.3, 0.6, math.sqrt(1 - 0.09 - 0.36)))
     cp = conical_precession(LAM, OMEGA0, math.radians(0.3))
     n = np.array(d.axis)
@@ -60,12 +59,8 @@ def test_forced_damper_converges_to_periodic_solution() -> None:
         return [y[1], -d.kappa1_per_s * y[1] - d.kappa2_per_s2 * y[0] - n @ wdot]
 
     t_end = 3000.0  # 30 decay times 1/κ₁
-    sol = solve_ivp(
-        rhs, (0, t_end), [0.0, 0.0], method="DOP853", rtol=1e-11, atol=1e-14
-    )
-    q, qd = flywheel_periodic_solution(
-        d, OMEGA0, cp.p0_rad_s, cp.beta0_rad, cp.p0_rad_s * t_end
-    )
+    sol = solve_ivp(rhs, (0, t_end), [0.0, 0.0], method="DOP853", rtol=1e-11, atol=1e-14)
+    q, qd = flywheel_periodic_solution(d, OMEGA0, cp.p0_rad_s, cp.beta0_rad, cp.p0_rad_s * t_end)
     np.testing.assert_allclose(sol.y[:, -1], [q, qd], rtol=1e-6)
 
 
@@ -76,9 +71,7 @@ def test_flywheel_q1_equals_average_of_dissipation_29() -> None:
     cp = conical_precession(LAM, OMEGA0, omega)
 
     def qdot2(g: float) -> float:
-        return (
-            flywheel_periodic_solution(d, OMEGA0, cp.p0_rad_s, cp.beta0_rad, g)[1] ** 2
-        )
+        return flywheel_periodic_solution(d, OMEGA0, cp.p0_rad_s, cp.beta0_rad, g)[1] ** 2
 
     mean_qdot2 = quad(qdot2, 0.0, 2 * math.pi)[0] / (2 * math.pi)
     expected = -d.j_over_a * d.kappa1_per_s * mean_qdot2 / cp.p0_rad_s
@@ -104,9 +97,7 @@ def test_undamped_spring_at_resonance_has_no_periodic_solution() -> None:
         ({"j_over_a": -0.1}, "j_over_a"),
     ],
 )
-def test_flywheel_rejects_impossible_parameters(
-    kwargs: dict[str, object], field: str
-) -> None:
+def test_flywheel_rejects_impossible_parameters(kwargs: dict[str, object], field: str) -> None:
     args: dict[str, object] = {
         "j_over_a": 0.01,
         "kappa1_per_s": 0.01,

@@ -6,6 +6,7 @@ import math
 
 import numpy as np
 import pytest
+
 from spinlab.physics.dampers import fluid_damper, flywheel_damper
 from spinlab.physics.orientation_comparison import (
     compare_with_averaged,
@@ -70,9 +71,7 @@ def test_validation_accepts_paper_case() -> None:
         ({"duration_s": 40 * DAY}, "duration_s"),
     ],
 )
-def test_validation_names_the_offending_parameter(
-    kwargs: dict[str, object], field: str
-) -> None:
+def test_validation_names_the_offending_parameter(kwargs: dict[str, object], field: str) -> None:
     args: dict[str, object] = {
         "lam": LAM,
         "omega0_rad_s": OMEGA0,

@@ -7,6 +7,7 @@ import math
 import numpy as np
 import pytest
 from scipy.optimize import brentq
+
 from spinlab.physics.conical_precession import existence_limit_rad_s
 from spinlab.physics.parameter_checks import ParameterValueError
 from spinlab.physics.resonances import (
@@ -26,9 +27,7 @@ def _brute_force_roots_27(lam: float, l: int, n: int = 20001) -> list[float]:
     vals = np.array([condition_27(lam, OMEGA0, w, l) for w in grid])
     roots = []
     for i in np.nonzero(np.sign(vals[:-1]) != np.sign(vals[1:]))[0]:
-        roots.append(
-            brentq(lambda w: condition_27(lam, OMEGA0, w, l), grid[i], grid[i + 1])
-        )
+        roots.append(brentq(lambda w: condition_27(lam, OMEGA0, w, l), grid[i], grid[i + 1]))
     return roots
 
 
@@ -47,9 +46,7 @@ def test_resonances_27_reduce_to_natural_frequencies_for_small_beta0() -> None:
     lam = 1e-4
     found = resonances(lam, OMEGA0, l_max=2)
     p0 = sorted(r.p0_rad_s / OMEGA0 for r in found if r.l == 1)
-    np.testing.assert_allclose(
-        p0, [math.sqrt(3 * (1 - lam)), math.sqrt(4 - 3 * lam)], rtol=1e-6
-    )
+    np.testing.assert_allclose(p0, [math.sqrt(3 * (1 - lam)), math.sqrt(4 - 3 * lam)], rtol=1e-6)
     p0_l2 = sorted(r.p0_rad_s / OMEGA0 for r in found if r.l == 2)
     np.testing.assert_allclose(
         p0_l2, [math.sqrt(3 * (1 - lam)) / 2, math.sqrt(4 - 3 * lam) / 2], rtol=1e-6
@@ -106,17 +103,13 @@ def test_resonances_26_orbital_harmonic_l1_m1() -> None:
     # (ω₀ − P₀)² hitting a natural frequency: P₀ ≈ ω₀(1 + √(4 − 3λ)) at small β₀, checked by
     # brentq on the condition itself.
     lam = 0.056
-    found = [
-        r for r in resonances(lam, OMEGA0, l_max=1, m_max=1) if r.l == -1 and r.m == 1
-    ]
+    found = [r for r in resonances(lam, OMEGA0, l_max=1, m_max=1) if r.l == -1 and r.m == 1]
     ref = []
     limit = existence_limit_rad_s(lam, OMEGA0)
     grid = np.linspace(1e-6 * limit, 0.999 * limit, 40001)
     vals = np.array([condition_26(lam, OMEGA0, w, -1, 1) for w in grid])
     for i in np.nonzero(np.sign(vals[:-1]) != np.sign(vals[1:]))[0]:
-        ref.append(
-            brentq(lambda w: condition_26(lam, OMEGA0, w, -1, 1), grid[i], grid[i + 1])
-        )
+        ref.append(brentq(lambda w: condition_26(lam, OMEGA0, w, -1, 1), grid[i], grid[i + 1]))
     ours = sorted(r.omega_rad_s for r in found if r.kind == "natural frequency")
     np.testing.assert_allclose(ours, sorted(ref), rtol=1e-9)
 

@@ -8,6 +8,7 @@ import numba
 import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
+
 from spinlab.physics.rk_dop853 import (
     TQ,
     Dop853Work,

@@ -7,6 +7,7 @@ import math
 import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
+
 from spinlab.physics.averaged_decay import decay_law
 from spinlab.physics.conical_precession import conical_precession
 from spinlab.physics.dampers import flywheel_damper
@@ -62,9 +63,7 @@ def test_kinematics_11_match_rotation_of_direction_cosines() -> None:
         out = np.empty(10)
         satellite_rhs.py_func(0.0, y, p, out)
         h = 1e-6
-        s_dot = (_matrix(*(y[:3] + h * out[:3])) - _matrix(*(y[:3] - h * out[:3]))) / (
-            2 * h
-        )
+        s_dot = (_matrix(*(y[:3] + h * out[:3])) - _matrix(*(y[:3] - h * out[:3]))) / (2 * h)
         s = _matrix(*y[:3])
         w_rel = y[3:6] - OMEGA0 * s.T @ np.array([0.0, 1.0, 0.0])
         cross = np.array(
@@ -110,9 +109,7 @@ def test_jacobi_integral_conserved_without_dissipation() -> None:
         LAM, OMEGA0, flywheel_damper(0.03, 0.01, 4e-5, (0.6, 0.0, 0.8)), OMEGA
     )
     y0 = y0 + np.array([0.1, 0.02, -0.01, 1e-4, -2e-4, 1e-4, 0.05, 1e-4])
-    sim = simulate(
-        LAM, OMEGA0, d, 2 * DAY, state0=y0, epsilon_b_over_c=0.02, n_samples=401
-    )
+    sim = simulate(LAM, OMEGA0, d, 2 * DAY, state0=y0, epsilon_b_over_c=0.02, n_samples=401)
     assert sim.success
     assert np.all(sim.dissipated == 0.0)
     scale = abs(sim.jacobi[0])
@@ -121,9 +118,7 @@ def test_jacobi_integral_conserved_without_dissipation() -> None:
 
 
 def test_jacobi_plus_dissipated_energy_conserved_with_dissipation() -> None:
-    sim = simulate(
-        LAM, OMEGA0, DAMPER, 3 * DAY, omega_initial_rad_s=OMEGA, epsilon_b_over_c=0.01
-    )
+    sim = simulate(LAM, OMEGA0, DAMPER, 3 * DAY, omega_initial_rad_s=OMEGA, epsilon_b_over_c=0.01)
     assert sim.success
     assert np.all(np.diff(sim.dissipated) >= 0.0)
     lost = sim.jacobi[0] - sim.jacobi[-1]
@@ -138,12 +133,8 @@ def test_jacobi_plus_dissipated_energy_conserved_with_dissipation() -> None:
 
 def test_fast_path_reproduces_solve_ivp_with_python_rhs() -> None:
     duration = 0.25 * DAY
-    sim = simulate(
-        LAM, OMEGA0, DAMPER, duration, omega_initial_rad_s=OMEGA, n_samples=101
-    )
-    y0 = np.concatenate(
-        [initial_state_on_precession(LAM, OMEGA0, DAMPER, OMEGA), [0.0, 0.0]]
-    )
+    sim = simulate(LAM, OMEGA0, DAMPER, duration, omega_initial_rad_s=OMEGA, n_samples=101)
+    y0 = np.concatenate([initial_state_on_precession(LAM, OMEGA0, DAMPER, OMEGA), [0.0, 0.0]])
     p = pack_parameters(LAM, OMEGA0, DAMPER)
 
     def fun(t: float, y: np.ndarray) -> np.ndarray:
@@ -172,9 +163,7 @@ def test_fast_path_reproduces_solve_ivp_with_python_rhs() -> None:
 
 def test_trend_follows_averaged_law_within_order_epsilon_over_decay_time() -> None:
     # ε = 0.02, 9 days ≈ one decay time 1/(ε·α): the O(ε) accuracy of (2.8).
-    sim = simulate(
-        LAM, OMEGA0, DAMPER, 9 * DAY, omega_initial_rad_s=OMEGA, n_samples=1001
-    )
+    sim = simulate(LAM, OMEGA0, DAMPER, 9 * DAY, omega_initial_rad_s=OMEGA, n_samples=1001)
     assert sim.success
     law = decay_law(LAM, OMEGA0, DAMPER, OMEGA, sim.t_s)
     rel = np.abs(sim.omega1_trend_rad_s / law.omega_rad_s - 1.0)
@@ -182,9 +171,7 @@ def test_trend_follows_averaged_law_within_order_epsilon_over_decay_time() -> No
     assert np.max(rel) < DAMPER.j_over_a
     # halving ε roughly halves the deviation
     d_half = flywheel_damper(0.01, 0.008, 2e-5, (0.0, 0.6, 0.8))
-    sim_half = simulate(
-        LAM, OMEGA0, d_half, 18 * DAY, omega_initial_rad_s=OMEGA, n_samples=1001
-    )
+    sim_half = simulate(LAM, OMEGA0, d_half, 18 * DAY, omega_initial_rad_s=OMEGA, n_samples=1001)
     law_half = decay_law(LAM, OMEGA0, d_half, OMEGA, sim_half.t_s)
     rel_half = np.abs(sim_half.omega1_trend_rad_s / law_half.omega_rad_s - 1.0)
     assert 0.25 < np.max(rel_half) / np.max(rel) < 0.75
@@ -209,9 +196,7 @@ def test_revolution_means_are_means_of_omega1() -> None:
 
 
 def test_jacobi_integral_of_precession_state_is_finite_and_vectorised() -> None:
-    y = initial_state_on_precession(LAM, OMEGA0, DAMPER, OMEGA)[:, None].repeat(
-        3, axis=1
-    )
+    y = initial_state_on_precession(LAM, OMEGA0, DAMPER, OMEGA)[:, None].repeat(3, axis=1)
     h = jacobi_integral(y, pack_parameters(LAM, OMEGA0, DAMPER))
     assert h.shape == (3,) and np.all(np.isfinite(h)) and np.ptp(h) == 0.0
 
@@ -230,9 +215,7 @@ def test_jacobi_integral_of_precession_state_is_finite_and_vectorised() -> None:
         ({"epsilon_b_over_c": 0.9}, "epsilon_b_over_c"),
     ],
 )
-def test_simulate_rejects_impossible_inputs(
-    kwargs: dict[str, object], field: str
-) -> None:
+def test_simulate_rejects_impossible_inputs(kwargs: dict[str, object], field: str) -> None:
     args: dict[str, object] = {
         "lam": LAM,
         "omega0_rad_s": OMEGA0,

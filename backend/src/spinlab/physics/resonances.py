@@ -71,7 +71,7 @@ class Resonance:
         lω₀ + mP₀ = 0.
     """
 
-    l: int  # noqa: E741 - the paper's harmonic index
+    l: int
     m: int | None
     omega_rad_s: float
     omega_over_omega0: float
@@ -107,7 +107,7 @@ def condition_27(
     lam: float,
     omega0_rad_s: float,
     omega_rad_s: float,
-    l: int,  # noqa: E741 - the paper's harmonic index
+    l: int,
 ) -> float:
     """Left-hand side of the first condition (2.7), divided by ω₀⁴ (dimensionless).
 
@@ -134,7 +134,7 @@ def condition_26(
     lam: float,
     omega0_rad_s: float,
     omega_rad_s: float,
-    l: int,  # noqa: E741 - the paper's harmonic index
+    l: int,
     m: int,
 ) -> float:
     """Left-hand side of the first condition (2.6), divided by ω₀⁴ (dimensionless).

@@ -248,8 +248,9 @@ class SimulationResult:
     orientation_error_rad : ndarray
         Angle between Ox₁ and −OX₃.
     omega1_trend_rad_s : ndarray
-        Mean of ω₁ over one orbital revolution 2π/ω₀ centred on each sample (the window is
-        shifted inside [0, duration] near the ends); NaN if the run is shorter than a revolution.
+        Slow trend of ω₁: the per-revolution means below, interpolated linearly to the samples
+        (held constant before the first and after the last mid-revolution time); NaN if the run
+        is shorter than one revolution 2π/ω₀.
     revolution_mid_s, revolution_mean_omega1_rad_s : ndarray, shape (k,)
         Mid-times and means of ω₁ over the consecutive complete revolutions [jT, (j + 1)T].
     jacobi : ndarray
@@ -392,12 +393,10 @@ def simulate(
     period = 2.0 * math.pi / omega0
     n_rev = math.floor(duration / period * (1 + 1e-12))
     boundaries = period * np.arange(n_rev + 1)
-    if duration >= period:
-        start = np.clip(t_samples - 0.5 * period, 0.0, duration - period)
-        window = np.concatenate([start, start + period])
-    else:
-        window = np.empty(0)
-    t_all = np.unique(np.concatenate([t_samples, boundaries, window]))
+    # Exact revolution means need ∫ω₁dt only at the revolution boundaries; sampling it at
+    # every sample ± T/2 instead would cost a dense-output evaluation at three times as many
+    # points for a curve that varies on the decay time, not on the revolution.
+    t_all = np.unique(np.concatenate([t_samples, boundaries]))
     t_all = t_all[t_all <= duration]
     work = dop853_workspace(
         y_full, 0.0, duration, t_all, rtol=rt, atol=default_atol(y0, omega0, damper, rt)
@@ -412,15 +411,13 @@ def simulate(
         return out
 
     ys = at(t_samples)
-    if window.size:
-        i_lo = at(start)[9]
-        i_hi = at(start + period)[9]
-        trend = (i_hi - i_lo) / period
-    else:
-        trend = np.full(t_samples.shape, np.nan)
     i_b = at(boundaries)[9]
     rev_mean = np.diff(i_b) / period
     rev_mid: NDArray[np.float64] = np.asarray(boundaries[:-1] + 0.5 * period, dtype=np.float64)
+    if rev_mean.size:
+        trend = np.interp(t_samples, rev_mid, rev_mean)
+    else:
+        trend = np.full(t_samples.shape, np.nan)
     h = jacobi_integral(ys, p)
     e_d = ys[8]
     scale = max(abs(float(h[0])), omega0**2)
