@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 from numpy.typing import NDArray
 from scipy.integrate import solve_ivp
+
 from spinlab.physics.coaxial_analytic import (
     averaged_angles,
     averaged_final_theta,
@@ -32,12 +33,8 @@ from spinlab.physics.coaxial_presets import paper_example
 T_GRID = np.linspace(0.0, 25.0, 401)
 
 
-def _integrate(
-    rhs: object, y0: list[float], t: NDArray[np.float64]
-) -> NDArray[np.float64]:
-    sol = solve_ivp(
-        rhs, (t[0], t[-1]), y0, method="DOP853", t_eval=t, rtol=1e-12, atol=1e-14
-    )  # type: ignore[call-overload]
+def _integrate(rhs: object, y0: list[float], t: NDArray[np.float64]) -> NDArray[np.float64]:
+    sol = solve_ivp(rhs, (t[0], t[-1]), y0, method="DOP853", t_eval=t, rtol=1e-12, atol=1e-14)  # type: ignore[call-overload]
     assert sol.success
     return np.asarray(sol.y)
 
@@ -56,9 +53,7 @@ def test_exact_phase_3_4_solves_3_3(delta_a: float, delta_c: float, r0: float) -
         return [(A * pc.omega - pc.n * t) / (A - a * t)]
 
     integrated = _integrate(rhs, [0.3], T_GRID)[0]
-    np.testing.assert_allclose(
-        exact_phase(p, T_GRID), integrated, rtol=1e-11, atol=1e-9
-    )
+    np.testing.assert_allclose(exact_phase(p, T_GRID), integrated, rtol=1e-11, atol=1e-9)
 
 
 def test_exact_phase_is_continuous_as_a_tends_to_zero() -> None:
@@ -67,11 +62,7 @@ def test_exact_phase_is_continuous_as_a_tends_to_zero() -> None:
     f1 = exact_phase(paper_example(1e-12, 0.1), T_GRID)
     np.testing.assert_allclose(f0, f1, atol=1e-9)
     p = paper_example(0.0, 0.1)
-    expected = (
-        p.s0_rad
-        + p.omega * T_GRID
-        - phase_coefficients(p).n * T_GRID**2 / (2 * p.a_total)
-    )
+    expected = p.s0_rad + p.omega * T_GRID - phase_coefficients(p).n * T_GRID**2 / (2 * p.a_total)
     np.testing.assert_allclose(f0, expected, rtol=1e-13, atol=1e-12)
 
 
@@ -97,12 +88,8 @@ def test_kappa_for_r0_zero_is_4_1_and_tau_bar_is_the_criterion_over_4() -> None:
     p = paper_example(0.7, 0.11)
     pc = phase_coefficients(p)
     a, c, A, C1 = p.a_rate, p.c_rate, p.a_total, p.c1
-    assert pc.kappa == pytest.approx(
-        p.omega * (a * C1 - c * A) / (2 * C1 * A), rel=1e-13
-    )
-    assert pc.tau_bar == pytest.approx(
-        float(tau_bar_of_design(0.7, 0.11, A, C1)), rel=1e-13
-    )
+    assert pc.kappa == pytest.approx(p.omega * (a * C1 - c * A) / (2 * C1 * A), rel=1e-13)
+    assert pc.tau_bar == pytest.approx(float(tau_bar_of_design(0.7, 0.11, A, C1)), rel=1e-13)
     assert pc.tau_bar == pytest.approx((0.7 / A - 0.11 / C1) / 4, rel=1e-13)
     assert pc.mu == pytest.approx(0.14)
 
@@ -136,9 +123,7 @@ def _small_angle_ode(p: CoaxialParameters, swapped: bool) -> NDArray[np.float64]
 def test_fresnel_angles_3_10_solve_the_corrected_3_9(
     delta_a: float, delta_c: float, sigma0: float
 ) -> None:
-    p = replace(
-        paper_example(delta_a, delta_c), sigma0_rad_s=sigma0, s0_rad=0.6, phi0_rad=0.1
-    )
+    p = replace(paper_example(delta_a, delta_c), sigma0_rad_s=sigma0, s0_rad=0.6, phi0_rad=0.1)
     p = replace(p, g0=1.1 / p.omega)
     g, s = fresnel_angles(p, T_GRID)
     direct = _small_angle_ode(p, swapped=False)
@@ -162,17 +147,13 @@ def test_printed_3_9_swaps_the_angles_erratum() -> None:
     printed = _small_angle_ode(p, swapped=True)
     g, s = fresnel_angles(p, t)
     err_corrected = np.max(np.abs(g - sim.gamma)) + np.max(np.abs(s - sim.psi))
-    err_printed = np.max(np.abs(printed[0] - sim.gamma)) + np.max(
-        np.abs(printed[1] - sim.psi)
-    )
+    err_printed = np.max(np.abs(printed[0] - sim.gamma)) + np.max(np.abs(printed[1] - sim.psi))
     assert err_corrected < 2e-4
     assert err_printed > 5e-3
 
 
 @pytest.mark.parametrize("delta_a,delta_c", [(0.5, 0.05), (0.1, 0.2)])
-def test_averaged_angles_4_4_solve_4_3_with_frozen_tau(
-    delta_a: float, delta_c: float
-) -> None:
+def test_averaged_angles_4_4_solve_4_3_with_frozen_tau(delta_a: float, delta_c: float) -> None:
     p = replace(paper_example(delta_a, delta_c), s0_rad=0.8)
     pc = phase_coefficients(p)
     omega_bar = pc.omega * (1 + pc.tau_bar)
@@ -223,9 +204,7 @@ def test_averaged_final_and_max_theta_follow_4_4() -> None:
     q = replace(p, burn_time_s=0.3)
     short = (q.g0, q.omega, phase_coefficients(q).tau_bar, 0.3, 0.0, 0.1, 0.1)
     g2, s2 = averaged_angles(q, np.linspace(0, 0.3, 30001))
-    assert float(averaged_max_theta(*short)) == pytest.approx(
-        np.hypot(g2, s2).max(), rel=1e-8
-    )
+    assert float(averaged_max_theta(*short)) == pytest.approx(np.hypot(g2, s2).max(), rel=1e-8)
 
 
 def test_criterion_4_9_and_region_4_8() -> None:

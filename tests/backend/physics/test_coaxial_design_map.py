@@ -7,6 +7,7 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
+
 from spinlab.physics.coaxial_analytic import averaged_mean_theta2, phase_coefficients
 from spinlab.physics.coaxial_design_map import (
     Candidate,
@@ -30,12 +31,8 @@ def test_fast_map_matches_per_cell_solve_ivp_on_a_small_grid() -> None:
     assert dmap.success
     for i, da in enumerate(dmap.delta_a):
         for j, dc in enumerate(dmap.delta_c):
-            ref = simulate_coaxial(
-                paper_example(da, dc), n_samples=2, rtol=1e-10, atol=1e-12
-            )
-            assert dmap.metrics_full["max_theta"][i, j] == pytest.approx(
-                ref.max_theta, abs=1e-7
-            )
+            ref = simulate_coaxial(paper_example(da, dc), n_samples=2, rtol=1e-10, atol=1e-12)
+            assert dmap.metrics_full["max_theta"][i, j] == pytest.approx(ref.max_theta, abs=1e-7)
             assert dmap.metrics_full["final_theta"][i, j] == pytest.approx(
                 ref.final_theta, abs=1e-7
             )
@@ -98,9 +95,7 @@ def test_small_mu_points_in_d_beat_constant_inertia_and_points_in_n_lose() -> No
     ]
     dmap = compute_design_map(base, (0.0, 0.25), (0.0, 0.04), 2, 2, candidates=cands)
     ref = dmap.constant_inertia_full
-    assert ref == pytest.approx(
-        simulate_coaxial(base, n_samples=2).mean_theta2, rel=1e-9
-    )
+    assert ref == pytest.approx(simulate_coaxial(base, n_samples=2).mean_theta2, rel=1e-9)
     by_label = {c.label: c for c in dmap.candidates}
     for label in ("d1", "d2"):
         assert by_label[label].region == "D"

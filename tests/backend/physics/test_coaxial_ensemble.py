@@ -6,6 +6,7 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
+
 from spinlab.physics.coaxial_ensemble import integrate_ensemble
 from spinlab.physics.coaxial_equations import simulate_coaxial
 from spinlab.physics.coaxial_params import ParameterValueError
@@ -57,12 +58,8 @@ def test_metrics_only_run_equals_sampled_run() -> None:
 
 def test_tighter_tolerance_converges() -> None:
     base = paper_example()
-    loose = integrate_ensemble(
-        base, [0.5], [0.05], n_samples=101, rtol=1e-8, atol=1e-10
-    )
-    tight = integrate_ensemble(
-        base, [0.5], [0.05], n_samples=101, rtol=1e-12, atol=1e-14
-    )
+    loose = integrate_ensemble(base, [0.5], [0.05], n_samples=101, rtol=1e-8, atol=1e-10)
+    tight = integrate_ensemble(base, [0.5], [0.05], n_samples=101, rtol=1e-12, atol=1e-14)
     default = integrate_ensemble(base, [0.5], [0.05], n_samples=101)
     e_loose = np.max(np.abs(loose.theta - tight.theta))
     e_default = np.max(np.abs(default.theta - tight.theta))
@@ -80,9 +77,7 @@ def test_tighter_tolerance_converges() -> None:
         ([0.1, 0.2], [0.0], "delta_c"),
     ],
 )
-def test_bad_design_points_name_the_field(
-    da: list[float], dc: list[float], field: str
-) -> None:
+def test_bad_design_points_name_the_field(da: list[float], dc: list[float], field: str) -> None:
     with pytest.raises(ParameterValueError) as info:
         integrate_ensemble(paper_example(), da, dc)
     assert info.value.field == field

@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 from numpy.typing import NDArray
 from scipy.integrate import quad, solve_ivp
+
 from spinlab.physics.coaxial_analytic import boundary_slope
 from spinlab.physics.coaxial_equations import (
     coaxial_rhs,
@@ -59,11 +60,7 @@ def test_transverse_rate_is_conserved_under_2_12_with_a_centre_of_mass_shift() -
     # The phase of (p₂, q₂) turns at Λ(t) = C₁(t)σ₀/(A₃(t) − mρ_C²(t)) (r₀ = 0): the reduced
     # inertia of (2.12) speeds the nutation up.
     def rate(t: float) -> float:
-        return (
-            -(p.c1 - p.c_rate * t)
-            * p.sigma0_rad_s
-            / (p.a_total - p.a_rate * t - shift(t))
-        )
+        return -(p.c1 - p.c_rate * t) * p.sigma0_rad_s / (p.a_total - p.a_rate * t - shift(t))
 
     phase_end = quad(rate, 0.0, p.burn_time_s, epsabs=1e-12, epsrel=1e-12)[0]
     expected = (p.omega * p.g0) * np.array([math.sin(phase_end), math.cos(phase_end)])
@@ -88,9 +85,7 @@ def test_constant_internal_torque_gives_closed_form_r2_and_sigma() -> None:
     np.testing.assert_allclose(sim.r2, 0.3 - 0.05 * t / p.c2, rtol=1e-10, atol=1e-12)
     sigma = 20.0 + 0.05 * t / p.c2 - 0.05 / c * np.log1p(-c * t / p.c1)
     np.testing.assert_allclose(sim.sigma, sigma, rtol=1e-10)
-    np.testing.assert_allclose(
-        np.gradient(sim.delta, t)[1:-1], sim.sigma[1:-1], rtol=1e-4
-    )
+    np.testing.assert_allclose(np.gradient(sim.delta, t)[1:-1], sim.sigma[1:-1], rtol=1e-4)
 
 
 def test_exact_theta_matches_a_directly_integrated_body_axis() -> None:
@@ -147,13 +142,9 @@ def test_points_on_the_line_4_10_give_exactly_the_constant_inertia_motion(
     k = boundary_slope(base.a_total, base.c1)
     const = simulate_coaxial(base, n_samples=501)
     on_line = simulate_coaxial(paper_example(k * delta_c, delta_c), n_samples=501)
-    off_line = simulate_coaxial(
-        paper_example(k * delta_c, 0.5 * delta_c), n_samples=501
-    )
+    off_line = simulate_coaxial(paper_example(k * delta_c, 0.5 * delta_c), n_samples=501)
     for name in ("p2", "q2", "gamma", "psi", "phi", "theta"):
-        np.testing.assert_allclose(
-            getattr(on_line, name), getattr(const, name), atol=2e-8
-        )
+        np.testing.assert_allclose(getattr(on_line, name), getattr(const, name), atol=2e-8)
     assert on_line.mean_theta2 == pytest.approx(const.mean_theta2, rel=1e-8)
     assert np.max(np.abs(off_line.theta - const.theta)) > 1e-2
 

@@ -6,6 +6,7 @@ import math
 from dataclasses import replace
 
 import pytest
+
 from spinlab.physics.coaxial_params import (
     CoaxialParameters,
     ParameterValueError,
@@ -38,14 +39,10 @@ def test_g0_reading_follows_the_definition_of_3_2() -> None:
     assert p.q2_0 == pytest.approx(-3.6 * 0.3 * math.cos(0.7), rel=1e-14)
 
 
-@pytest.mark.parametrize(
-    ("r0", "sigma0"), [(0.0, 20.0), (0.0, -20.0), (1.5, 20.0), (-2.0, 0.0)]
-)
+@pytest.mark.parametrize(("r0", "sigma0"), [(0.0, 20.0), (0.0, -20.0), (1.5, 20.0), (-2.0, 0.0)])
 def test_characteristic_rate_of_3_2_for_either_sign(r0: float, sigma0: float) -> None:
     expected = (r0 * (2.5 + 2.5 - 0.9 - 0.3) - 0.9 * sigma0) / 5.0
-    assert characteristic_rate(2.5, 2.5, 0.9, 0.3, sigma0, r0) == pytest.approx(
-        expected
-    )
+    assert characteristic_rate(2.5, 2.5, 0.9, 0.3, sigma0, r0) == pytest.approx(expected)
     p = coaxial_parameters(**_inputs(r0_rad_s=r0, sigma0_rad_s=sigma0))
     assert math.copysign(1.0, p.omega) == math.copysign(1.0, expected)
     assert math.hypot(p.p2_0, p.q2_0) == pytest.approx(1.1, rel=1e-14)
@@ -75,9 +72,7 @@ def test_characteristic_rate_of_3_2_for_either_sign(r0: float, sigma0: float) ->
         ({"s0_rad": math.nan}, "s0_rad"),
     ],
 )
-def test_bad_input_names_the_field(
-    changes: dict[str, float | None], field: str
-) -> None:
+def test_bad_input_names_the_field(changes: dict[str, float | None], field: str) -> None:
     with pytest.raises(ParameterValueError) as info:
         coaxial_parameters(**_inputs(**changes))  # type: ignore[arg-type]
     assert info.value.field == field
