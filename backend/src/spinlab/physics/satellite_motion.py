@@ -49,6 +49,7 @@ from spinlab.physics.rk_dop853 import (
 __all__ = [
     "N_STATE",
     "SimulationResult",
+    "default_atol",
     "initial_state_on_precession",
     "jacobi_integral",
     "orientation_error_rad",
