@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from functools import lru_cache
 from pathlib import Path
-from typing import Annotated
+from typing import Annotated, Literal
 
 from pydantic import Field, SecretStr, field_validator
 from pydantic_settings import BaseSettings, NoDecode, SettingsConfigDict
@@ -24,6 +24,20 @@ class Settings(BaseSettings):
     max_points_per_dataset: int = Field(default=2_000_000)
     max_intervals_per_dataset: int = Field(default=10_000)
     dask_address: str | None = Field(default=None, description="Dask scheduler; None = local")
+    job_runner: bool = Field(default=True, description="Run queued jobs in this process")
+    job_local_workers: int = Field(
+        default=0, ge=0, description="Processes of the local pool (no Dask); 0 = one per core"
+    )
+    job_max_concurrent: int = Field(default=2, ge=1, description="Jobs one runner drives at once")
+    job_poll_interval_s: float = Field(default=0.25, gt=0)
+    job_heartbeat_s: float = Field(default=5.0, gt=0)
+    job_stale_after_s: float = Field(
+        default=30.0, gt=0, description="A running job without heartbeat this long is recovered"
+    )
+    job_max_attempts: int = Field(default=3, ge=1, description="Runner crashes a job survives")
+    job_chunk_retries: int = Field(default=3, ge=0, description="Resubmissions of a lost chunk")
+    log_format: Literal["json", "text"] = Field(default="json")
+    log_level: str = Field(default="INFO")
 
     # Authentication (see docs/security.md).
     admin_token: SecretStr | None = Field(

@@ -14,11 +14,13 @@ from spinlab.api import docs_page
 from spinlab.api.limits import RequestLimitsMiddleware
 from spinlab.api.openapi_problems import install_problem_openapi
 from spinlab.api.problems import install_problem_handlers
-from spinlab.api.routers import datasets, fits, health, reports, tokens
+from spinlab.api.routers import datasets, fits, health, jobs, reports, tokens
 from spinlab.api.security_headers import SecurityHeadersMiddleware, install_cors
 from spinlab.auth.bootstrap import ensure_configured_admin
 from spinlab.auth.gate import AuthGateMiddleware
 from spinlab.auth.guard import install_auth_handlers, require_access
+from spinlab.jobs.lifecycle import start_job_runner
+from spinlab.observability import Metrics, configure_logging, install_observability
 from spinlab.settings import Settings, get_settings
 from spinlab.storage.database import make_engine, make_session_factory, migrate
 
@@ -36,6 +38,7 @@ unless a field says otherwise. Errors are `application/problem+json` objects wit
 
 def create_app(settings: Settings | None = None) -> FastAPI:
     settings = settings or get_settings()
+    metrics = Metrics()
 
     @asynccontextmanager
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:
@@ -44,9 +47,13 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         app.state.engine = engine
         app.state.session_factory = make_session_factory(engine)
         ensure_configured_admin(app.state.session_factory, settings)
+        configure_logging(settings.log_level, settings.log_format)
+        app.state.job_runner = start_job_runner(settings, app.state.session_factory, metrics)
         try:
             yield
         finally:
+            if app.state.job_runner is not None:
+                app.state.job_runner.stop()
             engine.dispose()
 
     app = FastAPI(
@@ -64,12 +71,13 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.include_router(health.router)
     # Every /api/v1 route needs a token (spinlab.auth): include new routers through `api`.
     api = APIRouter(prefix=API_PREFIX, dependencies=[Depends(require_access)])
-    for router in (datasets.router, fits.router, reports.router, tokens.router):
+    for router in (datasets.router, fits.router, reports.router, tokens.router, jobs.router):
         api.include_router(router)
     app.include_router(api)
     docs_page.install_docs(app, OPENAPI_URL)
     install_problem_openapi(app, API_PREFIX)
     _install_security_middleware(app, settings)
+    install_observability(app, metrics)  # outermost: times and tags every answer
     _mount_frontend(app, settings)
     return app
 

@@ -114,6 +114,10 @@ class Job(Base):
     started_at: Mapped[datetime | None] = mapped_column()
     finished_at: Mapped[datetime | None] = mapped_column()
     created_by: Mapped[str | None] = mapped_column(String(100))
+    # Start of the current attempt and the progress it began with (a resumed job starts with
+    # the chunks its earlier attempts stored): the time-left estimate uses this attempt's rate.
+    run_started_at: Mapped[datetime | None] = mapped_column()
+    run_done_start: Mapped[int] = mapped_column(Integer, default=0)
 
 
 class ApiToken(Base):

@@ -1,0 +1,84 @@
+"""Long computations as jobs: submit, follow the progress, read the result, cancel."""
+
+from __future__ import annotations
+
+from typing import Annotated
+
+from fastapi import APIRouter, Query, Response, status
+
+from spinlab.api.dependencies import SessionDep
+from spinlab.api.problems import PROBLEM_RESPONSES
+from spinlab.api.schemas.jobs import (
+    JobAccepted,
+    JobCreate,
+    JobKindList,
+    JobKindName,
+    JobList,
+    JobOut,
+    JobStatus,
+)
+from spinlab.services import jobs as service
+
+router = APIRouter(tags=["jobs"])
+
+_JOB_PATH = "/api/v1/jobs/{id}"
+
+
+@router.post(
+    "/jobs",
+    status_code=status.HTTP_202_ACCEPTED,
+    response_model=JobAccepted,
+    responses=PROBLEM_RESPONSES,
+)
+def submit_job(session: SessionDep, body: JobCreate, response: Response) -> JobAccepted:
+    """Queue a job (design map, satellite simulation, Monte Carlo study or refit)."""
+    accepted = service.submit_job(session, body)
+    response.headers["Location"] = _JOB_PATH.format(id=accepted.id)
+    return accepted
+
+
+@router.get("/jobs", response_model=JobList)
+def list_jobs(
+    session: SessionDep,
+    status_: Annotated[JobStatus | None, Query(alias="status")] = None,
+    kind: JobKindName | None = None,
+    limit: Annotated[int, Query(ge=1, le=500)] = 100,
+    offset: Annotated[int, Query(ge=0)] = 0,
+) -> JobList:
+    """Jobs, newest first, without their results."""
+    return service.list_jobs(session, status=status_, kind=kind, limit=limit, offset=offset)
+
+
+@router.get("/jobs/kinds", response_model=JobKindList)
+def list_job_kinds() -> JobKindList:
+    """The job kinds and the JSON Schema of their parameters."""
+    return service.list_kinds()
+
+
+@router.get("/jobs/{job_id}", response_model=JobOut)
+def get_job(
+    session: SessionDep,
+    job_id: str,
+    result: Annotated[bool, Query(description="Include the result (false while polling)")] = True,
+) -> JobOut:
+    """A job's status, progress, time-left estimate and, once it succeeded, its result."""
+    return service.get_job(session, job_id, with_result=result)
+
+
+@router.delete("/jobs/{job_id}", status_code=status.HTTP_202_ACCEPTED, response_model=JobOut)
+def cancel_job(session: SessionDep, job_id: str) -> JobOut:
+    """Cancel a job: at once when queued, within about a second when running."""
+    return service.cancel_job(session, job_id)
+
+
+@router.post(
+    "/jobs/{job_id}/resubmit",
+    status_code=status.HTTP_202_ACCEPTED,
+    response_model=JobAccepted,
+    responses=PROBLEM_RESPONSES,
+)
+def resubmit_job(session: SessionDep, job_id: str, response: Response) -> JobAccepted:
+    """Queue a new job with the kind and parameters of a finished (or failed) one."""
+    accepted = service.resubmit_job(session, job_id)
+    response.headers["Location"] = _JOB_PATH.format(id=accepted.id)
+    return accepted

@@ -1,0 +1,70 @@
+"""Request and response bodies of the job routes."""
+
+from __future__ import annotations
+
+from datetime import datetime
+from typing import Any, Literal
+
+from pydantic import BaseModel, ConfigDict, Field
+
+JobStatus = Literal["queued", "running", "succeeded", "failed", "cancelled"]
+JobKindName = Literal["design-map", "satellite-simulation", "monte-carlo", "refit"]
+
+
+class JobCreate(BaseModel):
+    """A job to queue: its kind and the kind's parameters (``GET /jobs/kinds`` lists them)."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    kind: JobKindName
+    params: dict[str, Any] = Field(default_factory=dict)
+
+
+class JobAccepted(BaseModel):
+    """The queued job; poll ``GET /api/v1/jobs/{id}`` for its progress."""
+
+    id: str
+    kind: JobKindName
+    status: JobStatus
+
+
+class JobProgress(BaseModel):
+    done: int = Field(description="Chunks finished")
+    total: int = Field(description="Chunks in the job")
+
+
+class JobOut(BaseModel):
+    """A job's state. ``result`` is set once it succeeded; ``error`` says why it failed."""
+
+    id: str
+    kind: JobKindName
+    status: JobStatus
+    progress: JobProgress
+    eta_s: float | None = Field(
+        description="Estimated seconds left (running jobs, from the current attempt's rate)"
+    )
+    error: str | None
+    result: dict[str, Any] | None = Field(
+        description="The kind's result; null unless succeeded (or omitted with ?result=false)"
+    )
+    params: dict[str, Any] = Field(description="The parameters as validated and stored")
+    cancel_requested: bool
+    attempts: int = Field(description="Times a runner started the job (> 1 after a recovery)")
+    created_at: datetime
+    started_at: datetime | None
+    finished_at: datetime | None
+
+
+class JobList(BaseModel):
+    items: list[JobOut] = Field(description="Newest first, without results")
+    total: int
+
+
+class JobKindOut(BaseModel):
+    kind: JobKindName
+    summary: str
+    params_schema: dict[str, Any] = Field(description="JSON Schema of the kind's params")
+
+
+class JobKindList(BaseModel):
+    items: list[JobKindOut]

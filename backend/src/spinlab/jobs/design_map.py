@@ -1,0 +1,261 @@
+"""The ``design-map`` job: the Fig. 3 map of the coaxial paper on a grid of any size.
+
+The grid is cut into tiles of whole rows (and, for very wide grids, column blocks), each at
+least 2 × 2 so that a tile is itself a design map over a sub-range: every tile is one call of
+:func:`~spinlab.physics.coaxial_design_map.compute_design_map` on a worker, so the numerics and
+their checks are those of the synchronous endpoint, cell for cell. One more chunk evaluates and
+ranks the candidate points and the constant-inertia reference.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+import threading
+from collections.abc import Mapping
+from dataclasses import asdict
+from typing import Any, Literal
+
+import numpy as np
+from pydantic import BaseModel, ConfigDict, Field, model_validator
+from sqlalchemy.orm import Session
+
+from spinlab.errors import ParameterError
+from spinlab.jobs.plan import ChunkResult, ChunkTask, IndependentChunks, JobKind, json_floats
+from spinlab.jobs.validation import physics_fields
+from spinlab.physics.coaxial_design_map import MAX_CELLS, Candidate, compute_design_map
+from spinlab.physics.coaxial_params import CoaxialParameters, coaxial_parameters
+from spinlab.physics.coaxial_presets import (
+    PAPER_DELTA_A_RANGE,
+    PAPER_DELTA_C_RANGE,
+    PAPER_EXAMPLE_INPUTS,
+)
+
+#: The ensemble kernel is parallel numba code, whose default threading layer must not be
+#: entered by two threads of one process at once; a worker with several threads takes turns.
+KERNEL_LOCK = threading.Lock()
+
+_PAPER: dict[str, Any] = dict(PAPER_EXAMPLE_INPUTS)
+
+
+class CoaxialInputs(BaseModel):
+    """Inertias, burn and initial state of the coaxial bodies (SI units; §4 example by default).
+
+    Give exactly one of ``transverse_rate_rad_s`` and ``g0``.
+    """
+
+    model_config = ConfigDict(extra="forbid")
+
+    a1: float = Field(_PAPER["a1"], gt=0, description="A₁ of body 1 at t = 0, kg·m²")
+    a2: float = Field(_PAPER["a2"], gt=0, description="A₂ of body 2, kg·m²")
+    c1: float = Field(_PAPER["c1"], gt=0, description="C₁ of body 1 at t = 0, kg·m²")
+    c2: float = Field(_PAPER["c2"], gt=0, description="C₂ of body 2, kg·m²")
+    delta_a: float = Field(0.0, description="Δ_A over the burn, kg·m² (a map ignores it)")
+    delta_c: float = Field(0.0, description="Δ_C over the burn, kg·m² (a map ignores it)")
+    burn_time_s: float = Field(_PAPER["burn_time_s"], gt=0, description="Burn time T, s")
+    sigma0_rad_s: float = Field(_PAPER["sigma0_rad_s"], description="σ₀, rad/s")
+    r0_rad_s: float = Field(_PAPER["r0_rad_s"], description="r₂(0), rad/s")
+    gamma0_rad: float = Field(_PAPER["gamma0_rad"], description="γ(0), rad")
+    psi0_rad: float = Field(_PAPER["psi0_rad"], description="ψ(0), rad")
+    transverse_rate_rad_s: float | None = Field(
+        _PAPER["transverse_rate_rad_s"], ge=0, description="√(p₂² + q₂²) at t = 0, rad/s"
+    )
+    g0: float | None = Field(None, description="Signed G(0) of (3.2), instead of the rate")
+    s0_rad: float = Field(_PAPER["s0_rad"], description="s₀, rad")
+    phi0_rad: float = 0.0
+    delta0_rad: float = 0.0
+    m_delta_n_m: float = Field(0.0, description="Internal torque M_δ, N·m")
+
+    @model_validator(mode="before")
+    @classmethod
+    def _g0_replaces_rate(cls, data: Any) -> Any:
+        # Giving g0 alone means "not the default transverse rate".
+        if isinstance(data, dict) and data.get("g0") is not None:
+            data = {"transverse_rate_rad_s": None, **data}
+        return data
+
+    def parameters(self) -> CoaxialParameters:
+        """Validated numerics parameters (raises ParameterValueError naming the field)."""
+        return coaxial_parameters(**self.model_dump())
+
+
+class CandidateIn(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+    label: str = Field(min_length=1, max_length=40)
+    delta_a: float = Field(description="kg·m²")
+    delta_c: float = Field(description="kg·m²")
+
+
+Metric = Literal["mean_theta2", "final_theta", "max_theta"]
+METRIC_UNITS = {"mean_theta2": "rad^2", "final_theta": "rad", "max_theta": "rad"}
+
+
+class DesignMapParams(BaseModel):
+    """A Fig. 3 map over an n_a × n_c grid of {Δ_A, Δ_C}, as large as 1,048,576 cells."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    base: CoaxialInputs = Field(default_factory=CoaxialInputs)
+    delta_a_range: tuple[float, float] = Field(PAPER_DELTA_A_RANGE, description="kg·m²")
+    delta_c_range: tuple[float, float] = Field(PAPER_DELTA_C_RANGE, description="kg·m²")
+    n_a: int = Field(ge=2, le=MAX_CELLS // 2, description="Grid points along Δ_A")
+    n_c: int = Field(ge=2, le=MAX_CELLS // 2, description="Grid points along Δ_C")
+    metric: Metric = "mean_theta2"
+    candidates: list[CandidateIn] = Field(default_factory=list, max_length=100)
+    cells_per_chunk: int = Field(
+        4096, ge=4, le=65536, description="Cells per chunk (progress step and unit of work)"
+    )
+
+
+def blocks(n: int, size: int) -> list[tuple[int, int]]:
+    """[start, stop) blocks of ``size`` covering range(n), none shorter than 2 (n ≥ 2)."""
+    size = max(2, size)
+    spans = list(itertools.pairwise([*range(0, n, size), n]))
+    if len(spans) > 1 and spans[-1][1] - spans[-1][0] < 2:
+        (a, _), (_, b) = spans[-2], spans[-1]
+        spans[-2:] = [(a, b)]
+    return spans
+
+
+def tiles(n_a: int, n_c: int, cells_per_chunk: int) -> list[tuple[int, int, int, int]]:
+    """Row blocks (split into column blocks only when a pair of rows exceeds the budget)."""
+    cols = n_c if 2 * n_c <= cells_per_chunk else max(2, cells_per_chunk // 2)
+    rows = max(2, cells_per_chunk // cols)
+    return [(r0, r1, c0, c1) for r0, r1 in blocks(n_a, rows) for c0, c1 in blocks(n_c, cols)]
+
+
+def design_map_tile(
+    base: dict[str, Any],
+    a_range: tuple[float, float],
+    n_rows: int,
+    c_range: tuple[float, float],
+    n_cols: int,
+    metric: Metric,
+) -> ChunkResult:
+    """One tile of the map, on a worker: full-equation and averaged metric of every cell."""
+    params = CoaxialInputs.model_validate(base).parameters()
+    with KERNEL_LOCK:
+        tile = compute_design_map(params, a_range, c_range, n_rows, n_cols, metric)
+    return {
+        "metric_full": json_floats(tile.metric_full),
+        "metric_averaged": json_floats(tile.metric_averaged),
+        "n_failed": int(np.count_nonzero(~np.isfinite(tile.metric_full))),
+        "message": tile.message,
+    }
+
+
+def design_map_candidates(
+    base: dict[str, Any],
+    a_range: tuple[float, float],
+    c_range: tuple[float, float],
+    metric: Metric,
+    candidates: list[dict[str, Any]],
+) -> ChunkResult:
+    """Candidates ranked by (4.9) with their metrics, and the constant-inertia reference."""
+    params = CoaxialInputs.model_validate(base).parameters()
+    points = [Candidate(c["label"], c["delta_a"], c["delta_c"]) for c in candidates]
+    with KERNEL_LOCK:
+        ref = compute_design_map(params, a_range, c_range, 2, 2, metric, points)
+    return {
+        "k": ref.k,
+        "line_delta_c": list(ref.line_delta_c),
+        "line_delta_a": list(ref.line_delta_a),
+        "constant_inertia_full": ref.constant_inertia_full,
+        "constant_inertia_averaged": ref.constant_inertia_averaged,
+        "candidates": [
+            {
+                k: (None if isinstance(v, float) and not math.isfinite(v) else v)
+                for k, v in asdict(c).items()
+            }
+            for c in ref.candidates
+        ],
+    }
+
+
+def plan_design_map(raw: BaseModel, _session: Session) -> IndependentChunks:
+    params = DesignMapParams.model_validate(raw)
+    if params.n_a * params.n_c > MAX_CELLS:
+        raise ParameterError(
+            f"params.n_a: n_a * n_c = {params.n_a * params.n_c} exceeds {MAX_CELLS} cells",
+            field="params.n_a",
+            limit="design_map_cells",
+        )
+    with physics_fields("params.base"):
+        coaxial = params.base.parameters()
+    points = [Candidate(c.label, c.delta_a, c.delta_c) for c in params.candidates]
+    # A 2 × 2 map runs every range, count and candidate check of the numerics (~ms).
+    with physics_fields("params"), KERNEL_LOCK:
+        compute_design_map(
+            coaxial, params.delta_a_range, params.delta_c_range, 2, 2, params.metric, points
+        )
+    base = params.base.model_dump()
+    grid_a = np.linspace(*params.delta_a_range, params.n_a)
+    grid_c = np.linspace(*params.delta_c_range, params.n_c)
+    spans = tiles(params.n_a, params.n_c, params.cells_per_chunk)
+    tasks = [
+        ChunkTask(
+            position=i,
+            fn=design_map_tile,
+            args=(
+                base,
+                (float(grid_a[r0]), float(grid_a[r1 - 1])),
+                r1 - r0,
+                (float(grid_c[c0]), float(grid_c[c1 - 1])),
+                c1 - c0,
+                params.metric,
+            ),
+        )
+        for i, (r0, r1, c0, c1) in enumerate(spans)
+    ]
+    tasks.append(
+        ChunkTask(
+            position=len(spans),
+            fn=design_map_candidates,
+            args=(
+                base,
+                params.delta_a_range,
+                params.delta_c_range,
+                params.metric,
+                [c.model_dump() for c in params.candidates],
+            ),
+        )
+    )
+
+    def assemble(done: Mapping[int, ChunkResult]) -> dict[str, Any]:
+        full = np.full((params.n_a, params.n_c), np.nan)
+        averaged = np.full((params.n_a, params.n_c), np.nan)
+        n_failed = 0
+        messages = []
+        for i, (r0, r1, c0, c1) in enumerate(spans):
+            tile = done[i]
+            full[r0:r1, c0:c1] = np.array(tile["metric_full"], dtype=np.float64)
+            averaged[r0:r1, c0:c1] = np.array(tile["metric_averaged"], dtype=np.float64)
+            n_failed += int(tile["n_failed"])
+            if tile["message"] != "ok":
+                messages.append(tile["message"])
+        ref = done[len(spans)]
+        return {
+            "metric": params.metric,
+            "metric_unit": METRIC_UNITS[params.metric],
+            "n_a": params.n_a,
+            "n_c": params.n_c,
+            "delta_a": grid_a.tolist(),
+            "delta_c": grid_c.tolist(),
+            "metric_full": json_floats(full),
+            "metric_averaged": json_floats(averaged),
+            **ref,
+            "n_failed_cells": n_failed,
+            "success": n_failed == 0,
+            "message": "ok" if not messages else "; ".join(messages[:5]),
+        }
+
+    return IndependentChunks(tasks=tasks, assemble=assemble)
+
+
+KIND = JobKind(
+    name="design-map",
+    summary="Fig. 3 design map of the coaxial bodies on an n_a × n_c grid (up to 2^20 cells)",
+    params_model=DesignMapParams,
+    plan=plan_design_map,
+)

@@ -1,0 +1,78 @@
+"""Prometheus metrics of the service, served at ``/metrics``.
+
+* ``spinlab_http_request_duration_seconds{method, route, status}``: latency histogram, labelled
+  by the route template (``/api/v1/jobs/{job_id}``), never the raw path, to keep the label set
+  bounded.
+* ``spinlab_jobs{state}``: jobs in each state, counted in the database at scrape time, so every
+  API replica reports the same truth.
+* ``spinlab_job_duration_seconds{kind, status}``: wall time from start to finish of the jobs
+  this process finished.
+
+Each application gets its own registry, so several apps in one process (tests) do not clash.
+"""
+
+from __future__ import annotations
+
+import logging
+from collections.abc import Callable, Iterator
+
+from prometheus_client import CONTENT_TYPE_LATEST, CollectorRegistry, Histogram, generate_latest
+from prometheus_client.core import GaugeMetricFamily
+from prometheus_client.registry import Collector
+
+_log = logging.getLogger("spinlab.observability")
+
+LATENCY_BUCKETS = (0.005, 0.01, 0.025, 0.05, 0.1, 0.25, 0.5, 1.0, 2.5, 5.0, 10.0, 30.0)
+JOB_BUCKETS = (1.0, 5.0, 15.0, 30.0, 60.0, 120.0, 300.0, 600.0, 1800.0, 3600.0, 4 * 3600.0)
+
+
+class _JobStateCollector(Collector):
+    def __init__(self, count_by_state: Callable[[], dict[str, int]]) -> None:
+        self.count_by_state = count_by_state
+
+    def collect(self) -> Iterator[GaugeMetricFamily]:
+        family = GaugeMetricFamily("spinlab_jobs", "Jobs in each state", labels=["state"])
+        try:
+            counts = self.count_by_state()
+        except Exception as exc:  # the database may be away: report nothing rather than fail
+            _log.warning("cannot count jobs for /metrics: %s", type(exc).__name__)
+            counts = {}
+        for state, n in sorted(counts.items()):
+            family.add_metric([state], float(n))
+        yield family
+
+
+class Metrics:
+    """The registry and instruments of one application."""
+
+    def __init__(self) -> None:
+        self.registry = CollectorRegistry()
+        self.request_duration = Histogram(
+            "spinlab_http_request_duration_seconds",
+            "HTTP request latency by route template",
+            ["method", "route", "status"],
+            buckets=LATENCY_BUCKETS,
+            registry=self.registry,
+        )
+        self.job_duration = Histogram(
+            "spinlab_job_duration_seconds",
+            "Wall time of finished jobs, from start to finish",
+            ["kind", "status"],
+            buckets=JOB_BUCKETS,
+            registry=self.registry,
+        )
+        self._jobs_collector: _JobStateCollector | None = None
+
+    def count_jobs_with(self, count_by_state: Callable[[], dict[str, int]]) -> None:
+        """Report ``spinlab_jobs`` from ``count_by_state`` at every scrape."""
+        if self._jobs_collector is not None:
+            self.registry.unregister(self._jobs_collector)
+        self._jobs_collector = _JobStateCollector(count_by_state)
+        self.registry.register(self._jobs_collector)
+
+    def observe_job(self, kind: str, status: str, duration_s: float | None) -> None:
+        if duration_s is not None:
+            self.job_duration.labels(kind=kind, status=status).observe(max(0.0, duration_s))
+
+    def exposition(self) -> tuple[bytes, str]:
+        return generate_latest(self.registry), CONTENT_TYPE_LATEST

@@ -1,0 +1,140 @@
+"""Job use cases: submit (validated before anything is queued), read, list, cancel, resubmit.
+
+The work itself is done by :mod:`spinlab.jobs.runner`; this module only reads and writes the
+``jobs`` table, so every request is short whatever the size of the job.
+"""
+
+from __future__ import annotations
+
+from datetime import UTC, datetime
+from typing import Any, cast
+
+from sqlalchemy.orm import Session
+
+from spinlab.api.schemas.jobs import (
+    JobAccepted,
+    JobCreate,
+    JobKindList,
+    JobKindName,
+    JobKindOut,
+    JobList,
+    JobOut,
+    JobProgress,
+    JobStatus,
+)
+from spinlab.errors import Conflict, NotFound
+from spinlab.jobs.kinds import KINDS
+from spinlab.jobs.validation import parse_params
+from spinlab.storage import jobs_repository as repo
+from spinlab.storage.models import Job, utcnow
+
+
+def _aware(dt: datetime | None) -> datetime | None:
+    """SQLite returns naive datetimes; everything stored is UTC."""
+    if dt is None:
+        return None
+    return dt if dt.tzinfo is not None else dt.replace(tzinfo=UTC)
+
+
+def eta_seconds(job: Job, now: datetime) -> float | None:
+    """Seconds left at the rate of the current attempt (None until a chunk of it is done)."""
+    started = _aware(job.run_started_at)
+    if job.status != repo.RUNNING or started is None:
+        return None
+    done_now = job.progress_done - job.run_done_start
+    elapsed = (now - started).total_seconds()
+    if done_now <= 0 or elapsed <= 0:
+        return None
+    remaining = max(0, job.progress_total - job.progress_done)
+    return remaining * elapsed / done_now
+
+
+def job_out(job: Job, *, with_result: bool = True, now: datetime | None = None) -> JobOut:
+    return JobOut(
+        id=job.id,
+        kind=cast(JobKindName, job.kind),
+        status=cast(JobStatus, job.status),
+        progress=JobProgress(done=job.progress_done, total=job.progress_total),
+        eta_s=eta_seconds(job, now or utcnow()),
+        error=job.error,
+        result=job.result if with_result else None,
+        params=job.params,
+        cancel_requested=job.cancel_requested,
+        attempts=job.attempts,
+        created_at=_aware(job.created_at) or job.created_at,
+        started_at=_aware(job.started_at),
+        finished_at=_aware(job.finished_at),
+    )
+
+
+def submit_job(session: Session, body: JobCreate, *, created_by: str | None = None) -> JobAccepted:
+    """Validate the parameters with the kind's model and numerics, then queue the job."""
+    kind = KINDS[body.kind]
+    params = kind.normalise(parse_params(kind.params_model, body.params))
+    plan = kind.plan(params, session)
+    job = repo.add_job(
+        session,
+        kind=kind.name,
+        params=params.model_dump(mode="json", by_alias=True),
+        progress_total=plan.total,
+        created_by=created_by,
+    )
+    return JobAccepted(id=job.id, kind=body.kind, status="queued")
+
+
+def require_job(session: Session, job_id: str) -> Job:
+    job = repo.get_job(session, job_id)
+    if job is None:
+        raise NotFound(f"No job with id {job_id!r}.", field="job_id")
+    return job
+
+
+def get_job(session: Session, job_id: str, *, with_result: bool = True) -> JobOut:
+    return job_out(require_job(session, job_id), with_result=with_result)
+
+
+def list_jobs(
+    session: Session,
+    *,
+    status: JobStatus | None = None,
+    kind: JobKindName | None = None,
+    limit: int = 100,
+    offset: int = 0,
+) -> JobList:
+    now = utcnow()
+    jobs = repo.list_jobs(session, status=status, kind=kind, limit=limit, offset=offset)
+    return JobList(
+        items=[job_out(j, with_result=False, now=now) for j in jobs],
+        total=repo.count_jobs(session, status=status, kind=kind),
+    )
+
+
+def cancel_job(session: Session, job_id: str) -> JobOut:
+    """Cancel a queued job now, or ask the runner to stop a running one."""
+    job = require_job(session, job_id)
+    if job.status in (repo.SUCCEEDED, repo.FAILED):
+        raise Conflict(
+            f"Job {job_id!r} has already {job.status}; there is nothing to cancel.",
+            field="job_id",
+        )
+    repo.cancel_job(session, job_id)
+    return job_out(require_job(session, job_id), with_result=False)
+
+
+def resubmit_job(session: Session, job_id: str, *, created_by: str | None = None) -> JobAccepted:
+    """Queue a new job with the kind and parameters of a finished one."""
+    job = require_job(session, job_id)
+    if job.status in (repo.QUEUED, repo.RUNNING):
+        raise Conflict(f"Job {job_id!r} is still {job.status}.", field="job_id")
+    body = JobCreate(kind=cast(JobKindName, job.kind), params=dict(job.params))
+    return submit_job(session, body, created_by=created_by)
+
+
+def list_kinds() -> JobKindList:
+    items: list[JobKindOut] = []
+    for name, kind in KINDS.items():
+        schema: dict[str, Any] = kind.params_model.model_json_schema()
+        items.append(
+            JobKindOut(kind=cast(JobKindName, name), summary=kind.summary, params_schema=schema)
+        )
+    return JobKindList(items=items)
