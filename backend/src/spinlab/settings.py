@@ -17,7 +17,7 @@ class Settings(BaseSettings):
 
     database_url: str = Field(
         default=f"sqlite:///{_REPO_ROOT / 'var' / 'spinlab.sqlite3'}",
-        description="SQLAlchemy URL; SQLite file by default, postgresql+psycopg://... for PostgreSQL",
+        description="SQLAlchemy URL: SQLite file by default, or postgresql+psycopg://...",
     )
     frontend_dist: Path = Field(default=_REPO_ROOT / "frontend" / "dist")
     max_upload_bytes: int = Field(default=20 * 1024 * 1024, description="413 above this")

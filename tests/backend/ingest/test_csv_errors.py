@@ -6,6 +6,7 @@ import math
 from typing import Any
 
 import pytest
+
 from spinlab.errors import ParseError
 from spinlab.ingest import parse_log
 
@@ -201,9 +202,7 @@ def test_overlong_interval_label_is_rejected() -> None:
     assert (error.extra["line"], error.extra["column"]) == (2, "interval")
 
 
-@pytest.mark.parametrize(
-    "value", ["31.02.1986", "1986-13-01", "yesterday", "1.10.86", "-"]
-)
+@pytest.mark.parametrize("value", ["31.02.1986", "1986-13-01", "yesterday", "1.10.86", "-"])
 def test_invalid_dates_name_line_and_column(value: str) -> None:
     error = error_of(f"date,omega1_deg_s\n1.10.1986,0.42\n{value},0.35\n")
     assert (error.extra["line"], error.extra["column"]) == (3, "date")
@@ -228,9 +227,7 @@ def test_malformed_quoting_is_rejected_at_its_line() -> None:
 
 def test_time_span_beyond_double_range_is_rejected() -> None:
     # Without the gap rule, which would otherwise split the two samples apart.
-    error = error_of(
-        "t_s,omega1_deg_s\n-1.7e308,0.42\n1.7e308,0.41\n", max_gap_s=math.inf
-    )
+    error = error_of("t_s,omega1_deg_s\n-1.7e308,0.42\n1.7e308,0.41\n", max_gap_s=math.inf)
     assert error.extra["line"] == 3
 
 

@@ -8,6 +8,7 @@ from typing import Any
 
 import numpy as np
 import pytest
+
 from spinlab.ingest import ParsedLog, parse_log
 
 DEG = math.pi / 180.0
@@ -64,22 +65,16 @@ def test_t_s_is_taken_as_seconds() -> None:
 
 def test_omega1_deg_s_is_converted_to_rad_s() -> None:
     log = parse("t_days,omega1_deg_s\n0,180\n1,90\n")
-    np.testing.assert_allclose(
-        log.intervals[0].omega_rad_s, [math.pi, math.pi / 2], rtol=1e-15
-    )
+    np.testing.assert_allclose(log.intervals[0].omega_rad_s, [math.pi, math.pi / 2], rtol=1e-15)
 
 
 def test_omega1_rad_s_is_taken_as_is() -> None:
     log = parse("t_days,omega1_rad_s\n0,0.0073\n1,0.0061\n")
-    np.testing.assert_allclose(
-        log.intervals[0].omega_rad_s, [0.0073, 0.0061], rtol=1e-15
-    )
+    np.testing.assert_allclose(log.intervals[0].omega_rad_s, [0.0073, 0.0061], rtol=1e-15)
 
 
 def test_iso_dates_give_days_since_the_first_sample_and_t0() -> None:
-    log = parse(
-        "date,omega1_deg_s\n1986-10-01,0.420\n1986-10-02,0.350\n1986-10-04,0.242\n"
-    )
+    log = parse("date,omega1_deg_s\n1986-10-01,0.420\n1986-10-02,0.350\n1986-10-04,0.242\n")
     interval = log.intervals[0]
     assert interval.t0 == datetime(1986, 10, 1, tzinfo=UTC)
     np.testing.assert_allclose(interval.t_s / DAY, [0.0, 1.0, 3.0], rtol=0, atol=1e-12)
@@ -87,9 +82,7 @@ def test_iso_dates_give_days_since_the_first_sample_and_t0() -> None:
 
 
 def test_paper_style_day_month_year_dates() -> None:
-    log = parse(
-        "date;omega1_deg_s\n1.10.1986;0,420\n02.10.1986;0,350\n4.10.1986;0,242\n"
-    )
+    log = parse("date;omega1_deg_s\n1.10.1986;0,420\n02.10.1986;0,350\n4.10.1986;0,242\n")
     interval = log.intervals[0]
     assert interval.t0 == datetime(1986, 10, 1, tzinfo=UTC)
     np.testing.assert_allclose(interval.t_s / DAY, [0.0, 1.0, 3.0], rtol=0, atol=1e-12)
@@ -116,9 +109,7 @@ def test_iso_date_times_with_offsets_are_converted_to_utc() -> None:
 
 
 def test_mixed_iso_and_day_month_year_spellings_in_one_column() -> None:
-    interval = parse("date,omega1_deg_s\n1986-10-01,0.42\n2.10.1986,0.35\n").intervals[
-        0
-    ]
+    interval = parse("date,omega1_deg_s\n1986-10-01,0.42\n2.10.1986,0.35\n").intervals[0]
     np.testing.assert_allclose(interval.t_s / DAY, [0.0, 1.0], rtol=0, atol=1e-12)
 
 
@@ -132,9 +123,7 @@ def test_interval_column_groups_rows_in_order_of_first_appearance() -> None:
     assert [iv.label for iv in log.intervals] == ["late spin", "A"]
     assert [iv.n_points for iv in log.intervals] == [2, 3]
     assert log.intervals[1].source_lines == [4, 5, 6]
-    np.testing.assert_allclose(
-        log.intervals[1].t_s / DAY, [0, 1, 3], rtol=0, atol=1e-12
-    )
+    np.testing.assert_allclose(log.intervals[1].t_s / DAY, [0, 1, 3], rtol=0, atol=1e-12)
 
 
 def test_interval_column_disables_automatic_splitting() -> None:
@@ -170,9 +159,7 @@ def test_byte_order_mark_crlf_and_trailing_blank_lines_are_accepted() -> None:
     data = b"\xef\xbb\xbft_days;omega1_deg_s\r\n0;0,42\r\n1;0,35\r\n\r\n  \r\n"
     log = parse_log(data)
     assert log.intervals[0].source_lines == [2, 3]
-    np.testing.assert_allclose(
-        log.intervals[0].omega_rad_s / DEG, [0.42, 0.35], rtol=1e-12
-    )
+    np.testing.assert_allclose(log.intervals[0].omega_rad_s / DEG, [0.42, 0.35], rtol=1e-12)
 
 
 def test_old_mac_line_endings_are_accepted() -> None:
@@ -186,7 +173,11 @@ def test_blank_lines_are_skipped_and_line_numbers_kept() -> None:
 
 
 def test_quoted_fields_are_unquoted() -> None:
-    text = '"interval","t_days","omega1_deg_s"\n"first, with comma","0","0.42"\n"first, with comma",1,0.35\n'
+    text = (
+        '"interval","t_days","omega1_deg_s"\n'
+        '"first, with comma","0","0.42"\n'
+        '"first, with comma",1,0.35\n'
+    )
     log = parse(text)
     assert log.intervals[0].label == "first, with comma"
     assert log.intervals[0].n_points == 2

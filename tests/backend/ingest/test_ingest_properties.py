@@ -6,6 +6,7 @@ another exception (under ``filterwarnings=error`` a stray NumPy overflow warning
 
 from __future__ import annotations
 
+import itertools
 import json
 import math
 from datetime import UTC, date, datetime, timedelta
@@ -14,12 +15,11 @@ from typing import Any
 import numpy as np
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
+
 from spinlab.errors import LimitExceeded, ParseError
 from spinlab.ingest import ParsedLog, parse_log
 
-FUZZ = settings(
-    max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow]
-)
+FUZZ = settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 DEG = math.pi / 180.0
 DAY = 86_400.0
 
@@ -46,17 +46,13 @@ def check_consistent(log: ParsedLog) -> None:
         assert interval.t_s.dtype == interval.omega_rad_s.dtype == np.float64
         assert interval.t_s[0] == 0.0
         assert np.all(np.diff(interval.t_s) > 0.0)
-        assert np.all(np.isfinite(interval.t_s)) and np.all(
-            np.isfinite(interval.omega_rad_s)
-        )
+        assert np.all(np.isfinite(interval.t_s)) and np.all(np.isfinite(interval.omega_rad_s))
         assert math.isfinite(interval.start_offset_s)
         assert interval.t0 is None or interval.t0.utcoffset() == timedelta(0)
         if log.format == "csv":
             assert interval.source_lines is not None and len(interval.source_lines) == n
             assert interval.source_lines[0] > previous_line
-            assert all(
-                b > a for a, b in zip(interval.source_lines, interval.source_lines[1:])
-            )
+            assert all(b > a for a, b in itertools.pairwise(interval.source_lines))
             previous_line = interval.source_lines[-1]
         else:
             assert interval.source_lines is None
@@ -77,9 +73,7 @@ def parse_or_reject(data: bytes, **kwargs: Any) -> ParsedLog | None:
     data=st.binary(max_size=600),
     filename=st.sampled_from([None, "log.csv", "log.json", "log.bin"]),
 )
-def test_arbitrary_bytes_never_crash_the_parser(
-    data: bytes, filename: str | None
-) -> None:
+def test_arbitrary_bytes_never_crash_the_parser(data: bytes, filename: str | None) -> None:
     parse_or_reject(data, filename=filename)
 
 
@@ -92,9 +86,7 @@ def cells() -> st.SearchStrategy[str]:
         st.dates().map(date.isoformat),
         st.dates().map(lambda d: f"{d.day}.{d.month}.{d.year}"),
         st.datetimes(timezones=st.none() | st.just(UTC)).map(datetime.isoformat),
-        st.sampled_from(
-            ["", " ", "nan", "1e400", '"', '""', '"0,5"', "1_0", "0x1", "-"]
-        ),
+        st.sampled_from(["", " ", "nan", "1e400", '"', '""', '"0,5"', "1_0", "0x1", "-"]),
         st.text(max_size=6),
     )
 
@@ -122,9 +114,7 @@ def typed_cell(draw: st.DrawFn, name: str, row: int, comma: bool) -> str:
     if key in ("t_days", "t_s"):
         text = repr(row + draw(st.floats(0.0, 0.9)))
     elif key == "date":
-        moment = datetime(1986, 10, 1) + timedelta(
-            days=row, hours=draw(st.integers(0, 20))
-        )
+        moment = datetime(1986, 10, 1) + timedelta(days=row, hours=draw(st.integers(0, 20)))
         text = draw(st.sampled_from([moment.isoformat(), f"{moment:%d.%m.%Y %H:%M}"]))
     elif key.startswith("omega1"):
         text = repr(draw(st.floats(-1.0, 1.0)))
@@ -141,10 +131,7 @@ def plausible_csv(draw: st.DrawFn) -> bytes:
     newline = draw(st.sampled_from(NEWLINES))
     names = draw(header_names())
     n_rows = draw(st.integers(0, 12))
-    rows = [
-        [typed_cell(draw, name, i, separator == ";") for name in names]
-        for i in range(n_rows)
-    ]
+    rows = [[typed_cell(draw, name, i, separator == ";") for name in names] for i in range(n_rows)]
     if rows and draw(st.integers(0, 9)) == 0:  # a ragged row
         rows[draw(st.integers(0, n_rows - 1))].pop()
     lines = [separator.join(names)] + [separator.join(row) for row in rows]
@@ -155,12 +142,8 @@ def plausible_csv(draw: st.DrawFn) -> bytes:
 
 @FUZZ
 @given(data=plausible_csv(), threshold=st.sampled_from([0.0, 3.7e-4, math.inf]))
-def test_plausible_csv_text_never_crashes_the_parser(
-    data: bytes, threshold: float
-) -> None:
-    parse_or_reject(
-        data, spinup_threshold_rad_s=threshold, max_points=10, max_intervals=8
-    )
+def test_plausible_csv_text_never_crashes_the_parser(data: bytes, threshold: float) -> None:
+    parse_or_reject(data, spinup_threshold_rad_s=threshold, max_points=10, max_intervals=8)
 
 
 json_values = st.recursive(
@@ -173,9 +156,7 @@ json_values = st.recursive(
     lambda children: (
         st.lists(children, max_size=4)
         | st.dictionaries(
-            st.sampled_from(
-                ["label", "t0", "t_days", "omega1_deg_s", "name", "intervals", "x"]
-            ),
+            st.sampled_from(["label", "t0", "t_days", "omega1_deg_s", "name", "intervals", "x"]),
             children,
             max_size=4,
         )
@@ -202,9 +183,7 @@ def plausible_interval(draw: st.DrawFn) -> dict[str, Any]:
         if draw(st.booleans()):
             interval[key] = draw(st.sampled_from(values))
     if draw(st.integers(0, 9)) == 0:
-        interval[draw(st.sampled_from(["x", "t_days", "omega1_deg_s"]))] = draw(
-            json_values
-        )
+        interval[draw(st.sampled_from(["x", "t_days", "omega1_deg_s"]))] = draw(json_values)
     return interval
 
 
@@ -259,9 +238,7 @@ def test_valid_csv_reads_back_exactly(
         return repr(x).replace(".", ",") if comma else repr(x)
 
     lines = [f"{time_column}{separator}{rate_column}"]
-    lines += [
-        f"{spell(t)}{separator}{spell(w)}" for t, w in zip(times, omegas, strict=True)
-    ]
+    lines += [f"{spell(t)}{separator}{spell(w)}" for t, w in zip(times, omegas, strict=True)]
     data = (newline.join(lines) + newline).encode()
     log = parse_or_reject(data, spinup_threshold_rad_s=math.inf, max_gap_s=math.inf)
     assert log is not None
@@ -269,13 +246,9 @@ def test_valid_csv_reads_back_exactly(
     time_unit = DAY if time_column == "t_days" else 1.0
     rate_unit = DEG if rate_column == "omega1_deg_s" else 1.0
     expected_t = np.array(times) * time_unit
-    np.testing.assert_allclose(
-        interval.t_s, expected_t - expected_t[0], rtol=1e-12, atol=1e-9
-    )
+    np.testing.assert_allclose(interval.t_s, expected_t - expected_t[0], rtol=1e-12, atol=1e-9)
     assert interval.start_offset_s == expected_t[0]
-    np.testing.assert_allclose(
-        interval.omega_rad_s, np.array(omegas) * rate_unit, rtol=1e-15
-    )
+    np.testing.assert_allclose(interval.omega_rad_s, np.array(omegas) * rate_unit, rtol=1e-15)
     assert interval.source_lines == list(range(2, len(times) + 2))
 
 
@@ -291,18 +264,11 @@ def test_labelled_date_log_reads_back_every_interval(
     days = sorted(day_numbers)
     lines = ["interval;date;omega1_deg_s"]
     for k in range(n_intervals):
-        lines += [
-            f"run {k};{(first_day + timedelta(days=d)):%d.%m.%Y};0,{400 - d}"
-            for d in days
-        ]
+        lines += [f"run {k};{(first_day + timedelta(days=d)):%d.%m.%Y};0,{400 - d}" for d in days]
     log = parse_or_reject(("\n".join(lines) + "\n").encode())
     assert log is not None
-    assert [iv.label for iv in log.intervals] == [
-        f"run {k}" for k in range(n_intervals)
-    ]
+    assert [iv.label for iv in log.intervals] == [f"run {k}" for k in range(n_intervals)]
     for interval in log.intervals:
         start = first_day + timedelta(days=days[0])
         assert interval.t0 == datetime(start.year, start.month, start.day, tzinfo=UTC)
-        np.testing.assert_allclose(
-            interval.t_s / DAY, np.array(days) - days[0], rtol=0, atol=1e-9
-        )
+        np.testing.assert_allclose(interval.t_s / DAY, np.array(days) - days[0], rtol=0, atol=1e-9)

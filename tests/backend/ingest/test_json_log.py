@@ -9,6 +9,7 @@ from typing import Any
 
 import numpy as np
 import pytest
+
 from spinlab.errors import ParseError
 from spinlab.ingest import ParsedLog, parse_log
 
@@ -65,9 +66,7 @@ def test_paper_intervals_are_read_in_si_units() -> None:
     assert first.t0 == datetime(1986, 10, 1, tzinfo=UTC)
     assert second.t0 == datetime(1986, 10, 7, tzinfo=UTC)
     np.testing.assert_allclose(first.t_s / DAY, [0, 1, 3, 4, 6], rtol=0, atol=1e-12)
-    np.testing.assert_allclose(
-        second.omega_rad_s / DEG, [0.44, 0.34, 0.278, 0.227], rtol=1e-12
-    )
+    np.testing.assert_allclose(second.omega_rad_s / DEG, [0.44, 0.34, 0.278, 0.227], rtol=1e-12)
     assert first.source_lines is None
     assert first.start_offset_s == 0.0
 
@@ -117,9 +116,7 @@ def test_name_argument_overrides_the_document_name() -> None:
 
 
 def test_json_does_not_split_at_spinups() -> None:
-    log = parse(
-        {"intervals": [{"t_days": [0, 1, 20], "omega1_deg_s": [0.2, 0.45, 0.1]}]}
-    )
+    log = parse({"intervals": [{"t_days": [0, 1, 20], "omega1_deg_s": [0.2, 0.45, 0.1]}]})
     assert [iv.n_points for iv in log.intervals] == [3]
 
 
@@ -208,22 +205,14 @@ def test_boolean_is_not_a_number() -> None:
 
 @pytest.mark.parametrize("literal", [b"NaN", b"Infinity", b"-Infinity", b"1e400"])
 def test_nan_and_infinity_are_rejected(literal: bytes) -> None:
-    data = (
-        b'{"intervals": [{"t_days": [0, 1, 2], "omega1_deg_s": [0.4, '
-        + literal
-        + b", 0.3]}]}"
-    )
+    data = b'{"intervals": [{"t_days": [0, 1, 2], "omega1_deg_s": [0.4, ' + literal + b", 0.3]}]}"
     error = error_of(data)
     assert error.extra["field"] == "intervals[0].omega1_deg_s[1]"
     assert "NaN and infinite" in error.detail
 
 
 def test_integer_beyond_double_range_is_rejected() -> None:
-    data = (
-        b'{"intervals": [{"t_days": [0, 1'
-        + b"0" * 400
-        + b'], "omega1_deg_s": [0.4, 0.3]}]}'
-    )
+    data = b'{"intervals": [{"t_days": [0, 1' + b"0" * 400 + b'], "omega1_deg_s": [0.4, 0.3]}]}'
     error = error_of(data)
     assert error.extra["field"] == "intervals[0].t_days[1]"
     assert "range" in error.detail

@@ -6,6 +6,7 @@ import json
 import math
 
 import pytest
+
 from spinlab.errors import LimitExceeded, ParameterError, ParseError
 from spinlab.ingest import parse_log
 
@@ -38,9 +39,7 @@ def test_empty_file(data: bytes) -> None:
 
 def test_unknown_extension_lets_the_content_decide() -> None:
     document = {"intervals": [{"t_days": [0, 1], "omega1_deg_s": [0.4, 0.3]}]}
-    assert (
-        parse_log(json.dumps(document).encode(), filename="upload.dat").format == "json"
-    )
+    assert parse_log(json.dumps(document).encode(), filename="upload.dat").format == "json"
     assert parse_log(CSV, filename="upload.dat").format == "csv"
     assert parse_log(CSV, filename="LOG.TSV").format == "csv"
 
@@ -62,9 +61,7 @@ def test_max_points_limit_is_named() -> None:
 
 def test_max_intervals_limit_is_named() -> None:
     with pytest.raises(LimitExceeded) as info:
-        parse_log(
-            CSV, max_intervals=1
-        )  # the rise 0.30 -> 0.45 starts a second interval
+        parse_log(CSV, max_intervals=1)  # the rise 0.30 -> 0.45 starts a second interval
     assert info.value.extra["limit"] == "max_intervals"
     assert len(parse_log(CSV, max_intervals=2).intervals) == 2
 

@@ -7,6 +7,7 @@ from datetime import UTC, datetime
 
 import numpy as np
 import pytest
+
 from spinlab.errors import ParseError
 from spinlab.ingest import (
     DEFAULT_MAX_GAP_S,
@@ -51,8 +52,7 @@ def paper_csv_day_month_year() -> bytes:
     """The paper's listing as its authors would type it: dd.mm.yyyy and decimal commas."""
     lines = ["date;omega1_deg_s"]
     lines += [
-        f"{d.day}.{d.month}.{d.year};" + f"{w:.3f}".replace(".", ",")
-        for d, w in paper_rows()
+        f"{d.day}.{d.month}.{d.year};" + f"{w:.3f}".replace(".", ",") for d, w in paper_rows()
     ]
     return ("\n".join(lines) + "\n").encode()
 
@@ -62,20 +62,14 @@ def paper_csv_iso() -> bytes:
     return ("\r\n".join(lines) + "\r\n").encode()
 
 
-@pytest.mark.parametrize(
-    "data", [paper_csv_day_month_year(), paper_csv_iso()], ids=["dmy", "iso"]
-)
+@pytest.mark.parametrize("data", [paper_csv_day_month_year(), paper_csv_iso()], ids=["dmy", "iso"])
 def test_paper_log_splits_into_the_papers_six_intervals(data: bytes) -> None:
     log = parse_log(data, filename="salyut7.csv")
     assert [iv.label for iv in log.intervals] == ["1", "2", "3", "4", "5", "6"]
-    for interval, (t0, days, omegas) in zip(
-        log.intervals, PAPER_INTERVALS, strict=True
-    ):
+    for interval, (t0, days, omegas) in zip(log.intervals, PAPER_INTERVALS, strict=True):
         assert interval.t0 == datetime.fromisoformat(t0).replace(tzinfo=UTC)
         np.testing.assert_allclose(interval.t_s / DAY, days, rtol=0, atol=1e-9)
-        np.testing.assert_allclose(
-            interval.omega_rad_s / DEG, omegas, rtol=1e-12, atol=0
-        )
+        np.testing.assert_allclose(interval.omega_rad_s / DEG, omegas, rtol=1e-12, atol=0)
     # Interval 2 starts on the day interval 1 ends, interval 6 on the day interval 5 ends.
     assert log.intervals[1].start_offset_s == pytest.approx(6 * DAY, rel=1e-12)
     assert log.intervals[5].start_offset_s == pytest.approx(41 * DAY, rel=1e-12)
@@ -85,10 +79,8 @@ def test_paper_log_splits_into_the_papers_six_intervals(data: bytes) -> None:
 
 def test_default_threshold_is_three_sigma_of_a_difference_of_two_measurements() -> None:
     expected_deg_s = 3 * math.sqrt(2) * MEASUREMENT_ACCURACY_DEG_S
-    assert DEFAULT_SPINUP_THRESHOLD_RAD_S / DEG == pytest.approx(
-        expected_deg_s, rel=1e-15
-    )
-    assert DEFAULT_SPINUP_THRESHOLD_RAD_S / DEG == pytest.approx(0.0212, abs=1e-4)
+    assert pytest.approx(expected_deg_s, rel=1e-15) == DEFAULT_SPINUP_THRESHOLD_RAD_S / DEG
+    assert pytest.approx(0.0212, abs=1e-4) == DEFAULT_SPINUP_THRESHOLD_RAD_S / DEG
 
 
 def test_default_gap_keeps_the_papers_longest_silence_inside_an_interval() -> None:
@@ -120,13 +112,9 @@ def test_rise_within_measurement_noise_does_not_split() -> None:
 
 def test_spinup_threshold_is_a_parameter() -> None:
     days, omegas = [0, 1, 2], [0.40, 0.42, 0.39]
-    assert (
-        len(t_days_log(days, omegas, spinup_threshold_rad_s=0.01 * DEG).intervals) == 2
-    )
+    assert len(t_days_log(days, omegas, spinup_threshold_rad_s=0.01 * DEG).intervals) == 2
     big_rise = [0.2, 0.45, 0.40]
-    assert (
-        len(t_days_log(days, big_rise, spinup_threshold_rad_s=math.inf).intervals) == 1
-    )
+    assert len(t_days_log(days, big_rise, spinup_threshold_rad_s=math.inf).intervals) == 1
 
 
 def test_spinup_of_a_negative_spin_is_a_rise_of_the_magnitude() -> None:
@@ -186,9 +174,7 @@ def test_free_motion_starts_on_arrays() -> None:
     omega = np.array([5.0, 4.0, 6.0, 5.0, 4.0])
     starts = free_motion_starts(t, omega, spinup_threshold_rad_s=0.5, max_gap_s=10.0)
     assert starts.tolist() == [0, 2, 3]
-    empty = free_motion_starts(
-        np.zeros(0), np.zeros(0), spinup_threshold_rad_s=1, max_gap_s=1
-    )
+    empty = free_motion_starts(np.zeros(0), np.zeros(0), spinup_threshold_rad_s=1, max_gap_s=1)
     assert empty.tolist() == []
 
 

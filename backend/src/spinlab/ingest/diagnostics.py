@@ -32,7 +32,7 @@ EXPECTED_NUMBER = "a finite decimal number such as 0.42 or 4.2e-1"
 EXPECTED_NUMBER_DECIMAL_COMMA = "a finite decimal number such as 0.42, 0,42 or 4,2e-1"
 
 
-class BadCell(Exception):  # noqa: N818 - a signal between modules, never shown to a user
+class BadCell(Exception):
     """The cell at ``index`` of a column is unacceptable: ``reason`` and what was ``expected``."""
 
     def __init__(self, index: int, reason: str, expected: str) -> None:
