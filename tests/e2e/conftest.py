@@ -1,9 +1,11 @@
 """Fixtures of the browser end-to-end tests: the real Spinlab server and headless Chromium.
 
 The server runs as a subprocess (``uvicorn spinlab.api.app:create_app --factory``) on a free
-port, with a throw-away SQLite database and the built dashboard from ``frontend/dist``; it is
-started once per session and stopped after. Chromium is the system's (``/usr/bin/chromium``,
-or ``SPINLAB_CHROMIUM``): Playwright's own browser downloads are not used.
+port, with a throw-away SQLite database, the built dashboard from ``frontend/dist`` and a random
+initial admin token; it is started once per session and stopped after. The admin token creates
+an analyst token, and the ``page`` fixture signs in with it through the one-click login URL
+(``/#token=...``), as an analyst does. Chromium is the system's (``/usr/bin/chromium``, or
+``SPINLAB_CHROMIUM``): Playwright's own browser downloads are not used.
 
 Without a built dashboard the tests are skipped, except under CI (``CI`` set), where they fail:
 there the build is part of ``make test``.
@@ -11,7 +13,9 @@ there the build is part of ``make test``.
 
 from __future__ import annotations
 
+import json
 import os
+import secrets
 import socket
 import subprocess
 import sys
@@ -19,10 +23,11 @@ import time
 import urllib.error
 import urllib.request
 from collections.abc import Iterator
+from dataclasses import dataclass
 from pathlib import Path
 
 import pytest
-from playwright.sync_api import Browser, ConsoleMessage, Page, sync_playwright
+from playwright.sync_api import Browser, ConsoleMessage, Page, expect, sync_playwright
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
 FRONTEND_DIST = REPO_ROOT / "frontend" / "dist"
@@ -38,6 +43,11 @@ CHROMIUM_ARGS = [
     "--no-first-run",
 ]
 SERVER_START_TIMEOUT_S = 60.0
+# Generous waits: the machine that runs the suite may be busy with other work; an answer that
+# never comes still fails.
+TIMEOUT_MS = 20_000
+
+expect.set_options(timeout=TIMEOUT_MS)
 
 
 def _free_port() -> int:
@@ -69,16 +79,26 @@ def frontend_dist() -> Path:
     return FRONTEND_DIST
 
 
+@dataclass(frozen=True)
+class LiveServer:
+    base_url: str
+    admin_token: str
+
+
 @pytest.fixture(scope="session")
-def live_server(frontend_dist: Path, tmp_path_factory: pytest.TempPathFactory) -> Iterator[str]:
-    """Base URL of a Spinlab server serving the built dashboard and the API."""
+def live_server(
+    frontend_dist: Path, tmp_path_factory: pytest.TempPathFactory
+) -> Iterator[LiveServer]:
+    """A Spinlab server serving the built dashboard and the API, with its admin token."""
     workdir = tmp_path_factory.mktemp("e2e-server")
     port = _free_port()
     base_url = f"http://127.0.0.1:{port}"
+    admin_token = secrets.token_urlsafe(32)
     env = {
         **os.environ,
         "SPINLAB_DATABASE_URL": f"sqlite:///{workdir / 'e2e.sqlite3'}",
         "SPINLAB_FRONTEND_DIST": str(frontend_dist),
+        "SPINLAB_ADMIN_TOKEN": admin_token,
     }
     log_path = workdir / "server.log"
     command = [
@@ -109,7 +129,7 @@ def live_server(frontend_dist: Path, tmp_path_factory: pytest.TempPathFactory) -
                         f"(exit code {server.poll()}):\n{output}"
                     )
                 time.sleep(0.2)
-            yield base_url
+            yield LiveServer(base_url=base_url, admin_token=admin_token)
         finally:
             server.terminate()
             try:
@@ -117,6 +137,25 @@ def live_server(frontend_dist: Path, tmp_path_factory: pytest.TempPathFactory) -
             except subprocess.TimeoutExpired:
                 server.kill()
                 server.wait()
+
+
+@pytest.fixture(scope="session")
+def analyst_token(live_server: LiveServer) -> str:
+    """A token with the analyst role (upload, fit), created by the admin through the API."""
+    request = urllib.request.Request(
+        f"{live_server.base_url}/api/v1/tokens",
+        data=json.dumps({"name": "e2e-analyst", "role": "analyst"}).encode(),
+        headers={
+            "Authorization": f"Bearer {live_server.admin_token}",
+            "Content-Type": "application/json",
+        },
+        method="POST",
+    )
+    with urllib.request.urlopen(request, timeout=10) as response:
+        created: dict[str, object] = json.load(response)
+    token = created["token"]
+    assert isinstance(token, str)
+    return token
 
 
 @pytest.fixture(scope="session")
@@ -142,14 +181,15 @@ def artifacts_dir() -> Path:
 
 
 @pytest.fixture
-def page(browser: Browser, live_server: str) -> Iterator[Page]:
-    """A fresh browser context on the live server; uncaught page errors fail the test."""
+def anonymous_page(browser: Browser, live_server: LiveServer) -> Iterator[Page]:
+    """A fresh browser context on the live server, not signed in; uncaught page errors and
+    console errors fail the test."""
     context = browser.new_context(
-        base_url=live_server,
+        base_url=live_server.base_url,
         viewport={"width": 1440, "height": 1000},
         accept_downloads=True,
     )
-    context.set_default_timeout(20_000)
+    context.set_default_timeout(TIMEOUT_MS)
     page = context.new_page()
     problems: list[str] = []
 
@@ -166,3 +206,11 @@ def page(browser: Browser, live_server: str) -> Iterator[Page]:
     finally:
         context.close()
     assert not problems, "\n".join(problems)
+
+
+@pytest.fixture
+def page(anonymous_page: Page, analyst_token: str) -> Page:
+    """The dashboard, signed in as an analyst through the one-click login URL."""
+    anonymous_page.goto(f"/#token={analyst_token}")
+    expect(anonymous_page.get_by_test_id("spin-decay-workspace")).to_be_visible()
+    return anonymous_page

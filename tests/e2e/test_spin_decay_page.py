@@ -37,8 +37,8 @@ def _number(text: str) -> float:
     return float(match.group().replace("−", "-"))
 
 
-def _stored_datasets(page: Page) -> int:
-    response = page.request.get("/api/v1/datasets")
+def _stored_datasets(page: Page, token: str) -> int:
+    response = page.request.get("/api/v1/datasets", headers={"Authorization": f"Bearer {token}"})
     assert response.ok, response.status
     items: list[object] = response.json()["items"]
     return len(items)
@@ -103,11 +103,17 @@ def test_uploaded_csv_shows_fitted_tau_and_charts(
     assert {row["interval"] for row in rows} == set(TRUE_TAU_DAYS)
     assert float(rows[0]["tau_days"]) == pytest.approx(TRUE_TAU_DAYS["A"], rel=0.05)
 
+    with page.expect_download() as report_info:
+        page.get_by_test_id("download-report").click()
+    report = Path(report_info.value.path()).read_text(encoding="utf-8")
+    assert report_info.value.suggested_filename.endswith(".html")
+    assert "<html" in report.lower()
+
     page.screenshot(path=str(artifacts_dir / "spin-decay.png"), full_page=True)
 
 
 def test_rejected_upload_shows_the_problem_and_its_line(
-    page: Page, tmp_path: Path, artifacts_dir: Path
+    page: Page, analyst_token: str, tmp_path: Path, artifacts_dir: Path
 ) -> None:
     log = tmp_path / "bad-value.csv"
     log.write_text(
@@ -117,7 +123,7 @@ def test_rejected_upload_shows_the_problem_and_its_line(
     page.goto("/")
     expect(page.get_by_test_id("dataset-list")).to_have_attribute("data-state", "ready")
     stored_before = page.get_by_test_id("dataset-item").count()
-    assert _stored_datasets(page) == stored_before
+    assert _stored_datasets(page, analyst_token) == stored_before
 
     page.get_by_test_id("upload-input").set_input_files(log)
 
@@ -130,7 +136,7 @@ def test_rejected_upload_shows_the_problem_and_its_line(
     # A rejected upload stores nothing.
     expect(page.get_by_test_id("dataset-list")).to_have_attribute("data-state", "ready")
     expect(page.get_by_test_id("dataset-item")).to_have_count(stored_before)
-    assert _stored_datasets(page) == stored_before
+    assert _stored_datasets(page, analyst_token) == stored_before
     page.screenshot(path=str(artifacts_dir / "spin-decay-rejected-upload.png"), full_page=True)
 
 
@@ -190,3 +196,47 @@ def test_legend_toggle_and_zoom_are_linked_between_charts(page: Page, tmp_path: 
     full_span = SAMPLE_DAYS[-1] - SAMPLE_DAYS[0]
     assert zoomed[1] - zoomed[0] < 0.6 * full_span
     assert _x_range(residuals) == pytest.approx(zoomed, abs=1e-9)
+
+
+def test_dashboard_runs_under_the_servers_script_policy(page: Page) -> None:
+    # The server's Content-Security-Policy allows scripts only from the dashboard's own files;
+    # an inline script or eval would be a console error, which fails the test (page fixture).
+    response = page.goto("/")
+    assert response is not None
+    policy = response.headers.get("content-security-policy", "")
+    directives = {part.split()[0]: part.split()[1:] for part in policy.split(";") if part.strip()}
+    assert directives.get("script-src") == ["'self'"], policy
+
+    page.get_by_test_id("example-button").click()
+    expect(page.get_by_test_id("interval-row")).to_have_count(6)
+    _drawn_chart(page, "decay-chart")
+    _drawn_chart(page, "residuals-chart")
+
+
+def test_sign_in_checks_the_token_and_login_link_leaves_no_token_in_the_address(
+    anonymous_page: Page, analyst_token: str, artifacts_dir: Path
+) -> None:
+    page = anonymous_page
+    page.goto("/")
+    form = page.get_by_test_id("sign-in-form")
+    expect(form).to_be_visible()
+
+    page.get_by_test_id("sign-in-token").fill("not-a-token-of-this-server")
+    page.get_by_test_id("sign-in-submit").click()
+    error = page.get_by_test_id("sign-in-error")
+    expect(error).to_be_visible()
+    expect(error.get_by_test_id("problem-title")).to_have_text("Authentication required")
+    page.screenshot(path=str(artifacts_dir / "sign-in-rejected.png"), full_page=True)
+
+    page.get_by_test_id("sign-in-token").fill(analyst_token)
+    page.get_by_test_id("sign-in-submit").click()
+    expect(page.get_by_test_id("spin-decay-workspace")).to_be_visible()
+    page.get_by_test_id("sign-out").click()
+    expect(form).to_be_visible()
+
+    page.goto(f"/#token={analyst_token}")
+    expect(page.get_by_test_id("spin-decay-workspace")).to_be_visible()
+    assert analyst_token not in page.url
+    # The token lasts for the tab's session: a reload stays signed in.
+    page.reload()
+    expect(page.get_by_test_id("spin-decay-workspace")).to_be_visible()

@@ -2,6 +2,7 @@
 // rejects with an ApiError built from the server's application/problem+json answer, so the
 // views only ever handle one error type.
 
+import { tokens } from "./auth";
 import type {
   Dataset,
   DatasetDetail,
@@ -142,12 +143,24 @@ export function networkError(cause: unknown): ApiError {
 
 type FetchLike = (input: string, init?: RequestInit) => Promise<Response>;
 
+export interface ApiClientOptions {
+  /** The fetch to use; the browser's by default. */
+  readonly fetch?: FetchLike;
+  /** Prefix of every URL; empty for the page's own origin. */
+  readonly baseUrl?: string;
+  /** The bearer token to send, read at each request. */
+  readonly token?: () => string | null;
+  /** Called with the error of every 401 answer, before the call rejects with it. */
+  readonly onUnauthorized?: (error: ApiError) => void;
+}
+
 interface RequestSpec {
   readonly method: "GET" | "POST" | "DELETE";
   readonly path: string;
   readonly json?: unknown;
   readonly form?: FormData;
   readonly signal?: AbortSignal | undefined;
+  readonly accept?: string;
 }
 
 function segment(id: string): string {
@@ -158,16 +171,22 @@ function segment(id: string): string {
 export class ApiClient {
   readonly #fetch: FetchLike;
   readonly #base: string;
+  readonly #token: () => string | null;
+  readonly #onUnauthorized: (error: ApiError) => void;
 
-  constructor(fetchImpl: FetchLike = (input, init) => fetch(input, init), baseUrl = "") {
-    this.#fetch = fetchImpl;
-    this.#base = baseUrl;
+  constructor(options: ApiClientOptions = {}) {
+    this.#fetch = options.fetch ?? ((input, init) => fetch(input, init));
+    this.#base = options.baseUrl ?? "";
+    this.#token = options.token ?? (() => null);
+    this.#onUnauthorized = options.onUnauthorized ?? (() => undefined);
   }
 
   async #send(spec: RequestSpec): Promise<Response> {
     const headers: Record<string, string> = {
-      Accept: "application/json, application/problem+json",
+      Accept: spec.accept ?? "application/json, application/problem+json",
     };
+    const token = this.#token();
+    if (token !== null) headers["Authorization"] = `Bearer ${token}`;
     let body: BodyInit | undefined;
     if (spec.form !== undefined) {
       body = spec.form;
@@ -186,7 +205,13 @@ export class ApiClient {
       throw networkError(cause);
     }
     if (!response.ok) {
-      throw problemFromResponse(response.status, response.statusText, await response.text());
+      const error = problemFromResponse(
+        response.status,
+        response.statusText,
+        await response.text(),
+      );
+      if (error.status === 401) this.#onUnauthorized(error);
+      throw error;
     }
     return response;
   }
@@ -236,6 +261,16 @@ export class ApiClient {
     return this.#json({ method: "GET", path: `/datasets/${segment(datasetId)}/fits`, signal });
   }
 
+  /** The self-contained HTML report of a stored fit, as text (to save as a file). */
+  async getFitReport(datasetId: string, fitId: string): Promise<string> {
+    const response = await this.#send({
+      method: "GET",
+      path: `/datasets/${segment(datasetId)}/fits/${segment(fitId)}/report.html`,
+      accept: "text/html, application/problem+json",
+    });
+    return response.text();
+  }
+
   getFitFigures(datasetId: string, fitId: string, signal?: AbortSignal): Promise<FigureSet> {
     return this.#json({
       method: "GET",
@@ -245,10 +280,8 @@ export class ApiClient {
   }
 }
 
-/** Address of the self-contained HTML report of a stored fit (opened by the browser). */
-export function fitReportUrl(datasetId: string, fitId: string): string {
-  return `${API_PREFIX}/datasets/${segment(datasetId)}/fits/${segment(fitId)}/report.html`;
-}
-
-/** The client the dashboard uses: same origin as the page. */
-export const api = new ApiClient();
+/** The client the dashboard uses: same origin as the page, the session's token. */
+export const api = new ApiClient({
+  token: () => tokens.token,
+  onUnauthorized: (error) => tokens.reject({ title: error.title, detail: error.detail }),
+});

@@ -1,9 +1,23 @@
 import type { ComponentType } from "preact";
 import { useEffect, useState } from "preact/hooks";
 
+import { type Rejection, type TokenStore, tokens } from "../api/auth";
 import { WORKSPACES } from "../workspaces/registry";
 import type { WorkspaceDefinition } from "../workspaces/workspace";
 import { hashFor, workspaceForHash } from "./routing";
+import { SignIn } from "./SignIn";
+
+interface Session {
+  readonly token: string | null;
+  readonly rejection: Rejection | null;
+}
+
+function useSession(store: TokenStore): Session {
+  const read = (): Session => ({ token: store.token, rejection: store.rejection });
+  const [session, setSession] = useState<Session>(read);
+  useEffect(() => store.subscribe(() => setSession(read())), [store]);
+  return session;
+}
 
 function useActiveWorkspace(): WorkspaceDefinition | undefined {
   const [hash, setHash] = useState(() => window.location.hash);
@@ -55,6 +69,8 @@ function WorkspaceView({ workspace }: { readonly workspace: WorkspaceDefinition 
 
 export function App() {
   const active = useActiveWorkspace();
+  const session = useSession(tokens);
+  const signedIn = session.token !== null;
   useEffect(() => {
     document.title = active ? `${active.title} · Spinlab` : "Spinlab";
   }, [active]);
@@ -82,9 +98,25 @@ export function App() {
         <a class="header-link" href="/docs" target="_blank" rel="noopener">
           API docs
         </a>
+        {signedIn && (
+          <button
+            type="button"
+            class="header-button"
+            data-testid="sign-out"
+            onClick={() => tokens.clear()}
+          >
+            Sign out
+          </button>
+        )}
       </header>
       <main class="app-main">
-        {active ? <WorkspaceView workspace={active} /> : <p>No workspace is registered.</p>}
+        {!signedIn ? (
+          <SignIn store={tokens} rejection={session.rejection} />
+        ) : active ? (
+          <WorkspaceView key={session.token} workspace={active} />
+        ) : (
+          <p>No workspace is registered.</p>
+        )}
       </main>
     </div>
   );

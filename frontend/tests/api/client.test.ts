@@ -1,12 +1,6 @@
 import { describe, expect, it } from "vitest";
 
-import {
-  ApiClient,
-  ApiError,
-  fitReportUrl,
-  networkError,
-  problemFromResponse,
-} from "../../src/api/client";
+import { ApiClient, ApiError, networkError, problemFromResponse } from "../../src/api/client";
 import { fit } from "../fixtures";
 
 interface Recorded {
@@ -112,7 +106,7 @@ describe("ApiClient", () => {
   it("posts the upload as multipart with the optional form fields", async () => {
     const stored = { ...fit(), id: "abc" };
     const double = fakeFetch(() => new Response(JSON.stringify(stored), { status: 201 }));
-    const client = new ApiClient(double.fetch);
+    const client = new ApiClient({ fetch: double.fetch });
     const file = new Blob(["t_days,omega1_deg_s\n0,0.4\n"], { type: "text/csv" });
 
     await client.uploadDataset(file, "log.csv", {
@@ -137,7 +131,7 @@ describe("ApiClient", () => {
 
   it("leaves optional upload fields out when they are not given", async () => {
     const double = fakeFetch(() => new Response("{}", { status: 201 }));
-    await new ApiClient(double.fetch).uploadDataset(new Blob(["x"]), "a.json");
+    await new ApiClient({ fetch: double.fetch }).uploadDataset(new Blob(["x"]), "a.json");
     const form = double.calls[0]?.init?.body;
     expect(form instanceof FormData ? [...form.keys()] : null).toEqual(["file"]);
   });
@@ -146,7 +140,7 @@ describe("ApiClient", () => {
     const double = fakeFetch(() => new Response(JSON.stringify(fit()), { status: 201 }));
     const options = { sigma_deg_s: null, lambda: 0.056, omega0_deg_s: 0.067, threshold_deg_s: 0.2 };
 
-    const created = await new ApiClient(double.fetch).createFit("a/b", options);
+    const created = await new ApiClient({ fetch: double.fetch }).createFit("a/b", options);
 
     expect(created.id).toBe(fit().id);
     const call = double.calls[0];
@@ -164,7 +158,7 @@ describe("ApiClient", () => {
         line: 7,
       }),
     );
-    const upload = new ApiClient(double.fetch).uploadDataset(new Blob(["x"]), "bad.csv");
+    const upload = new ApiClient({ fetch: double.fetch }).uploadDataset(new Blob(["x"]), "bad.csv");
     await expect(upload).rejects.toMatchObject({
       name: "ApiError",
       status: 422,
@@ -174,8 +168,10 @@ describe("ApiClient", () => {
   });
 
   it("maps a failed connection to a network ApiError", async () => {
-    const client = new ApiClient(async () => {
-      throw new TypeError("connection refused");
+    const client = new ApiClient({
+      fetch: async () => {
+        throw new TypeError("connection refused");
+      },
     });
     await expect(client.listDatasets()).rejects.toMatchObject({
       status: 0,
@@ -185,7 +181,9 @@ describe("ApiClient", () => {
 
   it("accepts the empty 204 answer of a delete", async () => {
     const double = fakeFetch(() => new Response(null, { status: 204 }));
-    await expect(new ApiClient(double.fetch).deleteDataset("d1")).resolves.toBeUndefined();
+    await expect(
+      new ApiClient({ fetch: double.fetch }).deleteDataset("d1"),
+    ).resolves.toBeUndefined();
     expect(double.calls[0]?.init?.method).toBe("DELETE");
     expect(double.calls[0]?.url).toBe("/api/v1/datasets/d1");
   });
@@ -194,14 +192,59 @@ describe("ApiClient", () => {
     const double = fakeFetch(
       () => new Response(JSON.stringify({ figures: { decay: { data: [], layout: {} } } })),
     );
-    const set = await new ApiClient(double.fetch, "http://host:8000").getFitFigures("d1", "f1");
+    const set = await new ApiClient({
+      fetch: double.fetch,
+      baseUrl: "http://host:8000",
+    }).getFitFigures("d1", "f1");
     expect(double.calls[0]?.url).toBe("http://host:8000/api/v1/datasets/d1/fits/f1/figures");
     expect(Object.keys(set.figures)).toEqual(["decay"]);
   });
 });
 
-describe("fitReportUrl", () => {
-  it("points at the stored fit's HTML report with escaped ids", () => {
-    expect(fitReportUrl("d 1", "f/2")).toBe("/api/v1/datasets/d%201/fits/f%2F2/report.html");
+describe("ApiClient authentication", () => {
+  it("sends the current token as a bearer token", async () => {
+    let token: string | null = "first";
+    const double = fakeFetch(() => new Response(JSON.stringify({ items: [], total: 0 })));
+    const client = new ApiClient({ fetch: double.fetch, token: () => token });
+
+    await client.listDatasets();
+    token = "second";
+    await client.listDatasets();
+    token = null;
+    await client.listDatasets();
+
+    const sent = double.calls.map((call) => new Headers(call.init?.headers).get("Authorization"));
+    expect(sent).toEqual(["Bearer first", "Bearer second", null]);
+  });
+
+  it("reports a 401 to the sign-in handler and rejects with it", async () => {
+    const seen: ApiError[] = [];
+    const double = fakeFetch(() =>
+      problemResponse(401, {
+        title: "Authentication required",
+        status: 401,
+        detail: "The API token is unknown or has been revoked.",
+      }),
+    );
+    const client = new ApiClient({ fetch: double.fetch, onUnauthorized: (e) => seen.push(e) });
+
+    await expect(client.listDatasets()).rejects.toMatchObject({ status: 401 });
+    expect(seen.map((e) => e.detail)).toEqual(["The API token is unknown or has been revoked."]);
+  });
+
+  it("does not treat a 403 as a lost sign-in", async () => {
+    const seen: ApiError[] = [];
+    const double = fakeFetch(() => problemResponse(403, { title: "Forbidden", status: 403 }));
+    const client = new ApiClient({ fetch: double.fetch, onUnauthorized: (e) => seen.push(e) });
+    await expect(client.createExampleDataset()).rejects.toMatchObject({ status: 403 });
+    expect(seen).toEqual([]);
+  });
+
+  it("fetches a fit report as HTML text", async () => {
+    const double = fakeFetch(() => new Response("<!doctype html><title>r</title>"));
+    const html = await new ApiClient({ fetch: double.fetch }).getFitReport("d1", "f 1");
+    expect(html).toContain("<title>r</title>");
+    expect(double.calls[0]?.url).toBe("/api/v1/datasets/d1/fits/f%201/report.html");
+    expect(new Headers(double.calls[0]?.init?.headers).get("Accept")).toContain("text/html");
   });
 });

@@ -1,6 +1,6 @@
-import { useMemo } from "preact/hooks";
+import { useMemo, useState } from "preact/hooks";
 
-import { fitReportUrl } from "../../api/client";
+import { ApiError, api } from "../../api/client";
 import { ProblemMessage } from "../../components/ProblemMessage";
 import { downloadText } from "../../browser/download";
 import { groupColours } from "../../charts/figure";
@@ -32,6 +32,9 @@ function EmptyState() {
   );
 }
 
+type ReportState =
+  { readonly state: "idle" | "loading" } | { readonly state: "failed"; readonly error: ApiError };
+
 interface ResultsProps {
   readonly state: SpinDecayState;
   readonly shown: ShownFit;
@@ -52,6 +55,22 @@ function Results({ state, shown, datasetName }: ResultsProps) {
     onPointClick: (point) => state.setHighlighted(point.group),
   };
   const weighted = typeof fit.options["sigma_deg_s"] === "number";
+  const [report, setReport] = useState<ReportState>({ state: "idle" });
+
+  const downloadReport = async () => {
+    setReport({ state: "loading" });
+    try {
+      const html = await api.getFitReport(fit.dataset_id, fit.id);
+      downloadText(`${baseName}-report.html`, "text/html", html);
+      setReport({ state: "idle" });
+    } catch (error) {
+      const apiError =
+        error instanceof ApiError
+          ? error
+          : new ApiError({ status: 0, title: "Report failed", detail: String(error) });
+      setReport({ state: "failed", error: apiError });
+    }
+  };
 
   return (
     <div class="results" data-testid="fit-results" data-fit-id={fit.id}>
@@ -79,15 +98,15 @@ function Results({ state, shown, datasetName }: ResultsProps) {
               </select>
             </label>
           )}
-          <a
+          <button
+            type="button"
             class="button secondary"
-            href={fitReportUrl(fit.dataset_id, fit.id)}
-            target="_blank"
-            rel="noopener"
-            data-testid="fit-report"
+            disabled={report.state === "loading"}
+            data-testid="download-report"
+            onClick={() => void downloadReport()}
           >
-            HTML report
-          </a>
+            {report.state === "loading" ? "Preparing report…" : "Download report"}
+          </button>
           <button
             type="button"
             class="button secondary"
@@ -106,6 +125,15 @@ function Results({ state, shown, datasetName }: ResultsProps) {
           </button>
         </div>
       </div>
+
+      {report.state === "failed" && (
+        <ProblemMessage
+          error={report.error}
+          context="fit report"
+          testId="report-error"
+          onDismiss={() => setReport({ state: "idle" })}
+        />
+      )}
 
       <SummaryCard summary={fit.summary} domain={fit.domain} weighted={weighted} />
 
