@@ -20,6 +20,10 @@ export default defineConfig({
     sourcemap: false,
     // plotly.js is one prebuilt ~4.7 MB module, loaded lazily in its own chunk by charts/plot.ts.
     chunkSizeWarningLimit: 5000,
+    rolldownOptions: {
+      // Timing reports depend on the machine's load, not on the code: keep build logs stable.
+      checks: { bundlerTimings: false },
+    },
   },
   test: {
     include: ["tests/**/*.test.ts", "tests/**/*.test.tsx"],

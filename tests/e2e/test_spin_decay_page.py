@@ -240,3 +240,26 @@ def test_sign_in_checks_the_token_and_login_link_leaves_no_token_in_the_address(
     # The token lasts for the tab's session: a reload stays signed in.
     page.reload()
     expect(page.get_by_test_id("spin-decay-workspace")).to_be_visible()
+
+
+def test_dropped_file_is_uploaded_under_the_given_name(page: Page) -> None:
+    page.get_by_label("Dataset name").fill("Dropped pass")
+    # Chromium builds the drop's DataTransfer in the page, as a drag from the desktop would.
+    page.get_by_test_id("upload-dropzone").evaluate(
+        """(zone, text) => {
+            const transfer = new DataTransfer();
+            transfer.items.add(new File([text], "dropped.csv", { type: "text/csv" }));
+            for (const type of ["dragenter", "dragover", "drop"]) {
+                zone.dispatchEvent(
+                    new DragEvent(type, { dataTransfer: transfer, bubbles: true, cancelable: true })
+                );
+            }
+        }""",
+        _decay_log(),
+    )
+    expect(page.get_by_test_id("fit-results").locator(".results-title")).to_have_text(
+        "Dropped pass"
+    )
+    expect(page.get_by_test_id("interval-row")).to_have_count(len(TRUE_TAU_DAYS))
+    selected = page.locator('[data-testid="dataset-item"].selected')
+    expect(selected).to_contain_text("Dropped pass")

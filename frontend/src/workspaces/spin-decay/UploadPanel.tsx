@@ -1,4 +1,4 @@
-import { useRef, useState } from "preact/hooks";
+import { useEffect, useRef, useState } from "preact/hooks";
 
 import type { UploadOptions } from "../../api/types";
 import { ProblemMessage } from "../../components/ProblemMessage";
@@ -35,6 +35,17 @@ export function UploadPanel({
   const [spinupThreshold, setSpinupThreshold] = useState("");
   const [maxGap, setMaxGap] = useState("");
   const disabled = busy === "upload" || busy === "example";
+
+  // A file dropped next to the drop zone would make the browser leave the dashboard to show it.
+  useEffect(() => {
+    const keepPage = (event: DragEvent) => event.preventDefault();
+    window.addEventListener("dragover", keepPage);
+    window.addEventListener("drop", keepPage);
+    return () => {
+      window.removeEventListener("dragover", keepPage);
+      window.removeEventListener("drop", keepPage);
+    };
+  }, []);
 
   const threshold = optionalPositive(spinupThreshold);
   const gap = optionalPositive(maxGap);
