@@ -1,0 +1,341 @@
+"""Figures of the coaxial bodies of variable mass: the Fig. 3 map and the Fig. 4 curves.
+
+Built once here from the API's result bodies (SI units: kg·m², rad, s) and served as plotly
+JSON; the design-space workspace renders them as they are and reports embed the same JSON.
+A candidate keeps its colour and its number (its rank by (4.9)) on the map and on the θ(t)
+figures; points picked from the map that are not candidates take colours from a second set.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Sequence
+from typing import Any
+
+import numpy as np
+import plotly.graph_objects as go
+
+from spinlab.figures.palette import BASE_LAYOUT, colour
+
+#: Colours of unranked points (map cells picked by the analyst), distinct from the palette of
+#: ranked candidates.
+POINT_COLOURS = ("#8C564B", "#7F7F7F", "#17BECF", "#9467BD", "#BCBD22", "#E377C2")
+REFERENCE_COLOUR = "#444444"
+LINE_COLOUR = "#FFFFFF"
+MAP_COLOURSCALE = "Cividis"
+
+METRIC_TITLES = {
+    "mean_theta2": "⟨θ²⟩ = (1/T)∫θ² dt (rad²)",
+    "final_theta": "θ(T) (rad)",
+    "max_theta": "max θ over the burn (rad)",
+}
+METRIC_HOVER = {
+    "mean_theta2": ("⟨θ²⟩", "rad²"),
+    "final_theta": ("θ(T)", "rad"),
+    "max_theta": ("max θ", "rad"),
+}
+APPROXIMATION_OF_METRIC = {"mean_theta2": "(4.5)", "final_theta": "(4.4)", "max_theta": "(4.4)"}
+
+
+def _figure_json(fig: go.Figure) -> dict[str, Any]:
+    loaded: dict[str, Any] = json.loads(fig.to_json())
+    return loaded
+
+
+def curve_colour(rank: int | None, index: int) -> str:
+    """Colour of a curve: its candidate's colour if ranked, else the ``index``-th point colour."""
+    if rank is not None:
+        return colour(rank - 1)
+    return POINT_COLOURS[index % len(POINT_COLOURS)]
+
+
+def _fmt(value: float | None, digits: int = 4) -> str:
+    return "—" if value is None else f"{value:.{digits}g}"
+
+
+def _region_centroid(
+    region: Sequence[Sequence[str]], delta_a: Sequence[float], delta_c: Sequence[float], name: str
+) -> tuple[float, float] | None:
+    """Mean (Δ_C, Δ_A) of the cells of a region (inside it: the region is convex)."""
+    mask = np.asarray(region) == name
+    if not mask.any():
+        return None
+    rows, cols = np.nonzero(mask)
+    return float(np.mean(np.asarray(delta_c)[cols])), float(np.mean(np.asarray(delta_a)[rows]))
+
+
+def _extent(values: Sequence[float]) -> list[float]:
+    """Axis range that shows the outer cells whole."""
+    v = np.asarray(values, dtype=np.float64)
+    half = 0.5 * (v[-1] - v[0]) / max(1, v.size - 1)
+    return [float(v[0] - half), float(v[-1] + half)]
+
+
+def design_map_figure(result: dict[str, Any]) -> dict[str, Any]:
+    """The Fig. 3 map: the chosen metric over {Δ_C, Δ_A}, the line (4.10), regions, candidates.
+
+    ``result`` is a design-map answer body. The heatmap is the metric from the full equations;
+    hovering a cell shows Δ_A, Δ_C, the criterion (4.9), the region and the metric from the full
+    equations and from (4.5)/(4.4). Candidates are markers numbered by rank.
+    """
+    grid = result["grid"]
+    metric = str(result["metric"])
+    name, unit = METRIC_HOVER[metric]
+    approx = APPROXIMATION_OF_METRIC[metric]
+    delta_a, delta_c = grid["delta_a"], grid["delta_c"]
+    customdata = [
+        [[avg, crit, reg] for avg, crit, reg in zip(avg_row, crit_row, reg_row, strict=True)]
+        for avg_row, crit_row, reg_row in zip(
+            grid["metric_averaged"], grid["criterion"], grid["region"], strict=True
+        )
+    ]
+    fig = go.Figure()
+    fig.add_trace(
+        go.Heatmap(
+            x=delta_c,
+            y=delta_a,
+            z=grid["metric_full"],
+            customdata=customdata,
+            colorscale=MAP_COLOURSCALE,
+            colorbar={"title": {"text": f"{name}, full<br>equations ({unit})", "side": "right"}},
+            name=f"{name}, full equations",
+            hovertemplate="Δ_A = %{y:.4g} kg·m²<br>Δ_C = %{x:.4g} kg·m²"
+            "<br>criterion Δ_A/A − Δ_C/C₁ = %{customdata[1]:.4g}"
+            f"<br>region %{{customdata[2]}}<br>{name} full = %{{z:.4g}} {unit}"
+            f"<br>{name} {approx} = %{{customdata[0]:.4g}} {unit}<extra></extra>",
+            meta={"role": "map"},
+        )
+    )
+    k = float(result["k"])
+    x_range = _extent(delta_c)
+    y_range = _extent(delta_a)
+    fig.add_trace(
+        go.Scatter(
+            x=x_range,
+            y=[k * x for x in x_range],
+            mode="lines",
+            name=f"Δ_A = k·Δ_C (4.10), k = A/C₁ = {k:.4g}",
+            line={"color": LINE_COLOUR, "width": 3},
+            hovertemplate=f"Δ_A = {k:.4g}·Δ_C<extra>line (4.10)</extra>",
+            meta={"role": "line"},
+        )
+    )
+    # The same line in black, thinner, on top: visible on light and dark cells and in print.
+    fig.add_trace(
+        go.Scatter(
+            x=x_range,
+            y=[k * x for x in x_range],
+            mode="lines",
+            showlegend=False,
+            line={"color": "#000000", "width": 1.2, "dash": "dash"},
+            hoverinfo="skip",
+            meta={"role": "line"},
+        )
+    )
+    for candidate in result["candidates"]:
+        rank = int(candidate["rank"])
+        label = str(candidate["label"])
+        fig.add_trace(
+            go.Scatter(
+                x=[candidate["delta_c"]],
+                y=[candidate["delta_a"]],
+                mode="markers+text",
+                name=f"{rank}: {label} ({candidate['region']})",
+                legendgroup=label,
+                text=[str(rank)],
+                textposition="middle center",
+                textfont={"color": "#FFFFFF", "size": 11},
+                marker={
+                    "color": colour(rank - 1),
+                    "size": 20,
+                    "line": {"color": "#FFFFFF", "width": 1.5},
+                },
+                customdata=[
+                    [
+                        label,
+                        rank,
+                        candidate["criterion"],
+                        candidate["region"],
+                        _fmt(candidate["metric_full"]),
+                        _fmt(candidate["metric_averaged"]),
+                    ]
+                ],
+                hovertemplate="candidate %{customdata[1]}: %{customdata[0]}"
+                "<br>Δ_A = %{y:.4g} kg·m²<br>Δ_C = %{x:.4g} kg·m²"
+                "<br>criterion Δ_A/A − Δ_C/C₁ = %{customdata[2]:.4g}"
+                f"<br>region %{{customdata[3]}}<br>{name} full = %{{customdata[4]}} {unit}"
+                f"<br>{name} {approx} = %{{customdata[5]}} {unit}<extra></extra>",
+                meta={"role": "candidate", "label": label, "rank": rank},
+            )
+        )
+    annotations = []
+    for region, text in (
+        ("D", "D: (4.8) holds, nutation decreases"),
+        ("N", "N: nutation grows"),
+    ):
+        at = _region_centroid(grid["region"], delta_a, delta_c, region)
+        if at is not None:
+            annotations.append(
+                {
+                    "x": at[0],
+                    "y": at[1],
+                    "text": f"<b>{text}</b>",
+                    "showarrow": False,
+                    "bgcolor": "rgba(255, 255, 255, 0.8)",
+                    "bordercolor": "#444444",
+                    "borderwidth": 1,
+                    "font": {"size": 13, "color": "#000000"},
+                }
+            )
+    fig.update_layout(
+        **BASE_LAYOUT,
+        title={
+            "text": f"{METRIC_TITLES[metric].split(' (')[0]} from the full equations over the "
+            "design plane {Δ_C, Δ_A}, line (4.10) and candidates ranked by (4.9)"
+        },
+        xaxis={"title": {"text": "Δ_C = C₁ − C₁(T) (kg·m²)"}, "range": x_range},
+        yaxis={"title": {"text": "Δ_A = A₁ − A₁(T) (kg·m²)"}, "range": y_range},
+        annotations=annotations,
+        meta={"kind": "coaxial-design-map", "figure": "map", "metric": metric},
+    )
+    return _figure_json(fig)
+
+
+def theta_figure(curves: Sequence[dict[str, Any]]) -> dict[str, Any]:
+    """θ(t) of chosen design points like Fig. 4: the full equations and the approximations.
+
+    ``curves`` are the curve bodies of the API (``CurveOut``). Each point has one colour: the
+    exact θ of the full equations is solid, √(γ² + ψ²) of the averaged solution (4.4) dashed,
+    that of the Fresnel solution (3.10) dotted; the constant-inertia reference is grey.
+    """
+    fig = go.Figure()
+    unranked = 0
+    for curve in curves:
+        label = str(curve["label"])
+        rank = curve.get("rank")
+        if curve.get("reference"):
+            c = REFERENCE_COLOUR
+        else:
+            c = curve_colour(rank, unranked)
+            if rank is None:
+                unranked += 1
+        head = f"{rank}: {label}" if rank is not None else label
+        point = f"Δ_A = {curve['delta_a']:.4g}, Δ_C = {curve['delta_c']:.4g} kg·m²"
+        for role, key, dash, width, what in (
+            ("full", "theta_rad", "solid", 2.5, "full equations"),
+            ("averaged", "theta_averaged_rad", "dash", 1.5, "averaged (4.4)"),
+            ("fresnel", "theta_approx_rad", "dot", 1.5, "Fresnel (3.10)"),
+        ):
+            fig.add_trace(
+                go.Scatter(
+                    x=curve["t_s"],
+                    y=curve[key],
+                    mode="lines",
+                    name=f"{head}: {what}",
+                    legendgroup=label,
+                    line={"color": c, "dash": dash, "width": width},
+                    hovertemplate=f"{head} ({curve['region']}), {what}<br>{point}"
+                    "<br>t = %{x:.3f} s<br>θ = %{y:.4f} rad<extra></extra>",
+                    meta={"role": role, "label": label, "rank": rank},
+                )
+            )
+    fig.update_layout(
+        **BASE_LAYOUT,
+        title={
+            "text": "Nutation angle θ(t) over the burn: full equations (solid), averaged "
+            "solution (4.4) (dashed), Fresnel solution (3.10) (dotted)"
+        },
+        xaxis_title="t (s)",
+        yaxis_title="θ (rad)",
+        meta={"kind": "coaxial-curves", "figure": "theta"},
+    )
+    return _figure_json(fig)
+
+
+def simulation_theta_figure(result: dict[str, Any]) -> dict[str, Any]:
+    """θ(t) of one simulation: exact and small-angle θ of the full equations, (3.10), (4.4)."""
+    t = result["t_s"]
+    fig = go.Figure()
+    for key, name, c, dash, width in (
+        ("theta_rad", "θ, full equations (exact)", colour(0), "solid", 2.5),
+        ("theta_small_angle_rad", "√(γ² + ψ²) (3.8), full equations", colour(5), "solid", 1.2),
+        ("theta_averaged_rad", "averaged solution (4.4)", colour(1), "dash", 1.8),
+        ("theta_approx_rad", "Fresnel solution (3.10)", colour(2), "dot", 1.8),
+    ):
+        fig.add_trace(
+            go.Scatter(
+                x=t,
+                y=result[key],
+                mode="lines",
+                name=name,
+                line={"color": c, "dash": dash, "width": width},
+                hovertemplate=f"{name}<br>t = %{{x:.3f}} s<br>θ = %{{y:.5f}} rad<extra></extra>",
+                meta={"role": key},
+            )
+        )
+    fig.update_layout(
+        **BASE_LAYOUT,
+        title={
+            "text": f"Nutation angle θ(t): full equations and approximations "
+            f"(Δ_A = {result['inputs']['delta_a']:.4g}, Δ_C = {result['inputs']['delta_c']:.4g} "
+            f"kg·m², region {result['region']})"
+        },
+        xaxis_title="t (s)",
+        yaxis_title="θ (rad)",
+        meta={"kind": "coaxial-simulation", "figure": "theta"},
+    )
+    return _figure_json(fig)
+
+
+def simulation_angles_figure(result: dict[str, Any]) -> dict[str, Any]:
+    """γ(t) and ψ(t) of (2.14): full equations beside (3.10) and (4.4)."""
+    t = result["t_s"]
+    fig = go.Figure()
+    for angle, c, full_key, fresnel_key, averaged_key in (
+        ("γ", colour(0), "gamma_rad", "gamma_approx_rad", "gamma_averaged_rad"),
+        ("ψ", colour(1), "psi_rad", "psi_approx_rad", "psi_averaged_rad"),
+    ):
+        for key, what, dash, width in (
+            (full_key, "full equations", "solid", 2.2),
+            (averaged_key, "averaged (4.4)", "dash", 1.4),
+            (fresnel_key, "Fresnel (3.10)", "dot", 1.4),
+        ):
+            fig.add_trace(
+                go.Scatter(
+                    x=t,
+                    y=result[key],
+                    mode="lines",
+                    name=f"{angle}: {what}",
+                    legendgroup=angle,
+                    line={"color": c, "dash": dash, "width": width},
+                    hovertemplate=f"{angle}, {what}<br>t = %{{x:.3f}} s"
+                    f"<br>{angle} = %{{y:.5f}} rad<extra></extra>",
+                    meta={"role": key},
+                )
+            )
+    fig.update_layout(
+        **BASE_LAYOUT,
+        title={"text": "Angles γ(t) and ψ(t) of (2.14): full equations and approximations"},
+        xaxis_title="t (s)",
+        yaxis_title="angle (rad)",
+        meta={"kind": "coaxial-simulation", "figure": "angles"},
+    )
+    return _figure_json(fig)
+
+
+def simulation_figures(result: dict[str, Any]) -> dict[str, dict[str, Any]]:
+    """Every figure of a simulation, by name."""
+    return {"theta": simulation_theta_figure(result), "angles": simulation_angles_figure(result)}
+
+
+def design_map_figures(result: dict[str, Any]) -> dict[str, dict[str, Any]]:
+    """The map, and θ(t) of the curves the answer carries (if any), by name."""
+    figures = {"map": design_map_figure(result)}
+    if result.get("curves"):
+        figures["theta"] = theta_figure(result["curves"])
+    return figures
+
+
+def curves_figures(result: dict[str, Any]) -> dict[str, dict[str, Any]]:
+    """θ(t) of the requested points, by name."""
+    return {"theta": theta_figure(result["curves"])}
