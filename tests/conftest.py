@@ -2,7 +2,9 @@
 
 API clients carry a bearer token: ``client`` sends the admin token that ``settings``
 configures (``ADMIN_TOKEN``); ``role_headers`` gives the headers of a fresh viewer, analyst
-and admin token of that client's server.
+and admin token of that client's server. ``live_api`` is a real server process (uvicorn on
+a free loopback port, throw-away SQLite, the built dashboard if there is one) for the tests
+that need HTTP over a socket.
 
 PostgreSQL tests use ``SPINLAB_TEST_POSTGRES_URL`` (default: the local server's ``test``
 database). Each test session creates its own throw-away database there and drops it after.
@@ -13,6 +15,12 @@ When the server cannot be reached the PostgreSQL cases are skipped, unless
 from __future__ import annotations
 
 import os
+import socket
+import subprocess
+import sys
+import time
+import urllib.error
+import urllib.request
 import uuid
 from collections.abc import Iterator
 from pathlib import Path
@@ -115,3 +123,58 @@ def role_headers(client: TestClient) -> dict[str, dict[str, str]]:
         assert r.status_code == 201, r.text
         headers[role] = {"Authorization": f"Bearer {r.json()['token']}"}
     return headers
+
+
+def free_port() -> int:
+    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as sock:
+        sock.bind(("127.0.0.1", 0))
+        port: int = sock.getsockname()[1]
+        return port
+
+
+def wait_healthy(base_url: str, process: subprocess.Popen[bytes], timeout_s: float = 90.0) -> None:
+    """Poll ``/healthz`` until it answers; fail with the server's exit code otherwise."""
+    deadline = time.monotonic() + timeout_s
+    while True:
+        try:
+            with urllib.request.urlopen(f"{base_url}/healthz", timeout=2) as response:
+                if response.status == 200:
+                    return
+        except (urllib.error.URLError, OSError):
+            pass
+        if process.poll() is not None or time.monotonic() > deadline:
+            raise RuntimeError(f"server at {base_url} did not start (exit code {process.poll()})")
+        time.sleep(0.1)
+
+
+@pytest.fixture(scope="session")
+def live_api(tmp_path_factory: pytest.TempPathFactory) -> Iterator[str]:
+    """Base URL of a Spinlab server process whose admin token is ``ADMIN_TOKEN``."""
+    workdir = tmp_path_factory.mktemp("live-api")
+    port = free_port()
+    base_url = f"http://127.0.0.1:{port}"
+    env = {
+        **os.environ,
+        "SPINLAB_DATABASE_URL": f"sqlite:///{workdir / 'live.sqlite3'}",
+        "SPINLAB_ADMIN_TOKEN": ADMIN_TOKEN,
+        "SPINLAB_FRONTEND_DIST": str(REPO_ROOT / "frontend" / "dist"),
+        "SPINLAB_JOB_RUNNER": "false",
+    }
+    command = [sys.executable, "-m", "uvicorn", "spinlab.api.app:create_app", "--factory"]
+    command += ["--host", "127.0.0.1", "--port", str(port), "--log-level", "warning"]
+    with (workdir / "server.log").open("wb") as log:
+        server = subprocess.Popen(command, env=env, stdout=log, stderr=subprocess.STDOUT)
+    try:
+        try:
+            wait_healthy(base_url, server)
+        except RuntimeError as exc:
+            output = (workdir / "server.log").read_text(errors="replace")[-3000:]
+            pytest.fail(f"{exc}:\n{output}")
+        yield base_url
+    finally:
+        server.terminate()
+        try:
+            server.wait(timeout=15)
+        except subprocess.TimeoutExpired:
+            server.kill()
+            server.wait()

@@ -112,7 +112,7 @@ def time_budget_remaining() -> float:
 
 def check_time_budget(stage: str, *, job_kind: str | None = None) -> None:
     """Stop a synchronous computation that has used up its budget (422 naming the limit)."""
-    if time_budget_remaining() < 0:
+    if time_budget_remaining() <= 0:
         budget = _budget.get()
         raise LimitExceeded(
             f"The computation ran past the time budget of {budget:g} s of a synchronous "

@@ -4,7 +4,8 @@ Every error is ``application/problem+json`` (see :mod:`spinlab.api.problems`), b
 documents its own ``HTTPValidationError`` as ``application/json`` for 422. This rewrites the
 generated document once: a ``Problem`` schema in the components, 422 as problem+json, and
 the statuses every guarded route can answer — 401 and 403 (token and role), 404 (a path
-parameter naming nothing), 413 (a request body over its bound). Statuses a route documents
+parameter naming nothing), 400 and 413 (a request body that cannot be parsed, or is over
+its bound). Statuses a route documents
 itself are kept.
 """
 
@@ -23,6 +24,7 @@ _FASTAPI_VALIDATION = "#/components/schemas/HTTPValidationError"
 _METHODS = ("get", "put", "post", "delete", "patch", "head", "options")
 
 _DESCRIPTIONS = {
+    "400": "The request body cannot be read as its declared content type",
     "401": "Missing, unknown or revoked API token",
     "403": "The token's role may not do this",
     "404": "No such object",
@@ -61,7 +63,7 @@ def document_problems(schema: dict[str, Any], api_prefix: str) -> dict[str, Any]
             if any(p.get("in") == "path" for p in operation.get("parameters", [])):
                 wanted.append("404")
             if "requestBody" in operation:
-                wanted.append("413")
+                wanted += ["400", "413"]
             for status in wanted:
                 current = responses.get(status)
                 if current is None or _is_fastapi_validation(current):
