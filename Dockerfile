@@ -1,5 +1,8 @@
 # syntax=docker/dockerfile:1
-# Multi-stage build from the same lock files as `make run`.
+# Multi-stage build from the same lock files as `make run`: the dashboard is built with Node,
+# the backend environment with uv from backend/uv.lock, and the runtime is a slim Python image
+# running as an unprivileged user. One image serves the API, the Dask scheduler and the Dask
+# workers, so the workers import exactly the spinlab code the API submits.
 
 FROM node:20-bookworm-slim AS frontend
 WORKDIR /src/frontend
@@ -21,16 +24,22 @@ COPY backend/ ./
 RUN uv sync --frozen --no-dev --no-editable
 
 FROM python:3.11-slim-bookworm AS runtime
-RUN groupadd --system spinlab && useradd --system --gid spinlab --home-dir /app spinlab \
-    && mkdir -p /app/var && chown spinlab:spinlab /app/var
+ARG SPINLAB_UID=10001
+RUN groupadd --system --gid "${SPINLAB_UID}" spinlab \
+    && useradd --system --uid "${SPINLAB_UID}" --gid spinlab --home-dir /app spinlab \
+    && mkdir -p /app/var /app/cache \
+    && chown -R spinlab:spinlab /app/var /app/cache
 COPY --from=backend /opt/spinlab /opt/spinlab
 COPY --from=frontend /src/frontend/dist /app/frontend/dist
+# numba caches compiled kernels beside the sources when it can; the installed package is
+# read-only for the service user, so the cache goes to a writable directory instead.
 ENV PATH=/opt/spinlab/bin:$PATH \
     SPINLAB_FRONTEND_DIST=/app/frontend/dist \
     SPINLAB_DATABASE_URL=sqlite:////app/var/spinlab.sqlite3 \
+    NUMBA_CACHE_DIR=/app/cache/numba \
     PYTHONUNBUFFERED=1
 WORKDIR /app
-USER spinlab
+USER ${SPINLAB_UID}:${SPINLAB_UID}
 EXPOSE 8000
 HEALTHCHECK --interval=15s --timeout=3s --start-period=20s --retries=3 \
     CMD ["python", "-c", "import urllib.request,sys; sys.exit(0 if urllib.request.urlopen('http://127.0.0.1:8000/healthz', timeout=2).status == 200 else 1)"]

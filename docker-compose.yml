@@ -1,19 +1,84 @@
+# Spinlab for a team: the API and dashboard, PostgreSQL, and a Dask cluster for long jobs.
+#
+#   SPINLAB_ADMIN_TOKEN=$(openssl rand -hex 32) docker compose up -d
+#   docker compose up -d --scale worker=4        # more worker containers
+#
+# Configuration is by environment (a .env file beside this one works too): POSTGRES_PASSWORD,
+# SPINLAB_ADMIN_TOKEN, PORT, SPINLAB_WORKER_PROCESSES and SPINLAB_WORKER_THREADS (per worker
+# container). See docs/deployment.md.
 name: spinlab
+
+x-spinlab-image: &spinlab-image
+  build:
+    context: .
+    dockerfile: Dockerfile
+  image: spinlab:latest
 
 services:
   api:
-    build:
-      context: .
-      dockerfile: Dockerfile
-    image: spinlab:latest
+    <<: *spinlab-image
     command: ["spinlab", "serve", "--host", "0.0.0.0", "--port", "8000"]
     environment:
       SPINLAB_DATABASE_URL: postgresql+psycopg://spinlab:${POSTGRES_PASSWORD:-spinlab}@db:5432/spinlab
+      SPINLAB_DASK_ADDRESS: tcp://scheduler:8786
+      SPINLAB_ADMIN_TOKEN: ${SPINLAB_ADMIN_TOKEN:?set SPINLAB_ADMIN_TOKEN to the initial admin token}
+      SPINLAB_LOG_FORMAT: json
     ports:
       - "${PORT:-8000}:8000"
     depends_on:
       db:
         condition: service_healthy
+      scheduler:
+        condition: service_healthy
+    healthcheck:
+      test: ["CMD", "python", "-c", "import urllib.request,sys; sys.exit(0 if urllib.request.urlopen('http://127.0.0.1:8000/readyz', timeout=3).status == 200 else 1)"]
+      interval: 15s
+      timeout: 5s
+      start_period: 30s
+      retries: 3
+    restart: unless-stopped
+
+  scheduler:
+    <<: *spinlab-image
+    command: ["dask", "scheduler", "--host", "0.0.0.0", "--port", "8786", "--dashboard-address", ":8787"]
+    expose:
+      - "8786"
+      - "8787"
+    healthcheck:
+      test: ["CMD", "python", "-c", "import socket; socket.create_connection(('127.0.0.1', 8786), timeout=2).close()"]
+      interval: 5s
+      timeout: 3s
+      start_period: 10s
+      retries: 10
+    restart: unless-stopped
+
+  worker:
+    <<: *spinlab-image
+    # One thread per worker process by default: the numerical kernels use one core each, so
+    # a container uses SPINLAB_WORKER_PROCESSES cores. Scale out with --scale worker=N.
+    command:
+      - dask
+      - worker
+      - tcp://scheduler:8786
+      - --nworkers
+      - "${SPINLAB_WORKER_PROCESSES:-2}"
+      - --nthreads
+      - "${SPINLAB_WORKER_THREADS:-1}"
+      - --dashboard-address
+      - ":8788"
+      - --local-directory
+      - /app/var/dask
+    environment:
+      NUMBA_NUM_THREADS: "1"
+    depends_on:
+      scheduler:
+        condition: service_healthy
+    healthcheck:
+      test: ["CMD", "python", "-c", "import urllib.request,sys; sys.exit(0 if urllib.request.urlopen('http://127.0.0.1:8788/health', timeout=2).status == 200 else 1)"]
+      interval: 10s
+      timeout: 3s
+      start_period: 20s
+      retries: 5
     restart: unless-stopped
 
   db:

@@ -2,7 +2,8 @@
 
 A plain ASGI middleware (not ``BaseHTTPMiddleware``), so streamed responses pass through
 untouched. The route label is the template of the matched route, read from the scope after
-routing; requests that match no route are labelled ``unmatched``.
+routing; requests that match no route are labelled ``unmatched``. A database error that
+escapes any layer below (a route, a dependency, the token gate) becomes a 503 problem.
 """
 
 from __future__ import annotations
@@ -13,7 +14,7 @@ import time
 import uuid
 from typing import Any
 
-from fastapi import FastAPI, Request
+from fastapi import FastAPI
 from fastapi.responses import JSONResponse, Response
 from sqlalchemy.exc import InterfaceError, OperationalError
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
@@ -42,10 +43,12 @@ class RequestMiddleware:
         token = request_id_var.set(request_id)
         start = time.perf_counter()
         status_code = 500
+        started = False
 
         async def send_with_id(message: Message) -> None:
-            nonlocal status_code
+            nonlocal status_code, started
             if message["type"] == "http.response.start":
+                started = True
                 status_code = int(message["status"])
                 message.setdefault("headers", [])
                 message["headers"] = [
@@ -56,6 +59,13 @@ class RequestMiddleware:
 
         try:
             await self.app(scope, receive, send_with_id)
+        except (OperationalError, InterfaceError) as exc:
+            # Wherever the database failed (a route, a dependency, the token gate), an
+            # outage is a temporary condition, not a server bug: 503 and a retry hint.
+            if started:
+                raise
+            _log.warning("database unavailable: %s", type(exc).__name__)
+            await database_unavailable()(scope, receive, send_with_id)
         finally:
             elapsed = time.perf_counter() - start
             route = _route_template(scope)
@@ -82,9 +92,7 @@ def _route_template(scope: Scope) -> str:
     return "unmatched"
 
 
-async def _database_unavailable(_request: Request, exc: Exception) -> JSONResponse:
-    # A database restart or outage is a temporary condition, not a server bug: 503, retry.
-    _log.warning("database unavailable: %s", type(exc).__name__)
+def database_unavailable() -> JSONResponse:
     response = problem(
         503,
         "Service unavailable",
@@ -96,10 +104,8 @@ async def _database_unavailable(_request: Request, exc: Exception) -> JSONRespon
 
 
 def install_observability(app: FastAPI, metrics: Metrics) -> None:
-    """Add the request middleware, the ``/metrics`` route and the database-outage answer."""
+    """Add the request middleware (with the database-outage answer) and ``/metrics``."""
     app.add_middleware(RequestMiddleware, metrics=metrics)
-    app.add_exception_handler(OperationalError, _database_unavailable)
-    app.add_exception_handler(InterfaceError, _database_unavailable)
 
     @app.get("/metrics", include_in_schema=False)
     def prometheus_metrics() -> Response:
