@@ -14,13 +14,14 @@ from spinlab.api import docs_page
 from spinlab.api.limits import RequestLimitsMiddleware
 from spinlab.api.openapi_problems import install_problem_openapi
 from spinlab.api.problems import install_problem_handlers
-from spinlab.api.routers import datasets, fits, health, jobs, reports, tokens
+from spinlab.api.routers import coaxial, datasets, fits, health, jobs, reports, tokens
 from spinlab.api.security_headers import SecurityHeadersMiddleware, install_cors
 from spinlab.auth.bootstrap import ensure_configured_admin
 from spinlab.auth.gate import AuthGateMiddleware
 from spinlab.auth.guard import install_auth_handlers, require_access
 from spinlab.jobs.lifecycle import start_job_runner
 from spinlab.observability import Metrics, configure_logging, install_observability
+from spinlab.services.coaxial import start_warm_up
 from spinlab.settings import Settings, get_settings
 from spinlab.storage.database import make_engine, make_session_factory, migrate
 
@@ -49,6 +50,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         ensure_configured_admin(app.state.session_factory, settings)
         configure_logging(settings.log_level, settings.log_format)
         app.state.job_runner = start_job_runner(settings, app.state.session_factory, metrics)
+        # Compiles the coaxial ensemble kernels off the start-up path (~1 s).
+        start_warm_up()
         try:
             yield
         finally:
@@ -71,7 +74,14 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.include_router(health.router)
     # Every /api/v1 route needs a token (spinlab.auth): include new routers through `api`.
     api = APIRouter(prefix=API_PREFIX, dependencies=[Depends(require_access)])
-    for router in (datasets.router, fits.router, reports.router, tokens.router, jobs.router):
+    for router in (
+        datasets.router,
+        fits.router,
+        reports.router,
+        tokens.router,
+        jobs.router,
+        coaxial.router,
+    ):
         api.include_router(router)
     app.include_router(api)
     docs_page.install_docs(app, OPENAPI_URL)

@@ -12,12 +12,14 @@ from typing import Any
 from pydantic import ValidationError
 
 from spinlab.errors import InputError
-from spinlab.services import fit_reports
+from spinlab.services import coaxial_reports, fit_reports
 
 Replayer = Callable[[dict[str, Any]], dict[str, Any]]
 
 REPLAYERS: dict[str, Replayer] = {
     fit_reports.KIND: fit_reports.replay,
+    coaxial_reports.SIMULATION_KIND: coaxial_reports.replay_simulation,
+    coaxial_reports.DESIGN_MAP_KIND: coaxial_reports.replay_design_map,
 }
 
 

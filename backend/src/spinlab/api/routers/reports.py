@@ -7,10 +7,12 @@ from typing import Annotated
 from fastapi import APIRouter, Query
 from fastapi.responses import HTMLResponse
 
-from spinlab.api.dependencies import SessionDep
+from spinlab.api.dependencies import SessionDep, SettingsDep
+from spinlab.api.problems import PROBLEM_RESPONSES
+from spinlab.api.schemas.coaxial import DesignMapRequest, SimulateRequest
 from spinlab.api.schemas.reports import ReplayRequest, ReplayResult
 from spinlab.reports.html_report import content_security_policy, render
-from spinlab.services import fit_reports, replay
+from spinlab.services import coaxial_reports, fit_reports, replay
 
 router = APIRouter(tags=["reports"])
 
@@ -39,6 +41,31 @@ def fit_report(
     """A self-contained HTML report of a stored fit (opens with no network access)."""
     report = fit_reports.build_report(session, dataset_id, fit_id)
     return report_response(render(report), f"spinlab-fit-{fit_id}.html", download)
+
+
+DownloadQuery = Annotated[bool, Query(description="Send as an attachment")]
+
+
+@router.post(
+    "/coaxial/simulate/report.html", response_class=HTMLResponse, responses=PROBLEM_RESPONSES
+)
+def coaxial_simulation_report(
+    settings: SettingsDep, request: SimulateRequest, download: DownloadQuery = False
+) -> HTMLResponse:
+    """A self-contained HTML report of a coaxial simulation (the body of /coaxial/simulate)."""
+    report = coaxial_reports.simulation_report(request, settings)
+    return report_response(render(report), "spinlab-coaxial-simulation.html", download)
+
+
+@router.post(
+    "/coaxial/design-map/report.html", response_class=HTMLResponse, responses=PROBLEM_RESPONSES
+)
+def coaxial_design_map_report(
+    settings: SettingsDep, request: DesignMapRequest, download: DownloadQuery = False
+) -> HTMLResponse:
+    """A self-contained HTML report of a design map (the body of /coaxial/design-map)."""
+    report = coaxial_reports.design_map_report(request, settings)
+    return report_response(render(report), "spinlab-coaxial-design-map.html", download)
 
 
 @router.post("/replay", response_model=ReplayResult)
