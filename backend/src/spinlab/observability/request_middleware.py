@@ -85,11 +85,18 @@ class RequestMiddleware:
 
 
 def _route_template(scope: Scope) -> str:
+    """The matched route's template with the prefix of the router that included it."""
     route: Any = scope.get("route")
-    path = getattr(route, "path", None)
-    if isinstance(path, str):
-        return path or "/"
-    return "unmatched"
+    template = getattr(route, "path", None)
+    regex = getattr(route, "path_regex", None)
+    if not isinstance(template, str) or regex is None:
+        return "unmatched"
+    path: str = scope.get("path", "")
+    # Routes of an included router match the path below the router's (literal) prefix.
+    for i, char in enumerate(path):
+        if char == "/" and regex.match(path[i:]):
+            return path[:i] + template
+    return template or "/"
 
 
 def database_unavailable() -> JSONResponse:
