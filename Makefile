@@ -12,7 +12,7 @@ UV := $(TOOLS)/bin/uv
 VENV := backend/.venv
 PY := $(VENV)/bin/python
 STAMPS := .make-stamps
-FRONTEND_SOURCES := $(shell find frontend/src frontend/index.html frontend/vite.config.ts frontend/tsconfig*.json -type f 2>/dev/null)
+FRONTEND_SOURCES := $(shell find frontend/src frontend/public frontend/index.html frontend/package.json frontend/vite.config.ts frontend/tsconfig*.json -type f 2>/dev/null)
 
 export PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD := 1
 
@@ -73,6 +73,7 @@ pytest: backend-deps frontend-build
 	cd backend && .venv/bin/pytest $(PYTEST_ARGS)
 
 frontend-test: frontend-deps
+	cd frontend && npm run format:check
 	cd frontend && npm test
 
 test: lint typecheck check-api-types frontend-test pytest

@@ -24,11 +24,6 @@ REFERENCE_COLOUR = "#444444"
 LINE_COLOUR = "#FFFFFF"
 MAP_COLOURSCALE = "Cividis"
 
-METRIC_TITLES = {
-    "mean_theta2": "⟨θ²⟩ = (1/T)∫θ² dt (rad²)",
-    "final_theta": "θ(T) (rad)",
-    "max_theta": "max θ over the burn (rad)",
-}
 METRIC_HOVER = {
     "mean_theta2": ("⟨θ²⟩", "rad²"),
     "final_theta": ("θ(T)", "rad"),
@@ -83,25 +78,30 @@ def design_map_figure(result: dict[str, Any]) -> dict[str, Any]:
     name, unit = METRIC_HOVER[metric]
     approx = APPROXIMATION_OF_METRIC[metric]
     delta_a, delta_c = grid["delta_a"], grid["delta_c"]
-    customdata = [
-        [[avg, crit, reg] for avg, crit, reg in zip(avg_row, crit_row, reg_row, strict=True)]
-        for avg_row, crit_row, reg_row in zip(
-            grid["metric_averaged"], grid["criterion"], grid["region"], strict=True
-        )
-    ]
+    # Arrays, not nested lists: plotly validates them without walking every cell.
+    z = np.array(grid["metric_full"], dtype=np.float64)
+    customdata = np.stack(
+        [
+            np.array(grid["metric_averaged"], dtype=np.float64),
+            np.array(grid["criterion"], dtype=np.float64),
+        ],
+        axis=-1,
+    )
+    regions = np.array(grid["region"], dtype=str)
     fig = go.Figure()
     fig.add_trace(
         go.Heatmap(
             x=delta_c,
             y=delta_a,
-            z=grid["metric_full"],
+            z=z,
             customdata=customdata,
+            text=regions,
             colorscale=MAP_COLOURSCALE,
             colorbar={"title": {"text": f"{name}, full<br>equations ({unit})", "side": "right"}},
             name=f"{name}, full equations",
             hovertemplate="Δ_A = %{y:.4g} kg·m²<br>Δ_C = %{x:.4g} kg·m²"
             "<br>criterion Δ_A/A − Δ_C/C₁ = %{customdata[1]:.4g}"
-            f"<br>region %{{customdata[2]}}<br>{name} full = %{{z:.4g}} {unit}"
+            f"<br>region %{{text}}<br>{name} full = %{{z:.4g}} {unit}"
             f"<br>{name} {approx} = %{{customdata[0]:.4g}} {unit}<extra></extra>",
             meta={"role": "map"},
         )
@@ -187,12 +187,10 @@ def design_map_figure(result: dict[str, Any]) -> dict[str, Any]:
                     "font": {"size": 13, "color": "#000000"},
                 }
             )
+    fig.update_layout(BASE_LAYOUT)
     fig.update_layout(
-        **BASE_LAYOUT,
-        title={
-            "text": f"{METRIC_TITLES[metric].split(' (')[0]} from the full equations over the "
-            "design plane {Δ_C, Δ_A}, line (4.10) and candidates ranked by (4.9)"
-        },
+        title_text=f"{name} from the full equations over the design plane (Fig. 3)<br>"
+        "<sup>line Δ_A = k·Δ_C (4.10) between regions D and N; candidates numbered by (4.9)</sup>",
         xaxis={"title": {"text": "Δ_C = C₁ − C₁(T) (kg·m²)"}, "range": x_range},
         yaxis={"title": {"text": "Δ_A = A₁ − A₁(T) (kg·m²)"}, "range": y_range},
         annotations=annotations,
@@ -239,12 +237,10 @@ def theta_figure(curves: Sequence[dict[str, Any]]) -> dict[str, Any]:
                     meta={"role": role, "label": label, "rank": rank},
                 )
             )
+    fig.update_layout(BASE_LAYOUT)
     fig.update_layout(
-        **BASE_LAYOUT,
-        title={
-            "text": "Nutation angle θ(t) over the burn: full equations (solid), averaged "
-            "solution (4.4) (dashed), Fresnel solution (3.10) (dotted)"
-        },
+        title_text="Nutation angle θ(t) over the burn (Fig. 4)<br><sup>full equations (solid), "
+        "averaged solution (4.4) (dashed), Fresnel solution (3.10) (dotted)</sup>",
         xaxis_title="t (s)",
         yaxis_title="θ (rad)",
         meta={"kind": "coaxial-curves", "figure": "theta"},
@@ -273,13 +269,11 @@ def simulation_theta_figure(result: dict[str, Any]) -> dict[str, Any]:
                 meta={"role": key},
             )
         )
+    fig.update_layout(BASE_LAYOUT)
     fig.update_layout(
-        **BASE_LAYOUT,
-        title={
-            "text": f"Nutation angle θ(t): full equations and approximations "
-            f"(Δ_A = {result['inputs']['delta_a']:.4g}, Δ_C = {result['inputs']['delta_c']:.4g} "
-            f"kg·m², region {result['region']})"
-        },
+        title_text="Nutation angle θ(t): full equations and approximations<br>"
+        f"<sup>Δ_A = {result['inputs']['delta_a']:.4g} kg·m², "
+        f"Δ_C = {result['inputs']['delta_c']:.4g} kg·m², region {result['region']}</sup>",
         xaxis_title="t (s)",
         yaxis_title="θ (rad)",
         meta={"kind": "coaxial-simulation", "figure": "theta"},
@@ -313,9 +307,9 @@ def simulation_angles_figure(result: dict[str, Any]) -> dict[str, Any]:
                     meta={"role": key},
                 )
             )
+    fig.update_layout(BASE_LAYOUT)
     fig.update_layout(
-        **BASE_LAYOUT,
-        title={"text": "Angles γ(t) and ψ(t) of (2.14): full equations and approximations"},
+        title_text="Angles γ(t) and ψ(t) of (2.14): full equations and approximations",
         xaxis_title="t (s)",
         yaxis_title="angle (rad)",
         meta={"kind": "coaxial-simulation", "figure": "angles"},

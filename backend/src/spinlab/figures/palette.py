@@ -24,7 +24,9 @@ def colour(index: int) -> str:
 BASE_LAYOUT: dict[str, object] = {
     "template": "plotly_white",
     "font": {"family": "Inter, Segoe UI, Helvetica, Arial, sans-serif", "size": 13},
-    "margin": {"l": 70, "r": 20, "t": 60, "b": 60},
+    "margin": {"l": 70, "r": 20, "t": 50, "b": 60},
     "hovermode": "closest",
-    "legend": {"orientation": "h", "yanchor": "bottom", "y": 1.02, "x": 0},
+    "title": {"x": 0, "xanchor": "left", "font": {"size": 15}},
+    # Below the plot, so that a long legend never runs into the title.
+    "legend": {"orientation": "h", "yanchor": "top", "y": -0.18, "x": 0},
 }

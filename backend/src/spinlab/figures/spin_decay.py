@@ -22,14 +22,25 @@ def _figure_json(fig: go.Figure) -> dict[str, Any]:
     return loaded
 
 
+def _curve_end_days(interval: dict[str, Any]) -> float:
+    """The fitted curve runs on to the re-spin time, but not far past the data."""
+    t = interval.get("t_days") or [0.0]
+    t_end = max(t[-1], interval.get("respin_after_days") or 0.0)
+    return float(min(t_end, t[-1] * 1.5 + 1.0))
+
+
+def _x_range(result: dict[str, Any]) -> list[float]:
+    """One time axis for the decay and residual figures, so linked views start aligned."""
+    end = max((_curve_end_days(iv) for iv in result["intervals"]), default=1.0)
+    pad = 0.03 * max(end, 1.0)
+    return [-pad, end + pad]
+
+
 def _curve(interval: dict[str, Any]) -> tuple[list[float], list[float]] | None:
     omega0, tau = interval.get("omega0_deg_s"), interval.get("tau_days")
-    t = interval.get("t_days") or []
-    if omega0 is None or tau is None or not t:
+    if omega0 is None or tau is None or not interval.get("t_days"):
         return None
-    t_end = max(t[-1], interval.get("respin_after_days") or 0.0)
-    t_end = min(t_end, t[-1] * 1.5 + 1.0)
-    grid = np.linspace(0.0, t_end, CURVE_SAMPLES)
+    grid = np.linspace(0.0, _curve_end_days(interval), CURVE_SAMPLES)
     return grid.tolist(), (omega0 * np.exp(-grid / tau)).tolist()
 
 
@@ -84,8 +95,8 @@ def decay_figure(result: dict[str, Any]) -> dict[str, Any]:
     )
     fig.update_layout(
         **BASE_LAYOUT,
-        title={"text": "Spin rate ω₁ and fitted exponential decay per interval"},
-        xaxis_title="t − t₀ (days)",
+        title_text="Spin rate ω₁ and fitted exponential decay per interval",
+        xaxis={"title": {"text": "t − t₀ (days)"}, "range": _x_range(result)},
         yaxis_title="ω₁ (deg/s)",
         meta={"kind": "spin-decay", "figure": "decay"},
     )
@@ -115,8 +126,8 @@ def residuals_figure(result: dict[str, Any]) -> dict[str, Any]:
     fig.add_hline(y=0.0, line={"color": "#555", "width": 1})
     fig.update_layout(
         **BASE_LAYOUT,
-        title={"text": "Residuals ω₁ − Ω(tᵢ) (band: ±0.005 deg/s measurement accuracy)"},
-        xaxis_title="t − t₀ (days)",
+        title_text="Residuals ω₁ − Ω(tᵢ) (band: ±0.005 deg/s measurement accuracy)",
+        xaxis={"title": {"text": "t − t₀ (days)"}, "range": _x_range(result)},
         yaxis_title="residual (deg/s)",
         meta={"kind": "spin-decay", "figure": "residuals"},
     )
