@@ -14,13 +14,23 @@ from spinlab.api import docs_page
 from spinlab.api.limits import RequestLimitsMiddleware
 from spinlab.api.openapi_problems import install_problem_openapi
 from spinlab.api.problems import install_problem_handlers
-from spinlab.api.routers import coaxial, datasets, fits, health, jobs, reports, tokens
+from spinlab.api.routers import (
+    coaxial,
+    datasets,
+    fits,
+    health,
+    jobs,
+    orientation,
+    reports,
+    tokens,
+)
 from spinlab.api.security_headers import SecurityHeadersMiddleware, install_cors
 from spinlab.auth.bootstrap import ensure_configured_admin
 from spinlab.auth.gate import AuthGateMiddleware
 from spinlab.auth.guard import install_auth_handlers, require_access
 from spinlab.jobs.lifecycle import start_job_runner
 from spinlab.observability import Metrics, configure_logging, install_observability
+from spinlab.services import orientation as orientation_service
 from spinlab.services.coaxial import start_warm_up
 from spinlab.settings import Settings, get_settings
 from spinlab.storage.database import make_engine, make_session_factory, migrate
@@ -52,6 +62,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         app.state.job_runner = start_job_runner(settings, app.state.session_factory, metrics)
         # Compiles the coaxial ensemble kernels off the start-up path (~1 s).
         start_warm_up()
+        # Compiles the satellite integrator off the start-up path (10–17 s on first use).
+        orientation_service.start_warm_up()
         try:
             yield
         finally:
@@ -81,6 +93,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         tokens.router,
         jobs.router,
         coaxial.router,
+        orientation.router,
     ):
         api.include_router(router)
     app.include_router(api)

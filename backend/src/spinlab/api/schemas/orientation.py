@@ -1,0 +1,306 @@
+"""Request and response bodies of the orientation-regime routes (§1–3 of the damping paper).
+
+Angles and rates are in deg and deg/s, times in days, damper constants in SI, each with its
+unit in the field name. Physical ranges (0 < λ < 1, a unit damper axis, non-negative damping,
+the existence of the conical precession, the synchronous limit) are checked by the numerics
+and answered with 422 naming the field; the schema only fixes types and the obvious bounds.
+"""
+
+from __future__ import annotations
+
+from typing import Annotated, Literal
+
+from pydantic import BaseModel, ConfigDict, Field
+
+from spinlab.api.schemas.common import FigureJSON
+
+Law = Literal["exact-average", "closed-form"]
+
+
+class FlywheelDamperIn(BaseModel):
+    """The elastic flywheel damper of example 2, §3: q̈ + κ₁q̇ + κ₂q + n·ω̇ = 0."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    type: Literal["flywheel"]
+    j_over_a: float = Field(
+        description="ε = J/A, the flywheel's axial moment over the carrier's axial moment "
+        "(dimensionless, 0 ≤ ε < 1)"
+    )
+    kappa1_per_s: float = Field(
+        description="κ₁ = g₁/J, viscous friction of the flywheel, 1/s (≥ 0; 0 switches the "
+        "dissipation off)"
+    )
+    kappa2_per_s2: float = Field(
+        description="κ₂ = g₂/J, stiffness of the flywheel's spring, 1/s² (≥ 0)"
+    )
+    axis: list[float] = Field(
+        description="Unit vector n = [n₁, n₂, n₃] of the flywheel axis in the body frame "
+        "Ox₁x₂x₃ (dimensionless, |n| = 1 to within 1e-6; not normalised for you)"
+    )
+
+
+class FluidDamperIn(BaseModel):
+    """The cavity with viscous fluid of example 1, §3 (averaged laws only)."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    type: Literal["fluid"]
+    r22_plus_r33_over_a: float = Field(
+        description="(R₂₂ + R₃₃)/A of Chernousko's matrix R, in seconds (≥ 0; the small "
+        "parameter ε absorbed); εα = 2ω₀²((R₂₂ + R₃₃)/A)(1 − λ)/(4 − 3λ) of (3.1)"
+    )
+
+
+DamperIn = Annotated[FlywheelDamperIn | FluidDamperIn, Field(discriminator="type")]
+
+
+class SatelliteParameters(BaseModel):
+    """λ and ω₀ of the satellite on its circular orbit."""
+
+    model_config = ConfigDict(populate_by_name=True, extra="forbid")
+
+    lam: float = Field(
+        alias="lambda",
+        gt=0,
+        lt=1,
+        description="λ = A/C, axial over equatorial moment of inertia (the theory needs 0 < λ < 1)",
+    )
+    omega0_deg_s: float = Field(gt=0, allow_inf_nan=False, description="Orbital rate ω₀, deg/s")
+
+
+class PrecessionRequest(SatelliteParameters):
+    omega_deg_s: float = Field(allow_inf_nan=False, description="Spin rate Ω = ω₁, deg/s")
+
+
+class PrecessionOut(BaseModel):
+    """The conical precession (2.3) at one Ω."""
+
+    exists: bool = Field(description="|λΩ| < ω₀|4 − 3λ|, the existence condition of (2.3)")
+    omega_deg_s: float
+    omega_over_omega0: float
+    beta0_deg: float | None = Field(
+        description="Tilt β₀(Ω) = arcsin(λΩ/(ω₀(4 − 3λ))) of the symmetry axis from the local "
+        "vertical, deg; null where the precession does not exist"
+    )
+    cos2_beta0: float | None = Field(description="cos²β₀, the factor dropped in (3.1)/(3.3)")
+    p0_deg_s: float = Field(
+        description="Rate P₀ = 4(1 − λ)Ω/(4 − 3λ) of the spin angle γ in the orbital frame, deg/s"
+    )
+    transverse_rate_deg_s: float | None = Field(
+        description="Amplitude ω₀cos β₀ of ω₂ = ω₀cos β₀ cos γ and ω₃ = −ω₀cos β₀ sin γ, deg/s"
+    )
+    existence_limit_deg_s: float = Field(description="ω₀|4 − 3λ|/λ: (2.3) needs |Ω| below it")
+    in_applicability_domain: bool = Field(
+        description="Whether |Ω| lies in the domain of the exponential law (4.1) "
+        "(cos²β₀ ≥ 0.99, above the largest resonance)"
+    )
+
+
+class ResonancesRequest(SatelliteParameters):
+    l_max: int = Field(
+        8,
+        description="(2.7): spin harmonics l = 1..l_max; (2.6): orbital harmonics |l| ≤ l_max "
+        "(at most 200)",
+    )
+    m_max: int | None = Field(
+        None,
+        description="Given: the conditions (2.6) with spin harmonics 0 ≤ m ≤ m_max, for "
+        "perturbations periodic in the orbital position u = ω₀t; null: the conditions (2.7)",
+    )
+
+
+class ResonanceOut(BaseModel):
+    l: int = Field(description="(2.7): harmonic of the spin angle; (2.6): of the orbit (× ω₀)")
+    m: int | None = Field(description="(2.6): harmonic of the spin angle (× P₀); null for (2.7)")
+    omega_deg_s: float = Field(description="The resonant spin rate Ω > 0, deg/s")
+    omega_over_omega0: float
+    p0_deg_s: float = Field(description="P₀(Ω) at the resonance, deg/s")
+    beta0_deg: float = Field(description="β₀(Ω) at the resonance, deg")
+    condition: str = Field(description='"(2.7)" or "(2.6)"')
+    kind: str = Field(description='"natural frequency" or "commensurability" (lω₀ + mP₀ = 0)')
+
+
+class ResonancesOut(BaseModel):
+    condition: str
+    resonances: list[ResonanceOut] = Field(description="Sorted by Ω")
+
+
+class ApplicabilityRequest(SatelliteParameters):
+    cos2_min: float = Field(
+        0.99, gt=0, lt=1, description="Threshold on cos²β₀(Ω); the paper uses 0.99"
+    )
+    l_max: int = Field(8, description="Highest harmonic of (2.7) searched (1..200)")
+
+
+class LimitedBy(BaseModel):
+    min: str = Field(description='What sets the lower bound, e.g. "resonance l=1 (2.7)"')
+    max: str = Field(description='What sets the upper bound, e.g. "cos²β₀ ≥ 0.99"')
+
+
+class ApplicabilityOut(BaseModel):
+    """The band of |Ω| where the exponential decay law (4.1) applies."""
+
+    omega_min_deg_s: float = Field(description="Lower bound: the largest resonance of (2.7)")
+    omega_max_deg_s: float = Field(description="Upper bound: where cos²β₀(Ω) falls to cos2_min")
+    omega_min_over_omega0: float
+    omega_max_over_omega0: float
+    limited_by: LimitedBy
+    is_empty: bool = Field(description="No Ω satisfies both conditions (e.g. λ ≳ 0.17)")
+    cos2_min: float
+    existence_limit_deg_s: float = Field(description="Bound ω₀(4 − 3λ)/λ of the precession (2.3)")
+    p0_at_min_deg_s: float = Field(description="P₀ at the lower bound (the paper's '1.96ω₀')")
+    resonances: list[ResonanceOut] = Field(description="All resonances of (2.7), l = 1..l_max")
+    figures: dict[str, FigureJSON] | None = Field(
+        None, description="With ?figures=true: beta0 (β₀(Ω) with resonances and the band)"
+    )
+
+
+class DecayRequest(SatelliteParameters):
+    """Inputs shared by the averaged law and the full simulation."""
+
+    omega_initial_deg_s: float = Field(
+        allow_inf_nan=False,
+        description="Ω at t = 0, deg/s; the conical precession (2.3) must exist there and |Ω| "
+        "must lie above the largest resonance of (2.7)",
+    )
+    duration_days: float = Field(
+        gt=0,
+        allow_inf_nan=False,
+        description="Length of the run, days; at most the synchronous limit (the time the "
+        "averaged law takes to bring |Ω| down to the largest resonance)",
+    )
+
+
+class DecayLawRequest(DecayRequest):
+    damper: DamperIn
+    law: Law = Field(
+        "exact-average",
+        description='"exact-average": Ω̇ = εQ₁(Ω) of (2.8)/(2.9) with cos²β₀ kept; '
+        '"closed-form": (3.1) for the fluid damper, (3.4) for the flywheel (cos²β₀ ≈ 1)',
+    )
+    n_points: int = Field(201, ge=2, description="Samples of Ω(t), uniform in t")
+
+
+class SimulationRequest(DecayRequest):
+    damper: DamperIn = Field(
+        description="The full equations are implemented for the flywheel damper only"
+    )
+    rtol: float = Field(1e-10, ge=1e-13, le=1e-3, description="Relative tolerance of DOP853")
+    n_points: int = Field(
+        2001, ge=2, description="Samples of every series, uniform in t (decimated from the run)"
+    )
+    gamma0_deg: float = Field(0.0, allow_inf_nan=False, description="Initial spin angle γ, deg")
+    epsilon_b_over_c: float = Field(
+        0.0, ge=-0.5, le=0.5, description="Small asymmetry εB/C: the moment about Ox₂ is C + εB"
+    )
+
+
+class FlywheelCoefficientsOut(BaseModel):
+    """a, b, c of (3.3) (with c = √κ₂·(4 − 3λ)/(4(1 − λ)))."""
+
+    a_per_s3: float
+    b_per_s: float
+    c_per_s: float
+    j_over_a: float
+    tau_exponential_days: float | None = Field(
+        description="b²/(εa): τ of the κ₂ = 0, |Ω| ≪ b exponential limit; null if κ₂ > 0 or "
+        "without dissipation"
+    )
+
+
+class FluidCoefficientsOut(BaseModel):
+    eps_alpha_per_s: float = Field(description="εα of (3.1), 1/s")
+    tau_days: float | None = Field(description="1/(εα), the time constant of (3.1)")
+
+
+class DecayLawOut(BaseModel):
+    """Ω(t) under an averaged law, with its local decay time −Ω/Ω̇."""
+
+    law: Law
+    damper_type: Literal["flywheel", "fluid"]
+    t_days: list[float]
+    omega_deg_s: list[float]
+    tau_days_local: list[float | None] = Field(
+        description="−Ω/Ω̇ under the same law, days (null where Ω̇ = 0)"
+    )
+    synchronous_limit_days: float | None = Field(
+        description="Time for the exact average to reach the largest resonance (null: never)"
+    )
+    flywheel: FlywheelCoefficientsOut | None
+    fluid: FluidCoefficientsOut | None
+    applicability: ApplicabilityOut
+    success: bool
+    message: str
+    figures: dict[str, FigureJSON] | None = None
+
+
+class SimulationOut(BaseModel):
+    """The full equations (1.1)–(1.2) with the flywheel damper against the averaged theory.
+
+    Every series has one value per entry of ``t_days``; values that do not exist (the trend of
+    a run shorter than one orbital revolution) are null.
+    """
+
+    t_days: list[float]
+    omega1_deg_s: list[float] = Field(description="ω₁ of the full solution")
+    omega1_trend_deg_s: list[float | None] = Field(
+        description="Slow trend of ω₁: the means over consecutive orbital revolutions, "
+        "interpolated to the samples between the first and the last mid-revolution time "
+        "(null within half a revolution of either end)"
+    )
+    averaged_deg_s: list[float] = Field(description="Ω(t) of the exact averaged law (2.8)")
+    closed_form_deg_s: list[float] = Field(description="Ω(t) of the closed form (3.4)")
+    residual_deg_s: list[float | None] = Field(description="trend − averaged")
+    orientation_error_deg: list[float] = Field(
+        description="Angle between the symmetry axis Ox₁ and the local vertical −OX₃"
+    )
+    beta_deg: list[float]
+    delta_deg: list[float]
+    tau_local_days: list[float | None] = Field(
+        description="−Ω/Ω̇ of (3.3) along the averaged law, days"
+    )
+    fitted_tau_days: float | None = Field(
+        description="τ of the spin-decay fit (4.2) to the simulated ω₁ (every sample of the run)"
+    )
+    fitted_tau_averaged_days: float | None = Field(
+        description="τ of the same fit to the averaged law on the same samples"
+    )
+    tau_exponential_days: float | None = Field(
+        description="b²/(εa), the κ₂ = 0 exponential limit of (3.4); null if κ₂ > 0"
+    )
+    max_relative_deviation: float | None = Field(
+        description="max |trend − averaged| / |averaged| where the trend exists (O(ε) over "
+        "times ~1/ε by the averaging theorem)"
+    )
+    invariant_drift: float | None = Field(
+        description="max |h + E_d − h(0)| / max(|h(0)|, ω₀²): drift of the Jacobi integral "
+        "plus the dissipated energy, a check of the integration"
+    )
+    beta0_initial_deg: float
+    p0_initial_deg_s: float
+    synchronous_limit_days: float | None
+    applicability: ApplicabilityOut
+    n_samples_run: int = Field(description="Samples of the run the series were decimated from")
+    nfev: int
+    nsteps: int
+    success: bool
+    message: str
+    warnings: list[str]
+    figures: dict[str, FigureJSON] | None = None
+
+
+class PresetOut(BaseModel):
+    """The paper's parameters, ready to post to the routes above."""
+
+    lam: float = Field(serialization_alias="lambda")
+    omega0_deg_s: float
+    omega_initial_deg_s: float
+    duration_days: float
+    damper: FlywheelDamperIn
+    fluid_damper: FluidDamperIn = Field(
+        description="A viscous-fluid damper with τ = 1/(εα) equal to the paper's mean τ"
+    )
+    rtol: float
+    n_points: int
+    notes: str = Field(description="Where the values come from")
