@@ -163,16 +163,28 @@ def start_worker(s: Stack, address: str, name: str) -> Service:
 
 
 def start_api(s: Stack, env: dict[str, str], name: str = "api") -> str:
-    port = free_port()
-    s.add(
-        name,
-        [str(BIN / "spinlab"), "serve", "--host", "127.0.0.1", "--port", str(port)],
-        {"SPINLAB_ADMIN_TOKEN": TOKEN, "SPINLAB_FRONTEND_DIST": str(s.workdir / "no-dist"), **env},
-    )
-    base = f"http://127.0.0.1:{port}"
-    wait_until(lambda: httpx.get(f"{base}/healthz").status_code == 200, timeout_s=60,
-               what=f"{name} to answer /healthz")  # fmt: skip
-    return base
+    """The API on a free port; another port is tried if the chosen one was taken meanwhile."""
+    for _ in range(3):
+        port = free_port()
+        service = s.add(
+            name,
+            [str(BIN / "spinlab"), "serve", "--host", "127.0.0.1", "--port", str(port)],
+            {"SPINLAB_ADMIN_TOKEN": TOKEN, "SPINLAB_FRONTEND_DIST": str(s.workdir / "no-dist"),
+             **env},
+        )  # fmt: skip
+        base = f"http://127.0.0.1:{port}"
+        with api(base) as client:
+            # Our token proves the answer comes from our process, not a stranger on the port.
+            ours = wait_until(
+                lambda c=client, p=service: not p.alive()
+                or c.get("/api/v1/jobs").status_code == 200,
+                timeout_s=60, what=f"{name} to answer",
+            )  # fmt: skip
+        if ours and service.alive():
+            return base
+        service.stop()
+        s.services.remove(service)
+    raise RuntimeError(f"{name} did not start")
 
 
 def _tcp_open(host: str, port: int) -> bool:

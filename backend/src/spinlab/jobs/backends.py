@@ -159,7 +159,9 @@ class DaskBackend:
         from distributed import Client
 
         self.address = address
-        self.client = Client(address, timeout=connect_timeout_s, set_as_default=False)
+        self.client: Any = Client(  # type: ignore[no-untyped-call]
+            address, timeout=connect_timeout_s, set_as_default=False
+        )
 
     def capacity(self) -> int:
         try:

@@ -193,7 +193,7 @@ def _nominal(params: MonteCarloParams) -> dict[str, Any]:
         with physics_fields("params.base"):
             coaxial.parameters()
         nominal = coaxial.model_dump()
-        allowed = COAXIAL_DISPERSIBLE
+        allowed: tuple[str, ...] = COAXIAL_DISPERSIBLE
     else:
         satellite = parse_params(SatelliteInputs, params.base, "params.base")
         satellite.check("params.base")
@@ -249,7 +249,8 @@ def plan_monte_carlo(raw: BaseModel, _session: Session) -> IndependentChunks:
     samples = draw_samples(params, nominal)
     if params.model == "coaxial":
         per = params.samples_per_chunk or max(1, math.ceil(params.n_samples / 64))
-        quantity, unit = params.metric, "rad^2" if params.metric == "mean_theta2" else "rad"
+        quantity: str = params.metric
+        unit = "rad^2" if params.metric == "mean_theta2" else "rad"
     else:
         per = params.samples_per_chunk or max(1, math.ceil(params.n_samples / 100))
         quantity, unit = "tau", "day"

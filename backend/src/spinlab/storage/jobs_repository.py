@@ -13,7 +13,7 @@ from dataclasses import dataclass
 from datetime import datetime
 from typing import Any
 
-from sqlalchemy import ForeignKey, Integer, func, select, update
+from sqlalchemy import ForeignKey, Integer, delete, func, select, update
 from sqlalchemy.orm import Mapped, Session, mapped_column
 
 from spinlab.storage.models import Base, Job, utcnow
@@ -237,7 +237,7 @@ def finish_job(
     outcome = session.execute(query.values(**values).execution_options(synchronize_session=False))
     if status in (SUCCEEDED, CANCELLED):
         # The result is in the job now (or not wanted): the chunks have served their purpose.
-        session.execute(JobChunk.__table__.delete().where(JobChunk.job_id == job_id))
+        session.execute(delete(JobChunk).where(JobChunk.job_id == job_id))
     return bool(getattr(outcome, "rowcount", 0) == 1)
 
 
