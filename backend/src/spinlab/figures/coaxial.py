@@ -20,7 +20,7 @@ from spinlab.figures.palette import BASE_LAYOUT, colour
 #: Colours of unranked points (map cells picked by the analyst), distinct from the palette of
 #: ranked candidates.
 POINT_COLOURS = ("#8C564B", "#7F7F7F", "#17BECF", "#9467BD", "#BCBD22", "#E377C2")
-REFERENCE_COLOUR = "#444444"
+REFERENCE_COLOUR = "#A0A0A0"
 LINE_COLOUR = "#FFFFFF"
 MAP_COLOURSCALE = "Cividis"
 
@@ -48,15 +48,37 @@ def _fmt(value: float | None, digits: int = 4) -> str:
     return "—" if value is None else f"{value:.{digits}g}"
 
 
-def _region_centroid(
-    region: Sequence[Sequence[str]], delta_a: Sequence[float], delta_c: Sequence[float], name: str
+def _label_spot(
+    region: Sequence[Sequence[str]],
+    delta_a: Sequence[float],
+    delta_c: Sequence[float],
+    name: str,
+    k: float,
+    avoid: Sequence[tuple[float, float]],
 ) -> tuple[float, float] | None:
-    """Mean (Δ_C, Δ_A) of the cells of a region (inside it: the region is convex)."""
+    """Where to write a region's name: the cell of the region farthest from the candidates
+    and the line (in axis-normalised units), away from the edges; None for an absent region.
+    """
+    a = np.asarray(delta_a, dtype=np.float64)
+    c = np.asarray(delta_c, dtype=np.float64)
     mask = np.asarray(region) == name
     if not mask.any():
         return None
-    rows, cols = np.nonzero(mask)
-    return float(np.mean(np.asarray(delta_c)[cols])), float(np.mean(np.asarray(delta_a)[rows]))
+    span_a = max(a[-1] - a[0], 1e-300)
+    span_c = max(c[-1] - c[0], 1e-300)
+    v, u = np.meshgrid((a - a[0]) / span_a, (c - c[0]) / span_c, indexing="ij")
+    # Distance to the line Δ_A = kΔ_C, measured in the normalised plane.
+    slope = k * span_c / span_a
+    offset = (k * c[0] - a[0]) / span_a
+    score = np.abs(v - slope * u - offset) / np.hypot(1.0, slope)
+    for x, y in avoid:
+        score = np.minimum(score, np.hypot(u - (x - c[0]) / span_c, v - (y - a[0]) / span_a))
+    # A label is about a third of the plot wide: keep its centre off the side edges.
+    inside = mask & (u > 0.18) & (u < 0.82) & (v > 0.08) & (v < 0.92)
+    if not inside.any():
+        inside = mask
+    i, j = np.unravel_index(np.argmax(np.where(inside, score, -np.inf)), score.shape)
+    return float(c[j]), float(a[i])
 
 
 def _extent(values: Sequence[float]) -> list[float]:
@@ -169,11 +191,12 @@ def design_map_figure(result: dict[str, Any]) -> dict[str, Any]:
             )
         )
     annotations = []
+    markers = [(float(c["delta_c"]), float(c["delta_a"])) for c in result["candidates"]]
     for region, text in (
-        ("D", "D: (4.8) holds, nutation decreases"),
+        ("D", "D: nutation decreases (4.8)"),
         ("N", "N: nutation grows"),
     ):
-        at = _region_centroid(grid["region"], delta_a, delta_c, region)
+        at = _label_spot(grid["region"], delta_a, delta_c, region, k, markers)
         if at is not None:
             annotations.append(
                 {
@@ -219,10 +242,10 @@ def theta_figure(curves: Sequence[dict[str, Any]]) -> dict[str, Any]:
                 unranked += 1
         head = f"{rank}: {label}" if rank is not None else label
         point = f"Δ_A = {curve['delta_a']:.4g}, Δ_C = {curve['delta_c']:.4g} kg·m²"
-        for role, key, dash, width, what in (
-            ("full", "theta_rad", "solid", 2.5, "full equations"),
-            ("averaged", "theta_averaged_rad", "dash", 1.5, "averaged (4.4)"),
-            ("fresnel", "theta_approx_rad", "dot", 1.5, "Fresnel (3.10)"),
+        for role, key, dash, width, opacity, what in (
+            ("full", "theta_rad", "solid", 2.5, 1.0, "full equations"),
+            ("averaged", "theta_averaged_rad", "dash", 1.3, 0.75, "averaged (4.4)"),
+            ("fresnel", "theta_approx_rad", "dot", 1.3, 0.75, "Fresnel (3.10)"),
         ):
             fig.add_trace(
                 go.Scatter(
@@ -232,6 +255,7 @@ def theta_figure(curves: Sequence[dict[str, Any]]) -> dict[str, Any]:
                     name=f"{head}: {what}",
                     legendgroup=label,
                     line={"color": c, "dash": dash, "width": width},
+                    opacity=opacity,
                     hovertemplate=f"{head} ({curve['region']}), {what}<br>{point}"
                     "<br>t = %{x:.3f} s<br>θ = %{y:.4f} rad<extra></extra>",
                     meta={"role": role, "label": label, "rank": rank},

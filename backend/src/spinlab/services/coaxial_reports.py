@@ -7,6 +7,8 @@ answer of the route (the integrations are deterministic).
 
 from __future__ import annotations
 
+from collections.abc import Iterator
+from contextlib import contextmanager
 from typing import Any
 
 from spinlab.api.schemas.coaxial import (
@@ -17,6 +19,7 @@ from spinlab.api.schemas.coaxial import (
     DesignMapRequest,
     SimulateRequest,
 )
+from spinlab.errors import ParameterError
 from spinlab.figures import coaxial as coaxial_figures
 from spinlab.reports.html_report import Report, Table
 from spinlab.services import coaxial
@@ -25,8 +28,21 @@ from spinlab.settings import Settings, get_settings
 SIMULATION_KIND = "coaxial-simulation"
 DESIGN_MAP_KIND = "coaxial-design-map"
 
-#: θ(t) curves drawn in a map report when the request names none: the best-ranked candidates.
-REPORT_CURVES = 8
+_ERROR_LABELS = {
+    "exact_phase_rate_rad_s": ("(p₂, q₂), exact phase (3.4)", "rad/s"),
+    "truncated_rate_rad_s": ("(p₂, q₂), truncated phase (3.6)", "rad/s"),
+    "transverse_rate_drift_rad_s": ("drift of √(p₂² + q₂²), full equations", "rad/s"),
+    "small_angle_theta_rad": ("θ ≈ √(γ² + ψ²) (3.8)", "rad"),
+    "fresnel_gamma_rad": ("γ, Fresnel solution (3.10)", "rad"),
+    "fresnel_psi_rad": ("ψ, Fresnel solution (3.10)", "rad"),
+    "fresnel_theta_rad": ("θ, Fresnel solution (3.10)", "rad"),
+    "averaged_gamma_rad": ("γ, averaged solution (4.4)", "rad"),
+    "averaged_psi_rad": ("ψ, averaged solution (4.4)", "rad"),
+    "averaged_theta_rad": ("θ, averaged solution (4.4)", "rad"),
+    "mean_theta2_averaged_rel": ("⟨θ²⟩ of (4.5), relative", "—"),
+    "final_theta_averaged_rad": ("θ(T) of (4.4)", "rad"),
+    "max_theta_averaged_rad": ("max θ of (4.4)", "rad"),
+}
 
 _INPUT_LABELS = (
     ("a1", "A₁, body 1 at t = 0 (kg·m²)"),
@@ -69,16 +85,31 @@ def _replay(kind: str, request: SimulateRequest | DesignMapRequest) -> dict[str,
     return {"kind": kind, "inputs": request.model_dump(mode="json")}
 
 
+@contextmanager
+def _under_inputs() -> Iterator[None]:
+    """Name a rejected field as a path in the replay JSON (``inputs.base.a1``)."""
+    try:
+        yield
+    except ParameterError as exc:
+        field = exc.extra.get("field")
+        if not field:
+            raise
+        extra = {**exc.extra, "field": f"inputs.{field}"}
+        raise ParameterError(f"inputs.{exc.detail}", **extra) from exc
+
+
 def replay_simulation(payload: dict[str, Any]) -> dict[str, Any]:
     """Recompute a simulation from the replay JSON of its report."""
     request = SimulateRequest.model_validate(payload["inputs"])
-    return coaxial.compute_simulation(request, get_settings())
+    with _under_inputs():
+        return coaxial.compute_simulation(request, get_settings())
 
 
 def replay_design_map(payload: dict[str, Any]) -> dict[str, Any]:
     """Recompute a design map from the replay JSON of its report."""
     request = DesignMapRequest.model_validate(payload["inputs"])
-    return coaxial.compute_design_map_json(request, get_settings())
+    with _under_inputs():
+        return coaxial.compute_design_map_json(request, get_settings())
 
 
 def simulation_report(request: SimulateRequest, settings: Settings) -> Report:
@@ -134,8 +165,11 @@ def simulation_report(request: SimulateRequest, settings: Settings) -> Report:
     )
     errors = Table(
         "Largest error of each approximation against the full equations over [0, T]",
-        ["approximation", "max error"],
-        [[key, _num(value, 3)] for key, value in result["errors"].items()],
+        ["approximation", "max error", "unit"],
+        [
+            [_ERROR_LABELS[key][0], _num(value, 3), _ERROR_LABELS[key][1]]
+            for key, value in result["errors"].items()
+        ],
     )
     warnings = list(result["warnings"])
     return Report(
@@ -155,7 +189,8 @@ def _report_curves(
 ) -> list[dict[str, Any]]:
     ranked = result["candidates"]
     named = set(request.curve_labels)
-    chosen = [c for c in ranked if c["label"] in named] if named else ranked[:REPORT_CURVES]
+    # Without a choice, the extremes of the ranking, as Fig. 4 compares them.
+    chosen = [c for c in ranked if c["label"] in named] if named else ranked[:1] + ranked[1:][-1:]
     if not chosen:
         return []
     curves = coaxial.compute_curves_json(
