@@ -62,6 +62,7 @@ from spinlab.physics.dampers import (
     flywheel_damper,
 )
 from spinlab.physics.orientation_comparison import (
+    AveragedComparison,
     compare_with_averaged,
     validate_orientation_inputs,
 )
@@ -97,9 +98,12 @@ API_FIELDS: dict[str, str] = {
 #: the comparison with the averaged law are computed on the run, before decimation.
 MIN_RUN_SAMPLES = 2001
 #: Right-hand-side evaluations per second assumed when a run is priced against the request's
-#: time budget: a third of what the compiled integrator does on a busy 2-core machine (about
-#: 1.2 million per second, post-processing included), so a refusal is never a close call.
+#: time budget: a fifth of what the compiled integrator does on a 2-core machine (about
+#: 2 million per second, post-processing included), so a refusal is never a close call.
 EVALUATIONS_PER_SECOND = 400_000.0
+#: Seconds per harmonic pair (l, m) of the conditions (2.6), priced against the time budget:
+#: three times the 0.34 ms one quartic with its root polishing takes on a 2-core machine.
+SECONDS_PER_HARMONIC_PAIR = 1e-3
 #: Orbital revolutions of the trial run that prices a simulation.
 TRIAL_REVOLUTIONS = 2
 #: Half the width of DOP853's stability interval on the negative real axis: the step size
@@ -237,6 +241,16 @@ def _resonance_out(r: Resonance) -> dict[str, Any]:
 def find_resonances(request: ResonancesRequest) -> ResonancesOut:
     """Resonant Ω of (2.7), or of (2.6) when ``m_max`` is given, with β₀(Ω) kept exactly."""
     omega0 = units.deg_s_to_rad_s(request.omega0_deg_s)
+    if request.m_max is not None and request.m_max >= 0 and request.l_max >= 0:
+        # (2.6) solves one quartic per pair (l, m): price the table against the time budget.
+        pairs = (2 * request.l_max + 1) * (request.m_max + 1)
+        require_at_most(
+            "sync_time_budget_s",
+            pairs * SECONDS_PER_HARMONIC_PAIR,
+            max(time_budget_remaining(), 0.0),
+            what="the estimated time for the (l, m) harmonics (s)",
+            field="m_max",
+        )
     with api_fields():
         found = resonances(request.lam, omega0, l_max=request.l_max, m_max=request.m_max)
     return ResonancesOut.model_validate(
@@ -540,16 +554,37 @@ def _warnings(sim: SimulationResult, domain: ApplicabilityDomain) -> list[str]:
     return out
 
 
+def _comparison_without_fit(sim: SimulationResult) -> AveragedComparison:
+    """The comparison of :func:`compare_with_averaged` without the two fits of (4.2)."""
+    start = float(sim.omega1_rad_s[0])
+    with api_fields():
+        exact = decay_law(sim.lam, sim.omega0_rad_s, sim.damper, start, sim.t_s)
+        closed = decay_law(sim.lam, sim.omega0_rad_s, sim.damper, start, sim.t_s, "closed-form")
+    return AveragedComparison(
+        t_s=sim.t_s,
+        trend_rad_s=sim.omega1_trend_rad_s,
+        averaged_rad_s=exact.omega_rad_s,
+        closed_form_rad_s=closed.omega_rad_s,
+        residual_rad_s=sim.omega1_trend_rad_s - exact.omega_rad_s,
+        max_relative_deviation=math.nan,
+        tau_fit_s=math.nan,
+        tau_fit_averaged_s=math.nan,
+        tau_local_s=closed.tau_local_s,
+        tau_exponential_s=None,
+    )
+
+
 def simulation_json(
     request: SimulationRequest, sim: SimulationResult, domain: ApplicabilityDomain
 ) -> dict[str, Any]:
     """The simulation against the averaged theory, decimated to ``n_points``, in API units."""
+    warnings = _warnings(sim, domain)
     try:
         comparison = compare_with_averaged(sim)
     except (ValueError, RuntimeError) as exc:
-        raise ComputationFailed(
-            f"The comparison with the averaged law did not succeed: {exc}"
-        ) from exc
+        # The fit (4.2) of a ω₁ that does not decay (ε = 0) can fail; the rest still stands.
+        comparison = _comparison_without_fit(sim)
+        warnings.append(f"The spin-decay fit (4.2) of the simulated ω₁ failed ({exc}): no τ.")
     _, step = _run_samples(request.n_points)
     pick = slice(None, None, step)
     lam, omega0 = sim.lam, sim.omega0_rad_s
@@ -592,7 +627,7 @@ def simulation_json(
         "nsteps": sim.nsteps,
         "success": sim.success,
         "message": sim.message,
-        "warnings": _warnings(sim, domain),
+        "warnings": warnings,
     }
 
 

@@ -10,9 +10,10 @@ from fastapi.responses import HTMLResponse
 from spinlab.api.dependencies import SessionDep, SettingsDep
 from spinlab.api.problems import PROBLEM_RESPONSES
 from spinlab.api.schemas.coaxial import DesignMapRequest, SimulateRequest
+from spinlab.api.schemas.orientation import DecayLawRequest, SimulationRequest
 from spinlab.api.schemas.reports import ReplayRequest, ReplayResult
 from spinlab.reports.html_report import content_security_policy, render
-from spinlab.services import coaxial_reports, fit_reports, replay
+from spinlab.services import coaxial_reports, fit_reports, orientation_reports, replay
 
 router = APIRouter(tags=["reports"])
 
@@ -66,6 +67,28 @@ def coaxial_design_map_report(
     """A self-contained HTML report of a design map (the body of /coaxial/design-map)."""
     report = coaxial_reports.design_map_report(request, settings)
     return report_response(render(report), "spinlab-coaxial-design-map.html", download)
+
+
+@router.post(
+    "/orientation/simulate/report.html", response_class=HTMLResponse, responses=PROBLEM_RESPONSES
+)
+def orientation_simulation_report(
+    settings: SettingsDep, request: SimulationRequest, download: DownloadQuery = False
+) -> HTMLResponse:
+    """A self-contained HTML report of a full orientation simulation (the body of /simulate)."""
+    report = orientation_reports.simulation_report(request, settings)
+    return report_response(render(report), "spinlab-orientation-simulation.html", download)
+
+
+@router.post(
+    "/orientation/decay-law/report.html", response_class=HTMLResponse, responses=PROBLEM_RESPONSES
+)
+def orientation_decay_law_report(
+    settings: SettingsDep, request: DecayLawRequest, download: DownloadQuery = False
+) -> HTMLResponse:
+    """A self-contained HTML report of an averaged decay law (the body of /decay-law)."""
+    report = orientation_reports.decay_law_report(request, settings)
+    return report_response(render(report), "spinlab-orientation-decay-law.html", download)
 
 
 @router.post("/replay", response_model=ReplayResult)
