@@ -4,6 +4,126 @@
  */
 
 export interface paths {
+    "/api/v1/coaxial/curves": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Curves
+         * @description θ(t) of chosen design points (Fig. 4): full equations with the approximations.
+         */
+        post: operations["curves_api_v1_coaxial_curves_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/coaxial/design-map": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Design Map
+         * @description The Fig. 3 map over {Δ_A, Δ_C} (at most 64 × 64 cells), line (4.10), ranked candidates.
+         */
+        post: operations["design_map_api_v1_coaxial_design_map_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/coaxial/design-map/report.html": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Coaxial Design Map Report
+         * @description A self-contained HTML report of a design map (the body of /coaxial/design-map).
+         */
+        post: operations["coaxial_design_map_report_api_v1_coaxial_design_map_report_html_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/coaxial/preset": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Preset
+         * @description The §4 example of the coaxial paper and seven illustrative candidate points.
+         */
+        get: operations["preset_api_v1_coaxial_preset_get"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/coaxial/simulate": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Simulate
+         * @description Full equations (2.14)–(2.15) of one design point beside the approximations (3.10), (4.4).
+         */
+        post: operations["simulate_api_v1_coaxial_simulate_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/coaxial/simulate/report.html": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Coaxial Simulation Report
+         * @description A self-contained HTML report of a coaxial simulation (the body of /coaxial/simulate).
+         */
+        post: operations["coaxial_simulation_report_api_v1_coaxial_simulate_report_html_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/v1/datasets": {
         parameters: {
             query?: never;
@@ -400,6 +520,166 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/v1/orientation/applicability": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Applicability
+         * @description Domain of the exponential decay law (4.1): above the largest resonance, cos²β₀ ≥ cos2_min.
+         */
+        post: operations["applicability_api_v1_orientation_applicability_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/orientation/decay-law": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Decay Law
+         * @description Ω(t) under the averaged evolution (2.8)/(2.9) of a fluid or flywheel damper.
+         */
+        post: operations["decay_law_api_v1_orientation_decay_law_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/orientation/decay-law/report.html": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Orientation Decay Law Report
+         * @description A self-contained HTML report of an averaged decay law (the body of /decay-law).
+         */
+        post: operations["orientation_decay_law_report_api_v1_orientation_decay_law_report_html_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/orientation/precession": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Precession
+         * @description The conical precession (2.3) at a spin rate Ω: β₀, P₀ and whether it exists.
+         */
+        post: operations["precession_api_v1_orientation_precession_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/orientation/preset": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Get Preset
+         * @description The paper's λ and ω₀ with a flywheel damper that gives the measured τ ≈ 8.5 days.
+         */
+        get: operations["get_preset_api_v1_orientation_preset_get"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/orientation/resonances": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Resonances
+         * @description Resonant spin rates Ω, conditions (2.7), or (2.6) with orbital harmonics (m_max).
+         */
+        post: operations["resonances_api_v1_orientation_resonances_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/orientation/simulate": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Simulate
+         * @description Full equations (1.1)–(1.2) with the flywheel damper against the averaged law.
+         */
+        post: operations["simulate_api_v1_orientation_simulate_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/orientation/simulate/report.html": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Orientation Simulation Report
+         * @description A self-contained HTML report of a full orientation simulation (the body of /simulate).
+         */
+        post: operations["orientation_simulation_report_api_v1_orientation_simulate_report_html_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/v1/replay": {
         parameters: {
             query?: never;
@@ -508,6 +788,154 @@ export interface paths {
 export type webhooks = Record<string, never>;
 export interface components {
     schemas: {
+        /**
+         * ApplicabilityOut
+         * @description The band of |Ω| where the exponential decay law (4.1) applies.
+         */
+        ApplicabilityOut: {
+            /** Cos2 Min */
+            cos2_min: number;
+            /**
+             * Existence Limit Deg S
+             * @description Bound ω₀(4 − 3λ)/λ of the precession (2.3)
+             */
+            existence_limit_deg_s: number;
+            /**
+             * Figures
+             * @description With ?figures=true: beta0 (β₀(Ω) with resonances and the band)
+             */
+            figures?: {
+                [key: string]: {
+                    [key: string]: unknown;
+                };
+            } | null;
+            /**
+             * Is Empty
+             * @description No Ω satisfies both conditions (e.g. λ ≳ 0.17)
+             */
+            is_empty: boolean;
+            limited_by: components["schemas"]["LimitedBy"];
+            /**
+             * Omega Max Deg S
+             * @description Upper bound: where cos²β₀(Ω) falls to cos2_min
+             */
+            omega_max_deg_s: number;
+            /** Omega Max Over Omega0 */
+            omega_max_over_omega0: number;
+            /**
+             * Omega Min Deg S
+             * @description Lower bound: the largest resonance of (2.7)
+             */
+            omega_min_deg_s: number;
+            /** Omega Min Over Omega0 */
+            omega_min_over_omega0: number;
+            /**
+             * P0 At Min Deg S
+             * @description P₀ at the lower bound (the paper's '1.96ω₀')
+             */
+            p0_at_min_deg_s: number;
+            /**
+             * Resonances
+             * @description All resonances of (2.7), l = 1..l_max
+             */
+            resonances: components["schemas"]["ResonanceOut"][];
+        };
+        /** ApplicabilityRequest */
+        ApplicabilityRequest: {
+            /**
+             * Cos2 Min
+             * @description Threshold on cos²β₀(Ω); the paper uses 0.99
+             * @default 0.99
+             */
+            cos2_min: number;
+            /**
+             * L Max
+             * @description Highest harmonic of (2.7) searched (1..200)
+             * @default 8
+             */
+            l_max: number;
+            /**
+             * Lambda
+             * @description λ = A/C, axial over equatorial moment of inertia (the theory needs 0 < λ < 1)
+             */
+            lambda: number;
+            /**
+             * Omega0 Deg S
+             * @description Orbital rate ω₀, deg/s
+             */
+            omega0_deg_s: number;
+        };
+        /**
+         * ApproximationErrorsOut
+         * @description Largest deviations of the closed forms from the full equations over [0, T].
+         */
+        ApproximationErrorsOut: {
+            /**
+             * Averaged Gamma Rad
+             * @description γ of the averaged solution (4.4)
+             */
+            averaged_gamma_rad: number;
+            /**
+             * Averaged Psi Rad
+             * @description ψ of (4.4)
+             */
+            averaged_psi_rad: number;
+            /**
+             * Averaged Theta Rad
+             * @description √(γ² + ψ²) of (4.4) against the exact θ
+             */
+            averaged_theta_rad: number;
+            /**
+             * Exact Phase Rate Rad S
+             * @description (p₂, q₂) of (3.2) with the exact phase (3.4)
+             */
+            exact_phase_rate_rad_s: number;
+            /**
+             * Final Theta Averaged Rad
+             * @description θ(T) of (4.4)
+             */
+            final_theta_averaged_rad: number;
+            /**
+             * Fresnel Gamma Rad
+             * @description γ of the Fresnel solution (3.10)
+             */
+            fresnel_gamma_rad: number;
+            /**
+             * Fresnel Psi Rad
+             * @description ψ of (3.10)
+             */
+            fresnel_psi_rad: number;
+            /**
+             * Fresnel Theta Rad
+             * @description √(γ² + ψ²) of (3.10) against the exact θ
+             */
+            fresnel_theta_rad: number;
+            /**
+             * Max Theta Averaged Rad
+             * @description max θ of (4.4)
+             */
+            max_theta_averaged_rad: number;
+            /**
+             * Mean Theta2 Averaged Rel
+             * @description Relative error of ⟨θ²⟩ of (4.5)
+             */
+            mean_theta2_averaged_rel: number;
+            /**
+             * Small Angle Theta Rad
+             * @description √(γ² + ψ²) (3.8) against the exact θ
+             */
+            small_angle_theta_rad: number;
+            /**
+             * Transverse Rate Drift Rad S
+             * @description Drift of √(p₂² + q₂²) of the full solution (conserved under (2.15))
+             */
+            transverse_rate_drift_rad_s: number;
+            /**
+             * Truncated Rate Rad S
+             * @description (p₂, q₂) of the truncated rates (3.6)
+             */
+            truncated_rate_rad_s: number;
+        };
         /** Body_upload_dataset_api_v1_datasets_post */
         Body_upload_dataset_api_v1_datasets_post: {
             /**
@@ -528,6 +956,268 @@ export interface components {
              * @description ω₁ rise between consecutive samples that marks a spin-up
              */
             spinup_threshold_deg_s?: number | null;
+        };
+        /**
+         * CandidateIn
+         * @description A labelled design point {Δ_A, Δ_C}.
+         */
+        CandidateIn: {
+            /**
+             * Delta A
+             * @description Δ_A, kg·m²
+             */
+            delta_a: number;
+            /**
+             * Delta C
+             * @description Δ_C, kg·m²
+             */
+            delta_c: number;
+            /**
+             * Label
+             * @description Unique label of the point
+             */
+            label: string;
+        };
+        /**
+         * CoaxialInputs
+         * @description Inertias, burn and initial state of two coaxial bodies of variable mass.
+         *
+         *     Body 1 (a spinning solid-rocket motor) loses inertia linearly over the burn, (3.1):
+         *     A₁(t) = A₁ − Δ_A·t/T, C₁(t) = C₁ − Δ_C·t/T; body 2 keeps A₂, C₂. Defaults are the worked
+         *     example of §4 of the coaxial paper. Give exactly one of ``transverse_rate_rad_s`` and
+         *     ``g0``; giving ``g0`` alone replaces the default transverse rate.
+         *
+         *     The paper's example gives "L₀ = 1.1 rad/s". L₀ is defined as the dimensionless amplitude
+         *     G(0) of (3.2), but G = 1.1 would break the small-nutation assumption (3.7); the defaults
+         *     read it as the initial transverse rate √(p₂² + q₂²) = 1.1 rad/s (transverse_rate_rad_s),
+         *     i.e. G(0) = 1.1/ω ≈ −0.306 with ω = −C₁σ₀/A = −3.6 rad/s.
+         */
+        CoaxialInputs: {
+            /**
+             * A1
+             * @description A₁, equatorial inertia of body 1 at t = 0, kg·m²
+             * @default 2.5
+             */
+            a1: number;
+            /**
+             * A2
+             * @description A₂, equatorial inertia of body 2, kg·m²
+             * @default 2.5
+             */
+            a2: number;
+            /**
+             * Burn Time S
+             * @description Burn time T, s
+             * @default 25
+             */
+            burn_time_s: number;
+            /**
+             * C1
+             * @description C₁, axial inertia of body 1 at t = 0, kg·m²
+             * @default 0.9
+             */
+            c1: number;
+            /**
+             * C2
+             * @description C₂, axial inertia of body 2, kg·m²
+             * @default 0.3
+             */
+            c2: number;
+            /**
+             * Delta A
+             * @description Δ_A = A₁ − A₁(T), the change of A₁ over the burn, kg·m² (A₁ − Δ_A > 0)
+             * @default 0
+             */
+            delta_a: number;
+            /**
+             * Delta C
+             * @description Δ_C = C₁ − C₁(T), the change of C₁ over the burn, kg·m² (C₁ − Δ_C > 0)
+             * @default 0
+             */
+            delta_c: number;
+            /**
+             * Delta0 Rad
+             * @description δ(0), relative angle of body 1, rad
+             * @default 0
+             */
+            delta0_rad: number;
+            /**
+             * G0
+             * @description Signed dimensionless amplitude G(0) = L₀ of (3.2), instead of transverse_rate_rad_s
+             */
+            g0?: number | null;
+            /**
+             * Gamma0 Rad
+             * @description γ(0) of (2.14), rad (|γ| < 1.5)
+             * @default 0.1
+             */
+            gamma0_rad: number;
+            /**
+             * M Delta N M
+             * @description Constant internal torque M_δ between the bodies, N·m (0 in the paper)
+             * @default 0
+             */
+            m_delta_n_m: number;
+            /**
+             * Phi0 Rad
+             * @description φ(0) of (2.14), rad
+             * @default 0
+             */
+            phi0_rad: number;
+            /**
+             * Psi0 Rad
+             * @description ψ(0) of (2.14), rad
+             * @default 0.1
+             */
+            psi0_rad: number;
+            /**
+             * R0 Rad S
+             * @description r₀, initial axial rate of body 2, rad/s
+             * @default 0
+             */
+            r0_rad_s: number;
+            /**
+             * S0 Rad
+             * @description s₀, initial phase F(0) of (3.2), rad
+             * @default 0
+             */
+            s0_rad: number;
+            /**
+             * Sigma0 Rad S
+             * @description σ₀, initial spin of body 1 relative to body 2, rad/s
+             * @default 20
+             */
+            sigma0_rad_s: number;
+            /**
+             * Transverse Rate Rad S
+             * @description Initial transverse rate √(p₂² + q₂²) of body 2, rad/s. The paper's example gives 'L₀ = 1.1 rad/s'. L₀ is defined as the dimensionless amplitude G(0) of (3.2), but G = 1.1 would break the small-nutation assumption (3.7); the preset reads it as the initial transverse rate √(p₂² + q₂²) = 1.1 rad/s, i.e. transverse_rate_rad_s = 1.1 (G(0) = 1.1/ω ≈ −0.306 with ω = −C₁σ₀/A = −3.6 rad/s).
+             * @default 1.1
+             */
+            transverse_rate_rad_s: number | null;
+        };
+        /**
+         * CurveOut
+         * @description θ(t) of one design point: full equations and the approximations (Fig. 4).
+         */
+        CurveOut: {
+            /**
+             * Criterion
+             * @description Δ_A/A − Δ_C/C₁ of (4.9)
+             */
+            criterion: number;
+            /**
+             * Delta A
+             * @description kg·m²
+             */
+            delta_a: number;
+            /**
+             * Delta C
+             * @description kg·m²
+             */
+            delta_c: number;
+            /** Label */
+            label: string;
+            /**
+             * Rank
+             * @description Rank among the map's candidates, if given
+             */
+            rank: number | null;
+            /**
+             * Reference
+             * @description True for the constant-inertia curve
+             */
+            reference: boolean;
+            /**
+             * Region
+             * @enum {string}
+             */
+            region: "D" | "N";
+            /** Success */
+            success: boolean;
+            /** T S */
+            t_s: number[];
+            /**
+             * Theta Approx Rad
+             * @description √(γ² + ψ²) of the Fresnel solution (3.10)
+             */
+            theta_approx_rad: number[];
+            /**
+             * Theta Averaged Rad
+             * @description √(γ² + ψ²) of (4.4)
+             */
+            theta_averaged_rad: number[];
+            /**
+             * Theta Rad
+             * @description Exact θ, full equations
+             */
+            theta_rad: (number | null)[];
+            /**
+             * Theta Small Angle Rad
+             * @description √(γ² + ψ²) (3.8), full
+             */
+            theta_small_angle_rad: (number | null)[];
+        };
+        /**
+         * CurvePointIn
+         * @description A design point whose θ(t) is wanted; ``rank`` keeps a map candidate's number and colour.
+         */
+        CurvePointIn: {
+            /**
+             * Delta A
+             * @description Δ_A, kg·m²
+             */
+            delta_a: number;
+            /**
+             * Delta C
+             * @description Δ_C, kg·m²
+             */
+            delta_c: number;
+            /**
+             * Label
+             * @description Unique label of the point
+             */
+            label: string;
+            /**
+             * Rank
+             * @description Rank of the point among the map's candidates, if it is one
+             */
+            rank?: number | null;
+        };
+        /** CurvesOut */
+        CurvesOut: {
+            /** Curves */
+            curves: components["schemas"]["CurveOut"][];
+            /** Figures */
+            figures?: {
+                [key: string]: {
+                    [key: string]: unknown;
+                };
+            } | null;
+            /** Inputs */
+            inputs: {
+                [key: string]: unknown;
+            };
+        };
+        /**
+         * CurvesRequest
+         * @description θ(t) of chosen design points (Fig. 4): full equations and approximations.
+         */
+        CurvesRequest: {
+            base?: components["schemas"]["CoaxialInputs"];
+            /** Candidates */
+            candidates: components["schemas"]["CurvePointIn"][];
+            /**
+             * Include Reference
+             * @description Add the constant-inertia curve (Δ_A = Δ_C = 0), the reference of Fig. 4
+             * @default true
+             */
+            include_reference: boolean;
+            /**
+             * N Samples
+             * @description Samples of each curve over [0, T]
+             * @default 501
+             */
+            n_samples: number;
         };
         /** DatasetDetail */
         DatasetDetail: {
@@ -585,6 +1275,208 @@ export interface components {
              * @description sha256 of the uploaded bytes, hex
              */
             sha256: string;
+        };
+        /**
+         * DecayLawOut
+         * @description Ω(t) under an averaged law, with its local decay time −Ω/Ω̇.
+         */
+        DecayLawOut: {
+            applicability: components["schemas"]["ApplicabilityOut"];
+            /**
+             * Damper Type
+             * @enum {string}
+             */
+            damper_type: "flywheel" | "fluid";
+            /** Figures */
+            figures?: {
+                [key: string]: {
+                    [key: string]: unknown;
+                };
+            } | null;
+            fluid: components["schemas"]["FluidCoefficientsOut"] | null;
+            flywheel: components["schemas"]["FlywheelCoefficientsOut"] | null;
+            /**
+             * Law
+             * @enum {string}
+             */
+            law: "exact-average" | "closed-form";
+            /** Message */
+            message: string;
+            /** Omega Deg S */
+            omega_deg_s: number[];
+            /** Success */
+            success: boolean;
+            /**
+             * Synchronous Limit Days
+             * @description Time for the exact average to reach the largest resonance (null: never)
+             */
+            synchronous_limit_days: number | null;
+            /** T Days */
+            t_days: number[];
+            /**
+             * Tau Days Local
+             * @description −Ω/Ω̇ under the same law, days (null where Ω̇ = 0)
+             */
+            tau_days_local: (number | null)[];
+        };
+        /** DecayLawRequest */
+        DecayLawRequest: {
+            /** Damper */
+            damper: components["schemas"]["FlywheelDamperIn"] | components["schemas"]["FluidDamperIn"];
+            /**
+             * Duration Days
+             * @description Length of the run, days; at most the synchronous limit (the time the averaged law takes to bring |Ω| down to the largest resonance)
+             */
+            duration_days: number;
+            /**
+             * Lambda
+             * @description λ = A/C, axial over equatorial moment of inertia (the theory needs 0 < λ < 1)
+             */
+            lambda: number;
+            /**
+             * Law
+             * @description "exact-average": Ω̇ = εQ₁(Ω) of (2.8)/(2.9) with cos²β₀ kept; "closed-form": (3.1) for the fluid damper, (3.4) for the flywheel (cos²β₀ ≈ 1)
+             * @default exact-average
+             * @enum {string}
+             */
+            law: "exact-average" | "closed-form";
+            /**
+             * N Points
+             * @description Samples of Ω(t), uniform in t
+             * @default 201
+             */
+            n_points: number;
+            /**
+             * Omega Initial Deg S
+             * @description Ω at t = 0, deg/s; the conical precession (2.3) must exist there and |Ω| must lie above the largest resonance of (2.7)
+             */
+            omega_initial_deg_s: number;
+            /**
+             * Omega0 Deg S
+             * @description Orbital rate ω₀, deg/s
+             */
+            omega0_deg_s: number;
+        };
+        /** DesignMapOut */
+        DesignMapOut: {
+            /**
+             * Candidates
+             * @description Sorted by rank
+             */
+            candidates: components["schemas"]["RankedCandidateOut"][];
+            constant_inertia: components["schemas"]["ReferenceOut"];
+            /**
+             * Curves
+             * @description θ(t) of the candidates named in curve_labels
+             */
+            curves?: components["schemas"]["CurveOut"][] | null;
+            /** Figures */
+            figures?: {
+                [key: string]: {
+                    [key: string]: unknown;
+                };
+            } | null;
+            grid: components["schemas"]["GridOut"];
+            /**
+             * Inputs
+             * @description The request as validated (defaults filled in)
+             */
+            inputs: {
+                [key: string]: unknown;
+            };
+            /**
+             * K
+             * @description Slope A/C₁ of the line (4.10)
+             */
+            k: number;
+            line: components["schemas"]["LineOut"];
+            /** Message */
+            message: string;
+            /**
+             * Metric
+             * @enum {string}
+             */
+            metric: "mean_theta2" | "final_theta" | "max_theta";
+            /** Metric Unit */
+            metric_unit: string;
+            /** N Failed Cells */
+            n_failed_cells: number;
+            /**
+             * Success
+             * @description Whether every cell's integration reached T
+             */
+            success: boolean;
+        };
+        /**
+         * DesignMapRequest
+         * @description The Fig. 3 map over an n_a × n_c grid of {Δ_A, Δ_C}, with ranked candidates.
+         *
+         *     At most 64 × 64 = 4096 cells are computed synchronously (``limit: max_sync_cells``);
+         *     larger grids go to the jobs API, ``POST /api/v1/jobs`` with kind ``design-map`` and this
+         *     body (without ``curve_labels``/``curve_samples``) as ``params``.
+         */
+        DesignMapRequest: {
+            /** @description Everything but the design point (its delta_a/delta_c are ignored) */
+            base?: components["schemas"]["CoaxialInputs"];
+            /**
+             * Candidates
+             * @description Design points to rank by (4.9)
+             */
+            candidates?: components["schemas"]["CandidateIn"][];
+            /**
+             * Curve Labels
+             * @description Labels of candidates whose θ(t) curves to include in the answer
+             */
+            curve_labels?: string[];
+            /**
+             * Curve Samples
+             * @description Samples of each θ(t) curve
+             * @default 501
+             */
+            curve_samples: number;
+            /**
+             * Delta A Range
+             * @description [lo, hi] of Δ_A, kg·m²; lo < hi, A₁ − hi > 0 (4.2)
+             * @default [
+             *       0,
+             *       1
+             *     ]
+             */
+            delta_a_range: [
+                number,
+                number
+            ];
+            /**
+             * Delta C Range
+             * @description [lo, hi] of Δ_C, kg·m²; lo < hi, C₁ − hi > 0 (4.2)
+             * @default [
+             *       0,
+             *       0.3
+             *     ]
+             */
+            delta_c_range: [
+                number,
+                number
+            ];
+            /**
+             * Metric
+             * @description mean_theta2: (1/T)∫θ² dt over the burn (rad²); final_theta: θ(T) (rad); max_theta: max θ over the burn (rad)
+             * @default mean_theta2
+             * @enum {string}
+             */
+            metric: "mean_theta2" | "final_theta" | "max_theta";
+            /**
+             * N A
+             * @description Grid points along Δ_A (ends included)
+             * @default 64
+             */
+            n_a: number;
+            /**
+             * N C
+             * @description Grid points along Δ_C (ends included)
+             * @default 64
+             */
+            n_c: number;
         };
         /** DomainOut */
         DomainOut: {
@@ -708,6 +1600,121 @@ export interface components {
             tau_weighted_stderr_days: number | null;
             /** Warnings */
             warnings: string[];
+        };
+        /** FluidCoefficientsOut */
+        FluidCoefficientsOut: {
+            /**
+             * Eps Alpha Per S
+             * @description εα of (3.1), 1/s
+             */
+            eps_alpha_per_s: number;
+            /**
+             * Tau Days
+             * @description 1/(εα), the time constant of (3.1)
+             */
+            tau_days: number | null;
+        };
+        /**
+         * FluidDamperIn
+         * @description The cavity with viscous fluid of example 1, §3 (averaged laws only).
+         */
+        FluidDamperIn: {
+            /**
+             * R22 Plus R33 Over A
+             * @description (R₂₂ + R₃₃)/A of Chernousko's matrix R, in seconds (≥ 0; the small parameter ε absorbed); εα = 2ω₀²((R₂₂ + R₃₃)/A)(1 − λ)/(4 − 3λ) of (3.1)
+             */
+            r22_plus_r33_over_a: number;
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            type: "fluid";
+        };
+        /**
+         * FlywheelCoefficientsOut
+         * @description a, b, c of (3.3) (with c = √κ₂·(4 − 3λ)/(4(1 − λ))).
+         */
+        FlywheelCoefficientsOut: {
+            /** A Per S3 */
+            a_per_s3: number;
+            /** B Per S */
+            b_per_s: number;
+            /** C Per S */
+            c_per_s: number;
+            /** J Over A */
+            j_over_a: number;
+            /**
+             * Tau Exponential Days
+             * @description b²/(εa): τ of the κ₂ = 0, |Ω| ≪ b exponential limit; null if κ₂ > 0 or without dissipation
+             */
+            tau_exponential_days: number | null;
+        };
+        /**
+         * FlywheelDamperIn
+         * @description The elastic flywheel damper of example 2, §3: q̈ + κ₁q̇ + κ₂q + n·ω̇ = 0.
+         */
+        FlywheelDamperIn: {
+            /**
+             * Axis
+             * @description Unit vector n = [n₁, n₂, n₃] of the flywheel axis in the body frame Ox₁x₂x₃ (dimensionless, |n| = 1 to within 1e-6; not normalised for you)
+             */
+            axis: number[];
+            /**
+             * J Over A
+             * @description ε = J/A, the flywheel's axial moment over the carrier's axial moment (dimensionless, 0 ≤ ε < 1)
+             */
+            j_over_a: number;
+            /**
+             * Kappa1 Per S
+             * @description κ₁ = g₁/J, viscous friction of the flywheel, 1/s (≥ 0; 0 switches the dissipation off)
+             */
+            kappa1_per_s: number;
+            /**
+             * Kappa2 Per S2
+             * @description κ₂ = g₂/J, stiffness of the flywheel's spring, 1/s² (≥ 0)
+             */
+            kappa2_per_s2: number;
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            type: "flywheel";
+        };
+        /**
+         * GridOut
+         * @description Arrays over the grid: row i for delta_a[i], column j for delta_c[j].
+         */
+        GridOut: {
+            /**
+             * Criterion
+             * @description Δ_A/A − Δ_C/C₁ of (4.9)
+             */
+            criterion: number[][];
+            /**
+             * Delta A
+             * @description kg·m²
+             */
+            delta_a: number[];
+            /**
+             * Delta C
+             * @description kg·m²
+             */
+            delta_c: number[];
+            /**
+             * Metric Averaged
+             * @description The metric from (4.5)/(4.4)
+             */
+            metric_averaged: number[][];
+            /**
+             * Metric Full
+             * @description The metric from the full equations; null where a cell's integration failed
+             */
+            metric_full: (number | null)[][];
+            /**
+             * Region
+             * @description D where (4.8) holds
+             */
+            region: ("D" | "N")[][];
         };
         /** IntervalFitOut */
         IntervalFitOut: {
@@ -962,6 +1969,98 @@ export interface components {
              */
             total: number;
         };
+        /** LimitedBy */
+        LimitedBy: {
+            /**
+             * Max
+             * @description What sets the upper bound, e.g. "cos²β₀ ≥ 0.99"
+             */
+            max: string;
+            /**
+             * Min
+             * @description What sets the lower bound, e.g. "resonance l=1 (2.7)"
+             */
+            min: string;
+        };
+        /**
+         * LineOut
+         * @description Two points of the line Δ_A = k·Δ_C (4.10) at the ends of the Δ_C range.
+         */
+        LineOut: {
+            /**
+             * Delta A
+             * @description kg·m²
+             */
+            delta_a: number[];
+            /**
+             * Delta C
+             * @description kg·m²
+             */
+            delta_c: number[];
+        };
+        /**
+         * PrecessionOut
+         * @description The conical precession (2.3) at one Ω.
+         */
+        PrecessionOut: {
+            /**
+             * Beta0 Deg
+             * @description Tilt β₀(Ω) = arcsin(λΩ/(ω₀(4 − 3λ))) of the symmetry axis from the local vertical, deg; null where the precession does not exist
+             */
+            beta0_deg: number | null;
+            /**
+             * Cos2 Beta0
+             * @description cos²β₀, the factor dropped in (3.1)/(3.3)
+             */
+            cos2_beta0: number | null;
+            /**
+             * Existence Limit Deg S
+             * @description ω₀|4 − 3λ|/λ: (2.3) needs |Ω| below it
+             */
+            existence_limit_deg_s: number;
+            /**
+             * Exists
+             * @description |λΩ| < ω₀|4 − 3λ|, the existence condition of (2.3)
+             */
+            exists: boolean;
+            /**
+             * In Applicability Domain
+             * @description Whether |Ω| lies in the domain of the exponential law (4.1) (cos²β₀ ≥ 0.99, above the largest resonance)
+             */
+            in_applicability_domain: boolean;
+            /** Omega Deg S */
+            omega_deg_s: number;
+            /** Omega Over Omega0 */
+            omega_over_omega0: number;
+            /**
+             * P0 Deg S
+             * @description Rate P₀ = 4(1 − λ)Ω/(4 − 3λ) of the spin angle γ in the orbital frame, deg/s
+             */
+            p0_deg_s: number;
+            /**
+             * Transverse Rate Deg S
+             * @description Amplitude ω₀cos β₀ of ω₂ = ω₀cos β₀ cos γ and ω₃ = −ω₀cos β₀ sin γ, deg/s
+             */
+            transverse_rate_deg_s: number | null;
+        };
+        /** PrecessionRequest */
+        PrecessionRequest: {
+            /**
+             * Lambda
+             * @description λ = A/C, axial over equatorial moment of inertia (the theory needs 0 < λ < 1)
+             */
+            lambda: number;
+            /**
+             * Omega Deg S
+             * @description Spin rate Ω = ω₁, deg/s
+             */
+            omega_deg_s: number;
+            /**
+             * Omega0 Deg S
+             * @description Orbital rate ω₀, deg/s
+             */
+            omega0_deg_s: number;
+        };
         /**
          * Problem
          * @description An RFC 9457 problem detail, with Spinlab's extension members.
@@ -998,6 +2097,55 @@ export interface components {
         } & {
             [key: string]: unknown;
         };
+        /** RankedCandidateOut */
+        RankedCandidateOut: {
+            /**
+             * Criterion
+             * @description Δ_A/A − Δ_C/C₁ of (4.9)
+             */
+            criterion: number;
+            /**
+             * Delta A
+             * @description kg·m²
+             */
+            delta_a: number;
+            /**
+             * Delta C
+             * @description kg·m²
+             */
+            delta_c: number;
+            /** Label */
+            label: string;
+            /** Metric Averaged */
+            metric_averaged: number | null;
+            /** Metric Full */
+            metric_full: number | null;
+            /**
+             * Rank
+             * @description 1 farthest above the line (largest criterion)
+             */
+            rank: number;
+            /**
+             * Region
+             * @enum {string}
+             */
+            region: "D" | "N";
+            /**
+             * Signed Distance
+             * @description Distance from the line, positive above, kg·m²
+             */
+            signed_distance: number;
+        };
+        /**
+         * ReferenceOut
+         * @description The chosen metric for constant inertias (Δ_A = Δ_C = 0), the reference of Fig. 4.
+         */
+        ReferenceOut: {
+            /** Metric Averaged */
+            metric_averaged: number;
+            /** Metric Full */
+            metric_full: number | null;
+        };
         /**
          * ReplayRequest
          * @description The JSON embedded in a report (``<script id="spinlab-replay">``), as it is.
@@ -1024,12 +2172,600 @@ export interface components {
                 [key: string]: unknown;
             };
         };
+        /** ResonanceOut */
+        ResonanceOut: {
+            /**
+             * Beta0 Deg
+             * @description β₀(Ω) at the resonance, deg
+             */
+            beta0_deg: number;
+            /**
+             * Condition
+             * @description "(2.7)" or "(2.6)"
+             */
+            condition: string;
+            /**
+             * Kind
+             * @description "natural frequency" or "commensurability" (lω₀ + mP₀ = 0)
+             */
+            kind: string;
+            /**
+             * L
+             * @description (2.7): harmonic of the spin angle; (2.6): of the orbit (× ω₀)
+             */
+            l: number;
+            /**
+             * M
+             * @description (2.6): harmonic of the spin angle (× P₀); null for (2.7)
+             */
+            m: number | null;
+            /**
+             * Omega Deg S
+             * @description The resonant spin rate Ω > 0, deg/s
+             */
+            omega_deg_s: number;
+            /** Omega Over Omega0 */
+            omega_over_omega0: number;
+            /**
+             * P0 Deg S
+             * @description P₀(Ω) at the resonance, deg/s
+             */
+            p0_deg_s: number;
+        };
+        /** ResonancesOut */
+        ResonancesOut: {
+            /** Condition */
+            condition: string;
+            /**
+             * Resonances
+             * @description Sorted by Ω
+             */
+            resonances: components["schemas"]["ResonanceOut"][];
+        };
+        /** ResonancesRequest */
+        ResonancesRequest: {
+            /**
+             * L Max
+             * @description (2.7): spin harmonics l = 1..l_max; (2.6): orbital harmonics |l| ≤ l_max (at most 200)
+             * @default 8
+             */
+            l_max: number;
+            /**
+             * Lambda
+             * @description λ = A/C, axial over equatorial moment of inertia (the theory needs 0 < λ < 1)
+             */
+            lambda: number;
+            /**
+             * M Max
+             * @description Given: the conditions (2.6) with spin harmonics 0 ≤ m ≤ m_max, for perturbations periodic in the orbital position u = ω₀t; null: the conditions (2.7)
+             */
+            m_max?: number | null;
+            /**
+             * Omega0 Deg S
+             * @description Orbital rate ω₀, deg/s
+             */
+            omega0_deg_s: number;
+        };
         /**
          * Role
          * @description Roles in increasing order of power; each includes the rights of those before it.
          * @enum {string}
          */
         Role: "viewer" | "analyst" | "admin";
+        /**
+         * SimulateRequest
+         * @description One design point: the full equations (2.14)–(2.15) beside every approximation.
+         */
+        SimulateRequest: {
+            /**
+             * A1
+             * @description A₁, equatorial inertia of body 1 at t = 0, kg·m²
+             * @default 2.5
+             */
+            a1: number;
+            /**
+             * A2
+             * @description A₂, equatorial inertia of body 2, kg·m²
+             * @default 2.5
+             */
+            a2: number;
+            /**
+             * Burn Time S
+             * @description Burn time T, s
+             * @default 25
+             */
+            burn_time_s: number;
+            /**
+             * C1
+             * @description C₁, axial inertia of body 1 at t = 0, kg·m²
+             * @default 0.9
+             */
+            c1: number;
+            /**
+             * C2
+             * @description C₂, axial inertia of body 2, kg·m²
+             * @default 0.3
+             */
+            c2: number;
+            /**
+             * Delta A
+             * @description Δ_A = A₁ − A₁(T), the change of A₁ over the burn, kg·m² (A₁ − Δ_A > 0)
+             * @default 0
+             */
+            delta_a: number;
+            /**
+             * Delta C
+             * @description Δ_C = C₁ − C₁(T), the change of C₁ over the burn, kg·m² (C₁ − Δ_C > 0)
+             * @default 0
+             */
+            delta_c: number;
+            /**
+             * Delta0 Rad
+             * @description δ(0), relative angle of body 1, rad
+             * @default 0
+             */
+            delta0_rad: number;
+            /**
+             * G0
+             * @description Signed dimensionless amplitude G(0) = L₀ of (3.2), instead of transverse_rate_rad_s
+             */
+            g0?: number | null;
+            /**
+             * Gamma0 Rad
+             * @description γ(0) of (2.14), rad (|γ| < 1.5)
+             * @default 0.1
+             */
+            gamma0_rad: number;
+            /**
+             * M Delta N M
+             * @description Constant internal torque M_δ between the bodies, N·m (0 in the paper)
+             * @default 0
+             */
+            m_delta_n_m: number;
+            /**
+             * N Samples
+             * @description Uniform output samples over [0, T]
+             * @default 1001
+             */
+            n_samples: number;
+            /**
+             * Phi0 Rad
+             * @description φ(0) of (2.14), rad
+             * @default 0
+             */
+            phi0_rad: number;
+            /**
+             * Psi0 Rad
+             * @description ψ(0) of (2.14), rad
+             * @default 0.1
+             */
+            psi0_rad: number;
+            /**
+             * R0 Rad S
+             * @description r₀, initial axial rate of body 2, rad/s
+             * @default 0
+             */
+            r0_rad_s: number;
+            /**
+             * S0 Rad
+             * @description s₀, initial phase F(0) of (3.2), rad
+             * @default 0
+             */
+            s0_rad: number;
+            /**
+             * Sigma0 Rad S
+             * @description σ₀, initial spin of body 1 relative to body 2, rad/s
+             * @default 20
+             */
+            sigma0_rad_s: number;
+            /**
+             * Transverse Rate Rad S
+             * @description Initial transverse rate √(p₂² + q₂²) of body 2, rad/s. The paper's example gives 'L₀ = 1.1 rad/s'. L₀ is defined as the dimensionless amplitude G(0) of (3.2), but G = 1.1 would break the small-nutation assumption (3.7); the preset reads it as the initial transverse rate √(p₂² + q₂²) = 1.1 rad/s, i.e. transverse_rate_rad_s = 1.1 (G(0) = 1.1/ω ≈ −0.306 with ω = −C₁σ₀/A = −3.6 rad/s).
+             * @default 1.1
+             */
+            transverse_rate_rad_s: number | null;
+        };
+        /** SimulationRequest */
+        SimulationRequest: {
+            /**
+             * Damper
+             * @description The full equations are implemented for the flywheel damper only
+             */
+            damper: components["schemas"]["FlywheelDamperIn"] | components["schemas"]["FluidDamperIn"];
+            /**
+             * Duration Days
+             * @description Length of the run, days; at most the synchronous limit (the time the averaged law takes to bring |Ω| down to the largest resonance)
+             */
+            duration_days: number;
+            /**
+             * Epsilon B Over C
+             * @description Small asymmetry εB/C: the moment about Ox₂ is C + εB
+             * @default 0
+             */
+            epsilon_b_over_c: number;
+            /**
+             * Gamma0 Deg
+             * @description Initial spin angle γ, deg
+             * @default 0
+             */
+            gamma0_deg: number;
+            /**
+             * Lambda
+             * @description λ = A/C, axial over equatorial moment of inertia (the theory needs 0 < λ < 1)
+             */
+            lambda: number;
+            /**
+             * N Points
+             * @description Samples of every series, uniform in t (decimated from the run)
+             * @default 2001
+             */
+            n_points: number;
+            /**
+             * Omega Initial Deg S
+             * @description Ω at t = 0, deg/s; the conical precession (2.3) must exist there and |Ω| must lie above the largest resonance of (2.7)
+             */
+            omega_initial_deg_s: number;
+            /**
+             * Omega0 Deg S
+             * @description Orbital rate ω₀, deg/s
+             */
+            omega0_deg_s: number;
+            /**
+             * Rtol
+             * @description Relative tolerance of DOP853
+             * @default 1e-10
+             */
+            rtol: number;
+        };
+        /**
+         * PresetOut
+         * @description The §4 example of the coaxial paper, ready to post to the simulate and map routes.
+         */
+        spinlab__api__schemas__coaxial__PresetOut: {
+            /**
+             * Candidates
+             * @description Seven illustrative design points, four in D and three in N. The coordinates of the points of Fig. 3 are not in the text (the figure did not survive), so these are not the paper's points.
+             */
+            candidates: components["schemas"]["CandidateIn"][];
+            /**
+             * Delta A Range
+             * @description kg·m²
+             */
+            delta_a_range: [
+                number,
+                number
+            ];
+            /**
+             * Delta C Range
+             * @description kg·m²
+             */
+            delta_c_range: [
+                number,
+                number
+            ];
+            inputs: components["schemas"]["CoaxialInputs"];
+            /**
+             * Metric
+             * @enum {string}
+             */
+            metric: "mean_theta2" | "final_theta" | "max_theta";
+            /** N A */
+            n_a: number;
+            /** N C */
+            n_c: number;
+            /** Notes */
+            notes: string[];
+        };
+        /**
+         * SimulationOut
+         * @description The full equations and every approximation on the same samples.
+         */
+        spinlab__api__schemas__coaxial__SimulationOut: {
+            /**
+             * Criterion
+             * @description Δ_A/A − Δ_C/C₁ of (4.9)
+             */
+            criterion: number;
+            /** Delta Rad */
+            delta_rad: (number | null)[];
+            errors: components["schemas"]["ApproximationErrorsOut"];
+            /** Figures */
+            figures?: {
+                [key: string]: {
+                    [key: string]: unknown;
+                };
+            } | null;
+            /**
+             * Final Theta Averaged Rad
+             * @description θ(T) of (4.4)
+             */
+            final_theta_averaged_rad: number;
+            /**
+             * Final Theta Rad
+             * @description θ(T), full equations
+             */
+            final_theta_rad: number | null;
+            /**
+             * Fresnel Case
+             * @description Case 1 or 2 of (3.10)
+             */
+            fresnel_case: number;
+            /**
+             * G
+             * @description Signed amplitude G = L₀ of (3.2), constant under (3.3)
+             */
+            g: number;
+            /**
+             * Gamma Approx Rad
+             * @description γ of (3.10)
+             */
+            gamma_approx_rad: number[];
+            /**
+             * Gamma Averaged Rad
+             * @description γ of (4.4)
+             */
+            gamma_averaged_rad: number[];
+            /** Gamma Rad */
+            gamma_rad: (number | null)[];
+            /**
+             * Inputs
+             * @description The request as validated (defaults filled in)
+             */
+            inputs: {
+                [key: string]: unknown;
+            };
+            /**
+             * K
+             * @description Slope A/C₁ of the line Δ_A = k·Δ_C (4.10)
+             */
+            k: number;
+            /**
+             * Kappa Rad S2
+             * @description κ of (3.5)
+             */
+            kappa_rad_s2: number;
+            /**
+             * Max Theta Averaged Rad
+             * @description max θ of (4.4)
+             */
+            max_theta_averaged_rad: number;
+            /**
+             * Max Theta Rad
+             * @description max θ over the burn, full equations
+             */
+            max_theta_rad: number | null;
+            /**
+             * Mean Theta2
+             * @description (1/T)∫θ² dt, full equations, rad²
+             */
+            mean_theta2: number | null;
+            /**
+             * Mean Theta2 Averaged
+             * @description ⟨θ²⟩ of (4.5), rad²
+             */
+            mean_theta2_averaged: number;
+            /**
+             * Mean Theta2 Small Angle
+             * @description (1/T)∫(γ² + ψ²) dt, rad²
+             */
+            mean_theta2_small_angle: number | null;
+            /** Message */
+            message: string;
+            /**
+             * Mu
+             * @description μ = Δ_A/A of §4
+             */
+            mu: number;
+            /**
+             * Omega Rad S
+             * @description Characteristic rate ω of (3.2)
+             */
+            omega_rad_s: number;
+            /** P2 Rad S */
+            p2_rad_s: (number | null)[];
+            /** Phi Rad */
+            phi_rad: (number | null)[];
+            /**
+             * Psi Approx Rad
+             * @description ψ of (3.10)
+             */
+            psi_approx_rad: number[];
+            /**
+             * Psi Averaged Rad
+             * @description ψ of (4.4)
+             */
+            psi_averaged_rad: number[];
+            /** Psi Rad */
+            psi_rad: (number | null)[];
+            /** Q2 Rad S */
+            q2_rad_s: (number | null)[];
+            /** R2 Rad S */
+            r2_rad_s: (number | null)[];
+            /**
+             * Region
+             * @description D where condition (4.8) holds (nutation decreases)
+             * @enum {string}
+             */
+            region: "D" | "N";
+            /** Sigma Rad S */
+            sigma_rad_s: (number | null)[];
+            /**
+             * Success
+             * @description Whether the full integration reached T
+             */
+            success: boolean;
+            /**
+             * T Max Theta S
+             * @description Time of max θ, full equations
+             */
+            t_max_theta_s: number | null;
+            /** T S */
+            t_s: number[];
+            /**
+             * Tau Bar
+             * @description τ̄ = κT/(2ω) of §4
+             */
+            tau_bar: number;
+            /**
+             * Theta Approx Rad
+             * @description √(γ² + ψ²) of the Fresnel solution (3.10)
+             */
+            theta_approx_rad: number[];
+            /**
+             * Theta Averaged Rad
+             * @description √(γ² + ψ²) of the averaged solution (4.4)
+             */
+            theta_averaged_rad: number[];
+            /**
+             * Theta Rad
+             * @description Exact nutation angle θ, full equations
+             */
+            theta_rad: (number | null)[];
+            /**
+             * Theta Small Angle Rad
+             * @description √(γ² + ψ²) (3.8) of the full solution
+             */
+            theta_small_angle_rad: (number | null)[];
+            /**
+             * Transverse Rate Rad S
+             * @description |ωG|, initial √(p₂² + q₂²)
+             */
+            transverse_rate_rad_s: number;
+            /**
+             * Warnings
+             * @description Where the approximations' assumptions do not hold
+             */
+            warnings: string[];
+        };
+        /**
+         * PresetOut
+         * @description The paper's parameters, ready to post to the routes above.
+         */
+        spinlab__api__schemas__orientation__PresetOut: {
+            damper: components["schemas"]["FlywheelDamperIn"];
+            /** Duration Days */
+            duration_days: number;
+            /** @description A viscous-fluid damper with τ = 1/(εα) equal to the paper's mean τ */
+            fluid_damper: components["schemas"]["FluidDamperIn"];
+            /** Lambda */
+            lambda: number;
+            /** N Points */
+            n_points: number;
+            /**
+             * Notes
+             * @description Where the values come from
+             */
+            notes: string;
+            /** Omega Initial Deg S */
+            omega_initial_deg_s: number;
+            /** Omega0 Deg S */
+            omega0_deg_s: number;
+            /** Rtol */
+            rtol: number;
+        };
+        /**
+         * SimulationOut
+         * @description The full equations (1.1)–(1.2) with the flywheel damper against the averaged theory.
+         *
+         *     Every series has one value per entry of ``t_days``; values that do not exist (the trend of
+         *     a run shorter than one orbital revolution) are null.
+         */
+        spinlab__api__schemas__orientation__SimulationOut: {
+            applicability: components["schemas"]["ApplicabilityOut"];
+            /**
+             * Averaged Deg S
+             * @description Ω(t) of the exact averaged law (2.8)
+             */
+            averaged_deg_s: number[];
+            /** Beta Deg */
+            beta_deg: number[];
+            /** Beta0 Initial Deg */
+            beta0_initial_deg: number;
+            /**
+             * Closed Form Deg S
+             * @description Ω(t) of the closed form (3.4)
+             */
+            closed_form_deg_s: number[];
+            /** Delta Deg */
+            delta_deg: number[];
+            /** Figures */
+            figures?: {
+                [key: string]: {
+                    [key: string]: unknown;
+                };
+            } | null;
+            /**
+             * Fitted Tau Averaged Days
+             * @description τ of the same fit to the averaged law on the same samples
+             */
+            fitted_tau_averaged_days: number | null;
+            /**
+             * Fitted Tau Days
+             * @description τ of the spin-decay fit (4.2) to the simulated ω₁ (every sample of the run)
+             */
+            fitted_tau_days: number | null;
+            /**
+             * Invariant Drift
+             * @description max |h + E_d − h(0)| / max(|h(0)|, ω₀²): drift of the Jacobi integral plus the dissipated energy, a check of the integration
+             */
+            invariant_drift: number | null;
+            /**
+             * Max Relative Deviation
+             * @description max |trend − averaged| / |averaged| where the trend exists (O(ε) over times ~1/ε by the averaging theorem)
+             */
+            max_relative_deviation: number | null;
+            /** Message */
+            message: string;
+            /**
+             * N Samples Run
+             * @description Samples of the run the series were decimated from
+             */
+            n_samples_run: number;
+            /** Nfev */
+            nfev: number;
+            /** Nsteps */
+            nsteps: number;
+            /**
+             * Omega1 Deg S
+             * @description ω₁ of the full solution
+             */
+            omega1_deg_s: number[];
+            /**
+             * Omega1 Trend Deg S
+             * @description Slow trend of ω₁: the means over consecutive orbital revolutions, interpolated to the samples between the first and the last mid-revolution time (null within half a revolution of either end)
+             */
+            omega1_trend_deg_s: (number | null)[];
+            /**
+             * Orientation Error Deg
+             * @description Angle between the symmetry axis Ox₁ and the local vertical −OX₃
+             */
+            orientation_error_deg: number[];
+            /** P0 Initial Deg S */
+            p0_initial_deg_s: number;
+            /**
+             * Residual Deg S
+             * @description trend − averaged
+             */
+            residual_deg_s: (number | null)[];
+            /** Success */
+            success: boolean;
+            /** Synchronous Limit Days */
+            synchronous_limit_days: number | null;
+            /** T Days */
+            t_days: number[];
+            /**
+             * Tau Exponential Days
+             * @description b²/(εa), the κ₂ = 0 exponential limit of (3.4); null if κ₂ > 0
+             */
+            tau_exponential_days: number | null;
+            /**
+             * Tau Local Days
+             * @description −Ω/Ω̇ of (3.3) along the averaged law, days
+             */
+            tau_local_days: (number | null)[];
+            /** Warnings */
+            warnings: string[];
+        };
         /**
          * StatelessFitRequest
          * @description The JSON upload shape plus the fit options.
@@ -1138,6 +2874,404 @@ export interface components {
 }
 export type $defs = Record<string, never>;
 export interface operations {
+    curves_api_v1_coaxial_curves_post: {
+        parameters: {
+            query?: {
+                /** @description Include plotly figure JSON */
+                figures?: boolean;
+            };
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["CurvesRequest"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["CurvesOut"];
+                };
+            };
+            /** @description The request body cannot be read as its declared content type */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Missing, unknown or revoked API token */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description The token's role may not do this */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description The request body is over its size limit (the limit is named) */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Invalid input (problem+json naming the field, line or limit) */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    design_map_api_v1_coaxial_design_map_post: {
+        parameters: {
+            query?: {
+                /** @description Include plotly figure JSON */
+                figures?: boolean;
+            };
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["DesignMapRequest"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["DesignMapOut"];
+                };
+            };
+            /** @description The request body cannot be read as its declared content type */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Missing, unknown or revoked API token */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description The token's role may not do this */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description The request body is over its size limit (the limit is named) */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Invalid input (problem+json naming the field, line or limit) */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    coaxial_design_map_report_api_v1_coaxial_design_map_report_html_post: {
+        parameters: {
+            query?: {
+                /** @description Send as an attachment */
+                download?: boolean;
+            };
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["DesignMapRequest"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "text/html": string;
+                };
+            };
+            /** @description The request body cannot be read as its declared content type */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Missing, unknown or revoked API token */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description The token's role may not do this */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description The request body is over its size limit (the limit is named) */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Invalid input (problem+json naming the field, line or limit) */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    preset_api_v1_coaxial_preset_get: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["spinlab__api__schemas__coaxial__PresetOut"];
+                };
+            };
+            /** @description Missing, unknown or revoked API token */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description The token's role may not do this */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    simulate_api_v1_coaxial_simulate_post: {
+        parameters: {
+            query?: {
+                /** @description Include plotly figure JSON */
+                figures?: boolean;
+            };
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["SimulateRequest"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["spinlab__api__schemas__coaxial__SimulationOut"];
+                };
+            };
+            /** @description The request body cannot be read as its declared content type */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Missing, unknown or revoked API token */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description The token's role may not do this */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description The request body is over its size limit (the limit is named) */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Invalid input (problem+json naming the field, line or limit) */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    coaxial_simulation_report_api_v1_coaxial_simulate_report_html_post: {
+        parameters: {
+            query?: {
+                /** @description Send as an attachment */
+                download?: boolean;
+            };
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["SimulateRequest"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "text/html": string;
+                };
+            };
+            /** @description The request body cannot be read as its declared content type */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Missing, unknown or revoked API token */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description The token's role may not do this */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description The request body is over its size limit (the limit is named) */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Invalid input (problem+json naming the field, line or limit) */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
     list_datasets_api_v1_datasets_get: {
         parameters: {
             query?: never;
@@ -2176,6 +4310,542 @@ export interface operations {
             };
             /** @description The token's role may not do this */
             403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    applicability_api_v1_orientation_applicability_post: {
+        parameters: {
+            query?: {
+                /** @description Include plotly figure JSON */
+                figures?: boolean;
+            };
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["ApplicabilityRequest"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApplicabilityOut"];
+                };
+            };
+            /** @description The request body cannot be read as its declared content type */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Missing, unknown or revoked API token */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description The token's role may not do this */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description The request body is over its size limit (the limit is named) */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Invalid input (problem+json naming the field, line, column or limit) */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    decay_law_api_v1_orientation_decay_law_post: {
+        parameters: {
+            query?: {
+                /** @description Include plotly figure JSON */
+                figures?: boolean;
+            };
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["DecayLawRequest"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["DecayLawOut"];
+                };
+            };
+            /** @description The request body cannot be read as its declared content type */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Missing, unknown or revoked API token */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description The token's role may not do this */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description The request body is over its size limit (the limit is named) */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Invalid input (problem+json naming the field, line, column or limit) */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    orientation_decay_law_report_api_v1_orientation_decay_law_report_html_post: {
+        parameters: {
+            query?: {
+                /** @description Send as an attachment */
+                download?: boolean;
+            };
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["DecayLawRequest"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "text/html": string;
+                };
+            };
+            /** @description The request body cannot be read as its declared content type */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Missing, unknown or revoked API token */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description The token's role may not do this */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description The request body is over its size limit (the limit is named) */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Invalid input (problem+json naming the field, line or limit) */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    precession_api_v1_orientation_precession_post: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["PrecessionRequest"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["PrecessionOut"];
+                };
+            };
+            /** @description The request body cannot be read as its declared content type */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Missing, unknown or revoked API token */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description The token's role may not do this */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description The request body is over its size limit (the limit is named) */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Invalid input (problem+json naming the field, line, column or limit) */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    get_preset_api_v1_orientation_preset_get: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["spinlab__api__schemas__orientation__PresetOut"];
+                };
+            };
+            /** @description Missing, unknown or revoked API token */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description The token's role may not do this */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    resonances_api_v1_orientation_resonances_post: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["ResonancesRequest"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ResonancesOut"];
+                };
+            };
+            /** @description The request body cannot be read as its declared content type */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Missing, unknown or revoked API token */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description The token's role may not do this */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description The request body is over its size limit (the limit is named) */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Invalid input (problem+json naming the field, line, column or limit) */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    simulate_api_v1_orientation_simulate_post: {
+        parameters: {
+            query?: {
+                /** @description Include plotly figure JSON */
+                figures?: boolean;
+            };
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["SimulationRequest"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["spinlab__api__schemas__orientation__SimulationOut"];
+                };
+            };
+            /** @description The request body cannot be read as its declared content type */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Missing, unknown or revoked API token */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description The token's role may not do this */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description The request body is over its size limit (the limit is named) */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Invalid input (problem+json naming the field, line, column or limit) */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    orientation_simulation_report_api_v1_orientation_simulate_report_html_post: {
+        parameters: {
+            query?: {
+                /** @description Send as an attachment */
+                download?: boolean;
+            };
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["SimulationRequest"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "text/html": string;
+                };
+            };
+            /** @description The request body cannot be read as its declared content type */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Missing, unknown or revoked API token */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description The token's role may not do this */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description The request body is over its size limit (the limit is named) */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Invalid input (problem+json naming the field, line or limit) */
+            422: {
                 headers: {
                     [name: string]: unknown;
                 };
