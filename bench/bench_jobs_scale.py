@@ -131,7 +131,7 @@ def measure(n: int, workers: int, workdir: Path) -> tuple[float, int]:
         headers = {"Authorization": f"Bearer {TOKEN}"}
         client, api = _start_api(workdir, workers, address, headers)
         procs.append(api)
-        with client:
+        try:
             from distributed import Client
 
             with Client(address, timeout=30) as dask_client:
@@ -149,6 +149,8 @@ def measure(n: int, workers: int, workdir: Path) -> tuple[float, int]:
             print(f"  result of the {n}x{n} job: {len(full.content) / 1e6:.1f} MB JSON, "
                   f"fetched in {fetch_s:.2f} s")  # fmt: skip
             return (finished - started).total_seconds(), cells
+        finally:
+            client.close()
     except Exception:
         for log in sorted(workdir.glob(f"*-{workers}*.log")):
             print(f"--- {log.name}\n{log.read_text(errors='replace')[-3000:]}")
