@@ -10,12 +10,15 @@ interface PlotlyChartProps {
   readonly testId: string;
   /** Accessible name of the chart region. */
   readonly label: string;
+  /** Receives the chart while it is mounted (for image export); null after unmount. */
+  readonly chartRef?: { current: Chart | null };
 }
 
 type DrawState = "drawing" | "drawn" | "failed";
 
 /** A server-built figure drawn by plotly; `data-state` tells tests and styles when it is drawn. */
-export function PlotlyChart({ figure, view, events = {}, testId, label }: PlotlyChartProps) {
+export function PlotlyChart(props: PlotlyChartProps) {
+  const { figure, view, events = {}, testId, label, chartRef } = props;
   const root = useRef<HTMLDivElement>(null);
   const chart = useRef<Chart | null>(null);
   const [state, setState] = useState<DrawState>("drawing");
@@ -26,10 +29,13 @@ export function PlotlyChart({ figure, view, events = {}, testId, label }: Plotly
     if (element === null) return undefined;
     const instance = new Chart(element);
     chart.current = instance;
+    if (chartRef) chartRef.current = instance;
     return () => {
       instance.destroy();
       chart.current = null;
+      if (chartRef) chartRef.current = null;
     };
+    // The ref object is the caller's and lives as long as the chart.
   }, []);
 
   chart.current?.setEvents(events);

@@ -40,6 +40,8 @@ export interface PlotView {
 export interface PlotPoint {
   readonly group: string | null;
   readonly traceName: string | null;
+  /** The clicked trace's `meta` (Spinlab figures say there what a trace shows), if any. */
+  readonly meta: Readonly<Record<string, unknown>> | null;
   readonly x: Datum;
   readonly y: Datum;
   readonly pointIndex: number;
@@ -120,9 +122,11 @@ export class Chart {
       const point = event.points[0];
       if (point === undefined) return;
       const trace: unknown = point.data;
+      const meta: unknown = isTrace(trace) ? trace["meta"] : null;
       this.#events.onPointClick?.({
         group: isTrace(trace) ? traceGroup(trace) : null,
         traceName: isTrace(trace) && typeof trace["name"] === "string" ? trace["name"] : null,
+        meta: isTrace(meta) ? meta : null,
         x: point.x,
         y: point.y,
         pointIndex: point.pointIndex,
@@ -152,6 +156,29 @@ export class Chart {
       });
       this.#resizeObserver.observe(this.#root);
     }
+  }
+
+  /**
+   * Saves the chart as it is shown (zoom, hidden groups) as a PNG file at `scale` times its
+   * on-screen resolution, for print.
+   */
+  async downloadImage(fileName: string, scale = 2): Promise<void> {
+    await this.#queue;
+    if (this.#graph === null) throw new Error("the chart has not been drawn yet");
+    const plotly = await loadPlotly();
+    const url = await plotly.toImage(this.#graph, {
+      format: "png",
+      width: null,
+      height: null,
+      scale,
+    });
+    const link = document.createElement("a");
+    link.href = url;
+    link.download = fileName.endsWith(".png") ? fileName : `${fileName}.png`;
+    link.rel = "noopener";
+    document.body.append(link);
+    link.click();
+    link.remove();
   }
 
   /** Releases plotly's listeners and DOM; the chart cannot be drawn again. */
