@@ -1917,6 +1917,11 @@ export interface components {
              * Format: date-time
              */
             created_at: string;
+            /**
+             * Created By
+             * @description Name of the token that submitted the job
+             */
+            created_by: string | null;
             /** Error */
             error: string | null;
             /**
@@ -1999,6 +2004,135 @@ export interface components {
             delta_c: number[];
         };
         /**
+         * OrientationPresetOut
+         * @description The paper's parameters, ready to post to the routes above.
+         */
+        OrientationPresetOut: {
+            damper: components["schemas"]["FlywheelDamperIn"];
+            /** Duration Days */
+            duration_days: number;
+            /** @description A viscous-fluid damper with τ = 1/(εα) equal to the paper's mean τ */
+            fluid_damper: components["schemas"]["FluidDamperIn"];
+            /** Lambda */
+            lambda: number;
+            /** N Points */
+            n_points: number;
+            /**
+             * Notes
+             * @description Where the values come from
+             */
+            notes: string;
+            /** Omega Initial Deg S */
+            omega_initial_deg_s: number;
+            /** Omega0 Deg S */
+            omega0_deg_s: number;
+            /** Rtol */
+            rtol: number;
+        };
+        /**
+         * OrientationSimulationOut
+         * @description The full equations (1.1)–(1.2) with the flywheel damper against the averaged theory.
+         *
+         *     Every series has one value per entry of ``t_days``; values that do not exist (the trend of
+         *     a run shorter than one orbital revolution) are null.
+         */
+        OrientationSimulationOut: {
+            applicability: components["schemas"]["ApplicabilityOut"];
+            /**
+             * Averaged Deg S
+             * @description Ω(t) of the exact averaged law (2.8)
+             */
+            averaged_deg_s: number[];
+            /** Beta Deg */
+            beta_deg: number[];
+            /** Beta0 Initial Deg */
+            beta0_initial_deg: number;
+            /**
+             * Closed Form Deg S
+             * @description Ω(t) of the closed form (3.4)
+             */
+            closed_form_deg_s: number[];
+            /** Delta Deg */
+            delta_deg: number[];
+            /** Figures */
+            figures?: {
+                [key: string]: {
+                    [key: string]: unknown;
+                };
+            } | null;
+            /**
+             * Fitted Tau Averaged Days
+             * @description τ of the same fit to the averaged law on the same samples
+             */
+            fitted_tau_averaged_days: number | null;
+            /**
+             * Fitted Tau Days
+             * @description τ of the spin-decay fit (4.2) to the simulated ω₁ (every sample of the run)
+             */
+            fitted_tau_days: number | null;
+            /**
+             * Invariant Drift
+             * @description max |h + E_d − h(0)| / max(|h(0)|, ω₀²): drift of the Jacobi integral plus the dissipated energy, a check of the integration
+             */
+            invariant_drift: number | null;
+            /**
+             * Max Relative Deviation
+             * @description max |trend − averaged| / |averaged| where the trend exists (O(ε) over times ~1/ε by the averaging theorem)
+             */
+            max_relative_deviation: number | null;
+            /** Message */
+            message: string;
+            /**
+             * N Samples Run
+             * @description Samples of the run the series were decimated from
+             */
+            n_samples_run: number;
+            /** Nfev */
+            nfev: number;
+            /** Nsteps */
+            nsteps: number;
+            /**
+             * Omega1 Deg S
+             * @description ω₁ of the full solution
+             */
+            omega1_deg_s: number[];
+            /**
+             * Omega1 Trend Deg S
+             * @description Slow trend of ω₁: the means over consecutive orbital revolutions, interpolated to the samples between the first and the last mid-revolution time (null within half a revolution of either end)
+             */
+            omega1_trend_deg_s: (number | null)[];
+            /**
+             * Orientation Error Deg
+             * @description Angle between the symmetry axis Ox₁ and the local vertical −OX₃
+             */
+            orientation_error_deg: number[];
+            /** P0 Initial Deg S */
+            p0_initial_deg_s: number;
+            /**
+             * Residual Deg S
+             * @description trend − averaged
+             */
+            residual_deg_s: (number | null)[];
+            /** Success */
+            success: boolean;
+            /** Synchronous Limit Days */
+            synchronous_limit_days: number | null;
+            /** T Days */
+            t_days: number[];
+            /**
+             * Tau Exponential Days
+             * @description b²/(εa), the κ₂ = 0 exponential limit of (3.4); null if κ₂ > 0
+             */
+            tau_exponential_days: number | null;
+            /**
+             * Tau Local Days
+             * @description −Ω/Ω̇ of (3.3) along the averaged law, days
+             */
+            tau_local_days: (number | null)[];
+            /** Warnings */
+            warnings: string[];
+        };
+        /**
          * PrecessionOut
          * @description The conical precession (2.3) at one Ω.
          */
@@ -2060,6 +2194,45 @@ export interface components {
              * @description Orbital rate ω₀, deg/s
              */
             omega0_deg_s: number;
+        };
+        /**
+         * PresetOut
+         * @description The §4 example of the coaxial paper, ready to post to the simulate and map routes.
+         */
+        PresetOut: {
+            /**
+             * Candidates
+             * @description Seven illustrative design points, four in D and three in N. The coordinates of the points of Fig. 3 are not in the text (the figure did not survive), so these are not the paper's points.
+             */
+            candidates: components["schemas"]["CandidateIn"][];
+            /**
+             * Delta A Range
+             * @description kg·m²
+             */
+            delta_a_range: [
+                number,
+                number
+            ];
+            /**
+             * Delta C Range
+             * @description kg·m²
+             */
+            delta_c_range: [
+                number,
+                number
+            ];
+            inputs: components["schemas"]["CoaxialInputs"];
+            /**
+             * Metric
+             * @enum {string}
+             */
+            metric: "mean_theta2" | "final_theta" | "max_theta";
+            /** N A */
+            n_a: number;
+            /** N C */
+            n_c: number;
+            /** Notes */
+            notes: string[];
         };
         /**
          * Problem
@@ -2365,102 +2538,11 @@ export interface components {
              */
             transverse_rate_rad_s: number | null;
         };
-        /** SimulationRequest */
-        SimulationRequest: {
-            /**
-             * Damper
-             * @description The full equations are implemented for the flywheel damper only
-             */
-            damper: components["schemas"]["FlywheelDamperIn"] | components["schemas"]["FluidDamperIn"];
-            /**
-             * Duration Days
-             * @description Length of the run, days; at most the synchronous limit (the time the averaged law takes to bring |Ω| down to the largest resonance)
-             */
-            duration_days: number;
-            /**
-             * Epsilon B Over C
-             * @description Small asymmetry εB/C: the moment about Ox₂ is C + εB
-             * @default 0
-             */
-            epsilon_b_over_c: number;
-            /**
-             * Gamma0 Deg
-             * @description Initial spin angle γ, deg
-             * @default 0
-             */
-            gamma0_deg: number;
-            /**
-             * Lambda
-             * @description λ = A/C, axial over equatorial moment of inertia (the theory needs 0 < λ < 1)
-             */
-            lambda: number;
-            /**
-             * N Points
-             * @description Samples of every series, uniform in t (decimated from the run)
-             * @default 2001
-             */
-            n_points: number;
-            /**
-             * Omega Initial Deg S
-             * @description Ω at t = 0, deg/s; the conical precession (2.3) must exist there and |Ω| must lie above the largest resonance of (2.7)
-             */
-            omega_initial_deg_s: number;
-            /**
-             * Omega0 Deg S
-             * @description Orbital rate ω₀, deg/s
-             */
-            omega0_deg_s: number;
-            /**
-             * Rtol
-             * @description Relative tolerance of DOP853
-             * @default 1e-10
-             */
-            rtol: number;
-        };
-        /**
-         * PresetOut
-         * @description The §4 example of the coaxial paper, ready to post to the simulate and map routes.
-         */
-        spinlab__api__schemas__coaxial__PresetOut: {
-            /**
-             * Candidates
-             * @description Seven illustrative design points, four in D and three in N. The coordinates of the points of Fig. 3 are not in the text (the figure did not survive), so these are not the paper's points.
-             */
-            candidates: components["schemas"]["CandidateIn"][];
-            /**
-             * Delta A Range
-             * @description kg·m²
-             */
-            delta_a_range: [
-                number,
-                number
-            ];
-            /**
-             * Delta C Range
-             * @description kg·m²
-             */
-            delta_c_range: [
-                number,
-                number
-            ];
-            inputs: components["schemas"]["CoaxialInputs"];
-            /**
-             * Metric
-             * @enum {string}
-             */
-            metric: "mean_theta2" | "final_theta" | "max_theta";
-            /** N A */
-            n_a: number;
-            /** N C */
-            n_c: number;
-            /** Notes */
-            notes: string[];
-        };
         /**
          * SimulationOut
          * @description The full equations and every approximation on the same samples.
          */
-        spinlab__api__schemas__coaxial__SimulationOut: {
+        SimulationOut: {
             /**
              * Criterion
              * @description Δ_A/A − Δ_C/C₁ of (4.9)
@@ -2637,134 +2719,57 @@ export interface components {
              */
             warnings: string[];
         };
-        /**
-         * PresetOut
-         * @description The paper's parameters, ready to post to the routes above.
-         */
-        spinlab__api__schemas__orientation__PresetOut: {
-            damper: components["schemas"]["FlywheelDamperIn"];
-            /** Duration Days */
+        /** SimulationRequest */
+        SimulationRequest: {
+            /**
+             * Damper
+             * @description The full equations are implemented for the flywheel damper only
+             */
+            damper: components["schemas"]["FlywheelDamperIn"] | components["schemas"]["FluidDamperIn"];
+            /**
+             * Duration Days
+             * @description Length of the run, days; at most the synchronous limit (the time the averaged law takes to bring |Ω| down to the largest resonance)
+             */
             duration_days: number;
-            /** @description A viscous-fluid damper with τ = 1/(εα) equal to the paper's mean τ */
-            fluid_damper: components["schemas"]["FluidDamperIn"];
-            /** Lambda */
+            /**
+             * Epsilon B Over C
+             * @description Small asymmetry εB/C: the moment about Ox₂ is C + εB
+             * @default 0
+             */
+            epsilon_b_over_c: number;
+            /**
+             * Gamma0 Deg
+             * @description Initial spin angle γ, deg
+             * @default 0
+             */
+            gamma0_deg: number;
+            /**
+             * Lambda
+             * @description λ = A/C, axial over equatorial moment of inertia (the theory needs 0 < λ < 1)
+             */
             lambda: number;
-            /** N Points */
+            /**
+             * N Points
+             * @description Samples of every series, uniform in t (decimated from the run)
+             * @default 2001
+             */
             n_points: number;
             /**
-             * Notes
-             * @description Where the values come from
+             * Omega Initial Deg S
+             * @description Ω at t = 0, deg/s; the conical precession (2.3) must exist there and |Ω| must lie above the largest resonance of (2.7)
              */
-            notes: string;
-            /** Omega Initial Deg S */
             omega_initial_deg_s: number;
-            /** Omega0 Deg S */
+            /**
+             * Omega0 Deg S
+             * @description Orbital rate ω₀, deg/s
+             */
             omega0_deg_s: number;
-            /** Rtol */
+            /**
+             * Rtol
+             * @description Relative tolerance of DOP853
+             * @default 1e-10
+             */
             rtol: number;
-        };
-        /**
-         * SimulationOut
-         * @description The full equations (1.1)–(1.2) with the flywheel damper against the averaged theory.
-         *
-         *     Every series has one value per entry of ``t_days``; values that do not exist (the trend of
-         *     a run shorter than one orbital revolution) are null.
-         */
-        spinlab__api__schemas__orientation__SimulationOut: {
-            applicability: components["schemas"]["ApplicabilityOut"];
-            /**
-             * Averaged Deg S
-             * @description Ω(t) of the exact averaged law (2.8)
-             */
-            averaged_deg_s: number[];
-            /** Beta Deg */
-            beta_deg: number[];
-            /** Beta0 Initial Deg */
-            beta0_initial_deg: number;
-            /**
-             * Closed Form Deg S
-             * @description Ω(t) of the closed form (3.4)
-             */
-            closed_form_deg_s: number[];
-            /** Delta Deg */
-            delta_deg: number[];
-            /** Figures */
-            figures?: {
-                [key: string]: {
-                    [key: string]: unknown;
-                };
-            } | null;
-            /**
-             * Fitted Tau Averaged Days
-             * @description τ of the same fit to the averaged law on the same samples
-             */
-            fitted_tau_averaged_days: number | null;
-            /**
-             * Fitted Tau Days
-             * @description τ of the spin-decay fit (4.2) to the simulated ω₁ (every sample of the run)
-             */
-            fitted_tau_days: number | null;
-            /**
-             * Invariant Drift
-             * @description max |h + E_d − h(0)| / max(|h(0)|, ω₀²): drift of the Jacobi integral plus the dissipated energy, a check of the integration
-             */
-            invariant_drift: number | null;
-            /**
-             * Max Relative Deviation
-             * @description max |trend − averaged| / |averaged| where the trend exists (O(ε) over times ~1/ε by the averaging theorem)
-             */
-            max_relative_deviation: number | null;
-            /** Message */
-            message: string;
-            /**
-             * N Samples Run
-             * @description Samples of the run the series were decimated from
-             */
-            n_samples_run: number;
-            /** Nfev */
-            nfev: number;
-            /** Nsteps */
-            nsteps: number;
-            /**
-             * Omega1 Deg S
-             * @description ω₁ of the full solution
-             */
-            omega1_deg_s: number[];
-            /**
-             * Omega1 Trend Deg S
-             * @description Slow trend of ω₁: the means over consecutive orbital revolutions, interpolated to the samples between the first and the last mid-revolution time (null within half a revolution of either end)
-             */
-            omega1_trend_deg_s: (number | null)[];
-            /**
-             * Orientation Error Deg
-             * @description Angle between the symmetry axis Ox₁ and the local vertical −OX₃
-             */
-            orientation_error_deg: number[];
-            /** P0 Initial Deg S */
-            p0_initial_deg_s: number;
-            /**
-             * Residual Deg S
-             * @description trend − averaged
-             */
-            residual_deg_s: (number | null)[];
-            /** Success */
-            success: boolean;
-            /** Synchronous Limit Days */
-            synchronous_limit_days: number | null;
-            /** T Days */
-            t_days: number[];
-            /**
-             * Tau Exponential Days
-             * @description b²/(εa), the κ₂ = 0 exponential limit of (3.4); null if κ₂ > 0
-             */
-            tau_exponential_days: number | null;
-            /**
-             * Tau Local Days
-             * @description −Ω/Ω̇ of (3.3) along the averaged law, days
-             */
-            tau_local_days: (number | null)[];
-            /** Warnings */
-            warnings: string[];
         };
         /**
          * StatelessFitRequest
@@ -3105,7 +3110,7 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["spinlab__api__schemas__coaxial__PresetOut"];
+                    "application/json": components["schemas"]["PresetOut"];
                 };
             };
             /** @description Missing, unknown or revoked API token */
@@ -3150,7 +3155,7 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["spinlab__api__schemas__coaxial__SimulationOut"];
+                    "application/json": components["schemas"]["SimulationOut"];
                 };
             };
             /** @description The request body cannot be read as its declared content type */
@@ -4619,7 +4624,7 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["spinlab__api__schemas__orientation__PresetOut"];
+                    "application/json": components["schemas"]["OrientationPresetOut"];
                 };
             };
             /** @description Missing, unknown or revoked API token */
@@ -4733,7 +4738,7 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["spinlab__api__schemas__orientation__SimulationOut"];
+                    "application/json": components["schemas"]["OrientationSimulationOut"];
                 };
             };
             /** @description The request body cannot be read as its declared content type */

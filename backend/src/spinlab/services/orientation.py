@@ -31,12 +31,12 @@ from spinlab.api.schemas.orientation import (
     DecayRequest,
     FluidDamperIn,
     FlywheelDamperIn,
+    OrientationPresetOut,
+    OrientationSimulationOut,
     PrecessionOut,
     PrecessionRequest,
-    PresetOut,
     ResonancesOut,
     ResonancesRequest,
-    SimulationOut,
     SimulationRequest,
 )
 from spinlab.errors import ComputationFailed, ParameterError
@@ -175,14 +175,14 @@ def _days(value_s: float | None) -> float | None:
 # --- preset, precession, resonances, applicability ----------------------------------------
 
 
-def preset() -> PresetOut:
+def preset() -> OrientationPresetOut:
     """The paper's λ and ω₀ with a flywheel damper of the measured τ, and a fluid alternative."""
     lam, omega0 = PRESET_LAMBDA, units.deg_s_to_rad_s(PRESET_OMEGA0_DEG_S)
     # εα = 1/τ of (3.1) solved for (R₂₂ + R₃₃)/A.
     r_over_a = (4.0 - 3.0 * lam) / (
         2.0 * omega0**2 * (1.0 - lam) * units.days_to_s(PRESET_TAU_DAYS)
     )
-    return PresetOut(
+    return OrientationPresetOut(
         lam=lam,
         omega0_deg_s=PRESET_OMEGA0_DEG_S,
         omega_initial_deg_s=PRESET_OMEGA_INITIAL_DEG_S,
@@ -646,11 +646,11 @@ def simulation_figures(request: SimulationRequest, result: dict[str, Any]) -> di
 
 def simulation_result(
     request: SimulationRequest, settings: Settings, *, figures: bool = False
-) -> SimulationOut:
+) -> OrientationSimulationOut:
     result = compute_simulation(request, settings)
     if figures:
         result["figures"] = simulation_figures(request, result)
-    return SimulationOut.model_validate(result)
+    return OrientationSimulationOut.model_validate(result)
 
 
 # --- start-up --------------------------------------------------------------------------------

@@ -14,12 +14,12 @@ from spinlab.api.schemas.orientation import (
     ApplicabilityRequest,
     DecayLawOut,
     DecayLawRequest,
+    OrientationPresetOut,
+    OrientationSimulationOut,
     PrecessionOut,
     PrecessionRequest,
-    PresetOut,
     ResonancesOut,
     ResonancesRequest,
-    SimulationOut,
     SimulationRequest,
 )
 from spinlab.services import orientation as service
@@ -29,8 +29,8 @@ router = APIRouter(prefix="/orientation", tags=["orientation"])
 FiguresQuery = Annotated[bool, Query(description="Include plotly figure JSON")]
 
 
-@router.get("/preset", response_model=PresetOut)
-def get_preset() -> PresetOut:
+@router.get("/preset", response_model=OrientationPresetOut)
+def get_preset() -> OrientationPresetOut:
     """The paper's λ and ω₀ with a flywheel damper that gives the measured τ ≈ 8.5 days."""
     return service.preset()
 
@@ -61,9 +61,9 @@ def decay_law(
     return service.decay_law_result(request, settings, figures=figures)
 
 
-@router.post("/simulate", response_model=SimulationOut)
+@router.post("/simulate", response_model=OrientationSimulationOut)
 def simulate(
     request: SimulationRequest, settings: SettingsDep, figures: FiguresQuery = False
-) -> SimulationOut:
+) -> OrientationSimulationOut:
     """Full equations (1.1)–(1.2) with the flywheel damper against the averaged law."""
     return service.simulation_result(request, settings, figures=figures)

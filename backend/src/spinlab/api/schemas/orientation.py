@@ -235,7 +235,7 @@ class DecayLawOut(BaseModel):
     figures: dict[str, FigureJSON] | None = None
 
 
-class SimulationOut(BaseModel):
+class OrientationSimulationOut(BaseModel):
     """The full equations (1.1)–(1.2) with the flywheel damper against the averaged theory.
 
     Every series has one value per entry of ``t_days``; values that do not exist (the trend of
@@ -290,7 +290,7 @@ class SimulationOut(BaseModel):
     figures: dict[str, FigureJSON] | None = None
 
 
-class PresetOut(BaseModel):
+class OrientationPresetOut(BaseModel):
     """The paper's parameters, ready to post to the routes above."""
 
     lam: float = Field(serialization_alias="lambda")
