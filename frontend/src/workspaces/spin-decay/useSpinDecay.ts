@@ -6,6 +6,7 @@ import { useCallback, useEffect, useRef, useState } from "preact/hooks";
 
 import { ApiError, api } from "../../api/client";
 import type { DatasetSummary, Fit, UploadOptions } from "../../api/types";
+import { hashFor, hashParams } from "../../app/routing";
 import { type Figure, type XRange, parseFigure } from "../../charts/figure";
 import {
   DEFAULT_DRAFT,
@@ -269,8 +270,14 @@ export function useSpinDecay() {
   }, []);
 
   useEffect(() => {
-    void refreshDatasets();
-  }, [refreshDatasets]);
+    // A link to `#/spin-decay?dataset=ID` (e.g. another workspace sending its result here)
+    // opens with that dataset selected; the parameter is dropped from the address once read.
+    const requested = hashParams(window.location.hash).get("dataset");
+    if (requested !== null) window.history.replaceState(null, "", hashFor({ id: "spin-decay" }));
+    void refreshDatasets().then(() => {
+      if (requested !== null) void select(requested);
+    });
+  }, [refreshDatasets, select]);
 
   const selectedDataset = datasets.find((dataset) => dataset.id === selectedId) ?? null;
 
