@@ -1,0 +1,184 @@
+import type { Metric } from "./coaxial-api";
+import {
+  type FieldErrors,
+  type MapDraft,
+  METRICS,
+  SYSTEM_FIELDS,
+  type SystemDraft,
+  type TransverseMode,
+} from "./design-form";
+import { NumberField } from "./NumberField";
+
+interface SystemFormProps {
+  readonly draft: SystemDraft;
+  readonly errors: FieldErrors;
+  readonly onChange: (patch: Partial<SystemDraft>) => void;
+  readonly onReset: () => void;
+}
+
+/** Inertias, burn and initial state of the two coaxial bodies (the paper's §4 by default). */
+export function SystemForm({ draft, errors, onChange, onReset }: SystemFormProps) {
+  const transverseKey = `base.${draft.transverseMode}`;
+  return (
+    <section class="card" aria-labelledby="ds-system-heading" data-testid="system-form">
+      <h2 id="ds-system-heading">Coaxial system</h2>
+      <p class="hint">
+        Body 1 (the spinning motor) loses inertia linearly over the burn, A₁(t) = A₁ − Δ_A·t/T,
+        C₁(t) = C₁ − Δ_C·t/T (3.1); body 2 does not spin.
+      </p>
+      <div class="ds-field-grid">
+        {SYSTEM_FIELDS.map(({ key, label, unit }) => (
+          <NumberField
+            key={key}
+            name={`base.${key}`}
+            label={label}
+            unit={unit}
+            value={draft.values[key]}
+            error={errors[`base.${key}`]}
+            onInput={(value) => onChange({ values: { ...draft.values, [key]: value } })}
+          />
+        ))}
+      </div>
+      <fieldset class="ds-transverse">
+        <legend>Initial transverse motion</legend>
+        {(
+          [
+            ["transverse_rate_rad_s", "rate √(p₂² + q₂²), rad/s"],
+            ["g0", "amplitude G(0) = L₀"],
+          ] as const
+        ).map(([mode, text]) => (
+          <label class="checkbox" key={mode}>
+            <input
+              type="radio"
+              name="transverse-mode"
+              value={mode}
+              checked={draft.transverseMode === mode}
+              data-testid={`transverse-mode-${mode}`}
+              onChange={() => onChange({ transverseMode: mode as TransverseMode })}
+            />
+            {text}
+          </label>
+        ))}
+        <NumberField
+          name={transverseKey}
+          label={draft.transverseMode === "g0" ? "G(0)" : "Transverse rate"}
+          unit={draft.transverseMode === "g0" ? "" : "rad/s"}
+          value={draft.transverse}
+          error={errors[transverseKey]}
+          hint="The paper's “L₀ = 1.1 rad/s” is read as the initial transverse rate (G(0) ≈ −0.306)."
+          onInput={(transverse) => onChange({ transverse })}
+        />
+      </fieldset>
+      <div class="form-actions">
+        <button type="button" class="button secondary" data-testid="reset-preset" onClick={onReset}>
+          Paper example
+        </button>
+      </div>
+    </section>
+  );
+}
+
+interface MapFormProps {
+  readonly draft: MapDraft;
+  readonly errors: FieldErrors;
+  readonly computing: boolean;
+  readonly disabled: boolean;
+  readonly onChange: (patch: Partial<MapDraft>) => void;
+  readonly onSubmit: () => void;
+}
+
+/** Ranges and grid of the map over {Δ_A, Δ_C}, the metric, and the button that computes it. */
+export function MapForm({ draft, errors, computing, disabled, onChange, onSubmit }: MapFormProps) {
+  return (
+    <section class="card" aria-labelledby="ds-map-heading">
+      <h2 id="ds-map-heading">Design map</h2>
+      <form
+        data-testid="map-form"
+        noValidate
+        onSubmit={(event) => {
+          event.preventDefault();
+          onSubmit();
+        }}
+      >
+        <div class="ds-field-grid">
+          <NumberField
+            name="delta_a_range.lo"
+            label="Δ_A from"
+            unit="kg·m²"
+            value={draft.deltaALo}
+            error={errors["delta_a_range"]}
+            onInput={(deltaALo) => onChange({ deltaALo })}
+          />
+          <NumberField
+            name="delta_a_range.hi"
+            label="Δ_A to"
+            unit="kg·m²"
+            value={draft.deltaAHi}
+            error={undefined}
+            onInput={(deltaAHi) => onChange({ deltaAHi })}
+          />
+          <NumberField
+            name="delta_c_range.lo"
+            label="Δ_C from"
+            unit="kg·m²"
+            value={draft.deltaCLo}
+            error={errors["delta_c_range"]}
+            onInput={(deltaCLo) => onChange({ deltaCLo })}
+          />
+          <NumberField
+            name="delta_c_range.hi"
+            label="Δ_C to"
+            unit="kg·m²"
+            value={draft.deltaCHi}
+            error={undefined}
+            onInput={(deltaCHi) => onChange({ deltaCHi })}
+          />
+          <NumberField
+            name="n_a"
+            label="Cells along Δ_A"
+            unit=""
+            value={draft.nA}
+            error={errors["n_a"]}
+            onInput={(nA) => onChange({ nA })}
+          />
+          <NumberField
+            name="n_c"
+            label="Cells along Δ_C"
+            unit=""
+            value={draft.nC}
+            error={errors["n_c"]}
+            onInput={(nC) => onChange({ nC })}
+          />
+        </div>
+        <label class="field" for="ds-metric">
+          <span>Metric</span>
+          <select
+            id="ds-metric"
+            value={draft.metric}
+            data-testid="field-metric"
+            onChange={(event) => onChange({ metric: event.currentTarget.value as Metric })}
+          >
+            {METRICS.map((m) => (
+              <option key={m.value} value={m.value}>
+                {m.label}
+              </option>
+            ))}
+          </select>
+        </label>
+        <p class="hint">
+          Up to 64 × 64 cells answer at once; every cell is a full simulation of (2.14)–(2.15).
+        </p>
+        <div class="form-actions">
+          <button
+            type="submit"
+            class="button primary"
+            disabled={disabled || computing}
+            data-testid="compute-map"
+          >
+            {computing ? "Computing…" : "Compute map"}
+          </button>
+        </div>
+      </form>
+    </section>
+  );
+}

@@ -1,0 +1,292 @@
+// State and actions of the Design space workspace: the forms (filled with the paper's example),
+// the computed map with its server figure, the points whose θ(t) curves are shown, and the
+// curves with theirs. A click on a candidate marker or a map cell adds a point; the curves are
+// fetched again whenever the set of points changes, for the parameters the map was computed
+// with.
+
+import { useCallback, useEffect, useRef, useState } from "preact/hooks";
+
+import { ApiError } from "../../api/client";
+import { type Figure, parseFigure } from "../../charts/figure";
+import type { PlotPoint } from "../../charts/plot";
+import { formatSignificant } from "../../format/numbers";
+import { parseCandidatesCsv } from "./candidates-csv";
+import {
+  type CurvePoint,
+  type CurvesResult,
+  type DesignMapRequest,
+  type DesignMapResult,
+  type Preset,
+  coaxialApi,
+} from "./coaxial-api";
+import {
+  CURVE_SAMPLES,
+  type CandidateRow,
+  type FieldErrors,
+  type MapDraft,
+  type SystemDraft,
+  draftsFromPreset,
+  errorKey,
+  newRow,
+  parseDesignMapRequest,
+  rowsFromCandidates,
+} from "./design-form";
+
+/** θ(t) curves shown at once (besides the constant-inertia reference). */
+export const MAX_CURVES = 8;
+
+export interface ShownMap {
+  readonly request: DesignMapRequest;
+  readonly result: DesignMapResult;
+  readonly figure: Figure;
+  /** Identity of this computation, for chart revisions. */
+  readonly revision: string;
+}
+
+export interface ShownCurves {
+  readonly result: CurvesResult;
+  readonly figure: Figure;
+}
+
+type Loadable<T> =
+  | { readonly state: "idle" }
+  | { readonly state: "loading" }
+  | { readonly state: "ready"; readonly value: T }
+  | { readonly state: "failed"; readonly error: ApiError };
+
+export function asApiError(error: unknown): ApiError {
+  if (error instanceof ApiError) return error;
+  const detail = error instanceof Error ? error.message : String(error);
+  return new ApiError({ status: 0, title: "Unexpected error", detail });
+}
+
+function isAbort(error: unknown): boolean {
+  return error instanceof DOMException && error.name === "AbortError";
+}
+
+/** The label of a point picked from a map cell. */
+export function cellLabel(deltaA: number, deltaC: number): string {
+  return `cell Δ_A ${formatSignificant(deltaA, 3)}, Δ_C ${formatSignificant(deltaC, 3)}`;
+}
+
+/** `points` with `point` added (the oldest dropped past MAX_CURVES), or removed if present. */
+export function togglePoint(points: readonly CurvePoint[], point: CurvePoint): CurvePoint[] {
+  if (points.some((p) => p.label === point.label)) {
+    return points.filter((p) => p.label !== point.label);
+  }
+  return [...points, point].slice(-MAX_CURVES);
+}
+
+/** The point a click on the map figure picks: a candidate marker or a heatmap cell. */
+export function pointOfClick(click: PlotPoint, result: DesignMapResult): CurvePoint | null {
+  const role = click.meta?.["role"];
+  if (role === "candidate") {
+    const label = click.meta?.["label"];
+    const candidate = result.candidates.find((c) => c.label === label);
+    if (candidate === undefined) return null;
+    return {
+      label: candidate.label,
+      delta_a: candidate.delta_a,
+      delta_c: candidate.delta_c,
+      rank: candidate.rank,
+    };
+  }
+  if (role === "map" && typeof click.x === "number" && typeof click.y === "number") {
+    // The heatmap's x is Δ_C and its y Δ_A.
+    return { label: cellLabel(click.y, click.x), delta_a: click.y, delta_c: click.x, rank: null };
+  }
+  return null;
+}
+
+export function useDesignSpace() {
+  const [preset, setPreset] = useState<Loadable<Preset>>({ state: "loading" });
+  const [system, setSystem] = useState<SystemDraft | null>(null);
+  const [mapDraft, setMapDraft] = useState<MapDraft | null>(null);
+  const [rows, setRows] = useState<readonly CandidateRow[]>([]);
+  const [errors, setErrors] = useState<FieldErrors>({});
+  const [importErrors, setImportErrors] = useState<readonly string[]>([]);
+  const [map, setMap] = useState<ShownMap | null>(null);
+  const [mapStatus, setMapStatus] = useState<Loadable<null>>({ state: "idle" });
+  const [points, setPoints] = useState<readonly CurvePoint[]>([]);
+  const [curves, setCurves] = useState<Loadable<ShownCurves>>({ state: "idle" });
+  const computation = useRef(0);
+
+  const applyPreset = useCallback((value: Preset) => {
+    const drafts = draftsFromPreset(value);
+    setSystem(drafts.system);
+    setMapDraft(drafts.map);
+    setRows(drafts.candidates);
+    setErrors({});
+    setImportErrors([]);
+  }, []);
+
+  useEffect(() => {
+    const controller = new AbortController();
+    coaxialApi.getPreset(controller.signal).then(
+      (value) => {
+        setPreset({ state: "ready", value });
+        applyPreset(value);
+      },
+      (error: unknown) => {
+        if (!isAbort(error)) setPreset({ state: "failed", error: asApiError(error) });
+      },
+    );
+    return () => controller.abort();
+  }, [applyPreset]);
+
+  const resetToPreset = useCallback(() => {
+    if (preset.state === "ready") applyPreset(preset.value);
+  }, [preset, applyPreset]);
+
+  const computeMap = useCallback(async () => {
+    if (system === null || mapDraft === null) return;
+    const parsed = parseDesignMapRequest(system, mapDraft, rows);
+    if (!parsed.ok) {
+      setErrors(parsed.errors);
+      return;
+    }
+    setErrors({});
+    const token = ++computation.current;
+    setMapStatus({ state: "loading" });
+    try {
+      const result = await coaxialApi.computeDesignMap(parsed.request);
+      if (token !== computation.current) return;
+      const figure = parseFigure(result.figures?.["map"], "figures.map");
+      setMap({ request: parsed.request, result, figure, revision: `map-${token}` });
+      setPoints([]);
+      setMapStatus({ state: "idle" });
+    } catch (error) {
+      if (token !== computation.current) return;
+      const apiError = asApiError(error);
+      const key = errorKey(apiError.field, system.transverseMode);
+      if (key !== null) setErrors({ [key]: apiError.detail || apiError.title });
+      setMapStatus({ state: "failed", error: apiError });
+    }
+  }, [system, mapDraft, rows]);
+
+  // The curves follow the set of points, for the parameters of the map on screen.
+  useEffect(() => {
+    if (map === null || points.length === 0) {
+      setCurves({ state: "idle" });
+      return undefined;
+    }
+    const controller = new AbortController();
+    setCurves((previous) => (previous.state === "ready" ? previous : { state: "loading" }));
+    coaxialApi
+      .computeCurves(
+        {
+          base: map.request.base,
+          candidates: [...points],
+          n_samples: CURVE_SAMPLES,
+          include_reference: true,
+        },
+        controller.signal,
+      )
+      .then(
+        (result) => {
+          const figure = parseFigure(result.figures?.["theta"], "figures.theta");
+          setCurves({ state: "ready", value: { result, figure } });
+        },
+        (error: unknown) => {
+          if (!isAbort(error)) setCurves({ state: "failed", error: asApiError(error) });
+        },
+      );
+    return () => controller.abort();
+  }, [map, points]);
+
+  const togglePointOf = useCallback((point: CurvePoint) => {
+    setPoints((previous) => togglePoint(previous, point));
+  }, []);
+
+  const onMapClick = useCallback(
+    (click: PlotPoint) => {
+      if (map === null) return;
+      const point = pointOfClick(click, map.result);
+      if (point !== null) togglePointOf(point);
+    },
+    [map, togglePointOf],
+  );
+
+  const toggleCandidate = useCallback(
+    (label: string) => {
+      const candidate = map?.result.candidates.find((c) => c.label === label);
+      if (candidate === undefined) return;
+      togglePointOf({
+        label: candidate.label,
+        delta_a: candidate.delta_a,
+        delta_c: candidate.delta_c,
+        rank: candidate.rank,
+      });
+    },
+    [map, togglePointOf],
+  );
+
+  const removePoint = useCallback((label: string) => {
+    setPoints((previous) => previous.filter((p) => p.label !== label));
+  }, []);
+
+  const updateRow = useCallback((id: number, patch: Partial<Omit<CandidateRow, "id">>) => {
+    setRows((previous) => previous.map((row) => (row.id === id ? { ...row, ...patch } : row)));
+  }, []);
+
+  const addRow = useCallback(() => setRows((previous) => [...previous, newRow(previous)]), []);
+
+  const removeRow = useCallback((id: number) => {
+    setRows((previous) => previous.filter((row) => row.id !== id));
+  }, []);
+
+  const importCandidates = useCallback(async (file: File) => {
+    const parsed = parseCandidatesCsv(await file.text());
+    if (!parsed.ok) {
+      setImportErrors(parsed.errors.map((e) => `${file.name}: ${e}`));
+      return;
+    }
+    setImportErrors([]);
+    setRows(rowsFromCandidates(parsed.candidates));
+  }, []);
+
+  const updateSystem = useCallback((patch: Partial<SystemDraft>) => {
+    setSystem((previous) => (previous === null ? previous : { ...previous, ...patch }));
+  }, []);
+
+  const updateMapDraft = useCallback((patch: Partial<MapDraft>) => {
+    setMapDraft((previous) => (previous === null ? previous : { ...previous, ...patch }));
+  }, []);
+
+  /** The body of the shown map's report: its request, with the chosen candidates' curves. */
+  const reportRequest = useCallback((): DesignMapRequest | null => {
+    if (map === null) return null;
+    const labels = new Set(map.result.candidates.map((c) => c.label));
+    const chosen = points.filter((p) => labels.has(p.label)).map((p) => p.label);
+    return { ...map.request, curve_labels: chosen };
+  }, [map, points]);
+
+  return {
+    preset,
+    system,
+    mapDraft,
+    rows,
+    errors,
+    importErrors,
+    map,
+    mapStatus,
+    points,
+    curves,
+    computeMap,
+    resetToPreset,
+    onMapClick,
+    toggleCandidate,
+    removePoint,
+    clearPoints: () => setPoints([]),
+    updateSystem,
+    updateMapDraft,
+    updateRow,
+    addRow,
+    removeRow,
+    importCandidates,
+    dismissImportErrors: () => setImportErrors([]),
+    reportRequest,
+  };
+}
+
+export type DesignSpaceState = ReturnType<typeof useDesignSpace>;

@@ -1,0 +1,117 @@
+import { describe, expect, it } from "vitest";
+
+import {
+  type CandidateRow,
+  draftsFromPreset,
+  errorKey,
+  newRow,
+  parseDesignMapRequest,
+} from "../../../src/workspaces/design-space/design-form";
+import { preset } from "./fixtures";
+
+function drafts() {
+  return draftsFromPreset(preset());
+}
+
+describe("draftsFromPreset", () => {
+  it("fills the forms with the paper's example", () => {
+    const { system, map, candidates } = drafts();
+    expect(system.values.a1).toBe("2.5");
+    expect(system.values.sigma0_rad_s).toBe("20");
+    expect(system.transverseMode).toBe("transverse_rate_rad_s");
+    expect(system.transverse).toBe("1.1");
+    expect(map).toMatchObject({ deltaAHi: "1", deltaCHi: "0.3", nA: "64", nC: "64" });
+    expect(candidates.map((row) => [row.label, row.deltaA, row.deltaC])).toEqual([
+      ["B", "0.2", "0.06"],
+      ["E", "0.7", "0.04"],
+    ]);
+    expect(new Set(candidates.map((row) => row.id)).size).toBe(2);
+  });
+});
+
+describe("parseDesignMapRequest", () => {
+  it("builds the request body of the preset", () => {
+    const { system, map, candidates } = drafts();
+    const parsed = parseDesignMapRequest(system, map, candidates);
+    if (!parsed.ok) throw new Error(JSON.stringify(parsed.errors));
+    const { request } = parsed;
+    expect(request.base).toMatchObject({ a1: 2.5, c1: 0.9, transverse_rate_rad_s: 1.1, g0: null });
+    expect(request.delta_a_range).toEqual([0, 1]);
+    expect(request.n_a * request.n_c).toBe(4096);
+    expect(request.candidates).toEqual([
+      { label: "B", delta_a: 0.2, delta_c: 0.06 },
+      { label: "E", delta_a: 0.7, delta_c: 0.04 },
+    ]);
+  });
+
+  it("sends G(0) instead of the transverse rate when so chosen", () => {
+    const { system, map } = drafts();
+    const parsed = parseDesignMapRequest(
+      { ...system, transverseMode: "g0", transverse: "-0.3" },
+      map,
+      [],
+    );
+    expect(parsed.ok && parsed.request.base).toMatchObject({
+      g0: -0.3,
+      transverse_rate_rad_s: null,
+    });
+  });
+
+  it("names every field that is not a number of the right kind", () => {
+    const { system, map, candidates } = drafts();
+    const rows: CandidateRow[] = [
+      ...candidates,
+      { id: 99, label: "B", deltaA: "x", deltaC: "0.1" },
+    ];
+    const parsed = parseDesignMapRequest(
+      { ...system, values: { ...system.values, a1: "-1", burn_time_s: "" }, transverse: "-2" },
+      { ...map, deltaALo: "1", deltaAHi: "0", nA: "2.5", nC: "100" },
+      rows,
+    );
+    expect(parsed.ok).toBe(false);
+    if (parsed.ok) return;
+    expect(Object.keys(parsed.errors).sort()).toEqual(
+      [
+        "base.a1",
+        "base.burn_time_s",
+        "base.transverse_rate_rad_s",
+        "candidates[2].delta_a",
+        "candidates[2].label",
+        "delta_a_range",
+        "n_a",
+      ].sort(),
+    );
+  });
+
+  it("refuses more than 64 × 64 cells, naming the larger dimension", () => {
+    const { system, map } = drafts();
+    const parsed = parseDesignMapRequest(system, { ...map, nA: "10", nC: "500" }, []);
+    expect(!parsed.ok && parsed.errors["n_c"]).toMatch(/4096/);
+  });
+});
+
+describe("errorKey", () => {
+  it.each([
+    ["base.a1", "base.a1"],
+    ["delta_a_range[1]", "delta_a_range"],
+    ["delta_c_range", "delta_c_range"],
+    ["candidates[3].delta_c", "candidates[3].delta_c"],
+    ["base.g0", "base.transverse_rate_rad_s"],
+    ["base.transverse_rate_rad_s", "base.transverse_rate_rad_s"],
+  ])("places %j under %j", (field, key) => {
+    expect(errorKey(field, "transverse_rate_rad_s")).toBe(key);
+  });
+
+  it("has no place for a missing field", () => {
+    expect(errorKey(null, "g0")).toBeNull();
+    expect(errorKey("", "g0")).toBeNull();
+  });
+});
+
+describe("newRow", () => {
+  it("takes a label not yet used", () => {
+    const { candidates } = drafts();
+    const taken = [...candidates, { ...candidates[0]!, id: 50, label: "P3" }];
+    expect(newRow(taken).label).toBe("P4");
+  });
+});
