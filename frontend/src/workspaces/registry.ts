@@ -10,4 +10,16 @@ export const WORKSPACES: readonly WorkspaceDefinition[] = [
     summary: "Fit the spin-decay time constant τ of every free-motion interval of an ω₁ log",
     load: () => import("./spin-decay/SpinDecayWorkspace"),
   },
+  {
+    id: "design-space",
+    title: "Design space",
+    summary: "Map the nutation of a spinning stage over the inertia changes of its motor's burn",
+    load: () => import("./design-space/DesignSpaceWorkspace"),
+  },
+  {
+    id: "orientation",
+    title: "Orientation regime",
+    summary: "Conical precession, resonances, damper decay laws and the full equations of motion",
+    load: () => import("./orientation/OrientationWorkspace"),
+  },
 ];
