@@ -9,6 +9,7 @@ from fastapi import Depends, Request
 from sqlalchemy.orm import Session, sessionmaker
 
 from spinlab.settings import Settings, get_settings
+from spinlab.storage.database import transaction
 
 
 def get_session_factory(request: Request) -> sessionmaker[Session]:
@@ -22,15 +23,8 @@ def get_session(
     """One session and one transaction per request: committed when the handler returns
     without error (before the response is sent, see ``scope="function"`` below), rolled
     back otherwise, so a rejected request stores nothing."""
-    session = factory()
-    try:
+    with transaction(factory) as session:
         yield session
-        session.commit()
-    except BaseException:
-        session.rollback()
-        raise
-    finally:
-        session.close()
 
 
 SessionDep = Annotated[Session, Depends(get_session, scope="function")]
