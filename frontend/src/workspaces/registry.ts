@@ -16,4 +16,10 @@ export const WORKSPACES: readonly WorkspaceDefinition[] = [
     summary: "Map the nutation of a spinning stage over the inertia changes of its motor's burn",
     load: () => import("./design-space/DesignSpaceWorkspace"),
   },
+  {
+    id: "orientation",
+    title: "Orientation regime",
+    summary: "Conical precession, resonances, damper decay laws and the full equations of motion",
+    load: () => import("./orientation/OrientationWorkspace"),
+  },
 ];

@@ -1,0 +1,75 @@
+import { PlotlyChart } from "../../charts/PlotlyChart";
+import { ProblemMessage } from "../../components/ProblemMessage";
+import { OrientationResults } from "./OrientationResults";
+import { ParameterPanel } from "./ParameterPanel";
+import { useOrientation } from "./useOrientation";
+import "./orientation.css";
+
+const NO_GROUPS: ReadonlySet<string> = new Set();
+
+function Introduction() {
+  return (
+    <section class="card empty-state" data-testid="orientation-empty">
+      <h2>Orientation regime</h2>
+      <p>
+        A spin-stabilised satellite in gravity-gradient orientation: its symmetry axis precesses on
+        a cone of half-angle β₀(Ω) about the local vertical (2.3), and a damper brakes the spin.
+        Simulate the full equations with a flywheel damper to see how closely the averaged decay law
+        follows them, or compute the averaged laws of either damper.
+      </p>
+      <p class="muted">
+        The band in the chart below is where the exponential law (4.1) applies: above the largest
+        resonance of (2.7), and where cos²β₀ ≥ 0.99.
+      </p>
+    </section>
+  );
+}
+
+/** The Orientation regime workspace: precession, resonances, damping and the full dynamics. */
+export default function OrientationWorkspace() {
+  const state = useOrientation();
+  const { shown, beta0 } = state;
+  return (
+    <div class="workspace orientation" data-testid="orientation-workspace">
+      <aside class="sidebar">
+        <ParameterPanel
+          draft={state.draft}
+          errors={state.fieldErrors}
+          busy={state.busy}
+          presetNotes={state.presetNotes}
+          onChange={state.updateDraft}
+          onRun={state.run}
+          onPreset={state.resetToPreset}
+        />
+      </aside>
+      <div class="workspace-main" aria-live="polite" aria-busy={state.busy === "run"}>
+        {state.error && (
+          <ProblemMessage
+            error={state.error}
+            testId="orientation-problem"
+            onDismiss={state.dismissError}
+          />
+        )}
+        {shown ? <OrientationResults state={state} shown={shown} /> : <Introduction />}
+        <section class="card chart-card" aria-label="Conical precession">
+          <h2>Conical precession and resonances</h2>
+          {beta0 ? (
+            <PlotlyChart
+              figure={beta0}
+              testId="beta0-chart"
+              label="Tilt β₀ of the precession axis against the spin rate, with the resonances"
+              view={{
+                revision: shown ? JSON.stringify(shown.request) : "domain",
+                hiddenGroups: NO_GROUPS,
+                xRange: null,
+                imageName: "beta0",
+              }}
+            />
+          ) : (
+            <p class="chart-placeholder muted">Loading chart…</p>
+          )}
+        </section>
+      </div>
+    </div>
+  );
+}

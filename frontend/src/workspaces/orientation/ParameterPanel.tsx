@@ -1,0 +1,250 @@
+import type { Busy } from "./useOrientation";
+import type { DamperType, Law, ParamErrors, ParamField, ParamsDraft } from "./orientation-params";
+
+interface ParamInputProps {
+  readonly field: ParamField;
+  readonly label: string;
+  readonly unit: string;
+  readonly value: string;
+  readonly error?: string | undefined;
+  readonly hint?: string;
+  readonly onInput: (value: string) => void;
+}
+
+function ParamInput({ field, label, unit, value, error, hint, onInput }: ParamInputProps) {
+  const id = `orientation-${field}`;
+  return (
+    <div class="field">
+      <label for={id}>
+        {label} {unit && <span class="unit">{unit}</span>}
+      </label>
+      <input
+        id={id}
+        name={field}
+        type="text"
+        inputMode="decimal"
+        autoComplete="off"
+        value={value}
+        aria-invalid={error !== undefined}
+        aria-describedby={error ? `${id}-error` : undefined}
+        data-testid={`orientation-param-${field}`}
+        onInput={(event) => onInput(event.currentTarget.value)}
+      />
+      {error ? (
+        <p class="field-error" id={`${id}-error`} data-testid={`orientation-error-${field}`}>
+          {error}
+        </p>
+      ) : (
+        hint && <p class="hint">{hint}</p>
+      )}
+    </div>
+  );
+}
+
+type AxisField = "axis1" | "axis2" | "axis3";
+
+function axisPatch(field: AxisField, value: string): Partial<ParamsDraft> {
+  if (field === "axis1") return { axis1: value };
+  return field === "axis2" ? { axis2: value } : { axis3: value };
+}
+
+interface ParameterPanelProps {
+  readonly draft: ParamsDraft;
+  readonly errors: ParamErrors;
+  readonly busy: Busy;
+  readonly presetNotes: string | null;
+  readonly onChange: (patch: Partial<ParamsDraft>) => void;
+  readonly onRun: () => void;
+  readonly onPreset: () => void;
+}
+
+/** λ, ω₀, the damper and the run: the inputs of the orientation routes, with the paper's preset. */
+export function ParameterPanel(props: ParameterPanelProps) {
+  const { draft, errors, busy, presetNotes, onChange, onRun, onPreset } = props;
+  const flywheel = draft.damperType === "flywheel";
+  const axisError = errors.axis ?? errors.axis1 ?? errors.axis2 ?? errors.axis3;
+  return (
+    <section class="card" aria-labelledby="orientation-params-heading">
+      <h2 id="orientation-params-heading">Satellite and damper</h2>
+      <form
+        data-testid="orientation-form"
+        noValidate
+        onSubmit={(event) => {
+          event.preventDefault();
+          onRun();
+        }}
+      >
+        <ParamInput
+          field="lambda"
+          label="λ = A/C"
+          unit=""
+          value={draft.lambda}
+          error={errors.lambda}
+          hint="Axial over equatorial moment of inertia, 0 < λ < 1"
+          onInput={(lambda) => onChange({ lambda })}
+        />
+        <ParamInput
+          field="omega0"
+          label="Orbital rate ω₀"
+          unit="deg/s"
+          value={draft.omega0}
+          error={errors.omega0}
+          onInput={(omega0) => onChange({ omega0 })}
+        />
+        <div class="field">
+          <label for="orientation-damper-type">Damper</label>
+          <select
+            id="orientation-damper-type"
+            value={draft.damperType}
+            data-testid="orientation-param-damperType"
+            aria-invalid={errors.damperType !== undefined}
+            onChange={(event) => onChange({ damperType: event.currentTarget.value as DamperType })}
+          >
+            <option value="flywheel">Flywheel with spring and friction (full equations)</option>
+            <option value="fluid">Viscous fluid in a cavity (averaged laws)</option>
+          </select>
+          {errors.damperType && (
+            <p class="field-error" data-testid="orientation-error-damperType">
+              {errors.damperType}
+            </p>
+          )}
+        </div>
+        {flywheel ? (
+          <>
+            <ParamInput
+              field="jOverA"
+              label="ε = J/A"
+              unit=""
+              value={draft.jOverA}
+              error={errors.jOverA}
+              hint="Flywheel over carrier axial moment"
+              onInput={(jOverA) => onChange({ jOverA })}
+            />
+            <ParamInput
+              field="kappa1"
+              label="Friction κ₁ = g₁/J"
+              unit="1/s"
+              value={draft.kappa1}
+              error={errors.kappa1}
+              onInput={(kappa1) => onChange({ kappa1 })}
+            />
+            <ParamInput
+              field="kappa2"
+              label="Spring κ₂ = g₂/J"
+              unit="1/s²"
+              value={draft.kappa2}
+              error={errors.kappa2}
+              onInput={(kappa2) => onChange({ kappa2 })}
+            />
+            <fieldset class="axis-fields" aria-invalid={axisError !== undefined}>
+              <legend>
+                Axis n <span class="unit">unit vector, body frame</span>
+              </legend>
+              <div class="axis-row">
+                {(["axis1", "axis2", "axis3"] as const).map((field, index) => (
+                  <input
+                    key={field}
+                    type="text"
+                    inputMode="decimal"
+                    autoComplete="off"
+                    aria-label={`n${index + 1}`}
+                    value={draft[field]}
+                    aria-invalid={axisError !== undefined}
+                    data-testid={`orientation-param-${field}`}
+                    onInput={(event) => onChange(axisPatch(field, event.currentTarget.value))}
+                  />
+                ))}
+              </div>
+              {axisError && (
+                <p class="field-error" data-testid="orientation-error-axis">
+                  {axisError}
+                </p>
+              )}
+            </fieldset>
+          </>
+        ) : (
+          <>
+            <ParamInput
+              field="r22r33"
+              label="(R₂₂ + R₃₃)/A"
+              unit="s"
+              value={draft.r22r33}
+              error={errors.r22r33}
+              hint="Chernousko's damping matrix over A"
+              onInput={(r22r33) => onChange({ r22r33 })}
+            />
+            <div class="field">
+              <label for="orientation-law">Averaged law</label>
+              <select
+                id="orientation-law"
+                value={draft.law}
+                data-testid="orientation-param-law"
+                onChange={(event) => onChange({ law: event.currentTarget.value as Law })}
+              >
+                <option value="exact-average">Exact average (2.8), cos²β₀ kept</option>
+                <option value="closed-form">Exponential (3.1), cos²β₀ ≈ 1</option>
+              </select>
+            </div>
+          </>
+        )}
+        <ParamInput
+          field="omegaInitial"
+          label="Initial spin rate Ω(0)"
+          unit="deg/s"
+          value={draft.omegaInitial}
+          error={errors.omegaInitial}
+          onInput={(omegaInitial) => onChange({ omegaInitial })}
+        />
+        <ParamInput
+          field="duration"
+          label="Duration"
+          unit="days"
+          value={draft.duration}
+          error={errors.duration}
+          onInput={(duration) => onChange({ duration })}
+        />
+        <details class="advanced">
+          <summary>Integration</summary>
+          {flywheel && (
+            <ParamInput
+              field="rtol"
+              label="Relative tolerance"
+              unit=""
+              value={draft.rtol}
+              error={errors.rtol}
+              onInput={(rtol) => onChange({ rtol })}
+            />
+          )}
+          <ParamInput
+            field="nPoints"
+            label="Points per series"
+            unit=""
+            value={draft.nPoints}
+            error={errors.nPoints}
+            onInput={(nPoints) => onChange({ nPoints })}
+          />
+        </details>
+        <div class="form-actions">
+          <button
+            type="submit"
+            class="button primary"
+            disabled={busy === "run" || busy === "preset"}
+            data-testid="orientation-run"
+          >
+            {busy === "run" ? "Running…" : flywheel ? "Simulate" : "Compute law"}
+          </button>
+          <button
+            type="button"
+            class="button secondary"
+            data-testid="orientation-preset"
+            title={presetNotes ?? undefined}
+            onClick={onPreset}
+          >
+            Paper preset
+          </button>
+        </div>
+        {presetNotes && <p class="hint preset-notes">{presetNotes}</p>}
+      </form>
+    </section>
+  );
+}
