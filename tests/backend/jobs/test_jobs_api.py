@@ -77,6 +77,7 @@ def test_design_map_job_runs_to_a_result(client: TestClient) -> None:
     assert job["status"] == "succeeded", job["error"]
     assert job["progress"] == {"done": 4, "total": 4}
     assert job["eta_s"] is None and job["error"] is None and job["attempts"] == 1
+    assert job["created_by"]  # the name of the token that submitted it
     assert job["started_at"] <= job["finished_at"]
     result = job["result"]
     assert len(result["metric_full"]) == 6 and len(result["metric_full"][0]) == 5

@@ -187,7 +187,26 @@ class JobRunner:
                 self._stop.wait(delay)
             except Exception:
                 _log.exception("job runner step failed")
+                self._check_backend()
                 self._stop.wait(1.0)
+
+    def _check_backend(self) -> None:
+        """After an unexpected error: if the engine is gone, reconnect and resubmit."""
+        backend = self.backend
+        if backend is None:
+            return
+        try:
+            backend.check()
+        except Exception as exc:
+            _log.warning("job backend lost, reconnecting: %s", exc)
+            self.backend_error = f"{type(exc).__name__}: {exc}"
+            self.backend = None
+            for job in self.active.values():
+                job.in_flight.clear()  # not stored, so they are submitted again
+            try:
+                backend.close()
+            except Exception:
+                _log.debug("closing the lost backend failed", exc_info=True)
 
     # -- one step --------------------------------------------------------------------------
     def _tick(self, backend: ChunkBackend) -> None:
@@ -372,7 +391,7 @@ class JobRunner:
                 session, job.id, status, now=utcnow(), result=result, error=error,
                 runner_id=self.runner_id,
             )  # fmt: skip
-            row = session.get(Job, job.id) if owned else None
+            row = repo.get_job(session, job.id, with_result=False) if owned else None
             duration = None
             if row is not None and row.started_at is not None and row.finished_at is not None:
                 duration = (_aware(row.finished_at) - _aware(row.started_at)).total_seconds()

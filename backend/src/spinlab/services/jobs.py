@@ -61,6 +61,7 @@ def job_out(job: Job, *, with_result: bool = True, now: datetime | None = None) 
         params=job.params,
         cancel_requested=job.cancel_requested,
         attempts=job.attempts,
+        created_by=job.created_by,
         created_at=_aware(job.created_at) or job.created_at,
         started_at=_aware(job.started_at),
         finished_at=_aware(job.finished_at),
@@ -82,15 +83,15 @@ def submit_job(session: Session, body: JobCreate, *, created_by: str | None = No
     return JobAccepted(id=job.id, kind=body.kind, status="queued")
 
 
-def require_job(session: Session, job_id: str) -> Job:
-    job = repo.get_job(session, job_id)
+def require_job(session: Session, job_id: str, *, with_result: bool = False) -> Job:
+    job = repo.get_job(session, job_id, with_result=with_result)
     if job is None:
         raise NotFound(f"No job with id {job_id!r}.", field="job_id")
     return job
 
 
 def get_job(session: Session, job_id: str, *, with_result: bool = True) -> JobOut:
-    return job_out(require_job(session, job_id), with_result=with_result)
+    return job_out(require_job(session, job_id, with_result=with_result), with_result=with_result)
 
 
 def list_jobs(

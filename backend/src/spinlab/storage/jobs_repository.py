@@ -14,7 +14,7 @@ from datetime import datetime
 from typing import Any
 
 from sqlalchemy import ForeignKey, Integer, delete, func, select, update
-from sqlalchemy.orm import Mapped, Session, mapped_column
+from sqlalchemy.orm import Mapped, Session, defer, mapped_column
 
 from spinlab.storage.models import Base, Job, utcnow
 
@@ -63,8 +63,12 @@ def add_job(
     return job
 
 
-def get_job(session: Session, job_id: str) -> Job | None:
-    return session.get(Job, job_id)
+def get_job(session: Session, job_id: str, *, with_result: bool = True) -> Job | None:
+    """One job; without ``with_result`` its result (up to tens of MB) is not read."""
+    query = select(Job).where(Job.id == job_id)
+    if not with_result:
+        query = query.options(defer(Job.result))
+    return session.scalars(query).one_or_none()
 
 
 def list_jobs(
@@ -75,8 +79,8 @@ def list_jobs(
     limit: int = 100,
     offset: int = 0,
 ) -> list[Job]:
-    """Jobs, newest first."""
-    query = select(Job).order_by(Job.created_at.desc(), Job.id)
+    """Jobs, newest first, without their results (which are not read)."""
+    query = select(Job).options(defer(Job.result)).order_by(Job.created_at.desc(), Job.id)
     if status is not None:
         query = query.where(Job.status == status)
     if kind is not None:

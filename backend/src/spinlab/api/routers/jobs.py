@@ -17,6 +17,7 @@ from spinlab.api.schemas.jobs import (
     JobOut,
     JobStatus,
 )
+from spinlab.auth.guard import PrincipalDep
 from spinlab.services import jobs as service
 
 router = APIRouter(tags=["jobs"])
@@ -30,9 +31,11 @@ _JOB_PATH = "/api/v1/jobs/{id}"
     response_model=JobAccepted,
     responses=PROBLEM_RESPONSES,
 )
-def submit_job(session: SessionDep, body: JobCreate, response: Response) -> JobAccepted:
+def submit_job(
+    session: SessionDep, principal: PrincipalDep, body: JobCreate, response: Response
+) -> JobAccepted:
     """Queue a job (design map, satellite simulation, Monte Carlo study or refit)."""
-    accepted = service.submit_job(session, body)
+    accepted = service.submit_job(session, body, created_by=principal.name)
     response.headers["Location"] = _JOB_PATH.format(id=accepted.id)
     return accepted
 
@@ -77,8 +80,10 @@ def cancel_job(session: SessionDep, job_id: str) -> JobOut:
     response_model=JobAccepted,
     responses=PROBLEM_RESPONSES,
 )
-def resubmit_job(session: SessionDep, job_id: str, response: Response) -> JobAccepted:
+def resubmit_job(
+    session: SessionDep, principal: PrincipalDep, job_id: str, response: Response
+) -> JobAccepted:
     """Queue a new job with the kind and parameters of a finished (or failed) one."""
-    accepted = service.resubmit_job(session, job_id)
+    accepted = service.resubmit_job(session, job_id, created_by=principal.name)
     response.headers["Location"] = _JOB_PATH.format(id=accepted.id)
     return accepted

@@ -50,6 +50,7 @@ class JobOut(BaseModel):
     params: dict[str, Any] = Field(description="The parameters as validated and stored")
     cancel_requested: bool
     attempts: int = Field(description="Times a runner started the job (> 1 after a recovery)")
+    created_by: str | None = Field(description="Name of the token that submitted the job")
     created_at: datetime
     started_at: datetime | None
     finished_at: datetime | None
