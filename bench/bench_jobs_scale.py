@@ -139,7 +139,9 @@ def measure(n: int, workers: int, workdir: Path) -> tuple[float, int]:
             # Warm-up: every worker imports spinlab and loads the compiled kernels.
             for _ in range(2):
                 _run_job(client, 2 * 32 * workers, 300)
+            load_before = os.getloadavg()[0]
             job = _run_job(client, n, 3600)
+            load_after = os.getloadavg()[0]
             started = datetime.fromisoformat(job["started_at"])
             finished = datetime.fromisoformat(job["finished_at"])
             t0 = time.perf_counter()
@@ -147,7 +149,8 @@ def measure(n: int, workers: int, workdir: Path) -> tuple[float, int]:
             fetch_s = time.perf_counter() - t0
             cells = len(full.json()["result"]["metric_full"]) * n
             print(f"  result of the {n}x{n} job: {len(full.content) / 1e6:.1f} MB JSON, "
-                  f"fetched in {fetch_s:.2f} s")  # fmt: skip
+                  f"fetched in {fetch_s:.2f} s; machine load average {load_before:.1f} before, "
+                  f"{load_after:.1f} after (other work on the machine slows both runs)")  # fmt: skip
             return (finished - started).total_seconds(), cells
         finally:
             client.close()
