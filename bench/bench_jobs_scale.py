@@ -150,7 +150,7 @@ def measure(n: int, workers: int, workdir: Path) -> tuple[float, int]:
             cells = len(full.json()["result"]["metric_full"]) * n
             print(f"  result of the {n}x{n} job: {len(full.content) / 1e6:.1f} MB JSON, "
                   f"fetched in {fetch_s:.2f} s; machine load average {load_before:.1f} before, "
-                  f"{load_after:.1f} after (other work on the machine slows both runs)")  # fmt: skip
+                  f"{load_after:.1f} after (other work on the machine slows both)")  # fmt: skip
             return (finished - started).total_seconds(), cells
         finally:
             client.close()
