@@ -64,6 +64,14 @@ class Settings(BaseSettings):
         default=8 * 1024 * 1024,
         description="413 for a JSON request body above this (about 400,000 points)",
     )
+    max_concurrent_writes: int = Field(
+        default=8,
+        ge=1,
+        description="API requests other than reads (uploads, fits, simulations) run at once",
+    )
+    write_queue_timeout_s: float = Field(
+        default=20.0, gt=0, description="Wait for a write slot before a retryable 503"
+    )
     sync_time_budget_s: float = Field(
         default=30.0, gt=0, description="Wall-clock budget of one synchronous computation"
     )

@@ -1,4 +1,5 @@
-"""Request bounds: body sizes refused before reading, limit helpers, the sync time budget."""
+"""Request bounds: body sizes refused before reading, limit helpers, the sync time budget,
+and the bound on concurrent changes and computations."""
 
 from __future__ import annotations
 
@@ -13,6 +14,7 @@ from fastapi.testclient import TestClient
 from spinlab.api.app import create_app
 from spinlab.api.limits import (
     RequestLimitsMiddleware,
+    WriteAdmissionMiddleware,
     check_time_budget,
     require_at_least,
     require_at_most,
@@ -160,3 +162,50 @@ def test_time_budget_reaches_sync_handlers_in_the_thread_pool() -> None:
         r = c.get("/api/v1/loop")
         assert r.status_code == 422
         assert r.json()["limit"] == "sync_time_budget_s"
+
+
+def test_writes_beyond_the_concurrency_bound_wait_then_get_a_retryable_503() -> None:
+    release = asyncio.Event()
+    running = 0
+
+    async def slow_app(scope: Any, receive: Any, send: Any) -> None:
+        nonlocal running
+        running += 1
+        if scope["method"] == "POST" and scope["path"] == "/api/v1/slow":
+            await release.wait()
+        await send({"type": "http.response.start", "status": 200, "headers": []})
+        await send({"type": "http.response.body", "body": b"done"})
+
+    middleware = WriteAdmissionMiddleware(slow_app, max_concurrent=1, queue_timeout_s=0.2)
+
+    async def call(method: str, path: str) -> tuple[int, dict[bytes, bytes], bytes]:
+        out: dict[str, Any] = {"body": b"", "headers": {}}
+
+        async def receive() -> dict[str, Any]:
+            return {"type": "http.request", "body": b"", "more_body": False}
+
+        async def send(message: dict[str, Any]) -> None:
+            if message["type"] == "http.response.start":
+                out["status"] = message["status"]
+                out["headers"] = dict(message.get("headers", []))
+            else:
+                out["body"] += message.get("body", b"")
+
+        scope = {"type": "http", "method": method, "path": path, "headers": []}
+        await middleware(scope, receive, send)
+        return out["status"], out["headers"], out["body"]
+
+    async def scenario() -> None:
+        holder = asyncio.create_task(call("POST", "/api/v1/slow"))
+        await asyncio.sleep(0.05)
+        status, headers, body = await call("POST", "/api/v1/other")
+        assert status == 503 and headers[b"retry-after"] == b"2"
+        assert b"max_concurrent_writes" in body
+        assert (await call("GET", "/api/v1/read"))[0] == 200  # reads are not queued
+        assert (await call("POST", "/healthz"))[0] == 200  # outside the API
+        await asyncio.sleep(0.3)  # longer than the queue timeout: the holder keeps running
+        release.set()
+        assert (await holder)[0] == 200
+        assert (await call("POST", "/api/v1/other"))[0] == 200  # its slot was released
+
+    asyncio.run(scenario())

@@ -11,7 +11,7 @@ from fastapi.staticfiles import StaticFiles
 
 from spinlab import __version__
 from spinlab.api import docs_page
-from spinlab.api.limits import RequestLimitsMiddleware
+from spinlab.api.limits import RequestLimitsMiddleware, WriteAdmissionMiddleware
 from spinlab.api.openapi_problems import install_problem_openapi
 from spinlab.api.problems import install_problem_handlers
 from spinlab.api.routers import (
@@ -106,9 +106,16 @@ def create_app(settings: Settings | None = None) -> FastAPI:
 
 
 def _install_security_middleware(app: FastAPI, settings: Settings) -> None:
-    # Each add wraps the previous ones: the token gate is innermost (after the body-size
-    # check, before any body is read), CORS answers preflights before the gate, and the
-    # security headers go on every answer, refusals included.
+    # Each add wraps the previous ones: write admission is innermost (only authenticated
+    # requests queue for a slot), then the token gate (after the body-size check, before any
+    # body is read); CORS answers preflights before the gate, and the security headers go on
+    # every answer, refusals included.
+    app.add_middleware(
+        WriteAdmissionMiddleware,
+        max_concurrent=settings.max_concurrent_writes,
+        queue_timeout_s=settings.write_queue_timeout_s,
+        api_prefix=API_PREFIX,
+    )
     app.add_middleware(AuthGateMiddleware, api_prefix=API_PREFIX, public_paths={OPENAPI_URL})
     app.add_middleware(
         RequestLimitsMiddleware,

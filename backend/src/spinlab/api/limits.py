@@ -15,6 +15,13 @@
   (``sync_time_budget_s``, default 30 s): long loops call :func:`check_time_budget` between
   steps, and :func:`time_budget_remaining` tells a solver how long it may run.
 
+- **Concurrent changes and computations**: at most ``max_concurrent_writes`` API requests
+  other than reads (uploads, fits, simulations, token changes) run at once; more wait up to
+  ``write_queue_timeout_s`` for a slot and are then refused with the documented, retryable
+  503 and ``Retry-After``. Reads are not limited. This keeps the server's worker threads from
+  all waiting on the database's write lock at once: on SQLite the request holding that lock
+  needs a free worker thread to finish and commit.
+
 All refusals are problem+json with ``limit`` naming the setting and the bound's value.
 """
 
@@ -26,6 +33,7 @@ from collections.abc import Iterator
 from contextlib import contextmanager
 from contextvars import ContextVar
 
+import anyio
 from starlette.datastructures import Headers
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
@@ -218,3 +226,56 @@ class RequestLimitsMiddleware:
         except _BodyTooLargeError:
             if not response_started:
                 await self._refuse(scope, receive, send, bound, name)
+
+
+READ_METHODS = frozenset({"GET", "HEAD", "OPTIONS"})
+
+
+class WriteAdmissionMiddleware:
+    """Bound the API requests other than reads that run at once (see the module docstring)."""
+
+    def __init__(
+        self,
+        app: ASGIApp,
+        *,
+        max_concurrent: int,
+        queue_timeout_s: float,
+        api_prefix: str = "/api/v1",
+    ) -> None:
+        self.app = app
+        self.max_concurrent = max_concurrent
+        self.queue_timeout_s = queue_timeout_s
+        self.api_prefix = api_prefix
+        self._slots: anyio.Semaphore | None = None
+
+    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
+        if (
+            scope["type"] != "http"
+            or scope["method"] in READ_METHODS
+            or not scope["path"].startswith(self.api_prefix)
+        ):
+            await self.app(scope, receive, send)
+            return
+        if self._slots is None:  # created in the event loop that serves the requests
+            self._slots = anyio.Semaphore(self.max_concurrent)
+        admitted = False
+        with anyio.move_on_after(self.queue_timeout_s):
+            await self._slots.acquire()
+            admitted = True
+        if admitted:
+            try:
+                await self.app(scope, receive, send)
+            finally:
+                self._slots.release()
+            return
+        response = problem(
+            503,
+            "Service busy",
+            f"{self.max_concurrent} changes or computations are running and this one waited "
+            f"{self.queue_timeout_s:g} s for a slot; retry shortly.",
+            "service-busy",
+            limit="max_concurrent_writes",
+            maximum=self.max_concurrent,
+        )
+        response.headers["Retry-After"] = "2"
+        await response(scope, receive, send)

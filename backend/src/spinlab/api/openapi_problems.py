@@ -5,7 +5,7 @@ documents its own ``HTTPValidationError`` as ``application/json`` for 422. This 
 generated document once: a ``Problem`` schema in the components, 422 as problem+json, and
 the statuses every guarded route can answer — 401 and 403 (token and role), 404 (a path
 parameter naming nothing), 400 and 413 (a request body that cannot be parsed, or is over
-its bound). Statuses a route documents
+its bound), and the retryable 503 (see :mod:`spinlab.api.limits`). Statuses a route documents
 itself are kept.
 """
 
@@ -30,6 +30,8 @@ _DESCRIPTIONS = {
     "404": "No such object",
     "413": "The request body is over its size limit (the limit is named)",
     "422": "Invalid input (problem+json naming the field, line, column or limit)",
+    "503": "Retry after the Retry-After seconds: too many changes or computations at once, "
+    "or the database is unavailable",
 }
 
 
@@ -64,6 +66,7 @@ def document_problems(schema: dict[str, Any], api_prefix: str) -> dict[str, Any]
                 wanted.append("404")
             if "requestBody" in operation:
                 wanted += ["400", "413"]
+            wanted.append("503")
             for status in wanted:
                 current = responses.get(status)
                 if current is None or _is_fastapi_validation(current):
