@@ -66,10 +66,12 @@ class ChunkBackend(Protocol):
 
 
 def _describe(exc: BaseException) -> str:
-    text = str(getattr(exc, "detail", "") or exc) or type(exc).__name__
-    return (
-        f"{type(exc).__name__}: {text}" if not isinstance(exc, ValueError | RuntimeError) else text
-    )
+    """The reason shown for a failed chunk: the message of the numerics' ValueError or
+    RuntimeError as it is, anything else with its type (it is a bug, not a bad input)."""
+    text = str(getattr(exc, "detail", "") or exc)
+    if isinstance(exc, ValueError | RuntimeError) and text:
+        return text
+    return f"{type(exc).__name__}: {text}" if text else type(exc).__name__
 
 
 def _run_chunk(task: ChunkTask) -> ChunkResult:
@@ -137,12 +139,6 @@ class LocalPoolBackend:
 
     def check(self) -> None:
         return None
-
-    def worker_pids(self) -> list[int]:
-        """Process ids of the pool's children (for fault tests and diagnostics)."""
-        pool = self._pool
-        processes: dict[int, Any] = getattr(pool, "_processes", None) or {}
-        return sorted(processes)
 
     def close(self) -> None:
         if self._pool is not None:

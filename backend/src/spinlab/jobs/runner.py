@@ -32,7 +32,7 @@ import uuid
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass, field
-from datetime import timedelta
+from datetime import UTC, datetime, timedelta
 from typing import Any
 
 from sqlalchemy.exc import SQLAlchemyError
@@ -216,7 +216,12 @@ class JobRunner:
         self._flush()
         self._claim(backend)
         for job in list(self.active.values()):
-            self._submit(backend, job)
+            try:
+                self._submit(backend, job)
+            except Exception as exc:
+                backend.check()  # an engine that is gone is reconnected by the loop
+                _log.exception("submitting chunks of job %s failed", job.id)
+                job.failure = f"Chunks could not be submitted: {exc}"
         handles = [h for job in self.active.values() for h in job.in_flight.values()]
         if not handles:
             self._stop.wait(self.config.poll_s)
@@ -342,17 +347,25 @@ class JobRunner:
             if not job.unsaved:
                 continue
             kept: dict[int, ChunkResult] = {}
-            with self._tx() as session:
-                if not repo.owns_job(session, job.id, self.runner_id):
-                    job.abandoned = True
-                    continue
-                for position, raw in job.unsaved.items():
-                    kept[position] = (
-                        job.kind.on_chunk(session, job.id, position, raw)
-                        if job.kind.on_chunk
-                        else raw
-                    )
-                repo.save_chunks(session, job.id, kept, now=utcnow())
+            try:
+                with self._tx() as session:
+                    if not repo.owns_job(session, job.id, self.runner_id):
+                        job.abandoned = True
+                        continue
+                    for position, raw in job.unsaved.items():
+                        kept[position] = (
+                            job.kind.on_chunk(session, job.id, position, raw)
+                            if job.kind.on_chunk
+                            else raw
+                        )
+                    repo.save_chunks(session, job.id, kept, now=utcnow())
+            except SQLAlchemyError:
+                raise  # the database is away: keep the chunks, the loop backs off
+            except Exception as exc:
+                _log.exception("storing chunks of job %s failed", job.id)
+                job.failure = f"The results of chunks could not be stored: {exc}"
+                job.unsaved.clear()
+                continue
             job.completed.update(kept)
             job.unsaved.clear()
 
@@ -419,7 +432,6 @@ class JobRunner:
         self.active.clear()
 
 
-def _aware(dt: Any) -> Any:
-    from datetime import UTC
-
+def _aware(dt: datetime) -> datetime:
+    """SQLite returns naive datetimes; everything stored is UTC."""
     return dt if dt.tzinfo is not None else dt.replace(tzinfo=UTC)

@@ -239,8 +239,8 @@ def finish_job(
     if status == SUCCEEDED:
         values["progress_done"] = Job.progress_total
     outcome = session.execute(query.values(**values).execution_options(synchronize_session=False))
-    if status in (SUCCEEDED, CANCELLED):
-        # The result is in the job now (or not wanted): the chunks have served their purpose.
+    if getattr(outcome, "rowcount", 0) == 1:
+        # Finished either way: the result is in the job now, or the job will not resume.
         session.execute(delete(JobChunk).where(JobChunk.job_id == job_id))
     return bool(getattr(outcome, "rowcount", 0) == 1)
 
@@ -304,5 +304,7 @@ def reclaim_stale(
         )
         if getattr(outcome, "rowcount", 0) == 1:
             bucket.append(job.id)
+            if bucket is not requeued:
+                session.execute(delete(JobChunk).where(JobChunk.job_id == job.id))
     session.expire_all()
     return Reclaimed(requeued=requeued, failed=failed, cancelled=cancelled)
