@@ -198,6 +198,10 @@ def test_design_map_figure_has_heatmap_line_regions_and_numbered_candidates(
     assert "criterion" in heatmap.hovertemplate and "(4.4)" in heatmap.hovertemplate
     assert line.meta["role"] == "line"
     assert line.y[-1] == pytest.approx(result["k"] * line.x[-1], rel=1e-12)
+    # Only the part inside the map is drawn, so that autorange keeps the map's extent.
+    half_cell = 0.5 * (result["grid"]["delta_a"][1] - result["grid"]["delta_a"][0])
+    assert max(line.y) <= result["grid"]["delta_a"][-1] + half_cell + 1e-12
+    assert list(fig.layout.yaxis.range) == pytest.approx([-half_cell, 1.0 + half_cell])
     markers = [t for t in rest if t.meta["role"] == "candidate"]
     assert [t.meta["label"] for t in markers] == EXPECTED_ORDER
     assert [t.text[0] for t in markers] == [str(n) for n in range(1, 8)]

@@ -131,12 +131,20 @@ def design_map_figure(result: dict[str, Any]) -> dict[str, Any]:
     k = float(result["k"])
     x_range = _extent(delta_c)
     y_range = _extent(delta_a)
+    # The part of the line inside the map, so that autorange (a double click) keeps the map's
+    # extent. k = A/C₁ > 0.
+    x_lo = max(x_range[0], y_range[0] / k)
+    x_hi = min(x_range[1], y_range[1] / k)
+    line_x = [x_lo, x_hi] if x_lo < x_hi else []
+    line_name = f"Δ_A = k·Δ_C (4.10), k = A/C₁ = {k:.4g}"
+    if not line_x:
+        line_name += " (outside the map)"
     fig.add_trace(
         go.Scatter(
-            x=x_range,
-            y=[k * x for x in x_range],
+            x=line_x,
+            y=[k * x for x in line_x],
             mode="lines",
-            name=f"Δ_A = k·Δ_C (4.10), k = A/C₁ = {k:.4g}",
+            name=line_name,
             line={"color": LINE_COLOUR, "width": 3},
             hovertemplate=f"Δ_A = {k:.4g}·Δ_C<extra>line (4.10)</extra>",
             meta={"role": "line"},
@@ -145,8 +153,8 @@ def design_map_figure(result: dict[str, Any]) -> dict[str, Any]:
     # The same line in black, thinner, on top: visible on light and dark cells and in print.
     fig.add_trace(
         go.Scatter(
-            x=x_range,
-            y=[k * x for x in x_range],
+            x=line_x,
+            y=[k * x for x in line_x],
             mode="lines",
             showlegend=False,
             line={"color": "#000000", "width": 1.2, "dash": "dash"},
@@ -214,8 +222,9 @@ def design_map_figure(result: dict[str, Any]) -> dict[str, Any]:
     fig.update_layout(
         title_text=f"{name} from the full equations over the design plane (Fig. 3)<br>"
         "<sup>line Δ_A = k·Δ_C (4.10) between regions D and N; candidates numbered by (4.9)</sup>",
-        xaxis={"title": {"text": "Δ_C = C₁ − C₁(T) (kg·m²)"}, "range": x_range},
-        yaxis={"title": {"text": "Δ_A = A₁ − A₁(T) (kg·m²)"}, "range": y_range},
+        # The map's extent, not the data's: the line (4.10) runs past it and is clipped.
+        xaxis={"title": {"text": "Δ_C = C₁ − C₁(T) (kg·m²)"}, "range": x_range, "autorange": False},
+        yaxis={"title": {"text": "Δ_A = A₁ − A₁(T) (kg·m²)"}, "range": y_range, "autorange": False},
         annotations=annotations,
         meta={"kind": "coaxial-design-map", "figure": "map", "metric": metric},
     )

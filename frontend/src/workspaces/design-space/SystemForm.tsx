@@ -106,7 +106,7 @@ export function MapForm({ draft, errors, computing, disabled, onChange, onSubmit
             label="Δ_A from"
             unit="kg·m²"
             value={draft.deltaALo}
-            error={errors["delta_a_range"]}
+            error={undefined}
             onInput={(deltaALo) => onChange({ deltaALo })}
           />
           <NumberField
@@ -114,7 +114,7 @@ export function MapForm({ draft, errors, computing, disabled, onChange, onSubmit
             label="Δ_A to"
             unit="kg·m²"
             value={draft.deltaAHi}
-            error={undefined}
+            error={errors["delta_a_range"]}
             onInput={(deltaAHi) => onChange({ deltaAHi })}
           />
           <NumberField
@@ -122,7 +122,7 @@ export function MapForm({ draft, errors, computing, disabled, onChange, onSubmit
             label="Δ_C from"
             unit="kg·m²"
             value={draft.deltaCLo}
-            error={errors["delta_c_range"]}
+            error={undefined}
             onInput={(deltaCLo) => onChange({ deltaCLo })}
           />
           <NumberField
@@ -130,7 +130,7 @@ export function MapForm({ draft, errors, computing, disabled, onChange, onSubmit
             label="Δ_C to"
             unit="kg·m²"
             value={draft.deltaCHi}
-            error={undefined}
+            error={errors["delta_c_range"]}
             onInput={(deltaCHi) => onChange({ deltaCHi })}
           />
           <NumberField

@@ -1,0 +1,177 @@
+"""The Design space workspace in real Chromium against the real server."""
+
+from __future__ import annotations
+
+import csv
+import io
+from pathlib import Path
+
+import pytest
+from playwright.sync_api import Locator, Page, expect
+
+pytestmark = pytest.mark.e2e
+
+#: The paper example's illustrative candidates by rank (4.9): four in D, three in N.
+RANKED = ["G", "E", "D", "F", "B", "C", "A"]
+
+
+def _open(page: Page) -> None:
+    page.goto("/#/design-space")
+    expect(page.get_by_test_id("design-space-workspace")).to_be_visible()
+    expect(page.get_by_test_id("workspace-tab-design-space")).to_have_attribute(
+        "aria-current", "page"
+    )
+    # The forms hold the paper's example once the preset has arrived.
+    expect(page.get_by_test_id("field-base.a1")).to_have_value("2.5")
+
+
+def _drawn_chart(page: Page, test_id: str) -> Locator:
+    chart = page.locator(f'[data-testid="{test_id}"][data-state="drawn"]')
+    expect(chart).to_be_visible()
+    expect(chart.locator(".main-svg").first).to_be_visible()
+    return chart
+
+
+def _click_data_point(page: Page, chart: Locator, delta_c: float, delta_a: float) -> None:
+    """Click the map where (Δ_C, Δ_A) is drawn (the chart element is plotly's graph div)."""
+    x, y = chart.evaluate(
+        "(graph, [x, y]) => { const L = graph._fullLayout, box = graph.getBoundingClientRect();"
+        " return [box.left + L._size.l + L.xaxis.l2p(x), box.top + L._size.t + L.yaxis.l2p(y)]; }",
+        [delta_c, delta_a],
+    )
+    page.mouse.move(x, y)
+    page.mouse.click(x, y)
+
+
+def _compute_map(page: Page) -> Locator:
+    page.get_by_test_id("compute-map").click()
+    expect(page.get_by_test_id("ranked-row")).to_have_count(len(RANKED))
+    return _drawn_chart(page, "map-chart")
+
+
+def _download(page: Page, test_id: str) -> tuple[str, bytes]:
+    with page.expect_download() as info:
+        page.get_by_test_id(test_id).click()
+    return info.value.suggested_filename, Path(info.value.path()).read_bytes()
+
+
+def test_map_from_the_page_then_a_candidates_curve(page: Page, artifacts_dir: Path) -> None:
+    _open(page)
+    chart = _compute_map(page)
+
+    rows = page.get_by_test_id("ranked-row")
+    assert [rows.nth(i).get_attribute("data-label") for i in range(len(RANKED))] == RANKED
+    assert [rows.nth(i).get_attribute("data-region") for i in range(len(RANKED))] == (
+        ["D"] * 4 + ["N"] * 3
+    )
+    expect(chart.locator(".heatmaplayer")).to_have_count(1)
+    expect(chart.locator(".legend")).to_contain_text("Δ_A = k·Δ_C (4.10)")
+    expect(chart.locator(".annotation")).to_have_count(2)
+
+    # Candidate 1 (G: Δ_A = 0.9, Δ_C = 0.02 kg·m²) on the map: its θ(t) appears.
+    _click_data_point(page, chart, 0.02, 0.9)
+    expect(page.get_by_test_id("curve-chip")).to_have_count(1)
+    expect(page.get_by_test_id("curve-chip").first).to_have_attribute("data-label", "G")
+    curves = _drawn_chart(page, "curves-chart")
+    # Full equations, (4.4) and (3.10) for G and for the constant-inertia reference.
+    expect(curves.locator(".scatterlayer .trace")).to_have_count(6)
+    expect(curves.locator(".legend")).to_contain_text("1: G: full equations")
+    expect(curves.locator(".legend")).to_contain_text("constant inertia: full equations")
+
+    # A cell far from the candidates (the one centred on Δ_A = 6/63, Δ_C = 0.2), and a
+    # candidate from the table: three curves compared.
+    _click_data_point(page, chart, 0.2, 0.1)
+    expect(page.get_by_test_id("curve-chip")).to_have_count(2)
+    expect(page.get_by_test_id("curve-chip").nth(1)).to_have_attribute(
+        "data-label", "cell Δ_A 0.0952, Δ_C 0.2"
+    )
+    page.locator('[data-testid="ranked-row"][data-label="A"]').get_by_test_id(
+        "ranked-toggle"
+    ).click()
+    expect(page.get_by_test_id("curve-chip")).to_have_count(3)
+    expect(curves.locator(".scatterlayer .trace")).to_have_count(12)
+    expect(curves.locator(".legend")).to_contain_text("7: A: full equations")
+    page.screenshot(path=str(artifacts_dir / "design-space.png"), full_page=True)
+
+    name, body = _download(page, "map-export-csv")
+    assert name == "design-map-mean_theta2-64x64.csv"
+    table = list(csv.DictReader(io.StringIO(body.decode("utf-8"))))
+    assert len(table) == 64 * 64
+    assert {row["region"] for row in table} == {"D", "N"}
+    assert float(table[0]["mean_theta2_full_rad2"]) > 0
+
+    name, body = _download(page, "curves-export-csv")
+    samples = list(csv.DictReader(io.StringIO(body.decode("utf-8"))))
+    assert [*dict.fromkeys(row["label"] for row in samples)] == [
+        "G",
+        "cell Δ_A 0.0952, Δ_C 0.2",
+        "A",
+        "constant inertia",
+    ]
+    assert len(samples) == 4 * 501
+
+    name, body = _download(page, "map-export-png")
+    assert name.endswith(".png") and body.startswith(b"\x89PNG\r\n\x1a\n")
+
+    name, body = _download(page, "download-report")
+    report = body.decode("utf-8")
+    assert name.endswith("-report.html")
+    assert 'id="spinlab-replay"' in report and '"kind":"coaxial-design-map"' in report
+    # The report draws the curves of the candidates chosen on the page.
+    assert '"curve_labels":["G","A"]' in report
+
+    # Clicking the candidate again hides its curve.
+    _click_data_point(page, chart, 0.02, 0.9)
+    expect(page.get_by_test_id("curve-chip")).to_have_count(2)
+
+    # A double click (plotly's autorange) keeps the map's extent: the line (4.10), which runs
+    # on past the map, is drawn only inside it.
+    box = chart.locator(".nsewdrag").first.bounding_box()
+    assert box is not None
+    page.mouse.dblclick(box["x"] + box["width"] * 0.9, box["y"] + box["height"] * 0.1)
+    page.wait_for_timeout(500)
+    y_range = chart.evaluate("graph => [...graph._fullLayout.yaxis.range]")
+    # The map ends at Δ_A = 1.008 (plus the markers' padding); the whole line would reach 1.67.
+    assert y_range[1] < 1.1, y_range
+
+
+def test_candidates_from_csv_and_a_refused_range(
+    page: Page, tmp_path: Path, artifacts_dir: Path
+) -> None:
+    _open(page)
+    bad = tmp_path / "bad-candidates.csv"
+    bad.write_text("label,delta_a,delta_c\nP,0.1,0.01\nQ,lots,0.02\n", encoding="utf-8")
+    page.get_by_test_id("candidates-import").set_input_files(bad)
+    expect(page.get_by_test_id("import-errors")).to_contain_text("line 3")
+    expect(page.get_by_test_id("candidate-row")).to_have_count(7)  # the table is kept
+
+    good = tmp_path / "candidates.csv"
+    good.write_text(
+        'label,delta_a,delta_c\nhigh,0.8,0.02\nlow,0.1,0.2\n"mid, moved",0.5,0.05\n',
+        encoding="utf-8",
+    )
+    page.get_by_test_id("candidates-import").set_input_files(good)
+    expect(page.get_by_test_id("import-errors")).to_have_count(0)
+    expect(page.get_by_test_id("candidate-row")).to_have_count(3)
+    page.get_by_test_id("candidate-add").click()
+    added = page.get_by_test_id("candidate-row").nth(3)
+    added.get_by_test_id("candidate-delta_a").fill("0.3")
+    added.get_by_test_id("candidate-delta_c").fill("0.1")
+
+    # A coarse map, then a range the server refuses: the problem names the field.
+    page.get_by_test_id("field-n_a").fill("16")
+    page.get_by_test_id("field-n_c").fill("12")
+    page.get_by_test_id("compute-map").click()
+    rows = page.get_by_test_id("ranked-row")
+    expect(rows).to_have_count(4)
+    expect(rows.first).to_have_attribute("data-label", "high")
+    expect(rows.last).to_have_attribute("data-label", "low")
+    _drawn_chart(page, "map-chart")
+
+    page.get_by_test_id("field-delta_a_range.hi").fill("3")
+    page.get_by_test_id("compute-map").click()
+    problem = page.get_by_test_id("map-error")
+    expect(problem).to_be_visible()
+    expect(problem.get_by_test_id("problem-location")).to_contain_text("delta_a_range")
+    expect(page.get_by_test_id("field-error").first).to_contain_text("final inertia")
+    page.screenshot(path=str(artifacts_dir / "design-space-refused.png"), full_page=True)
