@@ -6,6 +6,7 @@ import base64
 import dataclasses
 import json
 import math
+from concurrent.futures import ThreadPoolExecutor
 from typing import Any
 
 import numpy as np
@@ -457,3 +458,17 @@ def test_curves_refuse_too_many_samples_naming_the_limit(client: TestClient) -> 
         "n_samples",
         limit="max_sync_samples",
     )
+
+
+def test_concurrent_maps_take_turns_in_the_compiled_kernel(
+    client: TestClient, preset: dict[str, Any]
+) -> None:
+    # The routes run in the threadpool and share one parallel kernel; numba's workqueue layer
+    # (used where OpenMP and TBB are missing) aborts the process if two threads enter it at
+    # once, so the routes take turns. Concurrent maps must answer as they do alone.
+    bodies = [_small_map(preset, metric=m) for m in ("mean_theta2", "final_theta", "max_theta")]
+    with ThreadPoolExecutor(max_workers=3) as pool:
+        answers = list(pool.map(lambda body: client.post(DESIGN_MAP, json=body), bodies * 2))
+    assert [r.status_code for r in answers] == [200] * 6
+    for first, again in zip(answers[:3], answers[3:], strict=True):
+        assert first.json()["grid"] == again.json()["grid"]
