@@ -147,7 +147,7 @@ def measure(n: int, workers: int, workdir: Path) -> tuple[float, int]:
             t0 = time.perf_counter()
             full = client.get(f"/api/v1/jobs/{job['id']}")
             fetch_s = time.perf_counter() - t0
-            cells = len(full.json()["result"]["metric_full"]) * n
+            cells = len(full.json()["result"]["grid"]["metric_full"]) * n
             print(f"  result of the {n}x{n} job: {len(full.content) / 1e6:.1f} MB JSON, "
                   f"fetched in {fetch_s:.2f} s; machine load average {load_before:.1f} before, "
                   f"{load_after:.1f} after (other work on the machine slows both)")  # fmt: skip

@@ -252,7 +252,7 @@ def test_compose_stack_serves_jobs_on_the_dask_cluster(
                 paper_example(), PAPER_DELTA_A_RANGE, PAPER_DELTA_C_RANGE, 12, 10
             )
             np.testing.assert_allclose(
-                np.array(job["result"]["metric_full"], dtype=np.float64),
+                np.array(job["result"]["grid"]["metric_full"], dtype=np.float64),
                 ref.metric_full,
                 rtol=1e-8,
                 atol=1e-14,

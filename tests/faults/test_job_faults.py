@@ -48,7 +48,7 @@ def reference() -> np.ndarray:
 def _result_matches(client: object, job_id: str, reference: np.ndarray) -> None:
     job = client.get(f"/api/v1/jobs/{job_id}").json()  # type: ignore[attr-defined]
     assert job["status"] == "succeeded", job["error"]
-    got = np.array(job["result"]["metric_full"], dtype=np.float64)
+    got = np.array(job["result"]["grid"]["metric_full"], dtype=np.float64)
     np.testing.assert_allclose(got, reference, rtol=1e-8, atol=1e-14)
 
 

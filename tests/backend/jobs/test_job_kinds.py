@@ -64,12 +64,19 @@ def test_design_map_job_matches_the_map_computed_in_one_piece() -> None:
         paper_example(), PAPER_DELTA_A_RANGE, PAPER_DELTA_C_RANGE, 7, 9,
         candidates=[Candidate(c["label"], c["delta_a"], c["delta_c"]) for c in cands],
     )  # fmt: skip
-    np.testing.assert_allclose(np.array(result["metric_full"]), ref.metric_full, rtol=1e-9,
+    grid = result["grid"]
+    np.testing.assert_allclose(np.array(grid["metric_full"]), ref.metric_full, rtol=1e-9,
                                atol=1e-15)  # fmt: skip
     np.testing.assert_allclose(
-        np.array(result["metric_averaged"]), ref.metric_averaged, rtol=1e-12, atol=1e-15
+        np.array(grid["metric_averaged"]), ref.metric_averaged, rtol=1e-12, atol=1e-15
     )
-    np.testing.assert_array_equal(result["delta_a"], ref.delta_a)
+    np.testing.assert_array_equal(grid["delta_a"], ref.delta_a)
+    np.testing.assert_allclose(np.array(grid["criterion"]), ref.criterion, rtol=1e-15)
+    np.testing.assert_array_equal(np.array(grid["region"]), ref.region)
+    assert result["constant_inertia"]["metric_full"] == pytest.approx(
+        ref.constant_inertia_full, rel=1e-12
+    )
+    assert result["line"]["delta_a"] == pytest.approx(list(ref.line_delta_a), rel=1e-15)
     assert [c["label"] for c in result["candidates"]] == [c.label for c in ref.candidates]
     assert result["k"] == pytest.approx(ref.k, rel=1e-15)
     assert result["success"] and result["n_failed_cells"] == 0

@@ -134,7 +134,7 @@ def test_job_resumes_from_its_stored_chunks(factory: sessionmaker[Session]) -> N
     assert row.status == repo.SUCCEEDED, row.error
     assert row.attempts == 2 and row.run_done_start == 2
     assert sorted(first.submitted) == [2, 3]  # only the chunks that were not stored
-    assert row.result is not None and len(row.result["metric_full"]) == 6
+    assert row.result is not None and len(row.result["grid"]["metric_full"]) == 6
 
 
 def test_stale_job_fails_with_a_reason_after_its_last_attempt_and_can_be_resubmitted(

@@ -17,6 +17,7 @@ from fastapi.testclient import TestClient
 from pydantic import SecretStr
 
 from spinlab.api.app import create_app
+from spinlab.api.schemas.coaxial import DesignMapOut
 from spinlab.settings import Settings
 
 TOKEN = "jobs-api-admin-token-0123456789abcdefghijkl"
@@ -80,7 +81,10 @@ def test_design_map_job_runs_to_a_result(client: TestClient) -> None:
     assert job["created_by"]  # the name of the token that submitted it
     assert job["started_at"] <= job["finished_at"]
     result = job["result"]
-    assert len(result["metric_full"]) == 6 and len(result["metric_full"][0]) == 5
+    assert len(result["grid"]["metric_full"]) == 6 and len(result["grid"]["metric_full"][0]) == 5
+    assert result["inputs"]["n_a"] == 6 and result["curves"] is None
+    # The synchronous map's answer schema: one dashboard view renders both.
+    DesignMapOut.model_validate(result)
     assert job["params"]["n_a"] == 6 and job["params"]["metric"] == "mean_theta2"
     polled = client.get(f"/api/v1/jobs/{accepted['id']}", params={"result": "false"}).json()
     assert polled["result"] is None and polled["status"] == "succeeded"

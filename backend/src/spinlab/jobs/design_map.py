@@ -10,7 +10,6 @@ ranks the candidate points and the constant-inertia reference.
 from __future__ import annotations
 
 import itertools
-import math
 import threading
 from collections.abc import Mapping
 from dataclasses import asdict
@@ -21,8 +20,16 @@ from pydantic import BaseModel, ConfigDict, Field, model_validator
 from sqlalchemy.orm import Session
 
 from spinlab.errors import ParameterError
-from spinlab.jobs.plan import ChunkResult, ChunkTask, IndependentChunks, JobKind, json_floats
+from spinlab.jobs.plan import (
+    ChunkResult,
+    ChunkTask,
+    IndependentChunks,
+    JobKind,
+    finite_or_none,
+    json_floats,
+)
 from spinlab.jobs.validation import physics_fields
+from spinlab.physics.coaxial_analytic import design_criterion
 from spinlab.physics.coaxial_design_map import MAX_CELLS, Candidate, compute_design_map
 from spinlab.physics.coaxial_params import CoaxialParameters, coaxial_parameters
 from spinlab.physics.coaxial_presets import (
@@ -159,15 +166,13 @@ def design_map_candidates(
         ref = compute_design_map(params, a_range, c_range, 2, 2, metric, points)
     return {
         "k": ref.k,
-        "line_delta_c": list(ref.line_delta_c),
-        "line_delta_a": list(ref.line_delta_a),
-        "constant_inertia_full": ref.constant_inertia_full,
-        "constant_inertia_averaged": ref.constant_inertia_averaged,
+        "line": {"delta_c": list(ref.line_delta_c), "delta_a": list(ref.line_delta_a)},
+        "constant_inertia": {
+            "metric_full": finite_or_none(ref.constant_inertia_full),
+            "metric_averaged": finite_or_none(ref.constant_inertia_averaged),
+        },
         "candidates": [
-            {
-                k: (None if isinstance(v, float) and not math.isfinite(v) else v)
-                for k, v in asdict(c).items()
-            }
+            {k: finite_or_none(v) if isinstance(v, float) else v for k, v in asdict(c).items()}
             for c in ref.candidates
         ],
     }
@@ -235,16 +240,27 @@ def plan_design_map(raw: BaseModel, _session: Session) -> IndependentChunks:
             if tile["message"] != "ok":
                 messages.append(tile["message"])
         ref = done[len(spans)]
+        mesh_a, mesh_c = np.meshgrid(grid_a, grid_c, indexing="ij")
+        criterion = design_criterion(mesh_a, mesh_c, coaxial.a_total, coaxial.c1)
+        # The shape of the synchronous POST /coaxial/design-map answer, so that one view
+        # renders both (without curves: those come from POST /coaxial/curves).
         return {
+            "inputs": params.model_dump(mode="json"),
+            "k": ref["k"],
+            "line": ref["line"],
             "metric": params.metric,
             "metric_unit": METRIC_UNITS[params.metric],
-            "n_a": params.n_a,
-            "n_c": params.n_c,
-            "delta_a": grid_a.tolist(),
-            "delta_c": grid_c.tolist(),
-            "metric_full": json_floats(full),
-            "metric_averaged": json_floats(averaged),
-            **ref,
+            "grid": {
+                "delta_a": grid_a.tolist(),
+                "delta_c": grid_c.tolist(),
+                "metric_full": json_floats(full),
+                "metric_averaged": json_floats(averaged),
+                "criterion": criterion.tolist(),
+                "region": np.where(criterion > 0.0, "D", "N").tolist(),
+            },
+            "candidates": ref["candidates"],
+            "constant_inertia": ref["constant_inertia"],
+            "curves": None,
             "n_failed_cells": n_failed,
             "success": n_failed == 0,
             "message": "ok" if not messages else "; ".join(messages[:5]),
