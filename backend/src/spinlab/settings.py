@@ -75,17 +75,11 @@ class Settings(BaseSettings):
     sync_time_budget_s: float = Field(
         default=30.0, gt=0, description="Wall-clock budget of one synchronous computation"
     )
-    max_sync_grid_points: int = Field(
-        default=40_000, description="Grid cells of one synchronous map (e.g. 200 x 200)"
-    )
     max_sync_samples: int = Field(
         default=100_001, description="Output samples of one synchronous simulation"
     )
     max_sync_duration_s: float = Field(
         default=30 * 86_400.0, description="Simulated time of one synchronous simulation, s"
-    )
-    max_sync_ensemble: int = Field(
-        default=1_000, description="Trajectories (ensemble members) of one synchronous request"
     )
     min_sync_rtol: float = Field(
         default=1e-12, description="Smallest relative tolerance of a synchronous integration"

@@ -7,14 +7,14 @@
   arrives and refused when it passes the bound.
 - **Points per dataset**, intervals per dataset and upload size: ``max_points_per_dataset``,
   ``max_intervals_per_dataset``, ``max_upload_bytes`` (checked by the ingest path).
-- **Synchronous computations**: grid cells, output samples, simulated duration, ensemble size
-  and the smallest tolerance of one request (``max_sync_*``, ``min_sync_rtol`` in
-  :class:`spinlab.settings.Settings`); :func:`require_at_most` and :func:`require_at_least`
-  refuse a request past them with 422 naming the limit and the job kind that takes the work
-  instead. Every ``/api/v1`` request also carries a wall-clock budget
-  (``sync_time_budget_s``, default 30 s): long loops call :func:`check_time_budget` between
-  steps, and :func:`time_budget_remaining` tells a solver how long it may run.
-
+- **Synchronous computations**: output samples, simulated duration and the smallest
+  tolerance of one request (``max_sync_*``, ``min_sync_rtol`` in
+  :class:`spinlab.settings.Settings`; the services add bounds of their own, e.g. map cells):
+  :func:`require_at_most` and :func:`require_at_least` refuse a request past them with 422
+  naming the limit and the job kind that takes the work instead. Every ``/api/v1`` request
+  also carries a wall-clock budget (``sync_time_budget_s``, default 30 s): long loops call
+  :func:`check_time_budget` between steps, and :func:`time_budget_remaining` tells a solver
+  how long it may run.
 - **Concurrent changes and computations**: at most ``max_concurrent_writes`` API requests
   other than reads (uploads, fits, simulations, token changes) run at once; more wait up to
   ``write_queue_timeout_s`` for a slot and are then refused with the documented, retryable
