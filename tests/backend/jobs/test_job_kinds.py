@@ -10,6 +10,7 @@ from typing import Any
 import numpy as np
 import pytest
 
+from spinlab.api.schemas.orientation import OrientationSimulationOut, SimulationRequest
 from spinlab.errors import ParameterError
 from spinlab.fitting.spin_decay import fit_interval
 from spinlab.jobs import design_map, monte_carlo, satellite_simulation
@@ -21,14 +22,18 @@ from spinlab.physics.coaxial_params import coaxial_parameters
 from spinlab.physics.coaxial_presets import PAPER_DELTA_A_RANGE, PAPER_DELTA_C_RANGE, paper_example
 from spinlab.physics.dampers import flywheel_damper
 from spinlab.physics.satellite_motion import simulate
+from spinlab.services.orientation import compute_simulation
+from spinlab.settings import Settings
 
 SATELLITE: dict[str, Any] = {
-    "lam": 0.056,
-    "omega0_rad_s": math.radians(0.067),
-    "damper": {"j_over_a": 0.02, "kappa1_per_s": 0.008, "kappa2_per_s2": 2e-5,
-               "axis": [0.0, 0.6, 0.8]},
-    "omega_initial_rad_s": math.radians(0.42),
+    "lambda": 0.056,
+    "omega0_deg_s": 0.067,
+    "damper": {"type": "flywheel", "j_over_a": 0.02, "kappa1_per_s": 0.008,
+               "kappa2_per_s2": 2e-5, "axis": [0.0, 0.6, 0.8]},
+    "omega_initial_deg_s": 0.42,
 }  # fmt: skip
+DAMPER = flywheel_damper(0.02, 0.008, 2e-5, (0.0, 0.6, 0.8))
+OMEGA0 = math.radians(0.067)
 
 
 def run_inline(plan: JobPlan) -> dict[str, Any]:
@@ -90,34 +95,51 @@ def test_design_map_rejects_a_range_beyond_the_initial_inertia_naming_the_field(
 
 
 def test_satellite_segments_reproduce_one_long_run() -> None:
-    params = satellite_simulation.SatelliteSimulationParams(
-        **SATELLITE, duration_s=2 * 86400.0, n_samples=401, segment_revolutions=7
+    params = satellite_simulation.SatelliteSimulationParams.model_validate(
+        {**SATELLITE, "duration_days": 2.0, "n_points": 401, "segment_revolutions": 7}
     )
     plan = satellite_simulation.plan_satellite_simulation(params, None)  # type: ignore[arg-type]
-    assert plan.total == math.ceil(2 * 86400.0 / (7 * 2 * math.pi / SATELLITE["omega0_rad_s"]))
-    result = run_inline(plan)
-    damper = flywheel_damper(**SATELLITE["damper"])
-    whole = simulate(
-        SATELLITE["lam"], SATELLITE["omega0_rad_s"], damper, 2 * 86400.0,
-        omega_initial_rad_s=SATELLITE["omega_initial_rad_s"], n_samples=401,
-    )  # fmt: skip
-    assert result["t_s"][-1] == pytest.approx(2 * 86400.0, rel=1e-12)
-    for name in ("omega1_rad_s", "omega2_rad_s", "omega3_rad_s", "q_rad"):
-        assert result[name][-1] == pytest.approx(getattr(whole, name)[-1], rel=1e-6, abs=1e-12)
+    duration = 2 * 86400.0
+    assert plan.total == math.ceil(duration / (7 * 2 * math.pi / OMEGA0))
+    done: dict[int, Any] = {}
+    while len(done) < plan.total:
+        for task in plan.ready(done):
+            done[task.position] = task.fn(*task.args)
+    si = satellite_simulation.si_inputs(params)
+    run = satellite_simulation.assemble_run(si, done, plan.total)
+    n_run = satellite_simulation.run_samples(401)
+    assert run.t_s.size == n_run and run.t_s[-1] == pytest.approx(duration, rel=1e-12)
+    whole = simulate(0.056, OMEGA0, DAMPER, duration, omega_initial_rad_s=math.radians(0.42),
+                     n_samples=n_run)  # fmt: skip
+    for name in ("omega1_rad_s", "omega2_rad_s", "omega3_rad_s", "q_rad", "beta_rad"):
+        assert getattr(run, name)[-1] == pytest.approx(getattr(whole, name)[-1], rel=1e-6,
+                                                       abs=1e-12)  # fmt: skip
     # Segments hold whole revolutions: the per-revolution means are those of the whole run.
     np.testing.assert_allclose(
-        result["revolution_mean_omega1_rad_s"], whole.revolution_mean_omega1_rad_s, rtol=1e-7
+        run.revolution_mean_omega1_rad_s, whole.revolution_mean_omega1_rad_s, rtol=1e-7
     )
-    np.testing.assert_allclose(result["revolution_mid_s"], whole.revolution_mid_s, rtol=1e-12)
-    assert result["invariant_drift"] < 1e-7
-    assert result["dissipated"][-1] == pytest.approx(float(whole.dissipated[-1]), rel=1e-6)
+    np.testing.assert_allclose(run.revolution_mid_s, whole.revolution_mid_s, rtol=1e-12)
+    assert run.invariant_drift < 1e-7
+    assert run.dissipated[-1] == pytest.approx(float(whole.dissipated[-1]), rel=1e-6)
+    # The answer is that of POST /orientation/simulate, with the same decay time.
+    result = plan.combine(done)
+    OrientationSimulationOut.model_validate(result)
+    assert len(result["t_days"]) == 401 and result["segments"] == plan.total
+    sync = compute_simulation(
+        SimulationRequest.model_validate({**SATELLITE, "duration_days": 2.0, "n_points": 401}),
+        Settings(),
+    )
+    assert result["fitted_tau_days"] == pytest.approx(sync["fitted_tau_days"], rel=1e-3)
+    assert result["omega1_deg_s"][-1] == pytest.approx(sync["omega1_deg_s"][-1], rel=1e-6)
 
 
 def test_satellite_simulation_beyond_the_synchronous_limit_names_duration() -> None:
-    params = satellite_simulation.SatelliteSimulationParams(**SATELLITE, duration_s=60 * 86400.0)
+    params = satellite_simulation.SatelliteSimulationParams.model_validate(
+        {**SATELLITE, "duration_days": 60.0}
+    )
     with pytest.raises(ParameterError) as info:
         satellite_simulation.plan_satellite_simulation(params, None)  # type: ignore[arg-type]
-    assert info.value.extra["field"] == "params.duration_s"
+    assert info.value.extra["field"] == "params.duration_days"
 
 
 def _mc(**kw: Any) -> monte_carlo.MonteCarloParams:
@@ -171,19 +193,17 @@ def test_monte_carlo_reports_invalid_samples_with_their_reason() -> None:
 
 def test_satellite_monte_carlo_gives_tau_of_the_averaged_law() -> None:
     raw = _mc(
-        model="satellite", n_samples=4, seed=11, tau_method="averaged", n_fit_points=50,
-        base={**SATELLITE, "duration_s": 4 * 86400.0},
+        model="satellite", n_samples=4, seed=11, tau_method="averaged",
+        base={**SATELLITE, "duration_days": 4.0, "n_points": 50},
         dispersions=[{"parameter": "damper.kappa1_per_s", "scale": 0.1, "relative": True}],
     )  # fmt: skip
     result = run_inline(monte_carlo.plan_monte_carlo(raw, None))  # type: ignore[arg-type]
     assert result["quantity"] == "tau" and result["unit"] == "day"
     assert result["n_valid"] == 4
-    assert all(v is not None and 0 < v < 1e4 for v in result["values"])
     kappa1 = result["parameters"]["damper.kappa1_per_s"][2]
-    damper = flywheel_damper(**{**SATELLITE["damper"], "kappa1_per_s": kappa1})
+    damper = flywheel_damper(0.02, kappa1, 2e-5, (0.0, 0.6, 0.8))
     t = np.linspace(0.0, 4 * 86400.0, 50)
-    law = decay_law(SATELLITE["lam"], SATELLITE["omega0_rad_s"], damper,
-                    SATELLITE["omega_initial_rad_s"], t)  # fmt: skip
+    law = decay_law(0.056, OMEGA0, damper, math.radians(0.42), t)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         expected = fit_interval(t, law.omega_rad_s).tau_s / 86400.0
@@ -197,8 +217,10 @@ def test_satellite_monte_carlo_gives_tau_of_the_averaged_law() -> None:
          "params.dispersions[0].parameter"),
         ({"model": "coaxial", "base": {"a1": -1.0}, "dispersions": [{"parameter": "a1",
           "scale": 0.1}]}, "params.base.a1"),
-        ({"model": "satellite", "base": {"lam": 0.5}, "dispersions": [{"parameter": "lam",
-          "scale": 0.1}]}, "params.base.omega0_rad_s"),
+        ({"model": "satellite", "base": {"lambda": 0.5}, "dispersions": [{"parameter":
+          "lambda", "scale": 0.1}]}, "params.base.omega0_deg_s"),
+        ({"model": "satellite", "base": {**SATELLITE, "duration_days": 60.0}, "dispersions": [
+          {"parameter": "lambda", "scale": 0.01}]}, "params.base.duration_days"),
     ],
 )  # fmt: skip
 def test_monte_carlo_bad_parameters_name_the_field(params: Mapping[str, Any], field: str) -> None:

@@ -6,7 +6,6 @@ module, so the pool starts once.
 
 from __future__ import annotations
 
-import math
 import time
 from collections.abc import Iterator
 from pathlib import Path
@@ -18,17 +17,18 @@ from pydantic import SecretStr
 
 from spinlab.api.app import create_app
 from spinlab.api.schemas.coaxial import DesignMapOut
+from spinlab.api.schemas.orientation import OrientationSimulationOut
 from spinlab.settings import Settings
 
 TOKEN = "jobs-api-admin-token-0123456789abcdefghijkl"
 HEADERS = {"Authorization": f"Bearer {TOKEN}"}
 SMALL_MAP = {"kind": "design-map", "params": {"n_a": 6, "n_c": 5, "cells_per_chunk": 10}}
 SATELLITE = {
-    "lam": 0.056,
-    "omega0_rad_s": math.radians(0.067),
-    "damper": {"j_over_a": 0.02, "kappa1_per_s": 0.008, "kappa2_per_s2": 2e-5,
-               "axis": [0.0, 0.6, 0.8]},
-    "omega_initial_rad_s": math.radians(0.42),
+    "lambda": 0.056,
+    "omega0_deg_s": 0.067,
+    "damper": {"type": "flywheel", "j_over_a": 0.02, "kappa1_per_s": 0.008,
+               "kappa2_per_s2": 2e-5, "axis": [0.0, 0.6, 0.8]},
+    "omega_initial_deg_s": 0.42,
 }  # fmt: skip
 
 
@@ -97,12 +97,13 @@ def test_design_map_job_runs_to_a_result(client: TestClient) -> None:
 
 def test_satellite_simulation_job_runs_segment_by_segment(client: TestClient) -> None:
     body = {"kind": "satellite-simulation",
-            "params": {**SATELLITE, "duration_s": 86400.0, "n_samples": 101}}  # fmt: skip
+            "params": {**SATELLITE, "duration_days": 1.0, "n_points": 101}}  # fmt: skip
     job = wait(client, client.post("/api/v1/jobs", json=body).json()["id"])
     assert job["status"] == "succeeded", job["error"]
     assert job["progress"]["total"] == job["result"]["segments"] > 1
-    assert job["result"]["t_s"][-1] == pytest.approx(86400.0)
-    assert job["result"]["tau_fit_days"] > 0
+    assert job["result"]["t_days"][-1] == pytest.approx(1.0)
+    assert job["result"]["fitted_tau_days"] > 0
+    OrientationSimulationOut.model_validate(job["result"])
 
 
 def test_refit_job_stores_a_fit_per_dataset(client: TestClient) -> None:
@@ -169,12 +170,14 @@ def test_monte_carlo_seed_is_fixed_at_submission(idle: TestClient) -> None:
         ({"kind": "design-map", "params": {"n_a": 4, "n_c": 4, "base": {"a1": -2}}},
          "params.base.a1"),
         ({"kind": "design-map", "params": {"n_a": 4, "n_c": 4, "bogus": 1}}, "params.bogus"),
-        ({"kind": "satellite-simulation", "params": {**SATELLITE, "duration_s": -1}},
-         "params.duration_s"),
-        ({"kind": "satellite-simulation", "params": {**SATELLITE, "duration_s": 100.0,
+        ({"kind": "satellite-simulation", "params": {**SATELLITE, "duration_days": -1}},
+         "params.duration_days"),
+        ({"kind": "satellite-simulation", "params": {**SATELLITE, "duration_days": 0.1,
           "damper": {**SATELLITE["damper"], "axis": [0, 0, 2]}}}, "params.damper.axis"),
-        ({"kind": "satellite-simulation", "params": {**SATELLITE, "duration_s": 100.0,
-          "omega_initial_rad_s": 1.0}}, "params.omega_initial_rad_s"),
+        ({"kind": "satellite-simulation", "params": {**SATELLITE, "duration_days": 0.1,
+          "omega_initial_deg_s": 50.0}}, "params.omega_initial_deg_s"),
+        ({"kind": "satellite-simulation", "params": {**SATELLITE, "duration_days": 0.1,
+          "damper": {"type": "fluid", "r22_plus_r33_over_a": 1e5}}}, "params.damper.type"),
         ({"kind": "monte-carlo", "params": {"model": "coaxial", "dispersions": []}},
          "params.dispersions"),
         ({"kind": "monte-carlo", "params": {"model": "coaxial", "dispersions": [

@@ -21,15 +21,20 @@ import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 from sqlalchemy.orm import Session
 
-from spinlab.errors import ParameterError
+from spinlab import units
+from spinlab.api.schemas.orientation import FluidDamperIn, SimulationRequest
+from spinlab.errors import ParameterError, SpinlabError
 from spinlab.fitting.spin_decay import fit_interval
 from spinlab.jobs.design_map import KERNEL_LOCK, CoaxialInputs
 from spinlab.jobs.plan import ChunkResult, ChunkTask, IndependentChunks, JobKind, finite_or_none
-from spinlab.jobs.satellite_simulation import DAY_S, SatelliteInputs
+from spinlab.jobs.satellite_simulation import si_inputs
 from spinlab.jobs.validation import field_path, parse_params, physics_fields
 from spinlab.physics.averaged_decay import decay_law
 from spinlab.physics.coaxial_ensemble import integrate_ensemble
+from spinlab.physics.dampers import Damper, fluid_damper, flywheel_damper
+from spinlab.physics.orientation_comparison import validate_orientation_inputs
 from spinlab.physics.satellite_motion import simulate
+from spinlab.services.orientation import api_fields
 
 Model = Literal["coaxial", "satellite"]
 CoaxialMetric = Literal["final_theta", "max_theta", "mean_theta2"]
@@ -39,8 +44,9 @@ COAXIAL_DISPERSIBLE = (
     "gamma0_rad", "psi0_rad", "transverse_rate_rad_s", "g0", "s0_rad", "m_delta_n_m",
 )  # fmt: skip
 SATELLITE_DISPERSIBLE = (
-    "lam", "omega0_rad_s", "omega_initial_rad_s", "gamma0_rad", "epsilon_b_over_c",
+    "lambda", "omega0_deg_s", "omega_initial_deg_s", "gamma0_deg", "epsilon_b_over_c",
     "damper.j_over_a", "damper.kappa1_per_s", "damper.kappa2_per_s2",
+    "damper.r22_plus_r33_over_a",
 )  # fmt: skip
 #: Invalid samples listed with their reason in the result (the count is always complete).
 MAX_REASONS = 20
@@ -65,7 +71,9 @@ class MonteCarloParams(BaseModel):
     model: Model
     base: dict[str, Any] = Field(
         default_factory=dict,
-        description="Nominal parameters: CoaxialInputs (coaxial) or SatelliteInputs (satellite)",
+        description="Nominal parameters: the base of POST /coaxial/design-map (coaxial) or the "
+        "body of POST /orientation/simulate (satellite; its n_points are the samples of each "
+        "τ fit)",
     )
     dispersions: list[Dispersion] = Field(min_length=1, max_length=30)
     n_samples: int = Field(1000, ge=2, le=20_000)
@@ -74,7 +82,6 @@ class MonteCarloParams(BaseModel):
     tau_method: Literal["full", "averaged"] = Field(
         "full", description="τ from the full equations or the averaged law (satellite model)"
     )
-    n_fit_points: int = Field(201, ge=10, le=5001, description="ω₁ samples per τ fit")
     percentiles: list[float] = Field([5.0, 25.0, 50.0, 75.0, 95.0], min_length=1, max_length=20)
     histogram_bins: int = Field(30, ge=1, le=500)
     samples_per_chunk: int | None = Field(None, ge=1, le=5000)
@@ -118,39 +125,59 @@ def coaxial_samples(samples: list[dict[str, Any]], metric: CoaxialMetric) -> Chu
 
 
 def satellite_samples(
-    samples: list[dict[str, Any]], method: Literal["full", "averaged"], n_points: int
+    samples: list[dict[str, Any]], method: Literal["full", "averaged"]
 ) -> ChunkResult:
     """A chunk of satellite samples: τ (days) fitted by (4.2), or why it is invalid."""
     values: list[float | None] = []
     reasons: list[str | None] = []
     for inputs in samples:
         try:
-            p = SatelliteInputs.model_validate(inputs)
-            damper = p.check("base")
-            t = np.linspace(0.0, p.duration_s, n_points)
-            if method == "full":
-                sim = simulate(
-                    p.lam, p.omega0_rad_s, damper, p.duration_s,
-                    omega_initial_rad_s=p.omega_initial_rad_s, gamma0_rad=p.gamma0_rad,
-                    epsilon_b_over_c=p.epsilon_b_over_c, n_samples=n_points, rtol=p.rtol,
-                )  # fmt: skip
-                if not sim.success:
-                    raise RuntimeError(sim.message)
-                omega = sim.omega1_rad_s
-            else:
-                law = decay_law(p.lam, p.omega0_rad_s, damper, p.omega_initial_rad_s, t)
-                if not law.success:
-                    raise RuntimeError(law.message)
-                omega = law.omega_rad_s
-            with warnings.catch_warnings():
-                warnings.simplefilter("ignore")  # weak fits still give a usable τ
-                fit = fit_interval(t, omega)
-            values.append(finite_or_none(fit.tau_s / DAY_S))
+            values.append(finite_or_none(_satellite_tau_days(inputs, method)))
             reasons.append(None)
-        except (ValueError, RuntimeError, ParameterError) as exc:
+        except (ValueError, RuntimeError, ArithmeticError, SpinlabError) as exc:
             values.append(None)
             reasons.append(_reason(exc))
     return {"values": values, "reasons": reasons}
+
+
+def _satellite_tau_days(inputs: dict[str, Any], method: Literal["full", "averaged"]) -> float:
+    request = SimulationRequest.model_validate(inputs)
+    duration = units.days_to_s(request.duration_days)
+    t = np.linspace(0.0, duration, request.n_points)
+    if method == "full":
+        si = si_inputs(request, "base.")
+        sim = simulate(
+            si.lam, si.omega0_rad_s, si.flywheel(), si.duration_s,
+            omega_initial_rad_s=si.omega_initial_rad_s, gamma0_rad=si.gamma0_rad,
+            epsilon_b_over_c=si.epsilon_b_over_c, n_samples=request.n_points, rtol=si.rtol,
+        )  # fmt: skip
+        if not sim.success:
+            raise RuntimeError(sim.message)
+        omega = sim.omega1_rad_s
+    else:
+        lam = request.lam
+        omega0 = units.deg_s_to_rad_s(request.omega0_deg_s)
+        omega_initial = units.deg_s_to_rad_s(request.omega_initial_deg_s)
+        with api_fields("base."):
+            damper = _any_damper(request)
+            validate_orientation_inputs(
+                lam, omega0, damper=damper, omega_initial_rad_s=omega_initial, duration_s=duration
+            )
+            law = decay_law(lam, omega0, damper, omega_initial, t)
+        if not law.success:
+            raise RuntimeError(law.message)
+        omega = law.omega_rad_s
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # a weak fit still gives a usable τ
+        fit = fit_interval(t, omega)
+    return fit.tau_s / units.DAY
+
+
+def _any_damper(request: SimulationRequest) -> Damper:
+    d = request.damper
+    if isinstance(d, FluidDamperIn):
+        return fluid_damper(d.r22_plus_r33_over_a)
+    return flywheel_damper(d.j_over_a, d.kappa1_per_s, d.kappa2_per_s2, d.axis)
 
 
 def _reason(exc: Exception) -> str:
@@ -195,9 +222,12 @@ def _nominal(params: MonteCarloParams) -> dict[str, Any]:
         nominal = coaxial.model_dump()
         allowed: tuple[str, ...] = COAXIAL_DISPERSIBLE
     else:
-        satellite = parse_params(SatelliteInputs, params.base, "params.base")
-        satellite.check("params.base")
-        nominal = satellite.model_dump()
+        satellite = parse_params(SimulationRequest, params.base, "params.base")
+        if params.tau_method == "full":
+            si_inputs(satellite, "params.base.")
+        else:
+            _satellite_tau_days(satellite.model_dump(by_alias=True), "averaged")
+        nominal = satellite.model_dump(by_alias=True)
         allowed = SATELLITE_DISPERSIBLE
     seen = set()
     for i, d in enumerate(params.dispersions):
@@ -261,7 +291,7 @@ def plan_monte_carlo(raw: BaseModel, _session: Session) -> IndependentChunks:
         if params.model == "coaxial":
             tasks.append(ChunkTask(position, coaxial_samples, (chunk, params.metric)))
         else:
-            args = (chunk, params.tau_method, params.n_fit_points)
+            args = (chunk, params.tau_method)
             tasks.append(ChunkTask(position, satellite_samples, args))
 
     def assemble(done: Mapping[int, ChunkResult]) -> dict[str, Any]:

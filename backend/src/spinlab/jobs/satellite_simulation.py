@@ -1,12 +1,16 @@
 """The ``satellite-simulation`` job: the full equations (1.1)–(1.2) over a long duration.
 
+The parameters are those of the synchronous ``POST /api/v1/orientation/simulate`` (deg/s, days,
+a flywheel damper) and so is the result: the job is that endpoint without its size limits.
+
 The run is cut into segments of whole orbital revolutions, integrated one after the other, each
 from the state the previous one ended in (:class:`~spinlab.jobs.plan.ChainedChunks`): the
 progress bar moves segment by segment and a job resumed after a crash restarts from the last
 stored segment, not from t = 0. Because segments hold whole revolutions, the per-revolution means
 of ω₁ of each segment are those of the whole run. The dissipated energy restarts at zero in each
-segment; the assembly adds the earlier segments' totals, so the conserved combination h + E_d
-is checked over the whole run.
+segment; the assembly adds the earlier segments' totals, so the conserved combination h + E_d is
+checked over the whole run. The one-revolution running mean of ω₁ (the slow trend) is that of
+each segment: within half a revolution of a joint its window is shifted into the segment.
 """
 
 from __future__ import annotations
@@ -16,114 +20,126 @@ from collections.abc import Mapping
 from typing import Any
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, Field
 from sqlalchemy.orm import Session
 
+from spinlab import units
+from spinlab.api.schemas.orientation import FlywheelDamperIn, SimulationRequest
 from spinlab.errors import ParameterError
-from spinlab.fitting.spin_decay import fit_interval
 from spinlab.jobs.plan import ChainedChunks, ChunkResult, ChunkTask, JobKind, json_floats
-from spinlab.jobs.validation import physics_fields
-from spinlab.physics.averaged_decay import decay_law
+from spinlab.physics.applicability import applicability_domain
 from spinlab.physics.dampers import FlywheelDamper, flywheel_damper
 from spinlab.physics.orientation_comparison import validate_orientation_inputs
 from spinlab.physics.satellite_motion import (
+    SimulationResult,
     initial_state_on_precession,
     jacobi_integral,
     pack_parameters,
     simulate,
 )
+from spinlab.services.orientation import MIN_RUN_SAMPLES, api_fields, simulation_json
 
-DAY_S = 86400.0
 #: Default number of segments of a run (each of whole revolutions).
 DEFAULT_SEGMENTS = 50
-SERIES = (
-    "gamma_rad",
-    "delta_rad",
-    "beta_rad",
-    "omega1_rad_s",
-    "omega2_rad_s",
-    "omega3_rad_s",
-    "q_rad",
-    "qdot_rad_s",
-    "orientation_error_rad",
-)
+#: Largest number of output points of one job.
+MAX_POINTS = 200_001
+STATE = ("gamma_rad", "delta_rad", "beta_rad", "omega1_rad_s", "omega2_rad_s", "omega3_rad_s",
+         "q_rad", "qdot_rad_s")  # fmt: skip
+SERIES = (*STATE, "orientation_error_rad", "omega1_trend_rad_s", "dissipated")
 
 
-class FlywheelInputs(BaseModel):
-    """The elastic flywheel damper of example 2, per unit axial moment A."""
+class SatelliteSimulationParams(SimulationRequest):
+    """The body of ``POST /orientation/simulate``, for runs of any length."""
 
-    model_config = ConfigDict(extra="forbid")
-
-    j_over_a: float = Field(ge=0, lt=1, description="ε = J/A")
-    kappa1_per_s: float = Field(ge=0, description="κ₁ = g₁/J, 1/s")
-    kappa2_per_s2: float = Field(ge=0, description="κ₂ = g₂/J, 1/s²")
-    axis: tuple[float, float, float] = Field(description="Unit axis n in the body frame")
-
-    def damper(self) -> FlywheelDamper:
-        return flywheel_damper(self.j_over_a, self.kappa1_per_s, self.kappa2_per_s2, self.axis)
-
-
-class SatelliteInputs(BaseModel):
-    """The satellite in gravity-gradient orientation with the flywheel damper (SI units)."""
-
-    model_config = ConfigDict(extra="forbid")
-
-    lam: float = Field(gt=0, lt=1, description="λ = A/C")
-    omega0_rad_s: float = Field(gt=0, description="Orbital rate ω₀, rad/s")
-    damper: FlywheelInputs
-    omega_initial_rad_s: float = Field(description="Ω at t = 0 (on the precession (2.3)), rad/s")
-    gamma0_rad: float = Field(0.0, description="Initial spin angle γ, rad")
-    epsilon_b_over_c: float = Field(0.0, ge=-0.5, le=0.5, description="Asymmetry εB/C")
-    duration_s: float = Field(gt=0, description="Length of the run, s")
-    rtol: float = Field(1e-10, ge=1e-13, le=1e-3, description="DOP853 relative tolerance")
-
-    def check(self, prefix: str = "params") -> FlywheelDamper:
-        """Every physical check of the numerics; ParameterError names the field."""
-        with physics_fields(f"{prefix}.damper"):
-            damper = self.damper.damper()
-        with physics_fields(prefix):
-            validate_orientation_inputs(
-                self.lam,
-                self.omega0_rad_s,
-                damper=damper,
-                omega_initial_rad_s=self.omega_initial_rad_s,
-                duration_s=self.duration_s,
-            )
-            try:
-                initial_state_on_precession(
-                    self.lam, self.omega0_rad_s, damper, self.omega_initial_rad_s, self.gamma0_rad
-                )
-            except ValueError as exc:
-                if hasattr(exc, "field"):
-                    raise
-                field = f"{prefix}.omega_initial_rad_s"
-                raise ParameterError(f"{field}: {exc}", field=field) from exc
-        return damper
-
-
-class SatelliteSimulationParams(SatelliteInputs):
-    """A long run of the full equations, integrated segment by segment."""
-
-    n_samples: int = Field(2001, ge=2, le=100_001, description="Output samples over the run")
+    n_points: int = Field(2001, ge=2, le=MAX_POINTS, description="Output samples of every series")
     segment_revolutions: int | None = Field(
         None, ge=1, description="Orbital revolutions per segment; default: about 50 segments"
     )
 
 
-def segments(params: SatelliteSimulationParams) -> list[tuple[float, float, int]]:
-    """(start, length, samples) of every segment; lengths are whole revolutions but the last."""
-    period = 2.0 * math.pi / params.omega0_rad_s
-    revolutions = params.duration_s / period
-    per = params.segment_revolutions or max(1, math.ceil(revolutions / DEFAULT_SEGMENTS))
+class SiInputs(BaseModel):
+    """The run in SI units, as the chunks receive it."""
+
+    lam: float
+    omega0_rad_s: float
+    damper: tuple[float, float, float, tuple[float, float, float]]
+    omega_initial_rad_s: float
+    gamma0_rad: float
+    epsilon_b_over_c: float
+    duration_s: float
+    rtol: float
+
+    def flywheel(self) -> FlywheelDamper:
+        j, k1, k2, axis = self.damper
+        return flywheel_damper(j, k1, k2, axis)
+
+
+def si_inputs(params: SimulationRequest, prefix: str = "params.") -> SiInputs:
+    """SI inputs after every physical check; a ParameterError names the request field."""
+    if not isinstance(params.damper, FlywheelDamperIn):
+        field = f"{prefix}damper.type"
+        raise ParameterError(
+            f"{field}: the full equations (1.1)–(1.2) are implemented for the flywheel damper only",
+            field=field,
+        )
+    d = params.damper
+    if len(d.axis) != 3:
+        field = f"{prefix}damper.axis"
+        raise ParameterError(f"{field}: must have three components", field=field)
+    si = SiInputs(
+        lam=params.lam,
+        omega0_rad_s=units.deg_s_to_rad_s(params.omega0_deg_s),
+        damper=(d.j_over_a, d.kappa1_per_s, d.kappa2_per_s2, (d.axis[0], d.axis[1], d.axis[2])),
+        omega_initial_rad_s=units.deg_s_to_rad_s(params.omega_initial_deg_s),
+        gamma0_rad=math.radians(params.gamma0_deg),
+        epsilon_b_over_c=params.epsilon_b_over_c,
+        duration_s=units.days_to_s(params.duration_days),
+        rtol=params.rtol,
+    )
+    with api_fields(prefix):
+        damper = si.flywheel()
+        validate_orientation_inputs(
+            si.lam, si.omega0_rad_s, damper=damper, omega_initial_rad_s=si.omega_initial_rad_s,
+            duration_s=si.duration_s,
+        )  # fmt: skip
+        try:
+            initial_state_on_precession(
+                si.lam, si.omega0_rad_s, damper, si.omega_initial_rad_s, si.gamma0_rad
+            )
+        except ValueError as exc:
+            if hasattr(exc, "field"):
+                raise
+            field = f"{prefix}damper"
+            raise ParameterError(f"{field}: {exc}", field=field) from exc
+    return si
+
+
+def run_samples(n_points: int) -> int:
+    """Samples of the run, so that the ``n_points`` of the answer are every k-th of them.
+
+    The same rule as the synchronous endpoint: at least ``MIN_RUN_SAMPLES``, so that the
+    per-revolution trend and the fits see the whole motion, decimated afterwards.
+    """
+    step = max(1, math.ceil((MIN_RUN_SAMPLES - 1) / (n_points - 1)))
+    return (n_points - 1) * step + 1
+
+
+def segments(
+    si: SiInputs, n_samples: int, revolutions: int | None
+) -> list[tuple[float, float, int]]:
+    """(start, length, samples) of every segment; lengths are whole revolutions but the last.
+
+    The samples of consecutive segments share their joint, so they add up to ``n_samples``.
+    """
+    period = 2.0 * math.pi / si.omega0_rad_s
+    per = revolutions or max(1, math.ceil(si.duration_s / period / DEFAULT_SEGMENTS))
     length = per * period
-    n = max(1, math.ceil(params.duration_s / length - 1e-9))
-    out = []
-    for k in range(n):
-        start = k * length
-        span = min(length, params.duration_s - start)
-        samples = max(2, round((params.n_samples - 1) * span / params.duration_s) + 1)
-        out.append((start, span, samples))
-    return out
+    n = max(1, math.ceil(si.duration_s / length - 1e-9))
+    starts = [k * length for k in range(n)]
+    spans = [min(length, si.duration_s - s) for s in starts]
+    intervals = [max(1, round((n_samples - 1) * span / si.duration_s)) for span in spans]
+    intervals[-1] = max(1, n_samples - 1 - sum(intervals[:-1]))
+    return [(s, span, m + 1) for s, span, m in zip(starts, spans, intervals, strict=True)]
 
 
 def satellite_segment(
@@ -134,58 +150,85 @@ def satellite_segment(
     state0: list[float] | None,
 ) -> ChunkResult:
     """One segment of the run, on a worker; ``state0`` None starts on the precession (2.3)."""
-    p = SatelliteInputs.model_validate(inputs)
-    damper = p.damper.damper()
+    si = SiInputs.model_validate(inputs)
     common: dict[str, Any] = {
-        "gamma0_rad": p.gamma0_rad,
-        "epsilon_b_over_c": p.epsilon_b_over_c,
-        "n_samples": n_samples,
-        "rtol": p.rtol,
+        "gamma0_rad": si.gamma0_rad,
+        "epsilon_b_over_c": si.epsilon_b_over_c,
+        "n_samples": max(2, n_samples),
+        "rtol": si.rtol,
     }
+    damper = si.flywheel()
     if state0 is None:
-        sim = simulate(
-            p.lam,
-            p.omega0_rad_s,
-            damper,
-            duration_s,
-            omega_initial_rad_s=p.omega_initial_rad_s,
-            **common,
-        )
+        omega = si.omega_initial_rad_s
+        sim = simulate(si.lam, si.omega0_rad_s, damper, duration_s, omega_initial_rad_s=omega,
+                       **common)  # fmt: skip
     else:
-        sim = simulate(p.lam, p.omega0_rad_s, damper, duration_s, state0=state0, **common)
+        sim = simulate(si.lam, si.omega0_rad_s, damper, duration_s, state0=state0, **common)
     if not sim.success:
-        raise RuntimeError(f"the integration stopped at t = {t_start:.6g} s + : {sim.message}")
-    series = {name: json_floats(getattr(sim, name)) for name in SERIES}
-    final = [float(getattr(sim, name)[-1]) for name in SERIES[:8]]
+        raise RuntimeError(f"the integration stopped in the segment from t = {t_start:.6g} s: "
+                           f"{sim.message}")  # fmt: skip
     return {
         "t_s": (t_start + sim.t_s).tolist(),
-        **series,
+        **{name: json_floats(getattr(sim, name)) for name in SERIES},
         "revolution_mid_s": (t_start + sim.revolution_mid_s).tolist(),
         "revolution_mean_omega1_rad_s": json_floats(sim.revolution_mean_omega1_rad_s),
-        "jacobi": json_floats(sim.jacobi),
-        "dissipated": json_floats(sim.dissipated),
-        "final_state": final,
+        "final_state": [float(getattr(sim, name)[-1]) for name in STATE],
         "nfev": sim.nfev,
         "nsteps": sim.nsteps,
         "nrejected": sim.nrejected,
     }
 
 
-def _concat(done: Mapping[int, ChunkResult], name: str, n: int) -> list[Any]:
-    out: list[Any] = []
+def _concat(done: Mapping[int, ChunkResult], name: str, n: int) -> np.ndarray:
+    parts = [np.array(done[k][name], dtype=np.float64) for k in range(n)]
+    # A segment starts where the previous one ended: its first sample is the previous last.
+    return np.concatenate([parts[0], *(p[1:] for p in parts[1:])])
+
+
+def assemble_run(si: SiInputs, done: Mapping[int, ChunkResult], n: int) -> SimulationResult:
+    """The whole run as one :class:`SimulationResult`, from its segments."""
+    series = {name: _concat(done, name, n) for name in (*SERIES, "t_s")}
+    offset = 0.0
+    dissipated = []
     for k in range(n):
-        values = done[k][name]
-        out.extend(values if k == 0 else values[1:])  # a segment starts where the last ended
-    return out
+        e = np.array(done[k]["dissipated"], dtype=np.float64) + offset
+        dissipated.append(e if k == 0 else e[1:])
+        offset = float(e[-1])
+    e_d = np.concatenate(dissipated)
+    damper = si.flywheel()
+    p = pack_parameters(si.lam, si.omega0_rad_s, damper, si.epsilon_b_over_c)
+    h = jacobi_integral(np.array([series[name] for name in STATE]), p)
+    scale = max(abs(float(h[0])), si.omega0_rad_s**2)
+    return SimulationResult(
+        t_s=series["t_s"],
+        **{name: series[name] for name in (*STATE, "orientation_error_rad")},
+        omega1_trend_rad_s=series["omega1_trend_rad_s"],
+        revolution_mid_s=np.array([x for k in range(n) for x in done[k]["revolution_mid_s"]]),
+        revolution_mean_omega1_rad_s=np.array(
+            [x for k in range(n) for x in done[k]["revolution_mean_omega1_rad_s"]],
+            dtype=np.float64,
+        ),
+        jacobi=h,
+        dissipated=e_d,
+        invariant_drift=float(np.max(np.abs(h + e_d - h[0]))) / scale,
+        lam=si.lam,
+        omega0_rad_s=si.omega0_rad_s,
+        epsilon_b_over_c=si.epsilon_b_over_c,
+        damper=damper,
+        rtol=si.rtol,
+        success=True,
+        message="ok",
+        nfev=sum(int(done[k]["nfev"]) for k in range(n)),
+        nsteps=sum(int(done[k]["nsteps"]) for k in range(n)),
+        nrejected=sum(int(done[k]["nrejected"]) for k in range(n)),
+    )
 
 
 def plan_satellite_simulation(raw: BaseModel, _session: Session) -> ChainedChunks:
     params = SatelliteSimulationParams.model_validate(raw)
-    damper = params.check()
-    inputs = SatelliteInputs.model_validate(
-        params.model_dump(exclude={"n_samples", "segment_revolutions"})
-    ).model_dump()
-    spans = segments(params)
+    si = si_inputs(params)
+    inputs = si.model_dump(mode="json")
+    spans = segments(si, run_samples(params.n_points), params.segment_revolutions)
 
     def make(k: int, previous: ChunkResult | None) -> ChunkTask:
         start, span, samples = spans[k]
@@ -193,62 +236,22 @@ def plan_satellite_simulation(raw: BaseModel, _session: Session) -> ChainedChunk
         return ChunkTask(k, satellite_segment, (inputs, start, span, samples, state0))
 
     def assemble(done: Mapping[int, ChunkResult]) -> dict[str, Any]:
-        n = len(spans)
-        t = np.array(_concat(done, "t_s", n))
-        out: dict[str, Any] = {"t_s": t.tolist()}
-        for name in SERIES:
-            out[name] = _concat(done, name, n)
-        # E_d restarts in each segment: shift it by what the earlier segments dissipated.
-        dissipated: list[float] = []
-        offset = 0.0
-        for k in range(n):
-            e = np.array(done[k]["dissipated"], dtype=np.float64) + offset
-            dissipated.extend((e if k == 0 else e[1:]).tolist())
-            offset = float(e[-1])
-        p = pack_parameters(params.lam, params.omega0_rad_s, damper, params.epsilon_b_over_c)
-        states = np.array([out[name] for name in SERIES[:8]], dtype=np.float64)
-        h = jacobi_integral(states, p)
-        scale = max(abs(float(h[0])), params.omega0_rad_s**2)
-        drift = float(np.max(np.abs(h + np.array(dissipated) - h[0]))) / scale
-        rev_mid = [x for k in range(n) for x in done[k]["revolution_mid_s"]]
-        rev_mean = [x for k in range(n) for x in done[k]["revolution_mean_omega1_rad_s"]]
-        averaged: list[Any] = []
-        if rev_mid:
-            law = decay_law(
-                params.lam, params.omega0_rad_s, damper, float(out["omega1_rad_s"][0]), rev_mid
-            )
-            averaged = json_floats(law.omega_rad_s)
-        warnings: list[str] = []
-        try:
-            fit = fit_interval(t, np.array(out["omega1_rad_s"], dtype=np.float64))
-            tau_days = fit.tau_s / DAY_S if math.isfinite(fit.tau_s) else None
-            warnings.extend(fit.warnings)
-        except (ValueError, RuntimeError) as exc:
-            tau_days = None
-            warnings.append(f"no decay-time fit: {exc}")
-        return {
-            **out,
-            "dissipated": dissipated,
-            "jacobi": json_floats(h),
-            "invariant_drift": drift,
-            "revolution_mid_s": rev_mid,
-            "revolution_mean_omega1_rad_s": rev_mean,
-            "averaged_omega1_rad_s": averaged,
-            "tau_fit_days": tau_days,
-            "segments": n,
-            "nfev": sum(int(done[k]["nfev"]) for k in range(n)),
-            "nsteps": sum(int(done[k]["nsteps"]) for k in range(n)),
-            "warnings": warnings,
-            "success": True,
-            "message": "ok",
-        }
+        sim = assemble_run(si, done, len(spans))
+        domain = applicability_domain(si.lam, si.omega0_rad_s)
+        request = SimulationRequest.model_validate(
+            params.model_dump(by_alias=True, exclude={"segment_revolutions"})
+        )
+        with api_fields("params."):
+            result = simulation_json(request, sim, domain)
+        return {**result, "segments": len(spans), "figures": None}
 
     return ChainedChunks(n_chunks=len(spans), make=make, assemble=assemble)
 
 
 KIND = JobKind(
     name="satellite-simulation",
-    summary="Full equations (1.1)-(1.2) of the satellite with the flywheel damper, long runs",
+    summary="Full equations (1.1)-(1.2) of the satellite with the flywheel damper, long runs "
+    "(the body and answer of POST /orientation/simulate)",
     params_model=SatelliteSimulationParams,
     plan=plan_satellite_simulation,
 )
