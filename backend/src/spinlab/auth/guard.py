@@ -40,13 +40,13 @@ class AuthError(SpinlabError):
         self.challenge = challenge
 
 
-class AuthenticationRequired(AuthError):  # noqa: N818 - named like the errors in spinlab.errors
+class AuthenticationRequired(AuthError):
     status = 401
     title = "Authentication required"
     type_slug = "authentication-required"
 
 
-class PermissionDenied(AuthError):  # noqa: N818
+class PermissionDenied(AuthError):
     status = 403
     title = "Forbidden"
     type_slug = "forbidden"
