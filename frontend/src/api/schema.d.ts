@@ -861,7 +861,7 @@ export interface components {
             lambda: number;
             /**
              * Omega0 Deg S
-             * @description Orbital rate ω₀, deg/s
+             * @description Orbital rate ω₀, deg/s (0.067 for the paper's 90-minute orbit)
              */
             omega0_deg_s: number;
         };
@@ -1353,7 +1353,7 @@ export interface components {
             omega_initial_deg_s: number;
             /**
              * Omega0 Deg S
-             * @description Orbital rate ω₀, deg/s
+             * @description Orbital rate ω₀, deg/s (0.067 for the paper's 90-minute orbit)
              */
             omega0_deg_s: number;
         };
@@ -2191,7 +2191,7 @@ export interface components {
             omega_deg_s: number;
             /**
              * Omega0 Deg S
-             * @description Orbital rate ω₀, deg/s
+             * @description Orbital rate ω₀, deg/s (0.067 for the paper's 90-minute orbit)
              */
             omega0_deg_s: number;
         };
@@ -2415,7 +2415,7 @@ export interface components {
             m_max?: number | null;
             /**
              * Omega0 Deg S
-             * @description Orbital rate ω₀, deg/s
+             * @description Orbital rate ω₀, deg/s (0.067 for the paper's 90-minute orbit)
              */
             omega0_deg_s: number;
         };
@@ -2761,7 +2761,7 @@ export interface components {
             omega_initial_deg_s: number;
             /**
              * Omega0 Deg S
-             * @description Orbital rate ω₀, deg/s
+             * @description Orbital rate ω₀, deg/s (0.067 for the paper's 90-minute orbit)
              */
             omega0_deg_s: number;
             /**
@@ -2949,6 +2949,15 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
+            /** @description Retry after the Retry-After seconds: too many changes or computations at once, or the database is unavailable */
+            503: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
         };
     };
     design_map_api_v1_coaxial_design_map_post: {
@@ -3014,6 +3023,15 @@ export interface operations {
             };
             /** @description Invalid input (problem+json naming the field, line or limit) */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Retry after the Retry-After seconds: too many changes or computations at once, or the database is unavailable */
+            503: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -3093,6 +3111,15 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
+            /** @description Retry after the Retry-After seconds: too many changes or computations at once, or the database is unavailable */
+            503: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
         };
     };
     preset_api_v1_coaxial_preset_get: {
@@ -3124,6 +3151,15 @@ export interface operations {
             };
             /** @description The token's role may not do this */
             403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Retry after the Retry-After seconds: too many changes or computations at once, or the database is unavailable */
+            503: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -3203,6 +3239,15 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
+            /** @description Retry after the Retry-After seconds: too many changes or computations at once, or the database is unavailable */
+            503: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
         };
     };
     coaxial_simulation_report_api_v1_coaxial_simulate_report_html_post: {
@@ -3275,6 +3320,15 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
+            /** @description Retry after the Retry-After seconds: too many changes or computations at once, or the database is unavailable */
+            503: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
         };
     };
     list_datasets_api_v1_datasets_get: {
@@ -3306,6 +3360,15 @@ export interface operations {
             };
             /** @description The token's role may not do this */
             403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Retry after the Retry-After seconds: too many changes or computations at once, or the database is unavailable */
+            503: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -3382,6 +3445,15 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
+            /** @description Retry after the Retry-After seconds: too many changes or computations at once, or the database is unavailable */
+            503: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
         };
     };
     get_dataset_api_v1_datasets__dataset_id__get: {
@@ -3433,6 +3505,15 @@ export interface operations {
             };
             /** @description Invalid input (problem+json naming the field, line, column or limit) */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Retry after the Retry-After seconds: too many changes or computations at once, or the database is unavailable */
+            503: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -3496,6 +3577,15 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
+            /** @description Retry after the Retry-After seconds: too many changes or computations at once, or the database is unavailable */
+            503: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
         };
     };
     list_fits_api_v1_datasets__dataset_id__fits_get: {
@@ -3547,6 +3637,15 @@ export interface operations {
             };
             /** @description Invalid input (problem+json naming the field, line, column or limit) */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Retry after the Retry-After seconds: too many changes or computations at once, or the database is unavailable */
+            503: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -3637,6 +3736,15 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
+            /** @description Retry after the Retry-After seconds: too many changes or computations at once, or the database is unavailable */
+            503: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
         };
     };
     get_fit_api_v1_datasets__dataset_id__fits__fit_id__get: {
@@ -3699,6 +3807,15 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
+            /** @description Retry after the Retry-After seconds: too many changes or computations at once, or the database is unavailable */
+            503: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
         };
     };
     get_fit_figures_api_v1_datasets__dataset_id__fits__fit_id__figures_get: {
@@ -3751,6 +3868,15 @@ export interface operations {
             };
             /** @description Invalid input (problem+json naming the field, line, column or limit) */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Retry after the Retry-After seconds: too many changes or computations at once, or the database is unavailable */
+            503: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -3820,6 +3946,15 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
+            /** @description Retry after the Retry-After seconds: too many changes or computations at once, or the database is unavailable */
+            503: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
         };
     };
     get_original_api_v1_datasets__dataset_id__original_get: {
@@ -3876,6 +4011,15 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
+            /** @description Retry after the Retry-After seconds: too many changes or computations at once, or the database is unavailable */
+            503: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
         };
     };
     create_salyut7_example_api_v1_datasets_examples_salyut7_post: {
@@ -3907,6 +4051,15 @@ export interface operations {
             };
             /** @description The token's role may not do this */
             403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Retry after the Retry-After seconds: too many changes or computations at once, or the database is unavailable */
+            503: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -3986,6 +4139,15 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
+            /** @description Retry after the Retry-After seconds: too many changes or computations at once, or the database is unavailable */
+            503: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
         };
     };
     list_jobs_api_v1_jobs_get: {
@@ -4031,6 +4193,15 @@ export interface operations {
             };
             /** @description Invalid input (problem+json naming the field, line, column or limit) */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Retry after the Retry-After seconds: too many changes or computations at once, or the database is unavailable */
+            503: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -4107,6 +4278,15 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
+            /** @description Retry after the Retry-After seconds: too many changes or computations at once, or the database is unavailable */
+            503: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
         };
     };
     get_job_api_v1_jobs__job_id__get: {
@@ -4161,6 +4341,15 @@ export interface operations {
             };
             /** @description Invalid input (problem+json naming the field, line, column or limit) */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Retry after the Retry-After seconds: too many changes or computations at once, or the database is unavailable */
+            503: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -4226,6 +4415,15 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
+            /** @description Retry after the Retry-After seconds: too many changes or computations at once, or the database is unavailable */
+            503: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
         };
     };
     resubmit_job_api_v1_jobs__job_id__resubmit_post: {
@@ -4284,6 +4482,15 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
+            /** @description Retry after the Retry-After seconds: too many changes or computations at once, or the database is unavailable */
+            503: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
         };
     };
     list_job_kinds_api_v1_jobs_kinds_get: {
@@ -4315,6 +4522,15 @@ export interface operations {
             };
             /** @description The token's role may not do this */
             403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Retry after the Retry-After seconds: too many changes or computations at once, or the database is unavailable */
+            503: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -4394,6 +4610,15 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
+            /** @description Retry after the Retry-After seconds: too many changes or computations at once, or the database is unavailable */
+            503: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
         };
     };
     decay_law_api_v1_orientation_decay_law_post: {
@@ -4459,6 +4684,15 @@ export interface operations {
             };
             /** @description Invalid input (problem+json naming the field, line, column or limit) */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Retry after the Retry-After seconds: too many changes or computations at once, or the database is unavailable */
+            503: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -4538,6 +4772,15 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
+            /** @description Retry after the Retry-After seconds: too many changes or computations at once, or the database is unavailable */
+            503: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
         };
     };
     precession_api_v1_orientation_precession_post: {
@@ -4607,6 +4850,15 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
+            /** @description Retry after the Retry-After seconds: too many changes or computations at once, or the database is unavailable */
+            503: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
         };
     };
     get_preset_api_v1_orientation_preset_get: {
@@ -4638,6 +4890,15 @@ export interface operations {
             };
             /** @description The token's role may not do this */
             403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Retry after the Retry-After seconds: too many changes or computations at once, or the database is unavailable */
+            503: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -4707,6 +4968,15 @@ export interface operations {
             };
             /** @description Invalid input (problem+json naming the field, line, column or limit) */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Retry after the Retry-After seconds: too many changes or computations at once, or the database is unavailable */
+            503: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -4786,6 +5056,15 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
+            /** @description Retry after the Retry-After seconds: too many changes or computations at once, or the database is unavailable */
+            503: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
         };
     };
     orientation_simulation_report_api_v1_orientation_simulate_report_html_post: {
@@ -4851,6 +5130,15 @@ export interface operations {
             };
             /** @description Invalid input (problem+json naming the field, line or limit) */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Retry after the Retry-After seconds: too many changes or computations at once, or the database is unavailable */
+            503: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -4927,6 +5215,15 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
+            /** @description Retry after the Retry-After seconds: too many changes or computations at once, or the database is unavailable */
+            503: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
         };
     };
     list_tokens_api_v1_tokens_get: {
@@ -4958,6 +5255,15 @@ export interface operations {
             };
             /** @description The token's role may not do this */
             403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Retry after the Retry-After seconds: too many changes or computations at once, or the database is unavailable */
+            503: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -5034,6 +5340,15 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
+            /** @description Retry after the Retry-After seconds: too many changes or computations at once, or the database is unavailable */
+            503: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
         };
     };
     revoke_token_api_v1_tokens__token_id__delete: {
@@ -5085,6 +5400,15 @@ export interface operations {
             };
             /** @description Invalid input (problem+json naming the field, line, column or limit) */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Retry after the Retry-After seconds: too many changes or computations at once, or the database is unavailable */
+            503: {
                 headers: {
                     [name: string]: unknown;
                 };

@@ -303,6 +303,17 @@ BAD_INPUTS = [
     ("precession", "lambda", 0.0, "lambda"),
     ("resonances", "lambda", 1.0, "lambda"),
     ("simulate", "omega0_deg_s", 0.0, "omega0_deg_s"),
+    ("precession", "omega0_deg_s", 11.0, "omega0_deg_s"),
+    ("applicability", "omega0_deg_s", 1e-9, "omega0_deg_s"),
+    ("precession", "lambda", 1e-9, "lambda"),
+    ("decay-law", "damper.kappa1_per_s", 1e5, "damper.kappa1_per_s"),
+    ("decay-law", "damper.kappa2_per_s2", 1e154, "damper.kappa2_per_s2"),
+    (
+        "decay-law",
+        "damper",
+        {"type": "fluid", "r22_plus_r33_over_a": 1e300},
+        "damper.r22_plus_r33_over_a",
+    ),
     ("simulate", "damper.axis", [0.0, 0.0, 0.0], "damper.axis"),
     ("simulate", "damper.axis", [0.0, 1.0, 1.0], "damper.axis"),
     ("decay-law", "damper.axis", [0.0, 1.0], "damper.axis"),
@@ -415,6 +426,22 @@ def test_work_over_a_synchronous_bound_is_refused_before_it_starts(
         assert '"kind": "satellite-simulation"' in problem["detail"]
 
 
+def test_inputs_that_overflow_the_numerics_are_422_not_500(client: TestClient) -> None:
+    # Every check passes (0 ≤ J/A < 1), but a subnormal J/A divides by zero in the quadrature
+    # of the synchronous limit.
+    damper = {**FLYWHEEL, "j_over_a": 2.2250738585e-313, "kappa1_per_s": 1.0}
+    body = {
+        "lambda": 0.5,
+        "omega0_deg_s": 0.25,
+        "omega_initial_deg_s": 1.0,
+        "duration_days": 1.0,
+        "damper": damper,
+    }
+    r = client.post(f"{API}/decay-law", json=body)
+    assert r.status_code == 422, r.text
+    assert r.json()["title"] == "Computation failed"
+
+
 def test_trial_run_prices_a_simulation_against_the_time_budget(
     settings: Settings, admin_headers: dict[str, str]
 ) -> None:
@@ -450,3 +477,41 @@ def test_cheap_routes_never_answer_500(
     ]
     for r in answers:
         assert r.status_code in (200, 422), (r.status_code, r.text)
+
+
+@hypothesis_settings(
+    max_examples=40,
+    deadline=None,
+    suppress_health_check=[HealthCheck.function_scoped_fixture],
+)
+@given(
+    lam=st.floats(0.0, 1.0),
+    omega_initial=st.floats(-5.0, 5.0),
+    days=st.floats(0.0, 40.0),
+    j_over_a=st.floats(0.0, 1.0),
+    kappa1=st.floats(0.0, 1e4),
+    kappa2=st.floats(0.0, 1e8),
+    law=st.sampled_from(["exact-average", "closed-form"]),
+)
+def test_decay_law_never_answers_500(
+    client: TestClient,
+    lam: float,
+    omega_initial: float,
+    days: float,
+    j_over_a: float,
+    kappa1: float,
+    kappa2: float,
+    law: str,
+) -> None:
+    damper = {**FLYWHEEL, "j_over_a": j_over_a, "kappa1_per_s": kappa1, "kappa2_per_s2": kappa2}
+    body = {
+        **PAPER,
+        "lambda": lam,
+        "omega_initial_deg_s": omega_initial,
+        "duration_days": days,
+        "damper": damper,
+        "law": law,
+        "n_points": 21,
+    }
+    r = client.post(f"{API}/decay-law", json=body)
+    assert r.status_code in (200, 422), (r.status_code, r.text)

@@ -309,12 +309,15 @@ def residuals_figure(result: dict[str, Any]) -> dict[str, Any]:
             role="closed-form-residual",
         )
     )
+    # The cos²β₀ ≈ 1 error of (3.4) is larger than the O(ε) residual and would flatten it:
+    # listed in the legend, drawn on a click.
+    fig.data[-1].visible = "legendonly"
     fig.add_hline(y=0.0, line={"color": "#555", "width": 1})
     _layout(
         fig,
         "Residuals of the full solution against the averaged law (2.8)",
         xaxis_title="t (days)",
-        yaxis_title="residual (deg/s)",
+        yaxis={"title": {"text": "residual (deg/s)"}, "exponentformat": "power"},
         meta={"kind": "orientation", "figure": "residuals"},
     )
     return _figure_json(fig)

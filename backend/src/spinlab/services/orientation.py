@@ -13,10 +13,10 @@ from __future__ import annotations
 import logging
 import math
 import threading
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from contextlib import contextmanager
-from functools import lru_cache
-from typing import Any
+from functools import lru_cache, wraps
+from typing import Any, ParamSpec, TypeVar
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -37,6 +37,7 @@ from spinlab.api.schemas.orientation import (
     PrecessionRequest,
     ResonancesOut,
     ResonancesRequest,
+    SatelliteParameters,
     SimulationRequest,
 )
 from spinlab.errors import ComputationFailed, ParameterError
@@ -135,12 +136,59 @@ PRESET_NOTES = (
 
 @contextmanager
 def api_fields(prefix: str = "") -> Iterator[None]:
-    """Re-raise a ParameterValueError of the numerics as a ParameterError on the request field."""
+    """Re-raise a ParameterValueError of the numerics as a ParameterError on the request field.
+
+    Inputs that pass every physical check but lie far outside any physical range (a subnormal
+    J/A, say) can still overflow or divide by zero inside the numerics; that is answered with
+    422 too, never with a 500.
+    """
     try:
         yield
     except ParameterValueError as exc:
         field = prefix + API_FIELDS.get(exc.field, exc.field)
         raise ParameterError(f"{field}: {exc.reason}", field=field) from exc
+    except (ArithmeticError, RuntimeWarning) as exc:
+        # RuntimeWarning arrives as an exception only where warnings are errors (the tests).
+        raise ComputationFailed(
+            f"The numerics overflowed or divided by zero for these inputs ({exc}); check that "
+            "they are in physical units and ranges."
+        ) from exc
+
+
+P = ParamSpec("P")
+R = TypeVar("R")
+
+
+def _guarded(function: Callable[P, R]) -> Callable[P, R]:
+    """Run a use case under :func:`api_fields`, so nothing the numerics raise becomes a 500."""
+
+    @wraps(function)
+    def guarded(*args: P.args, **kwargs: P.kwargs) -> R:
+        with api_fields():
+            return function(*args, **kwargs)
+
+    return guarded
+
+
+#: Smallest λ = A/C and ω₀ (deg/s) the numerics are asked to handle: below them β₀, P₀ and the
+#: resonance polynomials underflow, and no spacecraft comes anywhere near.
+MIN_LAMBDA = 1e-6
+MIN_OMEGA0_DEG_S = 1e-6
+
+
+def _check_satellite(request: SatelliteParameters) -> None:
+    if request.lam < MIN_LAMBDA:
+        raise ParameterError(
+            f"lambda: λ = {request.lam:.3g} is below {MIN_LAMBDA:g}; the conical precession of "
+            "so slender a body is not computed",
+            field="lambda",
+        )
+    if request.omega0_deg_s < MIN_OMEGA0_DEG_S:
+        raise ParameterError(
+            f"omega0_deg_s: ω₀ = {request.omega0_deg_s:.3g} deg/s is below "
+            f"{MIN_OMEGA0_DEG_S:g} deg/s (an orbital period of over ten years)",
+            field="omega0_deg_s",
+        )
 
 
 def _deg(value_rad: float) -> float:
@@ -202,8 +250,10 @@ def _domain(
         return applicability_domain(lam, omega0, cos2_min=cos2_min, l_max=l_max)
 
 
+@_guarded
 def precession(request: PrecessionRequest) -> PrecessionOut:
     """The conical precession (2.3) at the requested Ω, or ``exists: false`` beyond it."""
+    _check_satellite(request)
     omega0 = units.deg_s_to_rad_s(request.omega0_deg_s)
     omega = units.deg_s_to_rad_s(request.omega_deg_s)
     with api_fields():
@@ -238,8 +288,10 @@ def _resonance_out(r: Resonance) -> dict[str, Any]:
     }
 
 
+@_guarded
 def find_resonances(request: ResonancesRequest) -> ResonancesOut:
     """Resonant Ω of (2.7), or of (2.6) when ``m_max`` is given, with β₀(Ω) kept exactly."""
+    _check_satellite(request)
     omega0 = units.deg_s_to_rad_s(request.omega0_deg_s)
     if request.m_max is not None and request.m_max >= 0 and request.l_max >= 0:
         # (2.6) solves one quartic per pair (l, m): price the table against the time budget.
@@ -277,8 +329,10 @@ def _applicability_json(domain: ApplicabilityDomain, omega0: float) -> dict[str,
     }
 
 
+@_guarded
 def applicability(request: ApplicabilityRequest, *, figures: bool = False) -> ApplicabilityOut:
     """The domain of the exponential law (4.1), with β₀(Ω) and the resonances on request."""
+    _check_satellite(request)
     omega0 = units.deg_s_to_rad_s(request.omega0_deg_s)
     domain = _domain(request.lam, omega0, cos2_min=request.cos2_min, l_max=request.l_max)
     result = _applicability_json(domain, omega0)
@@ -294,7 +348,44 @@ def applicability(request: ApplicabilityRequest, *, figures: bool = False) -> Ap
 # --- inputs of the decay law and the simulation ------------------------------------------------
 
 
+#: Largest damper constants accepted: beyond them the damper's own time scale is under a
+#: millisecond, a million times faster than anything it damps, and its powers overflow.
+MAX_KAPPA1_PER_S = 1e4
+MAX_KAPPA2_PER_S2 = 1e8
+MAX_R22_PLUS_R33_OVER_A_S = 1e9
+
+
+def _check_at_most(field: str, value: float, maximum: float, unit: str, why: str) -> None:
+    if value > maximum:
+        raise ParameterError(
+            f"{field}: {value:.6g} {unit} is above {maximum:g} {unit} ({why})", field=field
+        )
+
+
 def _damper(spec: FlywheelDamperIn | FluidDamperIn) -> Damper:
+    if isinstance(spec, FluidDamperIn):
+        _check_at_most(
+            "damper.r22_plus_r33_over_a",
+            spec.r22_plus_r33_over_a,
+            MAX_R22_PLUS_R33_OVER_A_S,
+            "s",
+            "a damping time of the spin below a microsecond",
+        )
+    else:
+        _check_at_most(
+            "damper.kappa1_per_s",
+            spec.kappa1_per_s,
+            MAX_KAPPA1_PER_S,
+            "1/s",
+            "a friction time below 0.1 ms",
+        )
+        _check_at_most(
+            "damper.kappa2_per_s2",
+            spec.kappa2_per_s2,
+            MAX_KAPPA2_PER_S2,
+            "1/s²",
+            "a spring period below a millisecond",
+        )
     with api_fields():
         if isinstance(spec, FluidDamperIn):
             return fluid_damper(spec.r22_plus_r33_over_a)
@@ -303,6 +394,7 @@ def _damper(spec: FlywheelDamperIn | FluidDamperIn) -> Damper:
 
 def _checked_inputs(request: DecayRequest, damper: Damper) -> tuple[float, float, float, float]:
     """λ, ω₀ (rad/s), Ω(0) (rad/s) and the duration (s), after every physical check."""
+    _check_satellite(request)
     lam = request.lam
     omega0 = units.deg_s_to_rad_s(request.omega0_deg_s)
     omega_initial = units.deg_s_to_rad_s(request.omega_initial_deg_s)
@@ -334,6 +426,7 @@ def _synchronous_limit_days(
 # --- averaged decay laws ---------------------------------------------------------------------
 
 
+@_guarded
 def compute_decay_law(request: DecayLawRequest, settings: Settings) -> dict[str, Any]:
     """Ω(t) under the requested averaged law; the result as JSON types in API units."""
     require_at_most(
@@ -631,6 +724,7 @@ def simulation_json(
     }
 
 
+@_guarded
 def compute_simulation(request: SimulationRequest, settings: Settings) -> dict[str, Any]:
     """Integrate (1.1)–(1.2) and compare with the averaged law; JSON types in API units."""
     sim = run_simulation(request, settings)

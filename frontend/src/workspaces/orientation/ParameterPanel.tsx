@@ -100,8 +100,8 @@ export function ParameterPanel(props: ParameterPanelProps) {
             aria-invalid={errors.damperType !== undefined}
             onChange={(event) => onChange({ damperType: event.currentTarget.value as DamperType })}
           >
-            <option value="flywheel">Flywheel with spring and friction (full equations)</option>
-            <option value="fluid">Viscous fluid in a cavity (averaged laws)</option>
+            <option value="flywheel">Flywheel (full equations)</option>
+            <option value="fluid">Viscous fluid (averaged laws)</option>
           </select>
           {errors.damperType && (
             <p class="field-error" data-testid="orientation-error-damperType">
@@ -243,7 +243,14 @@ export function ParameterPanel(props: ParameterPanelProps) {
             Paper preset
           </button>
         </div>
-        {presetNotes && <p class="hint preset-notes">{presetNotes}</p>}
+        {presetNotes && (
+          <details class="advanced preset-notes">
+            <summary>Where the preset comes from</summary>
+            <p class="hint" data-testid="orientation-preset-notes">
+              {presetNotes}
+            </p>
+          </details>
+        )}
       </form>
     </section>
   );

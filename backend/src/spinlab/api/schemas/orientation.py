@@ -66,7 +66,9 @@ class SatelliteParameters(BaseModel):
         lt=1,
         description="λ = A/C, axial over equatorial moment of inertia (the theory needs 0 < λ < 1)",
     )
-    omega0_deg_s: float = Field(gt=0, allow_inf_nan=False, description="Orbital rate ω₀, deg/s")
+    omega0_deg_s: float = Field(
+        gt=0, le=10, description="Orbital rate ω₀, deg/s (0.067 for the paper's 90-minute orbit)"
+    )
 
 
 class PrecessionRequest(SatelliteParameters):

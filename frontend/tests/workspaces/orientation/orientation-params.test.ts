@@ -1,0 +1,103 @@
+import { describe, expect, it } from "vitest";
+
+import {
+  FALLBACK_DRAFT,
+  applicabilityRequest,
+  decayLawRequest,
+  draftFromPreset,
+  paramFieldOf,
+  simulationRequest,
+} from "../../../src/workspaces/orientation/orientation-params";
+import { preset } from "./fixtures";
+
+describe("the parameter form", () => {
+  it("is filled from the server's preset and gives back its request body", () => {
+    const draft = draftFromPreset(preset());
+    expect(draft.lambda).toBe("0.056");
+    expect(draft.r22r33).toBe("2.02109");
+    const parsed = simulationRequest(draft);
+    expect(parsed).toEqual({
+      ok: true,
+      request: {
+        lambda: 0.056,
+        omega0_deg_s: 0.067,
+        damper: {
+          type: "flywheel",
+          j_over_a: 0.043,
+          kappa1_per_s: 0.02,
+          kappa2_per_s2: 0,
+          axis: [0, 1, 0],
+        },
+        omega_initial_deg_s: 0.45,
+        duration_days: 10,
+        n_points: 2001,
+        rtol: 1e-10,
+        gamma0_deg: 0,
+        epsilon_b_over_c: 0,
+      },
+    });
+  });
+
+  it("falls back to the same paper values before the preset arrives", () => {
+    expect(simulationRequest(FALLBACK_DRAFT)).toEqual(simulationRequest(draftFromPreset(preset())));
+  });
+
+  it("builds the fluid damper's averaged-law body with the chosen law", () => {
+    const draft = { ...FALLBACK_DRAFT, damperType: "fluid" as const, law: "closed-form" as const };
+    const parsed = decayLawRequest(draft);
+    expect(parsed.ok && parsed.request.damper).toEqual({
+      type: "fluid",
+      r22_plus_r33_over_a: 2.0211,
+    });
+    expect(parsed.ok && parsed.request.law).toBe("closed-form");
+  });
+
+  it("accepts a decimal comma", () => {
+    const parsed = applicabilityRequest({ ...FALLBACK_DRAFT, lambda: "0,05" });
+    expect(parsed.ok && parsed.request.lambda).toBe(0.05);
+  });
+
+  it.each([
+    ["lambda", "1", "λ must be less than 1"],
+    ["lambda", "0", "λ must be greater than 0"],
+    ["omega0", "fast", "ω₀ must be a number"],
+    ["jOverA", "-0.1", "J/A must be at least 0"],
+    ["kappa1", "", "κ₁ must be a number"],
+    ["axis2", "one", "n₂ must be a number"],
+    ["duration", "0", "Duration must be greater than 0"],
+    ["nPoints", "20.5", "Points must be a whole number"],
+    ["rtol", "0.1", "rtol must be at most 0.001"],
+  ] as const)("marks %s = %j: %s", (field, value, message) => {
+    const parsed = simulationRequest({ ...FALLBACK_DRAFT, [field]: value });
+    expect(parsed.ok).toBe(false);
+    expect(!parsed.ok && parsed.errors[field]).toBe(message);
+  });
+
+  it("leaves the physics to the server: a non-unit axis is sent as typed", () => {
+    const parsed = simulationRequest({ ...FALLBACK_DRAFT, axis3: "1" });
+    expect(parsed.ok && parsed.request.damper).toMatchObject({ axis: [0, 1, 1] });
+  });
+});
+
+describe("server fields on the form", () => {
+  it.each([
+    ["lambda", "lambda"],
+    ["omega0_deg_s", "omega0"],
+    ["damper.axis", "axis"],
+    ["damper.flywheel.kappa1_per_s", "kappa1"],
+    ["damper.fluid.r22_plus_r33_over_a", "r22r33"],
+    ["damper.type", "damperType"],
+    ["damper", "damperType"],
+    ["omega_initial_deg_s", "omegaInitial"],
+    ["duration_days", "duration"],
+    ["body.n_points", "nPoints"],
+    ["rtol", "rtol"],
+  ])("puts %s on %s", (requestField, formField) => {
+    expect(paramFieldOf(requestField)).toBe(formField);
+  });
+
+  it("has no place for fields it does not show", () => {
+    expect(paramFieldOf("gamma0_deg")).toBeNull();
+    expect(paramFieldOf(null)).toBeNull();
+  });
+});
