@@ -152,7 +152,9 @@ export class Chart {
     });
     if (typeof ResizeObserver !== "undefined") {
       this.#resizeObserver = new ResizeObserver(() => {
-        if (!this.#destroyed) plotly.Plots.resize(graph);
+        // A chart taken out of the page (its workspace closed) is not resized: plotly rejects
+        // that with "Resize must be passed a displayed plot div element".
+        if (!this.#destroyed && graph.isConnected) void plotly.Plots.resize(graph);
       });
       this.#resizeObserver.observe(this.#root);
     }
