@@ -9,6 +9,7 @@ from collections.abc import Iterator
 from datetime import UTC, datetime
 from pathlib import Path
 
+import numpy as np
 import pytest
 from fastapi.testclient import TestClient
 from sqlalchemy import Engine, MetaData, select
@@ -225,3 +226,52 @@ def test_cli_export_and_import(
     engine = make_engine(restored)
     assert _export(engine) == backup.read_bytes()
     engine.dispose()
+
+
+def test_export_reads_one_snapshot_while_the_server_writes(
+    source: Engine, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    from spinlab.storage.repository import pack_series
+    from spinlab.transfer import archive
+
+    rows = archive._rows
+    writer = make_engine(str(source.url))
+
+    def rows_then_write(conn, table):  # type: ignore[no-untyped-def]
+        yield from rows(conn, table)
+        if table.name == "datasets":
+            # A dataset with its interval, committed after the datasets table was read.
+            with transaction(make_session_factory(writer)) as session:
+                from spinlab.storage.models import Dataset, Interval
+
+                session.add(
+                    Dataset(
+                        id="late",
+                        name="late",
+                        filename=None,
+                        format="csv",
+                        sha256="0" * 64,
+                        original=b"x",
+                        n_points=1,
+                        intervals=[
+                            Interval(
+                                position=0,
+                                label="1",
+                                n_points=1,
+                                t_s=pack_series(np.zeros(1)),
+                                omega_rad_s=pack_series(np.zeros(1)),
+                            )
+                        ],
+                    )
+                )
+
+    monkeypatch.setattr(archive, "_rows", rows_then_write)
+    data = _export(source)
+    writer.dispose()
+    target = _sqlite(tmp_path, "snapshot.sqlite3")
+    summary = import_database(target, io.BytesIO(data))
+    assert summary.counts["datasets"] == 3  # the late dataset is not in this export...
+    assert summary.counts["intervals"] == len(_table_rows(target)["intervals"])
+    with source.connect() as conn:  # ...but it was stored
+        assert conn.exec_driver_sql("SELECT count(*) FROM datasets").scalar() == 4
+    target.dispose()

@@ -119,9 +119,13 @@ def export_database(engine: Engine, out: IO[bytes]) -> ExportSummary:
         engine.connect() as conn,
         gzip.GzipFile(fileobj=out, mode="wb", mtime=0, filename="") as gz,
     ):
-        # One repeatable snapshot on PostgreSQL; SQLite reads in one transaction anyway.
+        # Read every table from one snapshot, so rows written meanwhile (a server may be
+        # running) are either all in the file or none are.
         if conn.dialect.name == "postgresql":
             conn.execute(text("SET TRANSACTION ISOLATION LEVEL REPEATABLE READ, READ ONLY"))
+        elif conn.dialect.name == "sqlite":
+            # The driver runs SELECTs outside a transaction; BEGIN holds one WAL snapshot.
+            conn.exec_driver_sql("BEGIN")
         revision = _revision(conn)
         header = {
             "format": FORMAT,
