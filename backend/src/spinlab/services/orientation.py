@@ -68,7 +68,7 @@ from spinlab.physics.orientation_comparison import (
     validate_orientation_inputs,
 )
 from spinlab.physics.parameter_checks import ParameterValueError
-from spinlab.physics.resonances import Resonance, resonances
+from spinlab.physics.resonances import MAX_HARMONIC, Resonance, resonances
 from spinlab.physics.satellite_motion import SimulationResult, simulate
 from spinlab.settings import Settings
 
@@ -293,9 +293,10 @@ def find_resonances(request: ResonancesRequest) -> ResonancesOut:
     """Resonant Ω of (2.7), or of (2.6) when ``m_max`` is given, with β₀(Ω) kept exactly."""
     _check_satellite(request)
     omega0 = units.deg_s_to_rad_s(request.omega0_deg_s)
-    if request.m_max is not None and request.m_max >= 0 and request.l_max >= 0:
+    orders = (request.l_max, request.m_max if request.m_max is not None else -1)
+    if all(0 <= order <= MAX_HARMONIC for order in orders):
         # (2.6) solves one quartic per pair (l, m): price the table against the time budget.
-        pairs = (2 * request.l_max + 1) * (request.m_max + 1)
+        pairs = (2 * orders[0] + 1) * (orders[1] + 1)
         require_at_most(
             "sync_time_budget_s",
             pairs * SECONDS_PER_HARMONIC_PAIR,

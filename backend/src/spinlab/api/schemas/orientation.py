@@ -16,6 +16,10 @@ from spinlab.api.schemas.common import FigureJSON
 
 Law = Literal["exact-average", "closed-form"]
 
+MAX_RATE_DEG_S = 1e9
+"""Bound on any spin rate in a request, deg/s: far above the precession's existence limit
+ω₀|4 − 3λ|/λ for every accepted λ and ω₀, so it only keeps the arithmetic finite."""
+
 
 class FlywheelDamperIn(BaseModel):
     """The elastic flywheel damper of example 2, §3: q̈ + κ₁q̇ + κ₂q + n·ω̇ = 0."""
@@ -72,7 +76,9 @@ class SatelliteParameters(BaseModel):
 
 
 class PrecessionRequest(SatelliteParameters):
-    omega_deg_s: float = Field(allow_inf_nan=False, description="Spin rate Ω = ω₁, deg/s")
+    omega_deg_s: float = Field(
+        ge=-MAX_RATE_DEG_S, le=MAX_RATE_DEG_S, description="Spin rate Ω = ω₁, deg/s"
+    )
 
 
 class PrecessionOut(BaseModel):
@@ -162,7 +168,8 @@ class DecayRequest(SatelliteParameters):
     """Inputs shared by the averaged law and the full simulation."""
 
     omega_initial_deg_s: float = Field(
-        allow_inf_nan=False,
+        ge=-MAX_RATE_DEG_S,
+        le=MAX_RATE_DEG_S,
         description="Ω at t = 0, deg/s; the conical precession (2.3) must exist there and |Ω| "
         "must lie above the largest resonance of (2.7)",
     )
