@@ -15,7 +15,6 @@ When the server cannot be reached the PostgreSQL cases are skipped, unless
 from __future__ import annotations
 
 import os
-import socket
 import subprocess
 import sys
 import time
@@ -31,6 +30,7 @@ from pydantic import SecretStr
 from sqlalchemy import create_engine, text
 from sqlalchemy.engine import make_url
 
+from live_servers import ADMIN_TOKEN, free_port, reset_postgres
 from spinlab.settings import Settings
 
 if TYPE_CHECKING:
@@ -41,8 +41,6 @@ POSTGRES_URL = os.environ.get(
     "SPINLAB_TEST_POSTGRES_URL", "postgresql+psycopg://postgres@127.0.0.1:5432/test"
 )
 REQUIRE_POSTGRES = os.environ.get("SPINLAB_REQUIRE_POSTGRES") == "1"
-ADMIN_TOKEN = "test-admin-token-0123456789abcdefghijklmnop"
-"""The initial admin token of the test servers (``Settings.admin_token``)."""
 
 
 @pytest.fixture(scope="session")
@@ -74,16 +72,8 @@ def database_url(request: pytest.FixtureRequest, tmp_path: Path) -> str:
     if request.param == "sqlite":
         return f"sqlite:///{tmp_path / 'spinlab.sqlite3'}"
     url: str = request.getfixturevalue("postgres_url")
-    _reset_postgres(url)
+    reset_postgres(url)
     return url
-
-
-def _reset_postgres(url: str) -> None:
-    engine = create_engine(url)
-    with engine.begin() as conn:
-        conn.execute(text("DROP SCHEMA public CASCADE"))
-        conn.execute(text("CREATE SCHEMA public"))
-    engine.dispose()
 
 
 @pytest.fixture
@@ -123,13 +113,6 @@ def role_headers(client: TestClient) -> dict[str, dict[str, str]]:
         assert r.status_code == 201, r.text
         headers[role] = {"Authorization": f"Bearer {r.json()['token']}"}
     return headers
-
-
-def free_port() -> int:
-    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as sock:
-        sock.bind(("127.0.0.1", 0))
-        port: int = sock.getsockname()[1]
-        return port
 
 
 def wait_healthy(base_url: str, process: subprocess.Popen[bytes], timeout_s: float = 90.0) -> None:

@@ -34,7 +34,7 @@ import numpy as np
 import pytest
 from sqlalchemy import Engine, select
 
-from conftest import ADMIN_TOKEN, _reset_postgres, free_port
+from live_servers import ADMIN_TOKEN, free_port, reset_postgres
 from spinlab.ingest import parse_log
 from spinlab.storage.database import make_engine
 from spinlab.storage.models import Dataset, Fit, Interval
@@ -226,7 +226,7 @@ def test_sigkill_during_uploads_and_fits_loses_nothing(
         url = f"sqlite:///{tmp_path / 'crash.sqlite3'}"
     else:
         url = request.getfixturevalue("postgres_url")
-        _reset_postgres(url)
+        reset_postgres(url)
     payloads = [_log_csv(n, seed) for seed, n in enumerate(SIZES * 2)]
     ledger = Ledger()
     engine = make_engine(url)

@@ -21,7 +21,7 @@ from schemathesis.specs.openapi.checks import (
     status_code_conformance,
 )
 
-from conftest import ADMIN_TOKEN
+from live_servers import ADMIN_TOKEN
 from spinlab.api.app import create_app
 from spinlab.settings import Settings
 

@@ -17,7 +17,7 @@ from typing import Any
 
 import pytest
 
-from conftest import ADMIN_TOKEN
+from live_servers import ADMIN_TOKEN
 
 pytestmark = pytest.mark.e2e
 

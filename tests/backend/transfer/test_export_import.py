@@ -14,7 +14,7 @@ import pytest
 from fastapi.testclient import TestClient
 from sqlalchemy import Engine, MetaData, select
 
-from conftest import _reset_postgres
+from live_servers import reset_postgres
 from spinlab import cli
 from spinlab.api.app import create_app
 from spinlab.settings import Settings, get_settings
@@ -137,7 +137,7 @@ def test_sqlite_export_imports_into_postgresql_and_keeps_working(
     sqlite = make_engine(sqlite_settings.database_url)
     data = _export(sqlite)
     sqlite.dispose()
-    _reset_postgres(postgres_url)
+    reset_postgres(postgres_url)
     target = make_engine(postgres_url)
     import_database(target, io.BytesIO(data))
     assert _export(target) == data
