@@ -13,12 +13,13 @@ import itertools
 import threading
 from collections.abc import Mapping
 from dataclasses import asdict
-from typing import Any, Literal
+from typing import Any
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import BaseModel, ConfigDict, Field
 from sqlalchemy.orm import Session
 
+from spinlab.api.schemas.coaxial import CandidateIn, CoaxialInputs, Metric
 from spinlab.errors import ParameterError
 from spinlab.jobs.plan import (
     ChunkResult,
@@ -32,87 +33,36 @@ from spinlab.jobs.validation import physics_fields
 from spinlab.physics.coaxial_analytic import design_criterion
 from spinlab.physics.coaxial_design_map import MAX_CELLS, Candidate, compute_design_map
 from spinlab.physics.coaxial_params import CoaxialParameters, coaxial_parameters
-from spinlab.physics.coaxial_presets import (
-    PAPER_DELTA_A_RANGE,
-    PAPER_DELTA_C_RANGE,
-    PAPER_EXAMPLE_INPUTS,
-)
+from spinlab.physics.coaxial_presets import PAPER_DELTA_A_RANGE, PAPER_DELTA_C_RANGE
 
 #: The ensemble kernel is parallel numba code, whose default threading layer must not be
 #: entered by two threads of one process at once; a worker with several threads takes turns.
 KERNEL_LOCK = threading.Lock()
 
-_PAPER: dict[str, Any] = dict(PAPER_EXAMPLE_INPUTS)
-
-
-class CoaxialInputs(BaseModel):
-    """Inertias, burn and initial state of the coaxial bodies (SI units; §4 example by default).
-
-    Give exactly one of ``transverse_rate_rad_s`` and ``g0``.
-    """
-
-    model_config = ConfigDict(extra="forbid")
-
-    a1: float = Field(_PAPER["a1"], gt=0, description="A₁ of body 1 at t = 0, kg·m²")
-    a2: float = Field(_PAPER["a2"], gt=0, description="A₂ of body 2, kg·m²")
-    c1: float = Field(_PAPER["c1"], gt=0, description="C₁ of body 1 at t = 0, kg·m²")
-    c2: float = Field(_PAPER["c2"], gt=0, description="C₂ of body 2, kg·m²")
-    delta_a: float = Field(0.0, description="Δ_A over the burn, kg·m² (a map ignores it)")
-    delta_c: float = Field(0.0, description="Δ_C over the burn, kg·m² (a map ignores it)")
-    burn_time_s: float = Field(_PAPER["burn_time_s"], gt=0, description="Burn time T, s")
-    sigma0_rad_s: float = Field(_PAPER["sigma0_rad_s"], description="σ₀, rad/s")
-    r0_rad_s: float = Field(_PAPER["r0_rad_s"], description="r₂(0), rad/s")
-    gamma0_rad: float = Field(_PAPER["gamma0_rad"], description="γ(0), rad")
-    psi0_rad: float = Field(_PAPER["psi0_rad"], description="ψ(0), rad")
-    transverse_rate_rad_s: float | None = Field(
-        _PAPER["transverse_rate_rad_s"], ge=0, description="√(p₂² + q₂²) at t = 0, rad/s"
-    )
-    g0: float | None = Field(None, description="Signed G(0) of (3.2), instead of the rate")
-    s0_rad: float = Field(_PAPER["s0_rad"], description="s₀, rad")
-    phi0_rad: float = 0.0
-    delta0_rad: float = 0.0
-    m_delta_n_m: float = Field(0.0, description="Internal torque M_δ, N·m")
-
-    @model_validator(mode="before")
-    @classmethod
-    def _g0_replaces_rate(cls, data: Any) -> Any:
-        # Giving g0 alone means "not the default transverse rate".
-        if isinstance(data, dict) and data.get("g0") is not None:
-            data = {"transverse_rate_rad_s": None, **data}
-        return data
-
-    def parameters(self) -> CoaxialParameters:
-        """Validated numerics parameters (raises ParameterValueError naming the field)."""
-        return coaxial_parameters(**self.model_dump())
-
-
-class CandidateIn(BaseModel):
-    model_config = ConfigDict(extra="forbid")
-
-    label: str = Field(min_length=1, max_length=40)
-    delta_a: float = Field(description="kg·m²")
-    delta_c: float = Field(description="kg·m²")
-
-
-Metric = Literal["mean_theta2", "final_theta", "max_theta"]
 METRIC_UNITS = {"mean_theta2": "rad^2", "final_theta": "rad", "max_theta": "rad"}
 
 
 class DesignMapParams(BaseModel):
-    """A Fig. 3 map over an n_a × n_c grid of {Δ_A, Δ_C}, as large as 1,048,576 cells."""
+    """The body of ``POST /coaxial/design-map`` (without curves), as large as 2^20 cells."""
 
-    model_config = ConfigDict(extra="forbid")
+    model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
 
     base: CoaxialInputs = Field(default_factory=CoaxialInputs)
     delta_a_range: tuple[float, float] = Field(PAPER_DELTA_A_RANGE, description="kg·m²")
     delta_c_range: tuple[float, float] = Field(PAPER_DELTA_C_RANGE, description="kg·m²")
-    n_a: int = Field(ge=2, le=MAX_CELLS // 2, description="Grid points along Δ_A")
-    n_c: int = Field(ge=2, le=MAX_CELLS // 2, description="Grid points along Δ_C")
+    n_a: int = Field(64, ge=2, le=MAX_CELLS // 2, description="Grid points along Δ_A")
+    n_c: int = Field(64, ge=2, le=MAX_CELLS // 2, description="Grid points along Δ_C")
     metric: Metric = "mean_theta2"
     candidates: list[CandidateIn] = Field(default_factory=list, max_length=100)
     cells_per_chunk: int = Field(
         4096, ge=4, le=65536, description="Cells per chunk (progress step and unit of work)"
     )
+
+
+def parameters(inputs: CoaxialInputs, prefix: str = "") -> CoaxialParameters:
+    """Numerics parameters of the inputs; a rejection names the field under ``prefix``."""
+    with physics_fields(prefix):
+        return coaxial_parameters(**inputs.model_dump(include=set(CoaxialInputs.model_fields)))
 
 
 def blocks(n: int, size: int) -> list[tuple[int, int]]:
@@ -141,7 +91,7 @@ def design_map_tile(
     metric: Metric,
 ) -> ChunkResult:
     """One tile of the map, on a worker: full-equation and averaged metric of every cell."""
-    params = CoaxialInputs.model_validate(base).parameters()
+    params = parameters(CoaxialInputs.model_validate(base))
     with KERNEL_LOCK:
         tile = compute_design_map(params, a_range, c_range, n_rows, n_cols, metric)
     return {
@@ -160,7 +110,7 @@ def design_map_candidates(
     candidates: list[dict[str, Any]],
 ) -> ChunkResult:
     """Candidates ranked by (4.9) with their metrics, and the constant-inertia reference."""
-    params = CoaxialInputs.model_validate(base).parameters()
+    params = parameters(CoaxialInputs.model_validate(base))
     points = [Candidate(c["label"], c["delta_a"], c["delta_c"]) for c in candidates]
     with KERNEL_LOCK:
         ref = compute_design_map(params, a_range, c_range, 2, 2, metric, points)
@@ -186,8 +136,7 @@ def plan_design_map(raw: BaseModel, _session: Session) -> IndependentChunks:
             field="params.n_a",
             limit="design_map_cells",
         )
-    with physics_fields("params.base"):
-        coaxial = params.base.parameters()
+    coaxial = parameters(params.base, "params.base")
     points = [Candidate(c.label, c.delta_a, c.delta_c) for c in params.candidates]
     # A 2 × 2 map runs every range, count and candidate check of the numerics (~ms).
     with physics_fields("params"), KERNEL_LOCK:

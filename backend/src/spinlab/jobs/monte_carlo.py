@@ -22,13 +22,14 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError
 from sqlalchemy.orm import Session
 
 from spinlab import units
+from spinlab.api.schemas.coaxial import CoaxialInputs
 from spinlab.api.schemas.orientation import FluidDamperIn, SimulationRequest
 from spinlab.errors import ParameterError, SpinlabError
 from spinlab.fitting.spin_decay import fit_interval
-from spinlab.jobs.design_map import KERNEL_LOCK, CoaxialInputs
+from spinlab.jobs.design_map import KERNEL_LOCK, parameters
 from spinlab.jobs.plan import ChunkResult, ChunkTask, IndependentChunks, JobKind, finite_or_none
 from spinlab.jobs.satellite_simulation import si_inputs
-from spinlab.jobs.validation import field_path, parse_params, physics_fields
+from spinlab.jobs.validation import field_path, parse_params
 from spinlab.physics.averaged_decay import decay_law
 from spinlab.physics.coaxial_ensemble import integrate_ensemble
 from spinlab.physics.dampers import Damper, fluid_damper, flywheel_damper
@@ -108,8 +109,8 @@ def coaxial_samples(samples: list[dict[str, Any]], metric: CoaxialMetric) -> Chu
     reasons: list[str | None] = []
     for inputs in samples:
         try:
-            params = CoaxialInputs.model_validate(inputs).parameters()
-        except ValueError as exc:
+            params = parameters(CoaxialInputs.model_validate(inputs))
+        except (ValueError, SpinlabError) as exc:
             values.append(None)
             reasons.append(_reason(exc))
             continue
@@ -217,8 +218,7 @@ def _nominal(params: MonteCarloParams) -> dict[str, Any]:
     """The validated nominal parameters, every field filled in."""
     if params.model == "coaxial":
         coaxial = parse_params(CoaxialInputs, params.base, "params.base")
-        with physics_fields("params.base"):
-            coaxial.parameters()
+        parameters(coaxial, "params.base")
         nominal = coaxial.model_dump()
         allowed: tuple[str, ...] = COAXIAL_DISPERSIBLE
     else:
