@@ -100,3 +100,13 @@ def test_datasets_and_fits_record_the_name_of_the_creating_token(
     creators = {row["id"]: row["created_by"] for row in _rows(settings, Dataset)}
     assert creators == {uploaded["id"]: "test-analyst", example["id"]: "initial-admin"}
     assert [row["created_by"] for row in _rows(settings, Fit)] == ["test-analyst"]
+
+
+def test_whoami_tells_every_role_its_name_and_role(
+    client: TestClient, role_headers: dict[str, dict[str, str]]
+) -> None:
+    for role, headers in role_headers.items():
+        r = client.get("/api/v1/whoami", headers=headers)
+        assert r.status_code == 200
+        assert r.json()["role"] == role and r.json()["name"] == f"test-{role}"
+    assert client.get("/api/v1/whoami", headers={"Authorization": ""}).status_code == 401

@@ -91,6 +91,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         fits.router,
         reports.router,
         tokens.router,
+        tokens.identity_router,
         jobs.router,
         coaxial.router,
         orientation.router,

@@ -1,15 +1,23 @@
-"""API tokens (admin only): create one (shown once), list them, revoke one."""
+"""API tokens (admin only): create one (shown once), list them, revoke one; and, for every
+role, who the request's own token is."""
 
 from __future__ import annotations
 
 from fastapi import APIRouter, Depends, status
 
 from spinlab.api.dependencies import SessionDep
-from spinlab.api.schemas.tokens import TokenCreate, TokenCreated, TokenList, TokenOut
-from spinlab.auth.guard import require_admin
+from spinlab.api.schemas.tokens import Identity, TokenCreate, TokenCreated, TokenList, TokenOut
+from spinlab.auth.guard import PrincipalDep, require_admin
 from spinlab.services import tokens as service
 
 router = APIRouter(prefix="/tokens", tags=["tokens"], dependencies=[Depends(require_admin)])
+identity_router = APIRouter(tags=["tokens"])
+
+
+@identity_router.get("/whoami", response_model=Identity)
+def whoami(principal: PrincipalDep) -> Identity:
+    """The name and role of the request's token (any role)."""
+    return Identity(token_id=principal.token_id, name=principal.name, role=principal.role)
 
 
 @router.post("", status_code=status.HTTP_201_CREATED, response_model=TokenCreated)

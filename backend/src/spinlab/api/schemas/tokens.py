@@ -38,3 +38,11 @@ class TokenCreated(TokenOut):
 
 class TokenList(BaseModel):
     items: list[TokenOut]
+
+
+class Identity(BaseModel):
+    """Who the request's token is: what the dashboard shows and which actions it offers."""
+
+    token_id: str
+    name: str
+    role: Role
