@@ -22,4 +22,10 @@ export const WORKSPACES: readonly WorkspaceDefinition[] = [
     summary: "Conical precession, resonances, damper decay laws and the full equations of motion",
     load: () => import("./orientation/OrientationWorkspace"),
   },
+  {
+    id: "jobs",
+    title: "Jobs",
+    summary: "Long computations: progress, time left, cancel, results",
+    load: () => import("./jobs/JobsWorkspace"),
+  },
 ];

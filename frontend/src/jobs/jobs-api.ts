@@ -1,0 +1,151 @@
+// Typed calls of the job routes (/api/v1/jobs...). Requests and answers are the generated
+// schema types; failures reject with the same ApiError as every other call, built from the
+// server's problem+json answer, and a 401 signs the analyst out as elsewhere.
+
+import { tokens } from "../api/auth";
+import {
+  API_PREFIX,
+  type ApiClientOptions,
+  networkError,
+  problemFromResponse,
+} from "../api/client";
+import type { components } from "../api/schema";
+
+type Schemas = components["schemas"];
+
+export type Job = Schemas["JobOut"];
+export type JobAccepted = Schemas["JobAccepted"];
+export type JobCreate = Schemas["JobCreate"];
+export type JobList = Schemas["JobList"];
+export type JobStatus = Job["status"];
+export type JobKindName = Job["kind"];
+/** The result of a succeeded job: its shape is the kind's (see `GET /api/v1/jobs/kinds`). */
+export type JobResult = NonNullable<Job["result"]>;
+
+/** Statuses from which a job still moves; the others are final. */
+const ACTIVE: ReadonlySet<JobStatus> = new Set<JobStatus>(["queued", "running"]);
+
+export function isActive(status: JobStatus): boolean {
+  return ACTIVE.has(status);
+}
+
+export const KIND_TITLES: Readonly<Record<JobKindName, string>> = {
+  "design-map": "Design map",
+  "satellite-simulation": "Satellite simulation",
+  "monte-carlo": "Monte Carlo",
+  refit: "Refit",
+};
+
+export interface JobListQuery {
+  readonly status?: JobStatus;
+  readonly kind?: JobKindName;
+  readonly limit?: number;
+  readonly offset?: number;
+}
+
+type FetchLike = NonNullable<ApiClientOptions["fetch"]>;
+
+interface Call {
+  readonly method: "GET" | "POST" | "DELETE";
+  readonly path: string;
+  readonly json?: unknown;
+  readonly signal?: AbortSignal | undefined;
+}
+
+function segment(id: string): string {
+  return encodeURIComponent(id);
+}
+
+function queryString(query: JobListQuery): string {
+  const params = new URLSearchParams();
+  for (const [key, value] of Object.entries(query)) {
+    if (value !== undefined) params.set(key, String(value));
+  }
+  const text = params.toString();
+  return text === "" ? "" : `?${text}`;
+}
+
+/** The job operations, bound to a fetch implementation (the browser's, or a test double). */
+export class JobsApi {
+  readonly #fetch: FetchLike;
+  readonly #base: string;
+  readonly #token: () => string | null;
+  readonly #onUnauthorized: NonNullable<ApiClientOptions["onUnauthorized"]>;
+
+  constructor(options: ApiClientOptions = {}) {
+    this.#fetch = options.fetch ?? ((input, init) => fetch(input, init));
+    this.#base = options.baseUrl ?? "";
+    this.#token = options.token ?? (() => null);
+    this.#onUnauthorized = options.onUnauthorized ?? (() => undefined);
+  }
+
+  async #json<T>(call: Call): Promise<T> {
+    const headers: Record<string, string> = {
+      Accept: "application/json, application/problem+json",
+    };
+    const token = this.#token();
+    if (token !== null) headers["Authorization"] = `Bearer ${token}`;
+    const init: RequestInit = { method: call.method, headers };
+    if (call.json !== undefined) {
+      headers["Content-Type"] = "application/json";
+      init.body = JSON.stringify(call.json);
+    }
+    if (call.signal !== undefined) init.signal = call.signal;
+    let response: Response;
+    try {
+      response = await this.#fetch(`${this.#base}${API_PREFIX}${call.path}`, init);
+    } catch (cause) {
+      if (cause instanceof DOMException && cause.name === "AbortError") throw cause;
+      throw networkError(cause);
+    }
+    if (!response.ok) {
+      const error = problemFromResponse(
+        response.status,
+        response.statusText,
+        await response.text(),
+      );
+      if (error.status === 401) this.#onUnauthorized(error);
+      throw error;
+    }
+    // The body's shape is the schema's promise; the generated types carry it from here on.
+    return (await response.json()) as T;
+  }
+
+  /** Queue a job; the answer (202) carries its id to poll. */
+  submit(body: JobCreate): Promise<JobAccepted> {
+    return this.#json({ method: "POST", path: "/jobs", json: body });
+  }
+
+  /**
+   * A job's status and progress; with `result: true` also the result of a succeeded job
+   * (possibly megabytes: poll without it).
+   */
+  get(id: string, options: { readonly result: boolean }, signal?: AbortSignal): Promise<Job> {
+    return this.#json({
+      method: "GET",
+      path: `/jobs/${segment(id)}?result=${options.result ? "true" : "false"}`,
+      signal,
+    });
+  }
+
+  /** Jobs, newest first, without their results. */
+  list(query: JobListQuery = {}, signal?: AbortSignal): Promise<JobList> {
+    return this.#json({ method: "GET", path: `/jobs${queryString(query)}`, signal });
+  }
+
+  /** Cancel a queued job at once, or ask the runner to stop a running one (409 when final). */
+  cancel(id: string): Promise<Job> {
+    return this.#json({ method: "DELETE", path: `/jobs/${segment(id)}` });
+  }
+
+  /** Queue a new job with the kind and parameters of a finished one. */
+  resubmit(id: string): Promise<JobAccepted> {
+    return this.#json({ method: "POST", path: `/jobs/${segment(id)}/resubmit` });
+  }
+}
+
+/** The job routes as the dashboard calls them: same origin, the session's token. */
+export const jobsApi = new JobsApi({
+  token: () => tokens.token,
+  onUnauthorized: (error) => tokens.reject({ title: error.title, detail: error.detail }),
+});

@@ -1,0 +1,208 @@
+import { useEffect, useState } from "preact/hooks";
+
+import { type ApiError, api } from "../../api/client";
+import type { DatasetSummary } from "../../api/types";
+import { formatDate } from "../../format/numbers";
+import { asApiError } from "../../jobs/submit";
+import type { FitOptionsDraft } from "../spin-decay/fit-options";
+import { TextField } from "./FormField";
+import { DEFAULT_REFIT_DRAFT, type FormErrors, parseRefit, type RefitDraft } from "./job-forms";
+import type { SubmitHandler } from "./SubmitPanel";
+
+type Datasets =
+  | { readonly state: "loading" }
+  | { readonly state: "ready"; readonly items: readonly DatasetSummary[] }
+  | { readonly state: "failed"; readonly error: ApiError };
+
+function useDatasets(): Datasets {
+  const [datasets, setDatasets] = useState<Datasets>({ state: "loading" });
+  useEffect(() => {
+    const controller = new AbortController();
+    api.listDatasets(controller.signal).then(
+      (list) => setDatasets({ state: "ready", items: list.items }),
+      (cause: unknown) => {
+        if (!controller.signal.aborted) {
+          setDatasets({ state: "failed", error: asApiError(cause, "Datasets could not be read") });
+        }
+      },
+    );
+    return () => controller.abort();
+  }, []);
+  return datasets;
+}
+
+interface RefitFormProps {
+  readonly onSubmit: SubmitHandler;
+}
+
+/** Stored datasets refitted with one set of options (those of the synchronous fit). */
+export function RefitForm({ onSubmit }: RefitFormProps) {
+  const datasets = useDatasets();
+  const [draft, setDraft] = useState<RefitDraft>(DEFAULT_REFIT_DRAFT);
+  const [errors, setErrors] = useState<FormErrors>({});
+  const [busy, setBusy] = useState(false);
+  const [failure, setFailure] = useState<ApiError | null>(null);
+  const chosen = new Set(draft.datasetIds);
+
+  const toggle = (id: string, on: boolean) =>
+    setDraft((d) => ({
+      ...d,
+      datasetIds: on ? [...d.datasetIds, id] : d.datasetIds.filter((x) => x !== id),
+    }));
+  const updateOptions = (patch: Partial<FitOptionsDraft>) =>
+    setDraft((d) => ({ ...d, options: { ...d.options, ...patch } }));
+
+  const submit = async () => {
+    const parsed = parseRefit(draft);
+    setFailure(null);
+    if (!parsed.ok) {
+      setErrors(parsed.errors);
+      return;
+    }
+    setErrors({});
+    setBusy(true);
+    const n = draft.datasetIds.length;
+    const outcome = await onSubmit(parsed.value, `${n} ${n === 1 ? "dataset" : "datasets"}`);
+    setBusy(false);
+    if (outcome.ok) return;
+    setFailure(outcome.error);
+    if (outcome.formField !== null) setErrors({ [outcome.formField]: outcome.error.detail });
+  };
+
+  return (
+    <form
+      data-testid="refit-form"
+      noValidate
+      onSubmit={(event) => {
+        event.preventDefault();
+        void submit();
+      }}
+    >
+      <div class="field">
+        <span class="field-label">Datasets</span>
+        {datasets.state === "loading" && <p class="hint">Reading the datasets…</p>}
+        {datasets.state === "failed" && (
+          <p class="field-error">
+            {datasets.error.title}: {datasets.error.detail}
+          </p>
+        )}
+        {datasets.state === "ready" && datasets.items.length === 0 && (
+          <p class="hint">No stored datasets: upload logs in the Spin decay workspace first.</p>
+        )}
+        {datasets.state === "ready" && datasets.items.length > 0 && (
+          <>
+            <div class="dataset-choices" data-testid="refit-datasets">
+              {datasets.items.map((dataset) => (
+                <label class="checkbox" key={dataset.id}>
+                  <input
+                    type="checkbox"
+                    checked={chosen.has(dataset.id)}
+                    onChange={(event) => toggle(dataset.id, event.currentTarget.checked)}
+                  />
+                  <span class="dataset-choice">
+                    {dataset.name}
+                    <span class="muted small">
+                      {" "}
+                      · {dataset.intervals.length} intervals · {formatDate(dataset.created_at)}
+                    </span>
+                  </span>
+                </label>
+              ))}
+            </div>
+            <button
+              type="button"
+              class="button secondary small-button"
+              onClick={() =>
+                setDraft((d) => ({
+                  ...d,
+                  datasetIds:
+                    d.datasetIds.length === datasets.items.length
+                      ? []
+                      : datasets.items.map((x) => x.id),
+                }))
+              }
+            >
+              {draft.datasetIds.length === datasets.items.length ? "Choose none" : "Choose all"}
+            </button>
+          </>
+        )}
+        {errors["datasets"] && <p class="field-error">{errors["datasets"]}</p>}
+      </div>
+      <label class="checkbox">
+        <input
+          type="checkbox"
+          checked={draft.options.weighted}
+          onChange={(event) => updateOptions({ weighted: event.currentTarget.checked })}
+        />
+        Weighted fit with measurement σ
+      </label>
+      <TextField
+        id="refit-sigma"
+        label={
+          <>
+            Measurement σ <span class="unit">deg/s</span>
+          </>
+        }
+        value={draft.options.sigma}
+        disabled={!draft.options.weighted}
+        error={errors["options.sigma"]}
+        testId="refit-sigma"
+        onInput={(sigma) => updateOptions({ sigma })}
+      />
+      <TextField
+        id="refit-lambda"
+        label="λ = A/C"
+        value={draft.options.lambda}
+        error={errors["options.lambda"]}
+        testId="refit-lambda"
+        onInput={(lambda) => updateOptions({ lambda })}
+      />
+      <TextField
+        id="refit-omega0"
+        label={
+          <>
+            Orbital rate ω₀ <span class="unit">deg/s</span>
+          </>
+        }
+        value={draft.options.omega0}
+        error={errors["options.omega0"]}
+        testId="refit-omega0"
+        onInput={(omega0) => updateOptions({ omega0 })}
+      />
+      <TextField
+        id="refit-threshold"
+        label={
+          <>
+            Re-spin threshold <span class="unit">deg/s</span>
+          </>
+        }
+        value={draft.options.threshold}
+        placeholder="domain lower bound"
+        error={errors["options.threshold"]}
+        testId="refit-threshold"
+        onInput={(threshold) => updateOptions({ threshold })}
+      />
+      {failure && (
+        <p class="field-error" role="alert" data-testid="submit-error">
+          {failure.status === 422 ? failure.detail : `${failure.title}: ${failure.detail}`}
+        </p>
+      )}
+      <div class="form-actions">
+        <button type="submit" class="button primary" disabled={busy} data-testid="refit-submit">
+          {busy ? "Submitting…" : "Refit"}
+        </button>
+        <button
+          type="button"
+          class="button secondary"
+          onClick={() => {
+            setDraft((d) => ({ ...DEFAULT_REFIT_DRAFT, datasetIds: d.datasetIds }));
+            setErrors({});
+            setFailure(null);
+          }}
+        >
+          Defaults
+        </button>
+      </div>
+    </form>
+  );
+}

@@ -1,0 +1,65 @@
+import { useState } from "preact/hooks";
+
+import type { ApiError } from "../../api/client";
+import type { JobCreate } from "../../jobs/jobs-api";
+import { asApiError } from "../../jobs/submit";
+import { formFieldOf } from "./job-forms";
+import { MonteCarloForm } from "./MonteCarloForm";
+import { RefitForm } from "./RefitForm";
+
+export type SubmitOutcome =
+  | { readonly ok: true }
+  | { readonly ok: false; readonly error: ApiError; readonly formField: string | null };
+
+/** Submits a job; a refusal comes back with the form field the server named, if any. */
+export type SubmitHandler = (body: JobCreate, label: string) => Promise<SubmitOutcome>;
+
+type FormKind = "monte-carlo" | "refit";
+
+interface SubmitPanelProps {
+  readonly submit: (body: JobCreate, label: string) => Promise<unknown>;
+}
+
+/** The new-job card: a Monte Carlo study or a refit of stored datasets. */
+export function SubmitPanel({ submit }: SubmitPanelProps) {
+  const [kind, setKind] = useState<FormKind>("monte-carlo");
+  const handler: SubmitHandler = async (body, label) => {
+    try {
+      await submit(body, label);
+      return { ok: true };
+    } catch (cause) {
+      const error = asApiError(cause, "The job could not be submitted");
+      return { ok: false, error, formField: formFieldOf(error.field) };
+    }
+  };
+  return (
+    <section class="card" aria-labelledby="new-job-heading">
+      <h2 id="new-job-heading">New job</h2>
+      <div class="segmented" role="tablist" aria-label="Kind of job">
+        {(
+          [
+            ["monte-carlo", "Monte Carlo"],
+            ["refit", "Refit datasets"],
+          ] as const
+        ).map(([value, label]) => (
+          <button
+            key={value}
+            type="button"
+            role="tab"
+            aria-selected={kind === value}
+            class={kind === value ? "segment active" : "segment"}
+            data-testid={`new-job-${value}`}
+            onClick={() => setKind(value)}
+          >
+            {label}
+          </button>
+        ))}
+      </div>
+      {kind === "monte-carlo" ? (
+        <MonteCarloForm onSubmit={handler} />
+      ) : (
+        <RefitForm onSubmit={handler} />
+      )}
+    </section>
+  );
+}
