@@ -1,0 +1,299 @@
+"""The full equations of motion (1.1)–(1.2) as a request: bounds, pricing, run, comparison.
+
+A request is checked against the physics and the synchronous bounds (samples, tolerance,
+duration, the time budget priced by a trial run) before the run; the run is compared with the
+averaged law and decimated to the requested points, in API units.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+
+from spinlab import units
+from spinlab.api.limits import require_at_least, require_at_most, time_budget_remaining
+from spinlab.api.schemas.orientation import OrientationSimulationOut, SimulationRequest
+from spinlab.errors import ComputationFailed, ParameterError
+from spinlab.figures import orientation as orientation_figures
+from spinlab.physics.applicability import ApplicabilityDomain
+from spinlab.physics.averaged_decay import decay_law
+from spinlab.physics.conical_precession import beta0_rad, p0_rad_s
+from spinlab.physics.dampers import Damper, FluidDamper, FlywheelDamper
+from spinlab.physics.orientation_comparison import AveragedComparison, compare_with_averaged
+from spinlab.physics.satellite_motion import SimulationResult, simulate
+from spinlab.services.orientation_inputs import (
+    api_fields,
+    applicability_json,
+    checked_inputs,
+    damper_from,
+    days,
+    deg,
+    domain_of,
+    finite_or_none,
+    finite_series_json,
+    guarded,
+    series_json,
+    synchronous_limit_days,
+)
+from spinlab.settings import Settings
+
+SIMULATION_JOB = "satellite-simulation"
+"""The job kind that takes a simulation too large for one request."""
+
+#: Fewest samples a simulation is run with, whatever ``n_points`` asks for: the fitted τ and
+#: the comparison with the averaged law are computed on the run, before decimation.
+MIN_RUN_SAMPLES = 2001
+#: Right-hand-side evaluations per second assumed when a run is priced against the request's
+#: time budget: a fifth of what the compiled integrator does on a 2-core machine (about
+#: 2 million per second, post-processing included), so a refusal is never a close call.
+EVALUATIONS_PER_SECOND = 400_000.0
+#: Orbital revolutions of the trial run that prices a simulation.
+TRIAL_REVOLUTIONS = 2
+#: Half the width of DOP853's stability interval on the negative real axis: the step size
+#: can never exceed about this over the fastest decay rate of the damper.
+STABILITY_LIMIT = 6.0
+#: Right-hand-side evaluations per accepted DOP853 step (12 stages, FSAL).
+EVALUATIONS_PER_STEP = 12
+
+
+def _flywheel_only(request: SimulationRequest, damper: Damper) -> FlywheelDamper:
+    if isinstance(damper, FluidDamper):
+        raise ParameterError(
+            "damper.type: the full equations (1.1)–(1.2) are implemented for the flywheel "
+            "damper only; the viscous-fluid damper has the averaged laws "
+            "(POST /api/v1/orientation/decay-law).",
+            field="damper.type",
+        )
+    return damper
+
+
+def _check_work(
+    request: SimulationRequest,
+    lam: float,
+    omega0: float,
+    damper: FlywheelDamper,
+    omega_initial: float,
+    duration: float,
+) -> None:
+    """Refuse a run that would not finish within the request's time budget.
+
+    Two prices: a lower bound from stability alone (an explicit step cannot exceed
+    STABILITY_LIMIT over the damper's fastest rate), checked before anything runs, then the
+    evaluations of a trial run over the first revolutions, scaled to the whole duration (Ω only
+    decays, so later revolutions take no more steps than the first).
+    """
+    remaining = time_budget_remaining()
+    if not math.isfinite(remaining):
+        return
+    budget_evaluations = max(remaining, 0.0) * EVALUATIONS_PER_SECOND
+    fastest = max(damper.kappa1_per_s, math.sqrt(damper.kappa2_per_s2))
+    bound = duration * fastest / STABILITY_LIMIT * EVALUATIONS_PER_STEP
+    _require_evaluations(bound, budget_evaluations)
+    trial = min(duration, TRIAL_REVOLUTIONS * 2.0 * math.pi / omega0)
+    if trial >= duration:
+        return
+    with api_fields():
+        run = simulate(
+            lam,
+            omega0,
+            damper,
+            trial,
+            omega_initial_rad_s=omega_initial,
+            gamma0_rad=math.radians(request.gamma0_deg),
+            epsilon_b_over_c=request.epsilon_b_over_c,
+            n_samples=2,
+            rtol=request.rtol,
+        )
+    _require_evaluations(run.nfev * duration / trial, budget_evaluations)
+
+
+def _require_evaluations(evaluations: float, budget: float) -> None:
+    require_at_most(
+        "sync_time_budget_s",
+        evaluations / EVALUATIONS_PER_SECOND,
+        budget / EVALUATIONS_PER_SECOND,
+        what="the estimated integration time (s)",
+        job_kind=SIMULATION_JOB,
+        field="duration_days",
+    )
+
+
+def _run_samples(n_points: int) -> tuple[int, int]:
+    """Samples of the run and the decimation step, so that the requested points are a subset."""
+    step = max(1, math.ceil((MIN_RUN_SAMPLES - 1) / (n_points - 1)))
+    return (n_points - 1) * step + 1, step
+
+
+def run_simulation(request: SimulationRequest, settings: Settings) -> SimulationResult:
+    """Check the request against the physics and the synchronous bounds, then integrate."""
+    require_at_most(
+        "max_sync_samples",
+        request.n_points,
+        settings.max_sync_samples,
+        what="n_points",
+        job_kind=SIMULATION_JOB,
+        field="n_points",
+    )
+    require_at_least(
+        "min_sync_rtol",
+        request.rtol,
+        settings.min_sync_rtol,
+        what="rtol",
+        job_kind=SIMULATION_JOB,
+        field="rtol",
+    )
+    damper = _flywheel_only(request, damper_from(request.damper))
+    lam, omega0, omega_initial, duration = checked_inputs(request, damper)
+    require_at_most(
+        "max_sync_duration_s",
+        duration,
+        settings.max_sync_duration_s,
+        what="the simulated duration (s)",
+        job_kind=SIMULATION_JOB,
+        field="duration_days",
+    )
+    _check_work(request, lam, omega0, damper, omega_initial, duration)
+    n_run, _ = _run_samples(request.n_points)
+    try:
+        with api_fields():
+            sim = simulate(
+                lam,
+                omega0,
+                damper,
+                duration,
+                omega_initial_rad_s=omega_initial,
+                gamma0_rad=math.radians(request.gamma0_deg),
+                epsilon_b_over_c=request.epsilon_b_over_c,
+                n_samples=n_run,
+                rtol=request.rtol,
+            )
+    except ParameterError:
+        raise
+    except ValueError as exc:
+        # The flywheel's periodic solution (3.2) does not exist (undamped spring at resonance).
+        raise ParameterError(f"damper: {exc}", field="damper") from exc
+    if not sim.success:
+        raise ComputationFailed(
+            f"The integration of the full equations stopped early: {sim.message}",
+            field="duration_days",
+        )
+    return sim
+
+
+def _warnings(sim: SimulationResult, domain: ApplicabilityDomain) -> list[str]:
+    out: list[str] = []
+    if sim.revolution_mid_s.size == 0:
+        out.append(
+            "The run is shorter than one orbital revolution: ω₁ has no per-revolution trend "
+            "and the residuals are undefined."
+        )
+    start, end = abs(float(sim.omega1_rad_s[0])), abs(float(sim.omega1_rad_s[-1]))
+    if not (domain.contains(start) and domain.contains(end)):
+        out.append(
+            f"Ω leaves the applicability domain {deg(domain.omega_min_rad_s):.3f} ≤ |Ω| ≤ "
+            f"{deg(domain.omega_max_rad_s):.3f} deg/s of the exponential law (4.1) during the "
+            "run."
+        )
+    return out
+
+
+def _comparison_without_fit(sim: SimulationResult) -> AveragedComparison:
+    """The comparison of :func:`compare_with_averaged` without the two fits of (4.2)."""
+    start = float(sim.omega1_rad_s[0])
+    with api_fields():
+        exact = decay_law(sim.lam, sim.omega0_rad_s, sim.damper, start, sim.t_s)
+        closed = decay_law(sim.lam, sim.omega0_rad_s, sim.damper, start, sim.t_s, "closed-form")
+    return AveragedComparison(
+        t_s=sim.t_s,
+        trend_rad_s=sim.omega1_trend_rad_s,
+        averaged_rad_s=exact.omega_rad_s,
+        closed_form_rad_s=closed.omega_rad_s,
+        residual_rad_s=sim.omega1_trend_rad_s - exact.omega_rad_s,
+        max_relative_deviation=math.nan,
+        tau_fit_s=math.nan,
+        tau_fit_averaged_s=math.nan,
+        tau_local_s=closed.tau_local_s,
+        tau_exponential_s=None,
+    )
+
+
+def simulation_json(
+    request: SimulationRequest, sim: SimulationResult, domain: ApplicabilityDomain
+) -> dict[str, Any]:
+    """The simulation against the averaged theory, decimated to ``n_points``, in API units."""
+    warnings = _warnings(sim, domain)
+    try:
+        comparison = compare_with_averaged(sim)
+    except (ValueError, RuntimeError) as exc:
+        # The fit (4.2) of a ω₁ that does not decay (ε = 0) can fail; the rest still stands.
+        comparison = _comparison_without_fit(sim)
+        warnings.append(f"The spin-decay fit (4.2) of the simulated ω₁ failed ({exc}): no τ.")
+    _, step = _run_samples(request.n_points)
+    pick = slice(None, None, step)
+    lam, omega0 = sim.lam, sim.omega0_rad_s
+    omega_start = float(sim.omega1_rad_s[0])
+    # A revolution mean exists only between the first and the last mid-revolution time; the
+    # trend held constant beyond them would show the decay over half a revolution as a residual.
+    mids = sim.revolution_mid_s
+    interior = (
+        (sim.t_s >= mids[0]) & (sim.t_s <= mids[-1]) if mids.size else np.zeros(sim.t_s.shape, bool)
+    )
+    trend = np.where(interior, comparison.trend_rad_s, np.nan)
+    residual = np.where(interior, comparison.residual_rad_s, np.nan)
+    deviation = (
+        float(np.max(np.abs(residual[interior]) / np.abs(comparison.averaged_rad_s[interior])))
+        if interior.any()
+        else None
+    )
+    return {
+        "t_days": finite_series_json(sim.t_s[pick], units.DAY),
+        "omega1_deg_s": finite_series_json(sim.omega1_rad_s[pick], units.DEG),
+        "omega1_trend_deg_s": series_json(trend[pick], units.DEG),
+        "averaged_deg_s": finite_series_json(comparison.averaged_rad_s[pick], units.DEG),
+        "closed_form_deg_s": finite_series_json(comparison.closed_form_rad_s[pick], units.DEG),
+        "residual_deg_s": series_json(residual[pick], units.DEG),
+        "orientation_error_deg": finite_series_json(sim.orientation_error_rad[pick], units.DEG),
+        "beta_deg": finite_series_json(sim.beta_rad[pick], units.DEG),
+        "delta_deg": finite_series_json(sim.delta_rad[pick], units.DEG),
+        "tau_local_days": series_json(comparison.tau_local_s[pick], units.DAY),
+        "fitted_tau_days": days(comparison.tau_fit_s),
+        "fitted_tau_averaged_days": days(comparison.tau_fit_averaged_s),
+        "tau_exponential_days": days(comparison.tau_exponential_s),
+        "max_relative_deviation": finite_or_none(deviation),
+        "invariant_drift": finite_or_none(sim.invariant_drift),
+        "beta0_initial_deg": deg(beta0_rad(lam, omega0, omega_start)),
+        "p0_initial_deg_s": deg(p0_rad_s(lam, omega_start)),
+        "synchronous_limit_days": synchronous_limit_days(lam, omega0, sim.damper, omega_start),
+        "applicability": applicability_json(domain, omega0),
+        "n_samples_run": int(sim.t_s.size),
+        "nfev": sim.nfev,
+        "nsteps": sim.nsteps,
+        "success": sim.success,
+        "message": sim.message,
+        "warnings": warnings,
+    }
+
+
+@guarded
+def compute_simulation(request: SimulationRequest, settings: Settings) -> dict[str, Any]:
+    """Integrate (1.1)–(1.2) and compare with the averaged law; JSON types in API units."""
+    sim = run_simulation(request, settings)
+    domain = domain_of(sim.lam, sim.omega0_rad_s)
+    return simulation_json(request, sim, domain)
+
+
+def simulation_figures(request: SimulationRequest, result: dict[str, Any]) -> dict[str, Any]:
+    return orientation_figures.simulation_figures(
+        result, lam=request.lam, omega0_deg_s=request.omega0_deg_s
+    )
+
+
+def simulation_result(
+    request: SimulationRequest, settings: Settings, *, figures: bool = False
+) -> OrientationSimulationOut:
+    result = compute_simulation(request, settings)
+    if figures:
+        result["figures"] = simulation_figures(request, result)
+    return OrientationSimulationOut.model_validate(result)
