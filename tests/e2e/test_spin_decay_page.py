@@ -179,6 +179,7 @@ def test_legend_toggle_and_zoom_are_linked_between_charts(page: Page, tmp_path: 
     expect(decay.locator(".scatterlayer .trace")).not_to_have_count(decay_traces)
 
     # A zoom box on the decay chart sets the same x range on the residuals chart.
+    full = _x_range(decay)
     box = decay.locator(".nsewdrag").first.bounding_box()
     assert box is not None
     y = box["y"] + box["height"] / 2
@@ -193,8 +194,7 @@ def test_legend_toggle_and_zoom_are_linked_between_charts(page: Page, tmp_path: 
         arg=[decay.element_handle(), residuals.element_handle()],
     )
     zoomed = _x_range(decay)
-    full_span = SAMPLE_DAYS[-1] - SAMPLE_DAYS[0]
-    assert zoomed[1] - zoomed[0] < 0.6 * full_span
+    assert zoomed[1] - zoomed[0] < 0.6 * (full[1] - full[0])
     assert _x_range(residuals) == pytest.approx(zoomed, abs=1e-9)
 
 
