@@ -341,3 +341,19 @@ def test_bad_input_raises_value_error_naming_the_argument(
         fit_interval(args.pop("t_s"), args.pop("omega_rad_s"), **args)  # type: ignore[arg-type]
     assert isinstance(info.value, ParameterValueError)
     assert info.value.field == field
+
+
+def test_profile_ci_survives_data_more_exact_than_the_profile_resolves() -> None:
+    """Regression: a nearly constant ω₁ (J/A = 0 simulation) made brentq see no sign change.
+
+    The rise delta of the profile was below the rounding error of S itself, so the profile
+    was already "above the threshold" at the optimum and the bracket had equal signs.
+    """
+    t = np.linspace(0.0, 2.0 * 86400.0, 200)
+    omega = np.radians(0.45) * (1.0 + 1e-6 * np.sin(t / 5000.0))
+    for sigma in (None, np.radians(0.005)):
+        fit = fit_interval(t, omega, sigma_rad_s=sigma)
+        assert fit.success
+        lo, hi = fit.tau_ci95_s
+        assert lo is None or lo <= fit.tau_s
+        assert hi is None or hi >= fit.tau_s

@@ -192,6 +192,15 @@ def profile_interval(
     def excess(b: float) -> float:
         return math.sqrt(max(profile_objective(b, u, y, w) - s_min, 0.0)) - root_delta
 
+    def crossing(inner: float, outer: float) -> float:
+        # With nearly exact data, delta can fall below the rounding error of S itself, and
+        # the profile then looks "above the threshold" already at the inner point. The set
+        # is narrower than the arithmetic resolves: its end is that inner point.
+        if excess(inner) >= 0.0:
+            return inner
+        lo, hi = sorted((inner, outer))
+        return float(brentq(excess, lo, hi, xtol=xtol, rtol=1e-10))
+
     scale = max(b_hat, 1.0)
     first = step if step is not None and math.isfinite(step) and step > 0.0 else None
     if first is None:
@@ -206,7 +215,7 @@ def profile_interval(
         while True:
             trial = max(b_hat - distance, 0.0)
             if excess(trial) > 0.0:
-                b_lo = float(brentq(excess, trial, inner, xtol=xtol, rtol=1e-10))
+                b_lo = crossing(inner, trial)
                 break
             if trial == 0.0:
                 break
@@ -219,7 +228,7 @@ def profile_interval(
     while True:
         trial = min(b_hat + distance, b_max)
         if excess(trial) > 0.0:
-            b_hi = float(brentq(excess, inner, trial, xtol=xtol, rtol=1e-10))
+            b_hi = crossing(inner, trial)
             break
         if trial == b_max:
             break
