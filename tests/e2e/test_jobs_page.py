@@ -70,7 +70,7 @@ def _submitted_job(page: Page) -> tuple[Locator, str]:
 
 
 def test_monte_carlo_from_the_form_shows_progress_and_its_percentiles(
-    page: Page, analyst_token: str
+    page: Page, analyst_token: str, artifacts_dir: Path
 ) -> None:
     _open_jobs(page)
     form = page.get_by_test_id("monte-carlo-form")
@@ -114,6 +114,7 @@ def test_monte_carlo_from_the_form_shows_progress_and_its_percentiles(
     expect(summary.get_by_test_id("mc-valid")).to_contain_text(f"of {COAXIAL_SAMPLES:,}")
     median = summary.locator('[data-testid="percentile-value"][data-p="50"]')
     assert _number(median.inner_text()) == pytest.approx(result["percentiles"]["50"], rel=1e-3)
+    page.screenshot(path=str(artifacts_dir / "jobs-result.png"), full_page=True)
 
 
 def test_running_job_is_found_again_after_leaving_and_reloading_then_cancelled(

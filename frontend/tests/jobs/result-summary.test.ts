@@ -1,6 +1,6 @@
 import { describe, expect, it } from "vitest";
 
-import { extent, summarizeResult } from "../../src/workspaces/jobs/result-summary";
+import { extent, resultFigures, summarizeResult } from "../../src/workspaces/jobs/result-summary";
 
 describe("summarizeResult", () => {
   it("orders the percentiles of a Monte Carlo study by their level", () => {
@@ -51,23 +51,29 @@ describe("summarizeResult", () => {
     const summary = summarizeResult("design-map", {
       metric: "mean_theta2",
       metric_unit: "rad^2",
-      n_a: 2,
-      n_c: 3,
-      delta_a: [-10, 20],
-      delta_c: [-5, 0, 5],
-      metric_full: [
-        [0.3, null, 0.1],
-        [0.7, 0.2, null],
-      ],
       k: 1.4,
+      line: { delta_c: [-5, 5], delta_a: [-7, 7] },
+      grid: {
+        delta_a: [-10, 20],
+        delta_c: [-5, 0, 5],
+        metric_full: [
+          [0.3, null, 0.1],
+          [0.7, 0.2, null],
+        ],
+        metric_averaged: [
+          [0.3, 0.3, 0.1],
+          [0.7, 0.2, 0.1],
+        ],
+      },
       n_failed_cells: 2,
       success: false,
       message: "2 cells failed",
-      constant_inertia_full: 0.25,
+      constant_inertia: { metric_full: 0.25, metric_averaged: 0.24 },
       candidates: [
         { label: "B", rank: 2, delta_a: 1, delta_c: 2, region: "N", metric_full: 0.4 },
         { label: "A", rank: 1, delta_a: 3, delta_c: -1, region: "D", metric_full: null },
       ],
+      curves: null,
     });
     expect(summary).toMatchObject({
       kind: "design-map",
@@ -79,6 +85,8 @@ describe("summarizeResult", () => {
       nFailedCells: 2,
       success: false,
       k: 1.4,
+      constantInertiaFull: 0.25,
+      constantInertiaAveraged: 0.24,
     });
     if (summary.kind !== "design-map") return;
     expect(summary.candidates.map((c) => [c.rank, c.label, c.metricFull])).toEqual([
@@ -105,28 +113,38 @@ describe("summarizeResult", () => {
     ]);
   });
 
-  it("reads the run length and last ω₁ of a satellite simulation in days and deg/s", () => {
+  it("reads the run of a satellite simulation in the units of the simulate answer", () => {
     const summary = summarizeResult("satellite-simulation", {
-      t_s: [0, 43_200, 86_400],
-      omega1_rad_s: [0.01, 0.009, Math.PI / 180],
+      t_days: [0, 0.5, 1],
+      omega1_deg_s: [0.42, 0.4, 0.38],
       segments: 4,
-      tau_fit_days: 8.4,
+      fitted_tau_days: 8.4,
+      fitted_tau_averaged_days: 8.5,
+      invariant_drift: 1e-9,
+      nfev: 1234,
+      success: true,
+      message: "ok",
       warnings: ["weak fit", 3],
+      figures: null,
     });
-    expect(summary).toMatchObject({
+    expect(summary).toEqual({
       kind: "satellite-simulation",
+      segments: 4,
       durationDays: 1,
       samples: 3,
-      segments: 4,
       tauFitDays: 8.4,
+      tauFitAveragedDays: 8.5,
+      invariantDrift: 1e-9,
+      finalOmega1DegS: 0.38,
+      nfev: 1234,
+      success: true,
+      message: "ok",
       warnings: ["weak fit"],
     });
-    if (summary.kind !== "satellite-simulation") return;
-    expect(summary.finalOmega1DegS).toBeCloseTo(1, 12);
   });
 
   it("shows malformed members as missing instead of failing", () => {
-    const summary = summarizeResult("design-map", { n_a: "many", metric_full: "none", k: "k" });
+    const summary = summarizeResult("design-map", { grid: "none", k: "k", candidates: {} });
     expect(summary).toMatchObject({ nA: 0, metricRange: [null, null], k: null, candidates: [] });
   });
 });
@@ -135,5 +153,18 @@ describe("extent", () => {
   it("skips nulls and non-finite values", () => {
     expect(extent([[null, 2, Number.NaN], [-1]])).toEqual([-1, 2]);
     expect(extent([[null]])).toEqual([null, null]);
+  });
+});
+
+describe("resultFigures", () => {
+  it("takes the server's figures by name and leaves out what is not a figure", () => {
+    const map = { data: [{ type: "heatmap", z: [[1]] }], layout: { title: { text: "Fig. 3" } } };
+    const figures = resultFigures({ figures: { map, broken: { data: 3 }, empty: null } });
+    expect(figures).toEqual([{ name: "map", figure: map }]);
+  });
+
+  it("finds none in a result the server gave without figures", () => {
+    expect(resultFigures({ figures: null })).toEqual([]);
+    expect(resultFigures({})).toEqual([]);
   });
 });

@@ -1,59 +1,39 @@
-import { useEffect, useMemo, useState } from "preact/hooks";
+import { useMemo, useState } from "preact/hooks";
 
-import type { ApiError } from "../../api/client";
+import { PlotlyChart } from "../../charts/PlotlyChart";
 import { JobProgressView } from "../../components/JobProgress";
 import { ProblemMessage } from "../../components/ProblemMessage";
 import { formatDate } from "../../format/numbers";
-import { isActive, type Job, type JobResult, jobsApi, KIND_TITLES } from "../../jobs/jobs-api";
-import { asApiError } from "../../jobs/submit";
+import { isActive, type Job, type JobResult, KIND_TITLES } from "../../jobs/jobs-api";
+import { useJob } from "../../jobs/useJob";
 import { ResultSummary } from "./ResultSummary";
-import { summarizeResult } from "./result-summary";
+import { resultFigures, summarizeResult } from "./result-summary";
 import type { JobListState } from "./useJobList";
 
-type ResultState =
-  | { readonly state: "idle" | "loading" }
-  | { readonly state: "loaded"; readonly id: string; readonly result: JobResult }
-  | { readonly state: "failed"; readonly error: ApiError };
+const NO_HIDDEN_GROUPS: ReadonlySet<string> = new Set();
 
-/** The result of `job` once it succeeded, read once per job (it is not part of the list). */
-function useResult(job: Job): ResultState {
-  const [state, setState] = useState<ResultState>({ state: "idle" });
-  const succeeded = job.status === "succeeded";
-  useEffect(() => {
-    if (!succeeded) {
-      setState({ state: "idle" });
-      return undefined;
-    }
-    const controller = new AbortController();
-    setState({ state: "loading" });
-    jobsApi.get(job.id, { result: true }, controller.signal).then(
-      (full) => {
-        if (full.result !== null) setState({ state: "loaded", id: job.id, result: full.result });
-        else setState({ state: "idle" });
-      },
-      (cause: unknown) => {
-        if (!controller.signal.aborted) {
-          setState({ state: "failed", error: asApiError(cause, "The result could not be read") });
-        }
-      },
-    );
-    return () => controller.abort();
-  }, [job.id, succeeded]);
-  return state;
-}
-
-function Result({ job }: { readonly job: Job }) {
-  const state = useResult(job);
-  const summary = useMemo(
-    () =>
-      state.state === "loaded" && state.id === job.id
-        ? summarizeResult(job.kind, state.result)
-        : null,
-    [state, job.id, job.kind],
+function Result({ job, result }: { readonly job: Job; readonly result: JobResult }) {
+  const summary = useMemo(() => summarizeResult(job.kind, result), [job.kind, result]);
+  const figures = useMemo(() => resultFigures(result), [result]);
+  return (
+    <>
+      <ResultSummary summary={summary} />
+      {figures.map(({ name, figure }) => (
+        <PlotlyChart
+          key={name}
+          figure={figure}
+          testId={`job-figure-${name}`}
+          label={`Figure ${name} of the job's result`}
+          view={{
+            revision: `${job.id}-${name}`,
+            hiddenGroups: NO_HIDDEN_GROUPS,
+            xRange: null,
+            imageName: `${job.kind}-${job.id.slice(0, 8)}-${name}`,
+          }}
+        />
+      ))}
+    </>
   );
-  if (state.state === "failed") return <ProblemMessage error={state.error} />;
-  if (summary === null) return <p class="muted">Reading the result…</p>;
-  return <ResultSummary summary={summary} />;
 }
 
 function Timeline({ job }: { readonly job: Job }) {
@@ -85,8 +65,21 @@ function Timeline({ job }: { readonly job: Job }) {
   );
 }
 
-/** The selected job: progress, timeline, error or result summary, parameters, resubmit. */
-export function JobDetail({ job, state }: { readonly job: Job; readonly state: JobListState }) {
+/**
+ * The selected job: progress, timeline, error or result summary, parameters, resubmit. It
+ * follows the job itself (`useJob`, which also reads the result once it succeeded); the list's
+ * answer shows until the first poll of its own.
+ */
+export function JobDetail({
+  listed,
+  state,
+}: {
+  readonly listed: Job;
+  readonly state: JobListState;
+}) {
+  const { refresh } = state;
+  const view = useJob(listed.id, { withResult: true, onSettled: refresh });
+  const job = view.job ?? listed;
   const tracked = state.trackedById.get(job.id);
   const [resubmitting, setResubmitting] = useState(false);
   const params = useMemo(() => JSON.stringify(job.params, null, 2), [job.params]);
@@ -125,14 +118,25 @@ export function JobDetail({ job, state }: { readonly job: Job; readonly state: J
       </div>
       <JobProgressView
         job={job}
-        timeLeft={state.timeLeft(job.id)}
-        onCancel={() => state.cancel(job.id)}
-        cancelling={state.cancelling.has(job.id)}
-        cancelError={state.cancelErrors.get(job.id) ?? null}
+        timeLeft={view.job ? view.timeLeft : state.timeLeft(job.id)}
+        onCancel={() => {
+          view.cancel();
+          refresh();
+        }}
+        cancelling={view.cancelling}
+        cancelError={view.cancelError}
       />
+      {view.error && view.job !== null && (
+        <ProblemMessage error={view.error} context="following the job" />
+      )}
       {state.resubmitError && <ProblemMessage error={state.resubmitError} />}
       <Timeline job={job} />
-      {job.status === "succeeded" && <Result job={job} />}
+      {job.status === "succeeded" &&
+        (view.result ? (
+          <Result job={job} result={view.result} />
+        ) : (
+          !view.error && <p class="muted">Reading the result…</p>
+        ))}
       {job.status === "cancelled" && (
         <p class="muted" data-testid="job-cancelled-note">
           Cancelled after {job.progress.done} of {job.progress.total} steps: a cancelled job has no

@@ -21,12 +21,11 @@ export default function JobsWorkspace() {
         {runningHere > 0 && (
           <p class="jobs-banner" data-testid="jobs-running-here">
             {runningHere === 1
-              ? "1 job submitted from this browser is still running"
-              : `${runningHere} jobs submitted from this browser are still running`}
-            : they keep running on the server when this page is closed.
+              ? "1 job submitted from this browser is still running: it keeps running on the server when this page is closed."
+              : `${runningHere} jobs submitted from this browser are still running: they keep running on the server when this page is closed.`}
           </p>
         )}
-        {selected && <JobDetail key={selected.id} job={selected} state={state} />}
+        {selected && <JobDetail key={selected.id} listed={selected} state={state} />}
         {state.selectedId !== null && selected === null && state.loaded && (
           <p class="muted" data-testid="job-not-listed">
             Job {state.selectedId.slice(0, 8)} is not among the newest jobs.

@@ -137,7 +137,7 @@ function DesignMap({ summary }: { readonly summary: DesignMapSummary }) {
       </dl>
       {!summary.success && summary.message && <p class="warning">{summary.message}</p>}
       {summary.candidates.length > 0 && (
-        <table class="interval-table" data-testid="map-candidates">
+        <table class="interval-table job-result-table" data-testid="map-candidates">
           <thead>
             <tr>
               <th scope="col">Rank</th>
@@ -183,7 +183,7 @@ function Refit({ summary }: { readonly summary: RefitSummary }) {
         {summary.nFitted} of {summary.nDatasets} datasets fitted
         {summary.nRejected > 0 && `, ${summary.nRejected} rejected`}
       </p>
-      <table class="interval-table" data-testid="refit-items">
+      <table class="interval-table job-result-table" data-testid="refit-items">
         <thead>
           <tr>
             <th scope="col">Dataset</th>
@@ -232,8 +232,12 @@ function Satellite({ summary }: { readonly summary: SatelliteSummary }) {
     <div data-testid="satellite-summary">
       <dl class="stats">
         <Stat
-          label="Fitted τ of ω₁(t)"
+          label="τ fitted to ω₁(t), full equations"
           value={withUnit(formatFixed(summary.tauFitDays, 2), "days")}
+        />
+        <Stat
+          label="τ fitted to the averaged law"
+          value={withUnit(formatFixed(summary.tauFitAveragedDays, 2), "days")}
         />
         <Stat
           label="Duration"
@@ -252,6 +256,7 @@ function Satellite({ summary }: { readonly summary: SatelliteSummary }) {
           value={`${summary.segments} · ${summary.samples.toLocaleString("en-US")} · ${summary.nfev.toLocaleString("en-US")}`}
         />
       </dl>
+      {!summary.success && summary.message && <p class="warning">{summary.message}</p>}
       {summary.warnings.length > 0 && (
         <ul class="warning-list">
           {summary.warnings.map((w) => (

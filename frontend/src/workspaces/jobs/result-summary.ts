@@ -3,6 +3,7 @@
 // so every member is read through a guard: a missing or malformed member shows as missing
 // rather than breaking the view.
 
+import { type Figure, parseFigure } from "../../charts/figure";
 import type { JobKindName, JobResult } from "../../jobs/jobs-api";
 
 type Json = Readonly<Record<string, unknown>>;
@@ -106,11 +107,15 @@ export interface SatelliteSummary {
   readonly segments: number;
   readonly durationDays: number | null;
   readonly samples: number;
+  /** τ fitted by (4.2) to ω₁(t) of the full equations, and to the averaged law. */
   readonly tauFitDays: number | null;
+  readonly tauFitAveragedDays: number | null;
   /** Largest drift of h + E_d over the run, relative. */
   readonly invariantDrift: number | null;
   readonly finalOmega1DegS: number | null;
   readonly nfev: number;
+  readonly success: boolean;
+  readonly message: string;
   readonly warnings: readonly string[];
 }
 
@@ -164,7 +169,10 @@ function monteCarlo(result: Json): MonteCarloSummary {
   };
 }
 
+/** A design-map job's result has the shape of the synchronous `POST /coaxial/design-map`. */
 function designMap(result: Json): DesignMapSummary {
+  const grid = record(result["grid"]) ?? {};
+  const reference = record(result["constant_inertia"]) ?? {};
   const candidates = list(result["candidates"]).flatMap((entry) => {
     const c = record(entry);
     if (c === null) return [];
@@ -184,17 +192,17 @@ function designMap(result: Json): DesignMapSummary {
     kind: "design-map",
     metric: text(result["metric"]) ?? "",
     unit: text(result["metric_unit"]) ?? "",
-    nA: int(result["n_a"]),
-    nC: int(result["n_c"]),
-    deltaARange: range(result["delta_a"]),
-    deltaCRange: range(result["delta_c"]),
+    nA: list(grid["delta_a"]).length,
+    nC: list(grid["delta_c"]).length,
+    deltaARange: range(grid["delta_a"]),
+    deltaCRange: range(grid["delta_c"]),
     k: num(result["k"]),
-    metricRange: extent(result["metric_full"]),
+    metricRange: extent(grid["metric_full"]),
     nFailedCells: int(result["n_failed_cells"]),
     success: result["success"] === true,
     message: text(result["message"]) ?? "",
-    constantInertiaFull: num(result["constant_inertia_full"]),
-    constantInertiaAveraged: num(result["constant_inertia_averaged"]),
+    constantInertiaFull: num(reference["metric_full"]),
+    constantInertiaAveraged: num(reference["metric_averaged"]),
     candidates: [...candidates].sort((a, b) => a.rank - b.rank),
   };
 }
@@ -224,19 +232,21 @@ function refit(result: Json): RefitSummary {
   };
 }
 
+/** A satellite-simulation job's result has the shape of `POST /orientation/simulate`. */
 function satellite(result: Json): SatelliteSummary {
-  const t = list(result["t_s"]);
-  const last = num(t.at(-1));
-  const omega = num(list(result["omega1_rad_s"]).at(-1));
+  const t = list(result["t_days"]);
   return {
     kind: "satellite-simulation",
     segments: int(result["segments"]),
-    durationDays: last === null ? null : last / 86_400,
+    durationDays: num(t.at(-1)),
     samples: t.length,
-    tauFitDays: num(result["tau_fit_days"]),
+    tauFitDays: num(result["fitted_tau_days"]),
+    tauFitAveragedDays: num(result["fitted_tau_averaged_days"]),
     invariantDrift: num(result["invariant_drift"]),
-    finalOmega1DegS: omega === null ? null : (omega * 180) / Math.PI,
+    finalOmega1DegS: num(list(result["omega1_deg_s"]).at(-1)),
     nfev: int(result["nfev"]),
+    success: result["success"] !== false,
+    message: text(result["message"]) ?? "",
     warnings: list(result["warnings"]).flatMap((w) => (typeof w === "string" ? [w] : [])),
   };
 }
@@ -253,4 +263,26 @@ export function summarizeResult(kind: JobKindName, result: JobResult): ResultSum
     case "satellite-simulation":
       return satellite(result);
   }
+}
+
+export interface NamedFigure {
+  readonly name: string;
+  readonly figure: Figure;
+}
+
+/**
+ * The server-built figures a result carries (`result.figures`, by name, as the synchronous
+ * routes answer with `?figures=true`); none when the server did not include them. A member
+ * that is not a plotly figure is left out.
+ */
+export function resultFigures(result: JobResult): readonly NamedFigure[] {
+  const figures = record(result["figures"]);
+  if (figures === null) return [];
+  return Object.entries(figures).flatMap(([name, value]) => {
+    try {
+      return [{ name, figure: parseFigure(value, `figures.${name}`) }];
+    } catch {
+      return [];
+    }
+  });
 }

@@ -74,6 +74,8 @@ export interface JobListState {
   readonly submit: (body: JobCreate, label: string) => Promise<JobAccepted>;
   readonly resubmit: (id: string) => Promise<void>;
   readonly resubmitError: ApiError | null;
+  /** Poll the list now (e.g. when a job shown elsewhere changed). */
+  readonly refresh: () => void;
 }
 
 export function useJobList(): JobListState {
@@ -166,6 +168,8 @@ export function useJobList(): JobListState {
     );
   }, []);
 
+  const refresh = useCallback(() => poller.current?.refresh(), []);
+
   const submit = useCallback(
     async (body: JobCreate, label: string) => {
       const accepted = await submitTrackedJob(body, { origin: ORIGIN, label });
@@ -214,5 +218,6 @@ export function useJobList(): JobListState {
     submit,
     resubmit,
     resubmitError,
+    refresh,
   };
 }
