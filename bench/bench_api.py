@@ -10,6 +10,7 @@ baseline that shows the HTTP overhead.
 from __future__ import annotations
 
 import os
+import secrets
 import socket
 import subprocess
 import sys
@@ -47,7 +48,13 @@ def _big_csv(n: int) -> bytes:
 def main() -> None:
     with tempfile.TemporaryDirectory() as tmp:
         port = _free_port()
-        env = dict(os.environ, SPINLAB_DATABASE_URL=f"sqlite:///{Path(tmp) / 'bench.sqlite3'}")
+        token = secrets.token_urlsafe(32)
+        env = dict(
+            os.environ,
+            SPINLAB_DATABASE_URL=f"sqlite:///{Path(tmp) / 'bench.sqlite3'}",
+            SPINLAB_ADMIN_TOKEN=token,
+            OPENBLAS_NUM_THREADS="1",
+        )
         server = subprocess.Popen(
             [
                 sys.executable,
@@ -64,7 +71,8 @@ def main() -> None:
         )
         base = f"http://127.0.0.1:{port}"
         try:
-            with httpx.Client(base_url=base, timeout=60) as client:
+            headers = {"Authorization": f"Bearer {token}"}
+            with httpx.Client(base_url=base, timeout=60, headers=headers) as client:
                 for _ in range(200):
                     try:
                         if client.get("/healthz").status_code == 200:

@@ -14,6 +14,7 @@ from datetime import datetime, timedelta
 from typing import Any
 
 import numpy as np
+import pydantic_core
 from numpy.typing import NDArray
 from sqlalchemy.orm import Session
 
@@ -167,15 +168,13 @@ def compute_fit(
 
 
 def _jsonable(result: dict[str, Any]) -> dict[str, Any]:
-    """The result as plain JSON types (datetimes as ISO strings) for storage."""
-    loaded: dict[str, Any] = json.loads(json.dumps(result, default=_iso))
+    """The result as plain JSON types (datetimes as ISO strings) for storage.
+
+    pydantic-core's converter, because a 100,000-point fit carries four series of that
+    length, and a ``json`` dumps/loads round trip of them took half a second.
+    """
+    loaded: dict[str, Any] = pydantic_core.to_jsonable_python(result)
     return loaded
-
-
-def _iso(value: object) -> str:
-    if isinstance(value, datetime):
-        return value.isoformat()
-    raise TypeError(f"not JSON serialisable: {type(value).__name__}")
 
 
 def _fit_out(fit: Fit, *, with_figures: bool) -> FitOut:
