@@ -5,7 +5,7 @@ import { JobProgressView } from "../../components/JobProgress";
 import { ProblemMessage } from "../../components/ProblemMessage";
 import { formatDate } from "../../format/numbers";
 import { isActive, type Job, type JobResult, KIND_TITLES } from "../../jobs/jobs-api";
-import { useJob } from "../../jobs/useJob";
+import { type JobView, useJob } from "../../jobs/useJob";
 import { ResultSummary } from "./ResultSummary";
 import { resultFigures, summarizeResult } from "./result-summary";
 import type { JobListState } from "./useJobList";
@@ -71,15 +71,42 @@ function Timeline({ job }: { readonly job: Job }) {
  * answer shows until the first poll of its own.
  */
 export function JobDetail({
+  jobId,
   listed,
   state,
 }: {
-  readonly listed: Job;
+  readonly jobId: string;
+  /** The job as the list shows it; null for one older than the listed ones. */
+  readonly listed: Job | null;
   readonly state: JobListState;
 }) {
   const { refresh } = state;
-  const view = useJob(listed.id, { withResult: true, onSettled: refresh });
+  const view = useJob(jobId, { withResult: true, onSettled: refresh });
   const job = view.job ?? listed;
+  if (job === null) {
+    return view.missing ? (
+      <p class="muted" data-testid="job-missing">
+        The server knows no job {jobId.slice(0, 8)}.
+      </p>
+    ) : view.error ? (
+      <ProblemMessage error={view.error} context="reading the job" />
+    ) : (
+      <p class="muted">Reading the job…</p>
+    );
+  }
+  return <JobCard job={job} view={view} state={state} />;
+}
+
+function JobCard({
+  job,
+  view,
+  state,
+}: {
+  readonly job: Job;
+  readonly view: JobView;
+  readonly state: JobListState;
+}) {
+  const { refresh } = state;
   const tracked = state.trackedById.get(job.id);
   const [resubmitting, setResubmitting] = useState(false);
   const params = useMemo(() => JSON.stringify(job.params, null, 2), [job.params]);
@@ -118,7 +145,7 @@ export function JobDetail({
       </div>
       <JobProgressView
         job={job}
-        timeLeft={view.job ? view.timeLeft : state.timeLeft(job.id)}
+        timeLeft={view.job !== null ? view.timeLeft : state.timeLeft(job.id)}
         onCancel={() => {
           view.cancel();
           refresh();

@@ -25,11 +25,13 @@ export default function JobsWorkspace() {
               : `${runningHere} jobs submitted from this browser are still running: they keep running on the server when this page is closed.`}
           </p>
         )}
-        {selected && <JobDetail key={selected.id} listed={selected} state={state} />}
-        {state.selectedId !== null && selected === null && state.loaded && (
-          <p class="muted" data-testid="job-not-listed">
-            Job {state.selectedId.slice(0, 8)} is not among the newest jobs.
-          </p>
+        {state.selectedId !== null && state.loaded && (
+          <JobDetail
+            key={state.selectedId}
+            jobId={state.selectedId}
+            listed={selected}
+            state={state}
+          />
         )}
         <JobTable state={state} />
       </div>
