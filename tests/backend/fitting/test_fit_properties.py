@@ -6,7 +6,7 @@ The service maps those two to 422; anything else would be a 500.
 from __future__ import annotations
 
 import numpy as np
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from spinlab.fitting import fit_interval
@@ -16,6 +16,8 @@ gaps = st.floats(min_value=1.0, max_value=5.0 * 86400.0, allow_nan=False, allow_
 
 
 @settings(max_examples=300, deadline=None)
+# Found by this test: weights that underflow (rates far below sigma) divided by zero.
+@example(data=[(1.0, 1e-300), (1.0, 1e-301), (1.0, 1e-302)], weighted=True)
 @given(
     data=st.lists(st.tuples(gaps, rates), min_size=2, max_size=40),
     weighted=st.booleans(),

@@ -350,7 +350,15 @@ def test_profile_ci_survives_data_more_exact_than_the_profile_resolves() -> None
     was already "above the threshold" at the optimum and the bracket had equal signs.
     """
     t = np.linspace(0.0, 2.0 * 86400.0, 200)
-    omega = np.radians(0.45) * (1.0 + 1e-6 * np.sin(t / 5000.0))
+    for omega in (
+        np.radians(0.45) * (1.0 + 1e-6 * np.sin(t / 5000.0)),
+        # Constant to the last digit: the optimum is b = 0 (τ = ∞) and nothing resolves past it.
+        np.radians(0.45) * (1.0 + 1e-13 * np.sin(t / 5000.0)),
+    ):
+        _check_fit_has_consistent_ci(t, omega)
+
+
+def _check_fit_has_consistent_ci(t: NDArray[np.float64], omega: NDArray[np.float64]) -> None:
     for sigma in (None, np.radians(0.005)):
         fit = fit_interval(t, omega, sigma_rad_s=sigma)
         assert fit.success

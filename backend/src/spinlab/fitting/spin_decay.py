@@ -268,6 +268,12 @@ def fit_interval(
     y = omega / rate_scale
     sqrt_w = np.ones(n) if sigma is None else rate_scale / sigma
     w = sqrt_w**2
+    if not (np.all(np.isfinite(w)) and np.all(w > 0.0)):
+        # Rates some 150 orders of magnitude below their sigma (or above it): the weights
+        # under- or overflow and the weighted problem has no meaning in floating point.
+        raise ParameterValueError(
+            "sigma_rad_s", "is out of all proportion to the rates: the weights under- or overflow"
+        )
     b_max = _COLLAPSE_EFOLDS / float(u[1])
 
     def residuals(p: NDArray[np.float64]) -> NDArray[np.float64]:
@@ -489,6 +495,9 @@ def _tau_interval(
         return (span / b, span / b), method
     step = None if normal_inverse is None else math.sqrt(delta * normal_inverse[1, 1])
     ends = profile_interval(b, s_min, delta, b_max, u, y, w, step=step)
+    if ends.b_hi is not None and ends.b_hi <= 0.0:
+        # The set did not resolve beyond b = 0 (τ = ∞): as for exact data, no interval.
+        return (None, None), CI_NONE
     tau_lo = None if ends.b_hi is None else span / ends.b_hi
     tau_hi = None if ends.b_lo is None or ends.b_lo <= 0.0 else span / ends.b_lo
     return (tau_lo, tau_hi), method
