@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import csv
 import io
+import re
 from pathlib import Path
 
 import pytest
@@ -175,3 +176,38 @@ def test_candidates_from_csv_and_a_refused_range(
     expect(problem.get_by_test_id("problem-location")).to_contain_text("delta_a_range")
     expect(page.get_by_test_id("field-error").first).to_contain_text("final inertia")
     page.screenshot(path=str(artifacts_dir / "design-space-refused.png"), full_page=True)
+
+
+def test_a_map_too_large_to_answer_at_once_runs_as_a_job(page: Page, artifacts_dir: Path) -> None:
+    _open(page)
+    page.get_by_test_id("field-n_a").fill("80")
+    page.get_by_test_id("field-n_c").fill("80")
+    page.get_by_test_id("compute-map").click()
+    refused = page.get_by_test_id("map-refused")
+    expect(refused).to_be_visible()
+    expect(refused).to_contain_text("80 × 80")
+    page.get_by_test_id("run-map-as-job").click()
+
+    job = page.get_by_test_id("map-job")
+    expect(job).to_be_visible()
+    job_id = job.get_attribute("data-job-id")
+    assert job_id
+    progress = job.get_by_test_id("job-progress")
+    expect(progress).to_be_visible()
+    # 6400 cells in chunks of 256 cells (three rows of 80): many steps, not one.
+    bar = progress.get_by_test_id("job-progress-bar")
+    expect(bar).to_have_attribute("data-total", re.compile(r"^[1-9][0-9]+$"), timeout=15_000)
+
+    # The page reloaded mid-run finds its job again and follows it to the end.
+    page.reload()
+    expect(page.get_by_test_id("map-job")).to_have_attribute("data-job-id", job_id)
+    expect(page.get_by_test_id("job-progress")).to_have_attribute(
+        "data-status", "succeeded", timeout=45_000
+    )
+
+    # The map is the server's figure of the job's result, drawn as the synchronous one.
+    chart = _drawn_chart(page, "map-chart")
+    expect(chart.locator(".heatmaplayer")).to_have_count(1)
+    expect(page.get_by_test_id("map-results")).to_contain_text("80 × 80 cells")
+    expect(page.get_by_test_id("ranked-row")).to_have_count(len(RANKED))
+    page.screenshot(path=str(artifacts_dir / "design-space-job.png"), full_page=True)

@@ -18,6 +18,10 @@ export type JobAccepted = Schemas["JobAccepted"];
 export type JobCreate = Schemas["JobCreate"];
 export type JobList = Schemas["JobList"];
 export type JobStatus = Job["status"];
+/** `GET /jobs/{id}/figures`: plotly figure JSON by name. */
+export interface JobFigures {
+  readonly figures: Readonly<Record<string, unknown>>;
+}
 export type JobKindName = Job["kind"];
 /** The result of a succeeded job: its shape is the kind's (see `GET /api/v1/jobs/kinds`). */
 export type JobResult = NonNullable<Job["result"]>;
@@ -136,6 +140,14 @@ export class JobsApi {
   /** Cancel a queued job at once, or ask the runner to stop a running one (409 when final). */
   cancel(id: string): Promise<Job> {
     return this.#json({ method: "DELETE", path: `/jobs/${segment(id)}` });
+  }
+
+  /**
+   * The server-built plotly figures of a succeeded job's result, by name (a design map's is
+   * `map`, as in the synchronous answer); 409 while the job is not succeeded.
+   */
+  figures(id: string, signal?: AbortSignal): Promise<JobFigures> {
+    return this.#json({ method: "GET", path: `/jobs/${segment(id)}/figures`, signal });
   }
 
   /** Queue a new job with the kind and parameters of a finished one. */

@@ -2,6 +2,7 @@ import "./design-space.css";
 
 import { ProblemMessage } from "../../components/ProblemMessage";
 import { CandidateTable } from "./CandidateTable";
+import { MapJob } from "./MapJob";
 import { MapResults } from "./MapResults";
 import { MapForm, SystemForm } from "./SystemForm";
 import { useDesignSpace } from "./useDesignSpace";
@@ -71,12 +72,44 @@ export default function DesignSpaceWorkspace() {
         {mapStatus.state === "failed" && (
           <ProblemMessage error={mapStatus.error} context="design map" testId="map-error" />
         )}
+        {mapStatus.state === "refused" && (
+          <section class="card ds-refused" role="alert" data-testid="map-refused">
+            <p>
+              <strong>{mapStatus.error.title}.</strong> {mapStatus.error.detail}
+            </p>
+            <p class="muted small">
+              A map of {mapStatus.request.n_a} × {mapStatus.request.n_c} cells runs as a job on the
+              server: its progress shows here, and it keeps running when this page is closed.
+            </p>
+            <button
+              type="button"
+              class="button"
+              data-testid="run-map-as-job"
+              disabled={mapStatus.submitting}
+              onClick={() => void state.runAsJob()}
+            >
+              {mapStatus.submitting ? "Submitting…" : "Run as job"}
+            </button>
+          </section>
+        )}
+        {state.mapJobId !== null && (
+          <MapJob
+            key={state.mapJobId}
+            jobId={state.mapJobId}
+            onMap={state.showJobMap}
+            onDismiss={state.dismissMapJob}
+          />
+        )}
         {computing && !map && (
           <p class="workspace-status" data-testid="map-loading">
             Integrating every cell of the map…
           </p>
         )}
-        {map ? <MapResults state={state} shown={map} /> : !computing && <EmptyState />}
+        {map ? (
+          <MapResults state={state} shown={map} />
+        ) : (
+          !computing && mapStatus.state !== "refused" && state.mapJobId === null && <EmptyState />
+        )}
       </div>
     </div>
   );

@@ -24,6 +24,10 @@ export type CurvesResult = Schemas["CurvesOut"];
 export type CurveResult = Schemas["CurveOut"];
 export type Preset = Schemas["PresetOut"];
 export type Metric = DesignMapResult["metric"];
+/** `params` of a design-map job: the synchronous body without curves, and its chunk size. */
+export type DesignMapJobParams = Omit<DesignMapRequest, "curve_labels" | "curve_samples"> & {
+  cells_per_chunk: number;
+};
 
 type FetchLike = NonNullable<ApiClientOptions["fetch"]>;
 

@@ -3,7 +3,14 @@
 // under the input it concerns. Errors are keyed by the request's field path ("base.a1",
 // "delta_a_range", "n_a", "candidates[2].delta_c"), the path the server's problem+json names.
 
-import type { Candidate, CoaxialInputs, DesignMapRequest, Metric, Preset } from "./coaxial-api";
+import type {
+  Candidate,
+  CoaxialInputs,
+  DesignMapJobParams,
+  DesignMapRequest,
+  Metric,
+  Preset,
+} from "./coaxial-api";
 import { MAX_CANDIDATES, MAX_LABEL_LENGTH, parseDecimal } from "./candidates-csv";
 
 /** Inputs of the coaxial system, by request field name (SI units, see SYSTEM_FIELDS). */
@@ -55,8 +62,10 @@ export type FieldErrors = Readonly<Record<string, string>>;
 /** Samples of every θ(t) curve over the burn. */
 export const CURVE_SAMPLES = 501;
 
-/** Cells of one synchronous map; larger maps are jobs. */
+/** Cells of one synchronous map; the server refuses larger ones (`max_sync_cells`): jobs. */
 export const MAX_SYNC_CELLS = 64 * 64;
+/** Cells of one design-map job (2^20). */
+export const MAX_JOB_CELLS = 1 << 20;
 
 export const METRICS: readonly { readonly value: Metric; readonly label: string }[] = [
   { value: "mean_theta2", label: "⟨θ²⟩, θ² averaged over the burn (rad²)" },
@@ -195,9 +204,10 @@ export function parseDesignMapRequest(
   const deltaCRange = range("delta_c_range", map.deltaCLo, map.deltaCHi, "Δ_C");
   const nA = count("n_a", map.nA, "n_a");
   const nC = count("n_c", map.nC, "n_c");
-  if (Number.isFinite(nA) && Number.isFinite(nC) && nA * nC > MAX_SYNC_CELLS) {
+  // Above MAX_SYNC_CELLS the server refuses the synchronous map and the map runs as a job.
+  if (Number.isFinite(nA) && Number.isFinite(nC) && nA * nC > MAX_JOB_CELLS) {
     errors[nA >= nC ? "n_a" : "n_c"] =
-      `n_a·n_c = ${nA * nC} cells: at most ${MAX_SYNC_CELLS} (64 × 64) answer at once`;
+      `n_a·n_c = ${nA * nC} cells: at most ${MAX_JOB_CELLS} (1024 × 1024), even as a job`;
   }
 
   if (rows.length > MAX_CANDIDATES) {
@@ -246,4 +256,24 @@ export function errorKey(field: string | null, mode: TransverseMode): string | n
   let key = field.replace(/^body\./, "").replace(/^(delta_[ac]_range)\[\d+\]$/, "$1");
   if (key === "base.transverse_rate_rad_s" || key === "base.g0") key = `base.${mode}`;
   return key;
+}
+
+/**
+ * Cells per chunk of a design-map job: about 40 progress steps, each between 256 and 4096 cells
+ * (smaller chunks pay more per-chunk overhead, larger ones report progress too rarely).
+ */
+export function cellsPerChunk(cells: number): number {
+  return Math.min(4096, Math.max(256, Math.ceil(cells / 40)));
+}
+
+/** The `params` of a design-map job for the synchronous body `request` (its curves left out). */
+export function designMapJobParams(request: DesignMapRequest): DesignMapJobParams {
+  const { curve_labels: _labels, curve_samples: _samples, ...params } = request;
+  return { ...params, cells_per_chunk: cellsPerChunk(request.n_a * request.n_c) };
+}
+
+/** The synchronous body of the map a design-map job computed, from its `inputs`. */
+export function requestOfJobInputs(inputs: DesignMapJobParams): DesignMapRequest {
+  const { cells_per_chunk: _chunk, ...params } = inputs;
+  return { ...params, curve_labels: [], curve_samples: CURVE_SAMPLES };
 }

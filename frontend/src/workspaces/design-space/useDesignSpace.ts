@@ -10,6 +10,9 @@ import { ApiError } from "../../api/client";
 import { type Figure, parseFigure } from "../../charts/figure";
 import type { PlotPoint } from "../../charts/plot";
 import { formatSignificant } from "../../format/numbers";
+import { submitTrackedJob } from "../../jobs/submit";
+import { trackedJobs } from "../../jobs/tracked-jobs";
+import { useTrackedJobs } from "../../jobs/useJob";
 import { parseCandidatesCsv } from "./candidates-csv";
 import {
   type CurvePoint,
@@ -25,6 +28,7 @@ import {
   type FieldErrors,
   type MapDraft,
   type SystemDraft,
+  designMapJobParams,
   draftsFromPreset,
   errorKey,
   newRow,
@@ -59,6 +63,19 @@ export function asApiError(error: unknown): ApiError {
   const detail = error instanceof Error ? error.message : String(error);
   return new ApiError({ status: 0, title: "Unexpected error", detail });
 }
+
+/** The map's state: computing, refused as too large for one answer (offered as a job), failed. */
+export type MapStatus =
+  | Loadable<null>
+  | {
+      readonly state: "refused";
+      readonly error: ApiError;
+      readonly request: DesignMapRequest;
+      readonly submitting: boolean;
+    };
+
+/** The registry id of the workspace, as the origin of the jobs it submits. */
+export const JOB_ORIGIN = "design-space";
 
 function isAbort(error: unknown): boolean {
   return error instanceof DOMException && error.name === "AbortError";
@@ -106,7 +123,10 @@ export function useDesignSpace() {
   const [errors, setErrors] = useState<FieldErrors>({});
   const [importErrors, setImportErrors] = useState<readonly string[]>([]);
   const [map, setMap] = useState<ShownMap | null>(null);
-  const [mapStatus, setMapStatus] = useState<Loadable<null>>({ state: "idle" });
+  const [mapStatus, setMapStatus] = useState<MapStatus>({ state: "idle" });
+  // The newest map job this browser submitted from here, found again after a reload.
+  const mapJobs = useTrackedJobs(JOB_ORIGIN);
+  const mapJobId = mapJobs[0]?.id ?? null;
   const [points, setPoints] = useState<readonly CurvePoint[]>([]);
   const [curves, setCurves] = useState<Loadable<ShownCurves>>({ state: "idle" });
   const computation = useRef(0);
@@ -158,11 +178,51 @@ export function useDesignSpace() {
     } catch (error) {
       if (token !== computation.current) return;
       const apiError = asApiError(error);
+      if (apiError.limit === "max_sync_cells") {
+        setMapStatus({
+          state: "refused",
+          error: apiError,
+          request: parsed.request,
+          submitting: false,
+        });
+        return;
+      }
       const key = errorKey(apiError.field, system.transverseMode);
       if (key !== null) setErrors({ [key]: apiError.detail || apiError.title });
       setMapStatus({ state: "failed", error: apiError });
     }
   }, [system, mapDraft, rows]);
+
+  /** Submit the refused map as a design-map job; its progress and result show from mapJobId. */
+  const runAsJob = useCallback(async () => {
+    if (mapStatus.state !== "refused" || mapStatus.submitting) return;
+    const { request } = mapStatus;
+    setMapStatus({ ...mapStatus, submitting: true });
+    try {
+      await submitTrackedJob(
+        { kind: "design-map", params: designMapJobParams(request) },
+        { origin: JOB_ORIGIN, label: `Design map ${request.n_a} × ${request.n_c}` },
+      );
+      setMapStatus({ state: "idle" });
+    } catch (error) {
+      setMapStatus({ state: "failed", error: asApiError(error) });
+    }
+  }, [mapStatus]);
+
+  /** Show the map a job computed, drawn with the figure the server built for it. */
+  const showJobMap = useCallback(
+    (jobId: string, request: DesignMapRequest, result: DesignMapResult, figure: Figure) => {
+      ++computation.current;
+      setMap({ request, result, figure, revision: `job-${jobId}` });
+      setPoints([]);
+      setMapStatus({ state: "idle" });
+    },
+    [],
+  );
+
+  const dismissMapJob = useCallback(() => {
+    if (mapJobId !== null) trackedJobs.forget(mapJobId);
+  }, [mapJobId]);
 
   // The curves follow the set of points, for the parameters of the map on screen.
   useEffect(() => {
@@ -273,6 +333,10 @@ export function useDesignSpace() {
     points,
     curves,
     computeMap,
+    mapJobId,
+    runAsJob,
+    showJobMap,
+    dismissMapJob,
     resetToPreset,
     onMapClick,
     toggleCandidate,

@@ -2,10 +2,13 @@ import { describe, expect, it } from "vitest";
 
 import {
   type CandidateRow,
+  cellsPerChunk,
+  designMapJobParams,
   draftsFromPreset,
   errorKey,
   newRow,
   parseDesignMapRequest,
+  requestOfJobInputs,
 } from "../../../src/workspaces/design-space/design-form";
 import { preset } from "./fixtures";
 
@@ -83,10 +86,37 @@ describe("parseDesignMapRequest", () => {
     );
   });
 
-  it("refuses more than 64 × 64 cells, naming the larger dimension", () => {
+  it("leaves more than 64 × 64 cells to the server, which offers them as a job", () => {
     const { system, map } = drafts();
-    const parsed = parseDesignMapRequest(system, { ...map, nA: "10", nC: "500" }, []);
-    expect(!parsed.ok && parsed.errors["n_c"]).toMatch(/4096/);
+    const parsed = parseDesignMapRequest(system, { ...map, nA: "80", nC: "80" }, []);
+    expect(parsed.ok && parsed.request.n_a * parsed.request.n_c).toBe(6400);
+  });
+
+  it("refuses more cells than a job computes, naming the larger dimension", () => {
+    const { system, map } = drafts();
+    const parsed = parseDesignMapRequest(system, { ...map, nA: "10", nC: "200000" }, []);
+    expect(!parsed.ok && parsed.errors["n_c"]).toMatch(/1048576/);
+  });
+});
+
+describe("designMapJobParams", () => {
+  it("drops the curves and chunks the grid in about 40 steps of 256 to 4096 cells", () => {
+    const { system, map } = drafts();
+    const parsed = parseDesignMapRequest(system, { ...map, nA: "80", nC: "80" }, []);
+    if (!parsed.ok) throw new Error("the paper example must parse");
+    const params = designMapJobParams(parsed.request);
+    expect(params).not.toHaveProperty("curve_labels");
+    expect(params).not.toHaveProperty("curve_samples");
+    expect(params.cells_per_chunk).toBe(256);
+    expect(requestOfJobInputs(params)).toEqual(parsed.request);
+  });
+
+  it.each([
+    [100, 256],
+    [40 * 1000, 1000],
+    [1 << 20, 4096],
+  ])("%i cells: %i per chunk", (cells, expected) => {
+    expect(cellsPerChunk(cells)).toBe(expected);
   });
 });
 
