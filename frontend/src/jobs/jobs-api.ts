@@ -19,9 +19,7 @@ export type JobCreate = Schemas["JobCreate"];
 export type JobList = Schemas["JobList"];
 export type JobStatus = Job["status"];
 /** `GET /jobs/{id}/figures`: plotly figure JSON by name. */
-export interface JobFigures {
-  readonly figures: Readonly<Record<string, unknown>>;
-}
+export type JobFigures = Schemas["FigureSet"];
 export type JobKindName = Job["kind"];
 /** The result of a succeeded job: its shape is the kind's (see `GET /api/v1/jobs/kinds`). */
 export type JobResult = NonNullable<Job["result"]>;
