@@ -2,12 +2,13 @@
 
 from __future__ import annotations
 
-from typing import Annotated
+from typing import Annotated, Any
 
 from fastapi import APIRouter, Query, Response, status
 
 from spinlab.api.dependencies import SessionDep
-from spinlab.api.problems import PROBLEM_RESPONSES
+from spinlab.api.problems import PROBLEM_JSON, PROBLEM_RESPONSES
+from spinlab.api.schemas.fits import FigureSet
 from spinlab.api.schemas.jobs import (
     JobAccepted,
     JobCreate,
@@ -18,11 +19,19 @@ from spinlab.api.schemas.jobs import (
     JobStatus,
 )
 from spinlab.auth.guard import PrincipalDep
+from spinlab.services import job_reports
 from spinlab.services import jobs as service
 
 router = APIRouter(tags=["jobs"])
 
 _JOB_PATH = "/api/v1/jobs/{id}"
+#: The figures and the report of a job exist once it has succeeded.
+NOT_SUCCEEDED_RESPONSES: dict[int | str, dict[str, Any]] = {
+    409: {
+        "description": "The job has not succeeded (queued, running, failed or cancelled)",
+        "content": {PROBLEM_JSON: {"schema": {"$ref": "#/components/schemas/Problem"}}},
+    },
+}
 
 
 @router.post(
@@ -66,6 +75,12 @@ def get_job(
 ) -> JobOut:
     """A job's status, progress, time-left estimate and, once it succeeded, its result."""
     return service.get_job(session, job_id, with_result=result)
+
+
+@router.get("/jobs/{job_id}/figures", response_model=FigureSet, responses=NOT_SUCCEEDED_RESPONSES)
+def get_job_figures(session: SessionDep, job_id: str) -> FigureSet:
+    """Plotly figures of a succeeded job (409 until it has succeeded)."""
+    return FigureSet(figures=job_reports.job_figures(session, job_id))
 
 
 @router.delete("/jobs/{job_id}", status_code=status.HTTP_202_ACCEPTED, response_model=JobOut)

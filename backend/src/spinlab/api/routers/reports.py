@@ -9,11 +9,18 @@ from fastapi.responses import HTMLResponse
 
 from spinlab.api.dependencies import SessionDep, SettingsDep
 from spinlab.api.problems import PROBLEM_RESPONSES
+from spinlab.api.routers.jobs import NOT_SUCCEEDED_RESPONSES
 from spinlab.api.schemas.coaxial import DesignMapRequest, SimulateRequest
 from spinlab.api.schemas.orientation import DecayLawRequest, SimulationRequest
 from spinlab.api.schemas.reports import ReplayRequest, ReplayResult
 from spinlab.reports.html_report import content_security_policy, render
-from spinlab.services import coaxial_reports, fit_reports, orientation_reports, replay
+from spinlab.services import (
+    coaxial_reports,
+    fit_reports,
+    job_reports,
+    orientation_reports,
+    replay,
+)
 
 router = APIRouter(tags=["reports"])
 
@@ -89,6 +96,17 @@ def orientation_decay_law_report(
     """A self-contained HTML report of an averaged decay law (the body of /decay-law)."""
     report = orientation_reports.decay_law_report(request, settings)
     return report_response(render(report), "spinlab-orientation-decay-law.html", download)
+
+
+@router.get(
+    "/jobs/{job_id}/report.html", response_class=HTMLResponse, responses=NOT_SUCCEEDED_RESPONSES
+)
+def job_report(
+    session: SessionDep, settings: SettingsDep, job_id: str, download: DownloadQuery = False
+) -> HTMLResponse:
+    """A self-contained HTML report of a succeeded job (409 until it has succeeded)."""
+    report = job_reports.build_report(session, job_id, settings)
+    return report_response(render(report), f"spinlab-job-{job_id}.html", download)
 
 
 @router.post("/replay", response_model=ReplayResult)

@@ -1,0 +1,113 @@
+"""Figure of a refit (the ``refit`` job): τ with its confidence interval, dataset by dataset.
+
+A refit applies one set of options to many datasets, so what it is read for is the comparison:
+is τ of the fit (4.2) the same across intervals and datasets, and how well is each known. One
+figure answers that for any number of datasets, where the decay curves of every fit (served by
+``GET /datasets/{id}/fits/{fit_id}/figures``) would be two figures per dataset. Input is a list
+of datasets, each with its display label and its stored fit result (API units: days).
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Sequence
+from typing import Any
+
+import plotly.graph_objects as go
+
+from spinlab.figures.palette import BASE_LAYOUT, colour
+
+#: Two-sided 95 % quantile of the normal law: the weighted mean's interval is ±z·stderr.
+Z95 = 1.959963984540054
+WEIGHTED_LABEL = "weighted mean"
+
+
+def _figure_json(fig: go.Figure) -> dict[str, Any]:
+    loaded: dict[str, Any] = json.loads(fig.to_json())
+    return loaded
+
+
+def _bar(value: float | None, bound: float | None, upper: bool) -> float | None:
+    if value is None or bound is None:
+        return None
+    return bound - value if upper else value - bound
+
+
+def tau_figure(datasets: Sequence[dict[str, Any]]) -> dict[str, Any]:
+    """τ of every interval with its 95 % interval, and each dataset's weighted mean τ.
+
+    ``datasets`` holds ``{"label": str, "fit": <stored fit result>}`` in the job's order (one
+    colour per dataset); a dataset whose fit was rejected has ``fit`` None and is left out.
+    The x axis has one group per dataset: its intervals, then its weighted mean (diamond, ±1.96
+    standard errors). An interval whose τ is not estimated has no point.
+    """
+    fig = go.Figure()
+    for index, entry in enumerate(datasets):
+        fit = entry.get("fit")
+        if fit is None:
+            continue
+        label = str(entry["label"])
+        c = colour(index)
+        intervals = [iv for iv in fit["intervals"] if iv.get("tau_days") is not None]
+        taus = [iv["tau_days"] for iv in intervals]
+        cis = [iv.get("tau_ci95_days") or [None, None] for iv in intervals]
+        fig.add_trace(
+            go.Scatter(
+                x=[[label] * len(intervals), [str(iv["label"]) for iv in intervals]],
+                y=taus,
+                mode="markers",
+                name=f"{label}: τ per interval",
+                legendgroup=label,
+                marker={"color": c, "size": 9},
+                error_y={
+                    "type": "data",
+                    "symmetric": False,
+                    "array": [_bar(t, ci[1], True) for t, ci in zip(taus, cis, strict=True)],
+                    "arrayminus": [_bar(t, ci[0], False) for t, ci in zip(taus, cis, strict=True)],
+                    "color": c,
+                    "thickness": 1.5,
+                },
+                customdata=[
+                    [iv["n_points"], ci[0], ci[1], iv.get("ci_method") or "—"]
+                    for iv, ci in zip(intervals, cis, strict=True)
+                ],
+                hovertemplate=f"{label}, interval %{{x}}<br>τ = %{{y:.3f}} days"
+                "<br>95% CI [%{customdata[1]:.3f}, %{customdata[2]:.3f}] days "
+                "(%{customdata[3]})<br>N = %{customdata[0]}<extra></extra>",
+                meta={"role": "interval-tau", "dataset": label},
+            )
+        )
+        summary = fit["summary"]
+        weighted, stderr = summary.get("tau_weighted_days"), summary.get("tau_weighted_stderr_days")
+        if weighted is None:
+            continue
+        half = Z95 * stderr if stderr is not None else None
+        fig.add_trace(
+            go.Scatter(
+                x=[[label], [WEIGHTED_LABEL]],
+                y=[weighted],
+                mode="markers",
+                name=f"{label}: weighted mean τ = {weighted:.3f} d",
+                legendgroup=label,
+                marker={"color": c, "size": 13, "symbol": "diamond", "line": {"width": 1}},
+                error_y={"type": "data", "array": [half], "color": c, "thickness": 2.5},
+                hovertemplate=f"{label}, weighted mean of {summary.get('n_intervals')} intervals"
+                f"<br>τ = %{{y:.3f}} ± {stderr or 0:.3f} days (1 std error)<extra></extra>",
+                meta={"role": "weighted-tau", "dataset": label},
+            )
+        )
+    fig.update_layout(BASE_LAYOUT)
+    fig.update_layout(
+        title_text="Decay time τ of the fit (4.2), interval by interval and dataset by dataset"
+        "<br><sup>bars: 95% confidence interval of each τ; diamonds: weighted mean τ of a "
+        "dataset, ±1.96 standard errors</sup>",
+        xaxis={"title": {"text": "dataset / interval"}, "type": "multicategory"},
+        yaxis_title="τ (days)",
+        meta={"kind": "refit", "figure": "tau"},
+    )
+    return _figure_json(fig)
+
+
+def refit_figures(datasets: Sequence[dict[str, Any]]) -> dict[str, dict[str, Any]]:
+    """Every figure of a refit, by name."""
+    return {"tau": tau_figure(datasets)}
