@@ -154,8 +154,10 @@ export interface ApiClientOptions {
   readonly onUnauthorized?: (error: ApiError) => void;
 }
 
+export type HttpMethod = "GET" | "POST" | "DELETE";
+
 interface RequestSpec {
-  readonly method: "GET" | "POST" | "DELETE";
+  readonly method: HttpMethod;
   readonly path: string;
   readonly json?: unknown;
   readonly form?: FormData;
@@ -220,6 +222,31 @@ export class ApiClient {
     const response = await this.#send(spec);
     // The body's shape is the schema's promise; the generated types carry it from here on.
     return (await response.json()) as T;
+  }
+
+  /**
+   * Any route of the API: `body` (when given) sent as JSON, the JSON answer typed as `T` (the
+   * schema's promise); a failure rejects with the ApiError of its problem+json answer.
+   */
+  request<T>(method: HttpMethod, path: string, body?: unknown, signal?: AbortSignal): Promise<T> {
+    return this.#json({ method, path, json: body, signal });
+  }
+
+  /** Any route that answers HTML (a self-contained report), as text to save as a file. */
+  async requestText(
+    method: HttpMethod,
+    path: string,
+    body?: unknown,
+    signal?: AbortSignal,
+  ): Promise<string> {
+    const response = await this.#send({
+      method,
+      path,
+      json: body,
+      signal,
+      accept: "text/html, application/problem+json",
+    });
+    return response.text();
   }
 
   listDatasets(signal?: AbortSignal): Promise<DatasetList> {

@@ -3,12 +3,7 @@
 // server's problem+json answer, and a 401 signs the analyst out as elsewhere.
 
 import { tokens } from "../api/auth";
-import {
-  API_PREFIX,
-  type ApiClientOptions,
-  networkError,
-  problemFromResponse,
-} from "../api/client";
+import { ApiClient, type ApiClientOptions, type HttpMethod } from "../api/client";
 import type { components } from "../api/schema";
 
 type Schemas = components["schemas"];
@@ -45,10 +40,8 @@ export interface JobListQuery {
   readonly offset?: number;
 }
 
-type FetchLike = NonNullable<ApiClientOptions["fetch"]>;
-
 interface Call {
-  readonly method: "GET" | "POST" | "DELETE";
+  readonly method: HttpMethod;
   readonly path: string;
   readonly json?: unknown;
   readonly signal?: AbortSignal | undefined;
@@ -69,48 +62,14 @@ function queryString(query: JobListQuery): string {
 
 /** The job operations, bound to a fetch implementation (the browser's, or a test double). */
 export class JobsApi {
-  readonly #fetch: FetchLike;
-  readonly #base: string;
-  readonly #token: () => string | null;
-  readonly #onUnauthorized: NonNullable<ApiClientOptions["onUnauthorized"]>;
+  readonly #client: ApiClient;
 
   constructor(options: ApiClientOptions = {}) {
-    this.#fetch = options.fetch ?? ((input, init) => fetch(input, init));
-    this.#base = options.baseUrl ?? "";
-    this.#token = options.token ?? (() => null);
-    this.#onUnauthorized = options.onUnauthorized ?? (() => undefined);
+    this.#client = new ApiClient(options);
   }
 
-  async #json<T>(call: Call): Promise<T> {
-    const headers: Record<string, string> = {
-      Accept: "application/json, application/problem+json",
-    };
-    const token = this.#token();
-    if (token !== null) headers["Authorization"] = `Bearer ${token}`;
-    const init: RequestInit = { method: call.method, headers };
-    if (call.json !== undefined) {
-      headers["Content-Type"] = "application/json";
-      init.body = JSON.stringify(call.json);
-    }
-    if (call.signal !== undefined) init.signal = call.signal;
-    let response: Response;
-    try {
-      response = await this.#fetch(`${this.#base}${API_PREFIX}${call.path}`, init);
-    } catch (cause) {
-      if (cause instanceof DOMException && cause.name === "AbortError") throw cause;
-      throw networkError(cause);
-    }
-    if (!response.ok) {
-      const error = problemFromResponse(
-        response.status,
-        response.statusText,
-        await response.text(),
-      );
-      if (error.status === 401) this.#onUnauthorized(error);
-      throw error;
-    }
-    // The body's shape is the schema's promise; the generated types carry it from here on.
-    return (await response.json()) as T;
+  #json<T>(call: Call): Promise<T> {
+    return this.#client.request<T>(call.method, call.path, call.json, call.signal);
   }
 
   /** Queue a job; the answer (202) carries its id to poll. */

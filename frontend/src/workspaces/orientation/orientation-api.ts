@@ -3,7 +3,7 @@
 // 401 signs the session out exactly as the shared client does.
 
 import { tokens } from "../../api/auth";
-import { API_PREFIX, type ApiError, networkError, problemFromResponse } from "../../api/client";
+import { ApiClient, type ApiClientOptions } from "../../api/client";
 import type { paths } from "../../api/schema";
 
 type Post<P extends keyof paths> = NonNullable<paths[P]["post"]>;
@@ -25,58 +25,18 @@ export type Damper = SimulationRequest["damper"];
 export type FlywheelDamper = Extract<Damper, { type: "flywheel" }>;
 export type FluidDamper = Extract<Damper, { type: "fluid" }>;
 
-type FetchLike = (input: string, init?: RequestInit) => Promise<Response>;
-
-export interface OrientationApiOptions {
-  readonly fetch?: FetchLike;
-  readonly token?: () => string | null;
-  readonly onUnauthorized?: (error: ApiError) => void;
-}
+export type OrientationApiOptions = Pick<ApiClientOptions, "fetch" | "token" | "onUnauthorized">;
 
 /** The orientation routes, bound to a fetch implementation (the browser's, or a test double). */
 export class OrientationApi {
-  readonly #fetch: FetchLike;
-  readonly #token: () => string | null;
-  readonly #onUnauthorized: (error: ApiError) => void;
+  readonly #client: ApiClient;
 
   constructor(options: OrientationApiOptions = {}) {
-    this.#fetch = options.fetch ?? ((input, init) => fetch(input, init));
-    this.#token = options.token ?? (() => null);
-    this.#onUnauthorized = options.onUnauthorized ?? (() => undefined);
+    this.#client = new ApiClient(options);
   }
 
-  async #send(method: "GET" | "POST", path: string, body?: unknown, accept?: string) {
-    const headers: Record<string, string> = {
-      Accept: accept ?? "application/json, application/problem+json",
-    };
-    const token = this.#token();
-    if (token !== null) headers["Authorization"] = `Bearer ${token}`;
-    const init: RequestInit = { method, headers };
-    if (body !== undefined) {
-      headers["Content-Type"] = "application/json";
-      init.body = JSON.stringify(body);
-    }
-    let response: Response;
-    try {
-      response = await this.#fetch(`${API_PREFIX}/orientation${path}`, init);
-    } catch (cause) {
-      throw networkError(cause);
-    }
-    if (!response.ok) {
-      const error = problemFromResponse(
-        response.status,
-        response.statusText,
-        await response.text(),
-      );
-      if (error.status === 401) this.#onUnauthorized(error);
-      throw error;
-    }
-    return response;
-  }
-
-  async #json<T>(method: "GET" | "POST", path: string, body?: unknown): Promise<T> {
-    // The body's shape is the schema's promise; the generated types carry it from here on.
-    return (await (await this.#send(method, path, body)).json()) as T;
+  #json<T>(method: "GET" | "POST", path: string, body?: unknown): Promise<T> {
+    return this.#client.request<T>(method, `/orientation${path}`, body);
   }
 
   preset(): Promise<Preset> {
@@ -96,17 +56,11 @@ export class OrientationApi {
   }
 
   /** The self-contained HTML report of the result of `request`, as text (to save as a file). */
-  async report(
+  report(
     kind: "simulate" | "decay-law",
     request: SimulationRequest | DecayLawRequest,
   ): Promise<string> {
-    const response = await this.#send(
-      "POST",
-      `/${kind}/report.html`,
-      request,
-      "text/html, application/problem+json",
-    );
-    return response.text();
+    return this.#client.requestText("POST", `/orientation/${kind}/report.html`, request);
   }
 }
 
