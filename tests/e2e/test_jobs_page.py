@@ -114,7 +114,25 @@ def test_monte_carlo_from_the_form_shows_progress_and_its_percentiles(
     expect(summary.get_by_test_id("mc-valid")).to_contain_text(f"of {COAXIAL_SAMPLES:,}")
     median = summary.locator('[data-testid="percentile-value"][data-p="50"]')
     assert _number(median.inner_text()) == pytest.approx(result["percentiles"]["50"], rel=1e-3)
+
+    # The figures are the server's (GET /jobs/{id}/figures), every one drawn.
+    figures = page.request.get(
+        f"/api/v1/jobs/{job_id}/figures", headers={"Authorization": f"Bearer {analyst_token}"}
+    )
+    assert figures.ok, figures.status
+    names = sorted(figures.json()["figures"])
+    assert names, "the server built no figure for the study"
+    for name in names:
+        chart = detail.locator(f'[data-testid="job-figure-{name}"][data-state="drawn"]')
+        expect(chart).to_be_visible()
+        expect(chart.locator(".main-svg").first).to_be_visible()
     page.screenshot(path=str(artifacts_dir / "jobs-result.png"), full_page=True)
+
+    with page.expect_download() as info:
+        detail.get_by_test_id("job-report").click()
+    assert info.value.suggested_filename == f"spinlab-monte-carlo-{job_id[:8]}-report.html"
+    report = Path(info.value.path()).read_text(encoding="utf-8")
+    assert report.lstrip().lower().startswith("<!doctype html") and job_id in report
 
 
 def test_running_job_is_found_again_after_leaving_and_reloading_then_cancelled(

@@ -107,6 +107,11 @@ export class JobsApi {
     return this.#json({ method: "GET", path: `/jobs/${segment(id)}/figures`, signal });
   }
 
+  /** The self-contained HTML report of a succeeded job, as text (409 while it is not). */
+  report(id: string): Promise<string> {
+    return this.#client.requestText("GET", `/jobs/${segment(id)}/report.html`);
+  }
+
   /** Queue a new job with the kind and parameters of a finished one. */
   resubmit(id: string): Promise<JobAccepted> {
     return this.#json({ method: "POST", path: `/jobs/${segment(id)}/resubmit` });

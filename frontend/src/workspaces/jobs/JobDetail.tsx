@@ -1,37 +1,131 @@
-import { useMemo, useState } from "preact/hooks";
+import { useEffect, useMemo, useState } from "preact/hooks";
 
+import type { ApiError } from "../../api/client";
+import { downloadText } from "../../browser/download";
+import { type Figure, parseFigure } from "../../charts/figure";
 import { PlotlyChart } from "../../charts/PlotlyChart";
 import { JobProgressView } from "../../components/JobProgress";
 import { ProblemMessage } from "../../components/ProblemMessage";
 import { formatDate } from "../../format/numbers";
-import { isActive, type Job, type JobResult, KIND_TITLES } from "../../jobs/jobs-api";
+import { isActive, type Job, type JobResult, jobsApi, KIND_TITLES } from "../../jobs/jobs-api";
+import { asApiError } from "../../jobs/submit";
 import { type JobView, useJob } from "../../jobs/useJob";
 import { ResultSummary } from "./ResultSummary";
-import { resultFigures, summarizeResult } from "./result-summary";
+import { summarizeResult } from "./result-summary";
 import type { JobListState } from "./useJobList";
 
 const NO_HIDDEN_GROUPS: ReadonlySet<string> = new Set();
 
+interface NamedFigure {
+  readonly name: string;
+  readonly figure: Figure;
+}
+
+type Figures =
+  | { readonly state: "loading" }
+  | { readonly state: "ready"; readonly figures: readonly NamedFigure[] }
+  | { readonly state: "failed"; readonly error: ApiError };
+
+/** The figures the server builds for a succeeded job (GET /jobs/{id}/figures). */
+function useJobFigures(jobId: string): Figures {
+  const [figures, setFigures] = useState<Figures>({ state: "loading" });
+  useEffect(() => {
+    const controller = new AbortController();
+    setFigures({ state: "loading" });
+    jobsApi.figures(jobId, controller.signal).then(
+      (answer) => {
+        try {
+          const named = Object.entries(answer.figures).map(([name, value]) => ({
+            name,
+            figure: parseFigure(value, `figures.${name}`),
+          }));
+          setFigures({ state: "ready", figures: named });
+        } catch (error) {
+          setFigures({ state: "failed", error: asApiError(error, "A figure is unreadable") });
+        }
+      },
+      (error: unknown) => {
+        if (!controller.signal.aborted) {
+          setFigures({
+            state: "failed",
+            error: asApiError(error, "The figures could not be read"),
+          });
+        }
+      },
+    );
+    return () => controller.abort();
+  }, [jobId]);
+  return figures;
+}
+
 function Result({ job, result }: { readonly job: Job; readonly result: JobResult }) {
   const summary = useMemo(() => summarizeResult(job.kind, result), [job.kind, result]);
-  const figures = useMemo(() => resultFigures(result), [result]);
+  const figures = useJobFigures(job.id);
   return (
     <>
       <ResultSummary summary={summary} />
-      {figures.map(({ name, figure }) => (
-        <PlotlyChart
-          key={name}
-          figure={figure}
-          testId={`job-figure-${name}`}
-          label={`Figure ${name} of the job's result`}
-          view={{
-            revision: `${job.id}-${name}`,
-            hiddenGroups: NO_HIDDEN_GROUPS,
-            xRange: null,
-            imageName: `${job.kind}-${job.id.slice(0, 8)}-${name}`,
-          }}
+      {figures.state === "loading" && (
+        <p class="muted small" data-testid="job-figures-loading">
+          Reading the figures…
+        </p>
+      )}
+      {figures.state === "failed" && (
+        <ProblemMessage error={figures.error} context="job figures" testId="job-figures-error" />
+      )}
+      {figures.state === "ready" &&
+        figures.figures.map(({ name, figure }) => (
+          <PlotlyChart
+            key={name}
+            figure={figure}
+            testId={`job-figure-${name}`}
+            label={`Figure ${name} of the job's result`}
+            view={{
+              revision: `${job.id}-${name}`,
+              hiddenGroups: NO_HIDDEN_GROUPS,
+              xRange: null,
+              imageName: `${job.kind}-${job.id.slice(0, 8)}-${name}`,
+            }}
+          />
+        ))}
+    </>
+  );
+}
+
+type ReportState =
+  { readonly state: "idle" | "busy" } | { readonly state: "failed"; readonly error: ApiError };
+
+/** "Download report": the server's self-contained HTML report of a succeeded job. */
+function ReportButton({ job }: { readonly job: Job }) {
+  const [report, setReport] = useState<ReportState>({ state: "idle" });
+  const download = async () => {
+    setReport({ state: "busy" });
+    try {
+      const html = await jobsApi.report(job.id);
+      downloadText(`spinlab-${job.kind}-${job.id.slice(0, 8)}-report.html`, "text/html", html);
+      setReport({ state: "idle" });
+    } catch (error) {
+      setReport({ state: "failed", error: asApiError(error, "The report could not be read") });
+    }
+  };
+  return (
+    <>
+      <button
+        type="button"
+        class="button secondary"
+        data-testid="job-report"
+        disabled={report.state === "busy"}
+        onClick={() => void download()}
+      >
+        {report.state === "busy" ? "Preparing report…" : "Download report"}
+      </button>
+      {report.state === "failed" && (
+        <ProblemMessage
+          error={report.error}
+          context="job report"
+          testId="job-report-error"
+          onDismiss={() => setReport({ state: "idle" })}
         />
-      ))}
+      )}
     </>
   );
 }
@@ -128,20 +222,23 @@ function JobCard({
             Job <code>{job.id}</code>
           </p>
         </div>
-        {!isActive(job.status) && (
-          <button
-            type="button"
-            class="button secondary"
-            data-testid="job-resubmit"
-            disabled={resubmitting}
-            onClick={() => {
-              setResubmitting(true);
-              void state.resubmit(job.id).finally(() => setResubmitting(false));
-            }}
-          >
-            Run again
-          </button>
-        )}
+        <div class="results-actions">
+          {job.status === "succeeded" && <ReportButton job={job} />}
+          {!isActive(job.status) && (
+            <button
+              type="button"
+              class="button secondary"
+              data-testid="job-resubmit"
+              disabled={resubmitting}
+              onClick={() => {
+                setResubmitting(true);
+                void state.resubmit(job.id).finally(() => setResubmitting(false));
+              }}
+            >
+              Run again
+            </button>
+          )}
+        </div>
       </div>
       <JobProgressView
         job={job}
