@@ -11,6 +11,7 @@ import json
 import re
 import time
 from pathlib import Path
+from typing import Any
 
 import pytest
 from playwright.sync_api import Locator, Page, expect
@@ -186,3 +187,30 @@ def test_running_job_is_found_again_after_leaving_and_reloading_then_cancelled(
     assert job["status"] == "cancelled" and job["result"] is None
     progress = job["progress"]
     assert isinstance(progress, dict) and progress["done"] < progress["total"]
+
+
+def test_the_header_names_the_token_and_a_viewer_cannot_submit(
+    anonymous_page: Page, live_server: Any
+) -> None:
+    page = anonymous_page
+    created = page.request.post(
+        "/api/v1/tokens",
+        data={"name": "e2e-viewer", "role": "viewer"},
+        headers={"Authorization": f"Bearer {live_server.admin_token}"},
+    )
+    assert created.ok, created.status
+    page.goto(f"/#token={created.json()['token']}")
+    expect(page.get_by_test_id("spin-decay-workspace")).to_be_visible()
+    identity = page.get_by_test_id("header-identity")
+    expect(identity).to_contain_text("e2e-viewer")
+    expect(identity).to_have_attribute("data-role", "viewer")
+
+    example = page.get_by_test_id("example-button")
+    expect(example).to_be_disabled()
+    expect(example).to_have_attribute("title", "viewers can read only")
+    expect(page.get_by_test_id("upload-input")).to_be_disabled()
+
+    _open_jobs(page)
+    submit = page.get_by_test_id("mc-submit")
+    expect(submit).to_be_disabled()
+    expect(submit).to_have_attribute("title", "viewers can read only")

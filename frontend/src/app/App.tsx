@@ -2,6 +2,7 @@ import type { ComponentType } from "preact";
 import { useEffect, useState } from "preact/hooks";
 
 import { type Rejection, type TokenStore, tokens } from "../api/auth";
+import { IdentityContext, useIdentity, VIEWER_TOOLTIP } from "./identity";
 import { WORKSPACES } from "../workspaces/registry";
 import type { WorkspaceDefinition } from "../workspaces/workspace";
 import { hashFor, workspaceForHash } from "./routing";
@@ -71,6 +72,7 @@ export function App() {
   const active = useActiveWorkspace();
   const session = useSession(tokens);
   const signedIn = session.token !== null;
+  const identity = useIdentity(session.token);
   useEffect(() => {
     document.title = active ? `${active.title} · Spinlab` : "Spinlab";
   }, [active]);
@@ -98,6 +100,16 @@ export function App() {
         <a class="header-link" href="/docs" target="_blank" rel="noopener">
           API docs
         </a>
+        {signedIn && identity !== null && (
+          <span
+            class="header-identity"
+            data-testid="header-identity"
+            data-role={identity.role}
+            title={identity.role === "viewer" ? VIEWER_TOOLTIP : `Signed in as ${identity.name}`}
+          >
+            {identity.name} <span class="header-role">{identity.role}</span>
+          </span>
+        )}
         {signedIn && (
           <button
             type="button"
@@ -113,7 +125,9 @@ export function App() {
         {!signedIn ? (
           <SignIn store={tokens} rejection={session.rejection} />
         ) : active ? (
-          <WorkspaceView key={session.token} workspace={active} />
+          <IdentityContext.Provider value={identity}>
+            <WorkspaceView key={session.token} workspace={active} />
+          </IdentityContext.Provider>
         ) : (
           <p>No workspace is registered.</p>
         )}

@@ -6,6 +6,7 @@ import { MapJob } from "./MapJob";
 import { MapResults } from "./MapResults";
 import { MapForm, SystemForm } from "./SystemForm";
 import { useDesignSpace } from "./useDesignSpace";
+import { useWriteAccess } from "../../app/identity";
 
 function EmptyState() {
   return (
@@ -29,6 +30,7 @@ export default function DesignSpaceWorkspace() {
   const state = useDesignSpace();
   const { system, mapDraft, map, mapStatus, preset } = state;
   const computing = mapStatus.state === "loading";
+  const write = useWriteAccess();
 
   return (
     <div class="workspace design-space" data-testid="design-space-workspace">
@@ -85,7 +87,8 @@ export default function DesignSpaceWorkspace() {
               type="button"
               class="button"
               data-testid="run-map-as-job"
-              disabled={mapStatus.submitting}
+              disabled={mapStatus.submitting || !write.allowed}
+              title={write.title}
               onClick={() => void state.runAsJob()}
             >
               {mapStatus.submitting ? "Submitting…" : "Run as job"}

@@ -8,6 +8,7 @@ import {
   type TransverseMode,
 } from "./design-form";
 import { NumberField } from "./NumberField";
+import { useWriteAccess } from "../../app/identity";
 
 interface SystemFormProps {
   readonly draft: SystemDraft;
@@ -89,6 +90,7 @@ interface MapFormProps {
 
 /** Ranges and grid of the map over {Δ_A, Δ_C}, the metric, and the button that computes it. */
 export function MapForm({ draft, errors, computing, disabled, onChange, onSubmit }: MapFormProps) {
+  const write = useWriteAccess();
   return (
     <section class="card" aria-labelledby="ds-map-heading">
       <h2 id="ds-map-heading">Design map</h2>
@@ -166,13 +168,15 @@ export function MapForm({ draft, errors, computing, disabled, onChange, onSubmit
           </select>
         </label>
         <p class="hint">
-          Up to 64 × 64 cells answer at once; every cell is a full simulation of (2.14)–(2.15).
+          Up to 64 × 64 cells answer at once, larger maps run as a job; every cell is a full
+          simulation of (2.14)–(2.15).
         </p>
         <div class="form-actions">
           <button
             type="submit"
             class="button primary"
-            disabled={disabled || computing}
+            disabled={disabled || computing || !write.allowed}
+            title={write.title}
             data-testid="compute-map"
           >
             {computing ? "Computing…" : "Compute map"}

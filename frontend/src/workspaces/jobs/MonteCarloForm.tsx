@@ -20,6 +20,7 @@ import {
   type TauMethod,
 } from "./job-forms";
 import type { SubmitHandler } from "./SubmitPanel";
+import { useWriteAccess } from "../../app/identity";
 
 const METRICS: readonly { value: CoaxialMetric; label: string }[] = [
   { value: "max_theta", label: "Largest θ over the burn (rad)" },
@@ -194,6 +195,7 @@ export function MonteCarloForm({ onSubmit }: MonteCarloFormProps) {
     }
   };
 
+  const write = useWriteAccess();
   return (
     <form
       data-testid="monte-carlo-form"
@@ -300,7 +302,10 @@ export function MonteCarloForm({ onSubmit }: MonteCarloFormProps) {
         <button
           type="submit"
           class="button primary"
-          disabled={busy || (draft.model === "satellite" && base.state !== "ready")}
+          disabled={
+            busy || (draft.model === "satellite" && base.state !== "ready") || !write.allowed
+          }
+          title={write.title}
           data-testid="mc-submit"
         >
           {busy ? "Submitting…" : "Run Monte Carlo"}

@@ -8,6 +8,7 @@ import type { FitOptionsDraft } from "../spin-decay/fit-options";
 import { TextField } from "./FormField";
 import { DEFAULT_REFIT_DRAFT, type FormErrors, parseRefit, type RefitDraft } from "./job-forms";
 import type { SubmitHandler } from "./SubmitPanel";
+import { useWriteAccess } from "../../app/identity";
 
 type Datasets =
   | { readonly state: "loading" }
@@ -69,6 +70,7 @@ export function RefitForm({ onSubmit }: RefitFormProps) {
     if (outcome.formField !== null) setErrors({ [outcome.formField]: outcome.error.detail });
   };
 
+  const write = useWriteAccess();
   return (
     <form
       data-testid="refit-form"
@@ -188,7 +190,13 @@ export function RefitForm({ onSubmit }: RefitFormProps) {
         </p>
       )}
       <div class="form-actions">
-        <button type="submit" class="button primary" disabled={busy} data-testid="refit-submit">
+        <button
+          type="submit"
+          class="button primary"
+          disabled={busy || !write.allowed}
+          title={write.title}
+          data-testid="refit-submit"
+        >
           {busy ? "Submitting…" : "Refit"}
         </button>
         <button

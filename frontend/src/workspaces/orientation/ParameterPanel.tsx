@@ -1,5 +1,6 @@
 import type { Busy } from "./useOrientation";
 import type { DamperType, Law, ParamErrors, ParamField, ParamsDraft } from "./orientation-params";
+import { useWriteAccess } from "../../app/identity";
 
 interface ParamInputProps {
   readonly field: ParamField;
@@ -63,6 +64,7 @@ export function ParameterPanel(props: ParameterPanelProps) {
   const { draft, errors, busy, presetNotes, onChange, onRun, onPreset } = props;
   const flywheel = draft.damperType === "flywheel";
   const axisError = errors.axis ?? errors.axis1 ?? errors.axis2 ?? errors.axis3;
+  const write = useWriteAccess();
   return (
     <section class="card" aria-labelledby="orientation-params-heading">
       <h2 id="orientation-params-heading">Satellite and damper</h2>
@@ -228,7 +230,8 @@ export function ParameterPanel(props: ParameterPanelProps) {
           <button
             type="submit"
             class="button primary"
-            disabled={busy === "run" || busy === "preset"}
+            disabled={busy === "run" || busy === "preset" || !write.allowed}
+            title={write.title}
             data-testid="orientation-run"
           >
             {busy === "run" ? "Running…" : flywheel ? "Simulate" : "Compute law"}

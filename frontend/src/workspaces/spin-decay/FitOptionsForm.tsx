@@ -1,6 +1,7 @@
 import type { ApplicabilityDomain } from "../../api/types";
 import { formatFixed } from "../../format/numbers";
 import type { DraftField, FieldErrors, FitOptionsDraft } from "./fit-options";
+import { useWriteAccess } from "../../app/identity";
 
 interface FitOptionsFormProps {
   readonly draft: FitOptionsDraft;
@@ -61,6 +62,7 @@ function NumberField(props: NumberFieldProps) {
 /** Options of the fit (4.2): weighting, and the parameters of the applicability domain. */
 export function FitOptionsForm(props: FitOptionsFormProps) {
   const { draft, errors, domain, disabled, fitting, onChange, onSubmit, onReset } = props;
+  const write = useWriteAccess();
   return (
     <section class="card" aria-labelledby="fit-options-heading">
       <h2 id="fit-options-heading">Fit options</h2>
@@ -122,7 +124,13 @@ export function FitOptionsForm(props: FitOptionsFormProps) {
           onInput={(threshold) => onChange({ threshold })}
         />
         <div class="form-actions">
-          <button type="submit" class="button primary" disabled={disabled} data-testid="fit-submit">
+          <button
+            type="submit"
+            class="button primary"
+            disabled={disabled || !write.allowed}
+            title={write.title}
+            data-testid="fit-submit"
+          >
             {fitting ? "Fitting…" : "Fit"}
           </button>
           <button type="button" class="button secondary" onClick={onReset}>

@@ -3,6 +3,7 @@ import { useEffect, useRef, useState } from "preact/hooks";
 import type { UploadOptions } from "../../api/types";
 import { ProblemMessage } from "../../components/ProblemMessage";
 import type { Busy, UploadFailure } from "./useSpinDecay";
+import { useWriteAccess } from "../../app/identity";
 
 interface UploadPanelProps {
   readonly busy: Busy;
@@ -62,12 +63,14 @@ export function UploadPanel({
     if (input.current) input.current.value = "";
   };
 
+  const write = useWriteAccess();
   return (
     <section class="card" aria-labelledby="upload-heading" data-testid="upload-panel">
       <h2 id="upload-heading">Measurement log</h2>
       <label
         class={dragging ? "dropzone dragging" : "dropzone"}
         data-testid="upload-dropzone"
+        title={write.title}
         onDragEnter={(event) => {
           event.preventDefault();
           setDragging(true);
@@ -80,7 +83,7 @@ export function UploadPanel({
         onDrop={(event) => {
           event.preventDefault();
           setDragging(false);
-          if (!disabled) send(event.dataTransfer?.files ?? null);
+          if (!disabled && write.allowed) send(event.dataTransfer?.files ?? null);
         }}
       >
         <input
@@ -89,7 +92,7 @@ export function UploadPanel({
           accept={ACCEPT}
           multiple
           class="visually-hidden"
-          disabled={disabled || invalidSplitting}
+          disabled={disabled || invalidSplitting || !write.allowed}
           data-testid="upload-input"
           onChange={(event) => send(event.currentTarget.files)}
         />
@@ -146,7 +149,8 @@ export function UploadPanel({
       <button
         type="button"
         class="button secondary wide"
-        disabled={disabled}
+        disabled={disabled || !write.allowed}
+        title={write.title}
         onClick={onExample}
         data-testid="example-button"
       >
