@@ -124,6 +124,7 @@ def roles(fig: go.Figure) -> list[str]:
     return [t.meta["role"] for t in fig.data]
 
 
+@pytest.mark.slow  # the first job of the module starts the worker process
 def test_design_map_job_has_the_coaxial_map_figure(client: TestClient) -> None:
     job = run_job(client, "design-map", DESIGN_MAP)
     figs = figures(client, job["id"])

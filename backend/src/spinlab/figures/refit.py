@@ -56,7 +56,7 @@ def tau_figure(datasets: Sequence[dict[str, Any]]) -> dict[str, Any]:
                 x=[[label] * len(intervals), [str(iv["label"]) for iv in intervals]],
                 y=taus,
                 mode="markers",
-                name=f"{label}: τ per interval",
+                name=label,
                 legendgroup=label,
                 marker={"color": c, "size": 9},
                 error_y={
@@ -89,6 +89,8 @@ def tau_figure(datasets: Sequence[dict[str, Any]]) -> dict[str, Any]:
                 mode="markers",
                 name=f"{label}: weighted mean τ = {weighted:.3f} d",
                 legendgroup=label,
+                # The legend entry of the dataset toggles both; the subtitle says what ◆ is.
+                showlegend=False,
                 marker={"color": c, "size": 13, "symbol": "diamond", "line": {"width": 1}},
                 error_y={"type": "data", "array": [half], "color": c, "thickness": 2.5},
                 hovertemplate=f"{label}, weighted mean of {summary.get('n_intervals')} intervals"
@@ -101,7 +103,13 @@ def tau_figure(datasets: Sequence[dict[str, Any]]) -> dict[str, Any]:
         title_text="Decay time τ of the fit (4.2), interval by interval and dataset by dataset"
         "<br><sup>bars: 95% confidence interval of each τ; diamonds: weighted mean τ of a "
         "dataset, ±1.96 standard errors</sup>",
-        xaxis={"title": {"text": "dataset / interval"}, "type": "multicategory"},
+        xaxis={
+            "title": {"text": "dataset / interval"},
+            "type": "multicategory",
+            "automargin": True,
+        },
+        # Below the plot whatever the height of the two-level axis labels.
+        legend={"orientation": "h", "yref": "container", "y": 0, "yanchor": "bottom", "x": 0},
         yaxis_title="τ (days)",
         meta={"kind": "refit", "figure": "tau"},
     )
