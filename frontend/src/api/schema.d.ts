@@ -928,73 +928,76 @@ export interface components {
         /**
          * ApproximationErrorsOut
          * @description Largest deviations of the closed forms from the full equations over [0, T].
+         *
+         *     A member is null where the approximation itself is not finite (far outside its
+         *     assumptions, e.g. an inertia change that makes a closed form overflow).
          */
         ApproximationErrorsOut: {
             /**
              * Averaged Gamma Rad
              * @description γ of the averaged solution (4.4)
              */
-            averaged_gamma_rad: number;
+            averaged_gamma_rad: number | null;
             /**
              * Averaged Psi Rad
              * @description ψ of (4.4)
              */
-            averaged_psi_rad: number;
+            averaged_psi_rad: number | null;
             /**
              * Averaged Theta Rad
              * @description √(γ² + ψ²) of (4.4) against the exact θ
              */
-            averaged_theta_rad: number;
+            averaged_theta_rad: number | null;
             /**
              * Exact Phase Rate Rad S
              * @description (p₂, q₂) of (3.2) with the exact phase (3.4)
              */
-            exact_phase_rate_rad_s: number;
+            exact_phase_rate_rad_s: number | null;
             /**
              * Final Theta Averaged Rad
              * @description θ(T) of (4.4)
              */
-            final_theta_averaged_rad: number;
+            final_theta_averaged_rad: number | null;
             /**
              * Fresnel Gamma Rad
              * @description γ of the Fresnel solution (3.10)
              */
-            fresnel_gamma_rad: number;
+            fresnel_gamma_rad: number | null;
             /**
              * Fresnel Psi Rad
              * @description ψ of (3.10)
              */
-            fresnel_psi_rad: number;
+            fresnel_psi_rad: number | null;
             /**
              * Fresnel Theta Rad
              * @description √(γ² + ψ²) of (3.10) against the exact θ
              */
-            fresnel_theta_rad: number;
+            fresnel_theta_rad: number | null;
             /**
              * Max Theta Averaged Rad
              * @description max θ of (4.4)
              */
-            max_theta_averaged_rad: number;
+            max_theta_averaged_rad: number | null;
             /**
              * Mean Theta2 Averaged Rel
              * @description Relative error of ⟨θ²⟩ of (4.5)
              */
-            mean_theta2_averaged_rel: number;
+            mean_theta2_averaged_rel: number | null;
             /**
              * Small Angle Theta Rad
              * @description √(γ² + ψ²) (3.8) against the exact θ
              */
-            small_angle_theta_rad: number;
+            small_angle_theta_rad: number | null;
             /**
              * Transverse Rate Drift Rad S
              * @description Drift of √(p₂² + q₂²) of the full solution (conserved under (2.15))
              */
-            transverse_rate_drift_rad_s: number;
+            transverse_rate_drift_rad_s: number | null;
             /**
              * Truncated Rate Rad S
              * @description (p₂, q₂) of the truncated rates (3.6)
              */
-            truncated_rate_rad_s: number;
+            truncated_rate_rad_s: number | null;
         };
         /** Body_upload_dataset_api_v1_datasets_post */
         Body_upload_dataset_api_v1_datasets_post: {

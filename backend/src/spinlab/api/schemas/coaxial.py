@@ -175,25 +175,29 @@ class CurvesRequest(BaseModel):
 
 
 class ApproximationErrorsOut(BaseModel):
-    """Largest deviations of the closed forms from the full equations over [0, T]."""
+    """Largest deviations of the closed forms from the full equations over [0, T].
 
-    exact_phase_rate_rad_s: float = Field(
+    A member is null where the approximation itself is not finite (far outside its
+    assumptions, e.g. an inertia change that makes a closed form overflow).
+    """
+
+    exact_phase_rate_rad_s: float | None = Field(
         description="(p₂, q₂) of (3.2) with the exact phase (3.4)"
     )
-    truncated_rate_rad_s: float = Field(description="(p₂, q₂) of the truncated rates (3.6)")
-    transverse_rate_drift_rad_s: float = Field(
+    truncated_rate_rad_s: float | None = Field(description="(p₂, q₂) of the truncated rates (3.6)")
+    transverse_rate_drift_rad_s: float | None = Field(
         description="Drift of √(p₂² + q₂²) of the full solution (conserved under (2.15))"
     )
-    small_angle_theta_rad: float = Field(description="√(γ² + ψ²) (3.8) against the exact θ")
-    fresnel_gamma_rad: float = Field(description="γ of the Fresnel solution (3.10)")
-    fresnel_psi_rad: float = Field(description="ψ of (3.10)")
-    fresnel_theta_rad: float = Field(description="√(γ² + ψ²) of (3.10) against the exact θ")
-    averaged_gamma_rad: float = Field(description="γ of the averaged solution (4.4)")
-    averaged_psi_rad: float = Field(description="ψ of (4.4)")
-    averaged_theta_rad: float = Field(description="√(γ² + ψ²) of (4.4) against the exact θ")
-    mean_theta2_averaged_rel: float = Field(description="Relative error of ⟨θ²⟩ of (4.5)")
-    final_theta_averaged_rad: float = Field(description="θ(T) of (4.4)")
-    max_theta_averaged_rad: float = Field(description="max θ of (4.4)")
+    small_angle_theta_rad: float | None = Field(description="√(γ² + ψ²) (3.8) against the exact θ")
+    fresnel_gamma_rad: float | None = Field(description="γ of the Fresnel solution (3.10)")
+    fresnel_psi_rad: float | None = Field(description="ψ of (3.10)")
+    fresnel_theta_rad: float | None = Field(description="√(γ² + ψ²) of (3.10) against the exact θ")
+    averaged_gamma_rad: float | None = Field(description="γ of the averaged solution (4.4)")
+    averaged_psi_rad: float | None = Field(description="ψ of (4.4)")
+    averaged_theta_rad: float | None = Field(description="√(γ² + ψ²) of (4.4) against the exact θ")
+    mean_theta2_averaged_rel: float | None = Field(description="Relative error of ⟨θ²⟩ of (4.5)")
+    final_theta_averaged_rad: float | None = Field(description="θ(T) of (4.4)")
+    max_theta_averaged_rad: float | None = Field(description="max θ of (4.4)")
 
 
 class SimulationOut(BaseModel):
