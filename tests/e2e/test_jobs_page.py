@@ -89,8 +89,9 @@ def test_monte_carlo_from_the_form_shows_progress_and_its_percentiles(
     eta_sources: set[str] = set()
     total = 0
     deadline = time.monotonic() + FINISH_TIMEOUT_S
-    while detail.get_attribute("data-status") != "succeeded":
-        assert detail.get_attribute("data-status") in ("queued", "running"), detail.inner_text()
+    while (status := detail.get_attribute("data-status")) != "succeeded":
+        # One reading per round: the job may finish between two readings of the attribute.
+        assert status in ("queued", "running"), detail.inner_text()
         assert time.monotonic() < deadline, f"the job did not finish: {sorted(seen)}"
         done, total = _progress(bar)
         seen.add(done)
