@@ -2,7 +2,8 @@
 
 Every operation is called with generated requests, valid and invalid; each answer must not
 be a 5xx, must have a documented status and content type, and must match its response
-schema. The run is bounded: ``MAX_EXAMPLES`` requests per operation and kind of data.
+schema. The run is bounded: ``MAX_EXAMPLES`` requests per operation and kind of data
+(``HEAVY_EXAMPLES`` for the design maps).
 The operations are listed from the application's own document at collection time, then
 tested through the document the running server publishes.
 """
@@ -11,7 +12,7 @@ from __future__ import annotations
 
 import pytest
 import schemathesis
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, Phase, given, settings
 from schemathesis import GenerationMode
 from schemathesis.checks import not_a_server_error
 from schemathesis.specs.openapi.checks import (
@@ -26,6 +27,9 @@ from spinlab.api.app import create_app
 from spinlab.settings import Settings
 
 MAX_EXAMPLES = 20
+HEAVY_EXAMPLES = 5
+HEAVY = ("/design-map",)
+"""Operations whose valid requests each integrate up to 4,096 design points get fewer."""
 CHECKS = [
     not_a_server_error,
     status_code_conformance,
@@ -34,6 +38,8 @@ CHECKS = [
     response_schema_conformance,
 ]
 AUTH = {"Authorization": f"Bearer {ADMIN_TOKEN}"}
+REQUEST_TIMEOUT_S = 45.0
+"""Above the 30 s budget of a synchronous computation: a slower answer is a failure."""
 
 
 def _operations() -> list[tuple[str, str]]:
@@ -61,13 +67,16 @@ def test_operation_conforms_to_its_schema(
 
     @given(case=operation.as_strategy(mode))
     @settings(
-        max_examples=MAX_EXAMPLES,
+        max_examples=HEAVY_EXAMPLES if any(h in path for h in HEAVY) else MAX_EXAMPLES,
         deadline=None,
         suppress_health_check=list(HealthCheck),
         derandomize=True,
         database=None,
+        # No shrinking: a failure is reported as found, so a failing run stays as short as a
+        # passing one (shrinking a slow request can take many minutes).
+        phases=[Phase.explicit, Phase.generate],
     )
     def run(case: schemathesis.Case) -> None:
-        case.call_and_validate(headers=AUTH, checks=CHECKS, timeout=60)
+        case.call_and_validate(headers=AUTH, checks=CHECKS, timeout=REQUEST_TIMEOUT_S)
 
     run()
