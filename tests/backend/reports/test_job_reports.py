@@ -3,8 +3,9 @@
 Jobs run in the application (local process pool, one worker), as in the job API tests: one
 application per module, so the pool starts once; each job kind runs once per module. The
 replay runs the kind's own chunk functions in the request, so it reproduces the job's result
-computed on the worker: to rounding (rtol 1e-12) for the integrations of a design map and of
-a Monte Carlo study, exactly for its draws.
+computed on the worker: to rounding (rtol 1e-12) for the integrations of a design map, of a
+satellite simulation and of a Monte Carlo study (exactly for its draws), and for the fits of a
+refit.
 """
 
 from __future__ import annotations
@@ -267,6 +268,13 @@ def test_satellite_simulation_report_has_the_orientation_figures(client: TestCli
     ]
     payload = replay_json(html)
     assert payload["inputs"] == {"kind": "satellite-simulation", "params": job["params"]}
+    # The same segments integrated in the request: DOP853 on the same inputs, equal to rounding.
+    replayed = replay(client, payload)
+    stored = job["result"]
+    assert replayed["segments"] == stored["segments"] > 1
+    for key in ("omega1_deg_s", "averaged_deg_s", "orientation_error_deg"):
+        np.testing.assert_allclose(replayed[key], stored[key], rtol=1e-12, atol=0, err_msg=key)
+    assert replayed["fitted_tau_days"] == pytest.approx(stored["fitted_tau_days"], rel=1e-12)
 
 
 def test_refit_report_lists_every_dataset_with_its_file_hash_and_replays(
