@@ -130,7 +130,7 @@ def _job_table(job: Job) -> Table:
             ["submitted (UTC)", _utc(job.created_at)],
             ["started (UTC)", _utc(job.started_at)],
             ["finished (UTC)", _utc(job.finished_at)],
-            ["submission to finish (s)" if job.started_at is None else "run time (s)", run],
+            ["run time, first start to finish (s)", run],
             ["chunks", f"{job.progress_done} of {job.progress_total}"],
             ["attempts (> 1: resumed after a runner was lost)", str(job.attempts)],
         ],
