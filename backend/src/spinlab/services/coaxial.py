@@ -75,8 +75,22 @@ def parameters(inputs: CoaxialInputs, prefix: str = "") -> CoaxialParameters:
 
 
 def nutation_periods(params: CoaxialParameters) -> float:
-    """|rate|·T/2π for the fastest rate of the motion: the work of one integration."""
-    rate = max(abs(params.omega), abs(params.r0_rad_s), params.transverse_rate_rad_s)
+    """|rate|·T/2π for the fastest rate of the motion: the work of one integration.
+
+    An internal torque M_δ spins body 1 up (or down) during the burn; its rate can then grow
+    to |σ₀| + |M_δ|·T/C₁(T), and ω with it, so the bound counts that rate too (a torque of
+    1e15 N·m otherwise passed the check and tied a worker up for minutes).
+    """
+    c1_final = max(params.c1 - params.delta_c, 1e-300)
+    sigma_bound = abs(params.sigma0_rad_s) + abs(params.m_delta_n_m) * params.burn_time_s / c1_final
+    omega_bound = abs(params.omega) * sigma_bound / max(abs(params.sigma0_rad_s), 1e-300)
+    rate = max(
+        abs(params.omega),
+        abs(params.r0_rad_s),
+        params.transverse_rate_rad_s,
+        sigma_bound,
+        omega_bound if params.sigma0_rad_s != 0.0 else 0.0,
+    )
     return rate * params.burn_time_s / (2.0 * math.pi)
 
 
