@@ -15,7 +15,7 @@ from typing import Any, TypeVar
 
 from pydantic import BaseModel, ValidationError
 
-from spinlab.errors import ParameterError
+from spinlab.errors import ComputationFailed, ParameterError
 from spinlab.physics.parameter_checks import ParameterValueError
 
 M = TypeVar("M", bound=BaseModel)
@@ -46,9 +46,19 @@ def parse_params(model: type[M], params: Any, prefix: str = "params") -> M:
 
 @contextmanager
 def physics_fields(prefix: str) -> Iterator[None]:
-    """Re-raise a ParameterValueError of the numerics as a ParameterError under ``prefix``."""
+    """Re-raise a ParameterValueError of the numerics as a ParameterError under ``prefix``.
+
+    Inputs that pass every check but lie far outside physical ranges (inertias near 1e308,
+    say) can still overflow or divide by zero inside a closed form: that is a 422 too.
+    """
     try:
         yield
     except ParameterValueError as exc:
         field = field_path(prefix, [exc.field])
         raise ParameterError(f"{field}: {exc.reason}", field=field) from exc
+    except (ArithmeticError, RuntimeWarning) as exc:
+        # RuntimeWarning arrives as an exception only where warnings are errors (the tests).
+        raise ComputationFailed(
+            f"The numerics overflowed or divided by zero for these inputs ({exc}); check that "
+            "they are in physical units and ranges."
+        ) from exc

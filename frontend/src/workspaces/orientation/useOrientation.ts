@@ -75,7 +75,15 @@ function figureSet<K extends string>(
 }
 
 export function useOrientation() {
-  const [draft, setDraft] = useState<ParamsDraft>(FALLBACK_DRAFT);
+  const [draft, setDraftState] = useState<ParamsDraft>(FALLBACK_DRAFT);
+  // The latest draft, also before the next render: a click on Run that lands between an
+  // input event and the re-render it schedules must submit what was typed, not the last
+  // rendered value.
+  const latestDraft = useRef<ParamsDraft>(FALLBACK_DRAFT);
+  const setDraft = useCallback((next: ParamsDraft) => {
+    latestDraft.current = next;
+    setDraftState(next);
+  }, []);
   const [presetDraft, setPresetDraft] = useState<ParamsDraft>(FALLBACK_DRAFT);
   const [presetNotes, setPresetNotes] = useState<string | null>(null);
   const [fieldErrors, setFieldErrors] = useState<ParamErrors>({});
@@ -188,17 +196,20 @@ export function useOrientation() {
         void drawDomain(FALLBACK_DRAFT, token);
       },
     );
-  }, [drawDomain, fail]);
+  }, [drawDomain, fail, setDraft]);
 
-  const updateDraft = useCallback((patch: Partial<ParamsDraft>) => {
-    setDraft((previous) => ({ ...previous, ...patch }));
-  }, []);
+  const updateDraft = useCallback(
+    (patch: Partial<ParamsDraft>) => {
+      setDraft({ ...latestDraft.current, ...patch });
+    },
+    [setDraft],
+  );
 
   const resetToPreset = useCallback(() => {
     setDraft(presetDraft);
     setFieldErrors({});
     setError(null);
-  }, [presetDraft]);
+  }, [presetDraft, setDraft]);
 
   const exportCsv = useCallback(() => {
     if (shown === null) return;
@@ -253,7 +264,7 @@ export function useOrientation() {
     setXRange,
     updateDraft,
     resetToPreset,
-    run: () => void run(draft),
+    run: () => void run(latestDraft.current),
     exportCsv,
     downloadReport: () => void downloadReport(),
     sendToSpinDecay: () => void sendToSpinDecay(),
