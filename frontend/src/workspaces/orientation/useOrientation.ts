@@ -80,6 +80,8 @@ export function useOrientation() {
   // input event and the re-render it schedules must submit what was typed, not the last
   // rendered value.
   const latestDraft = useRef<ParamsDraft>(FALLBACK_DRAFT);
+  // Set once the analyst edits the form: a preset that arrives later must not overwrite it.
+  const edited = useRef(false);
   const setDraft = useCallback((next: ParamsDraft) => {
     latestDraft.current = next;
     setDraftState(next);
@@ -183,11 +185,11 @@ export function useOrientation() {
       async (preset) => {
         if (token !== generation.current) return;
         const filled = draftFromPreset(preset);
-        setDraft(filled);
+        if (!edited.current) setDraft(filled);
         setPresetDraft(filled);
         setPresetNotes(preset.notes);
         setBusy(null);
-        await drawDomain(filled, token);
+        await drawDomain(edited.current ? latestDraft.current : filled, token);
       },
       (raw: unknown) => {
         if (token !== generation.current) return;
@@ -200,6 +202,7 @@ export function useOrientation() {
 
   const updateDraft = useCallback(
     (patch: Partial<ParamsDraft>) => {
+      edited.current = true;
       setDraft({ ...latestDraft.current, ...patch });
     },
     [setDraft],
