@@ -3,8 +3,9 @@
 Every cell of a design map is an independent simulation of the same ten-state system
 (:mod:`spinlab.physics.coaxial_equations`) with its own inertia laws (3.1). This module
 integrates all of them with Dormand–Prince 8(5,3) — the DOP853 of Hairer, Nørsett & Wanner,
-with SciPy's coefficients, error norm, step-size control and 7th-order dense output — compiled
-with numba and spread over the cores with ``prange``. Each cell reports the metrics of the
+with SciPy's coefficients, error norm, step-size control and 7th-order dense output, the
+kernels of :mod:`spinlab.physics.rk_dop853` that the satellite simulation steps with too —
+compiled with numba and spread over the cores with ``prange``. Each cell reports the metrics of the
 burn: (1/T)∫θ² dt (from a quadrature state), θ(T), and max θ, where the local maxima of θ are
 located on the dense output as the upward zero crossings of d(cos θ)/dt, as the reference
 :func:`~spinlab.physics.coaxial_equations.simulate_coaxial` does with a SciPy event.
@@ -21,7 +22,6 @@ from dataclasses import dataclass, replace
 import numba as nb
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.integrate._ivp import dop853_coefficients as _dop
 
 from spinlab.physics import interruption
 from spinlab.physics.coaxial_equations import N_STATE, check_n_samples, initial_state
@@ -29,6 +29,19 @@ from spinlab.physics.coaxial_params import (
     CentreOfMassShift,
     CoaxialParameters,
     ParameterValueError,
+)
+from spinlab.physics.rk_dop853 import (
+    N_DENSE,
+    N_STAGES,
+    N_STAGES_EXTENDED,
+    dop853_dense_coefficients,
+    dop853_error_norm,
+    dop853_initial_step,
+    dop853_initial_trial,
+    dop853_interpolate,
+    dop853_solution,
+    dop853_stage_point,
+    dop853_step_factor,
 )
 
 __all__ = ["EnsembleResult", "integrate_ensemble", "warm_up"]
@@ -49,19 +62,8 @@ _STATUS_TEXT = {
     STATUS_TOO_MANY_STEPS: f"more than {MAX_STEPS} steps",
 }
 
-_NS = _dop.N_STAGES  # 12 stages of the 8th-order step
-_NSE = _dop.N_STAGES_EXTENDED  # 16 with the 3 dense-output stages
-_A = np.ascontiguousarray(_dop.A, dtype=np.float64)
-_B = np.ascontiguousarray(_dop.B, dtype=np.float64)
-_C = np.ascontiguousarray(_dop.C, dtype=np.float64)
-_E3 = np.ascontiguousarray(_dop.E3, dtype=np.float64)
-_E5 = np.ascontiguousarray(_dop.E5, dtype=np.float64)
-_D = np.ascontiguousarray(_dop.D, dtype=np.float64)
-
-_SAFETY = 0.9
-_MIN_FACTOR = 0.2
-_MAX_FACTOR = 10.0
-_ERR_EXP = -1.0 / 8.0  # −1/(error estimator order + 1)
+_NS = N_STAGES
+_NSE = N_STAGES_EXTENDED
 
 
 @nb.njit(cache=True, nogil=True)
@@ -127,24 +129,6 @@ def _cos_theta_rate(y: NDArray[np.float64]) -> float:
 
 
 @nb.njit(cache=True, nogil=True)
-def _dense_eval(
-    x: float, y_old: NDArray[np.float64], F: NDArray[np.float64], out: NDArray[np.float64]
-) -> None:
-    """Evaluate SciPy's DOP853 dense output at the fraction x of the step."""
-    n = y_old.shape[0]
-    k_last = F.shape[0] - 1
-    for j in range(n):
-        acc = 0.0
-        for i in range(k_last, -1, -1):
-            acc += F[i, j]
-            if (k_last - i) % 2 == 0:
-                acc *= x
-            else:
-                acc *= 1.0 - x
-        out[j] = acc + y_old[j]
-
-
-@nb.njit(cache=True, nogil=True)
 def _integrate_cell(
     par: NDArray[np.float64],
     y0: NDArray[np.float64],
@@ -157,10 +141,15 @@ def _integrate_cell(
     final_out: NDArray[np.float64],
     stop: NDArray[np.int64],
 ) -> tuple[int, int, float, float]:
-    """DOP853 over [0, t_end] for one cell; returns (status, nfev, max θ, time of max θ)."""
+    """DOP853 over [0, t_end] for one cell; returns (status, nfev, max θ, time of max θ).
+
+    The right-hand side is called directly between the kernels of rk_dop853 (see there why
+    not through its state machine); the control flow is that of its driver.
+    """
     n = y0.shape[0]
     K = np.empty((_NSE, n))
-    F = np.empty((7, n))
+    F = np.empty((N_DENSE, n))
+    atol_v = np.full(n, atol)
     y = y0.copy()
     y_new = np.empty(n)
     y_stage = np.empty(n)
@@ -174,31 +163,10 @@ def _integrate_cell(
     _rhs(t, y, par, f)
     nfev = 1
 
-    # Initial step as in scipy.integrate._ivp.common.select_initial_step.
-    d0 = 0.0
-    d1 = 0.0
-    for j in range(n):
-        sc = atol + abs(y[j]) * rtol
-        d0 += (y[j] / sc) ** 2
-        d1 += (f[j] / sc) ** 2
-    d0 = math.sqrt(d0 / n)
-    d1 = math.sqrt(d1 / n)
-    h0 = 1e-6 if (d0 < 1e-5 or d1 < 1e-5) else 0.01 * d0 / d1
-    h0 = min(h0, t_end)
-    for j in range(n):
-        y_stage[j] = y[j] + h0 * f[j]
+    h0, d1 = dop853_initial_trial(y, f, t_end, rtol, atol_v, y_stage)
     _rhs(t + h0, y_stage, par, f_new)
     nfev += 1
-    d2 = 0.0
-    for j in range(n):
-        sc = atol + abs(y[j]) * rtol
-        d2 += ((f_new[j] - f[j]) / sc) ** 2
-    d2 = math.sqrt(d2 / n) / h0
-    if d1 <= 1e-15 and d2 <= 1e-15:
-        h1 = max(1e-6, h0 * 1e-3)
-    else:
-        h1 = (0.01 / max(d1, d2)) ** (1.0 / 8.0)
-    h_abs = min(100.0 * h0, h1, t_end)
+    h_abs = dop853_initial_step(y, f, f_new, h0, d1, t_end, math.inf, rtol, atol_v)
 
     theta_max = _theta_of(y)
     t_max = 0.0
@@ -230,52 +198,19 @@ def _integrate_cell(
             # The 12 stages of the 8th-order step; K[12] becomes f(t_new, y_new) (FSAL).
             K[0, :] = f
             for s in range(1, _NS):
-                for j in range(n):
-                    acc = 0.0
-                    for i in range(s):
-                        acc += _A[s, i] * K[i, j]
-                    y_stage[j] = y[j] + h * acc
-                _rhs(t + _C[s] * h, y_stage, par, K[s])
-            for j in range(n):
-                acc = 0.0
-                for i in range(_NS):
-                    acc += _B[i] * K[i, j]
-                y_new[j] = y[j] + h * acc
+                _rhs(dop853_stage_point(K, s, t, y, h, y_stage), y_stage, par, K[s])
+            dop853_solution(K, y, h, y_new)
             _rhs(t_new, y_new, par, K[_NS])
             nfev += _NS
-            err5 = 0.0
-            err3 = 0.0
             finite = True
             for j in range(n):
-                sc = atol + max(abs(y[j]), abs(y_new[j])) * rtol
-                e5 = 0.0
-                e3 = 0.0
-                for i in range(_NS + 1):
-                    e5 += _E5[i] * K[i, j]
-                    e3 += _E3[i] * K[i, j]
-                err5 += (e5 / sc) ** 2
-                err3 += (e3 / sc) ** 2
                 if not math.isfinite(y_new[j]) or not math.isfinite(K[_NS, j]):
                     finite = False
-            if not finite:
-                err_norm = math.inf
-            elif err5 == 0.0 and err3 == 0.0:
-                err_norm = 0.0
-            else:
-                err_norm = h * err5 / math.sqrt((err5 + 0.01 * err3) * n)
+            # A non-finite trial step is rejected (factor 1/5), as SciPy's NaN error norm is.
+            err_norm = dop853_error_norm(K, y, y_new, h, rtol, atol_v) if finite else math.inf
+            h_abs *= dop853_step_factor(err_norm, rejected)
             if err_norm < 1.0:
-                if err_norm == 0.0:
-                    factor = _MAX_FACTOR
-                else:
-                    factor = min(_MAX_FACTOR, _SAFETY * err_norm**_ERR_EXP)
-                if rejected:
-                    factor = min(1.0, factor)
-                h_abs *= factor
                 break
-            if math.isfinite(err_norm):
-                h_abs *= max(_MIN_FACTOR, _SAFETY * err_norm**_ERR_EXP)
-            else:
-                h_abs *= _MIN_FACTOR
             rejected = True
         if status != STATUS_OK:
             break
@@ -291,23 +226,9 @@ def _integrate_cell(
         if need_event or need_samples:
             # Three extra stages and the coefficients of the 7th-order interpolant.
             for s in range(_NS + 1, _NSE):
-                for j in range(n):
-                    acc = 0.0
-                    for i in range(s):
-                        acc += _A[s, i] * K[i, j]
-                    y_stage[j] = y[j] + h * acc
-                _rhs(t + _C[s] * h, y_stage, par, K[s])
+                _rhs(dop853_stage_point(K, s, t, y, h, y_stage), y_stage, par, K[s])
             nfev += _NSE - _NS - 1
-            for j in range(n):
-                dy = y_new[j] - y[j]
-                F[0, j] = dy
-                F[1, j] = h * f[j] - dy
-                F[2, j] = 2.0 * dy - h * (f_new[j] + f[j])
-                for r in range(4):
-                    acc = 0.0
-                    for i in range(_NSE):
-                        acc += _D[r, i] * K[i, j]
-                    F[3 + r, j] = h * acc
+            dop853_dense_coefficients(K, y, y_new, f_new, h, F)
         if need_event:
             # Illinois false position on x in [0, 1] for d(cos θ)/dt = 0.
             xa = 0.0
@@ -318,7 +239,7 @@ def _integrate_cell(
             xr = 1.0
             for _ in range(100):
                 xr = (xa * gb - xb * ga) / (gb - ga) if gb != ga else 0.5 * (xa + xb)
-                _dense_eval(xr, y, F, y_dense)
+                dop853_interpolate(F, y, xr, y_dense)
                 gr = _cos_theta_rate(y_dense)
                 if gr == 0.0:
                     break
@@ -336,7 +257,7 @@ def _integrate_cell(
                     side = 1
                 if xb - xa < 1e-15:
                     break
-            _dense_eval(xr, y, F, y_dense)
+            dop853_interpolate(F, y, xr, y_dense)
             th = _theta_of(y_dense)
             if th > theta_max:
                 theta_max = th
@@ -345,7 +266,7 @@ def _integrate_cell(
             if t_samples[i_s] >= t_new:
                 y_dense[:] = y_new
             else:
-                _dense_eval((t_samples[i_s] - t) / h, y, F, y_dense)
+                dop853_interpolate(F, y, (t_samples[i_s] - t) / h, y_dense)
             theta_out[i_s] = _theta_of(y_dense)
             if keep_states:
                 states_out[i_s, :] = y_dense

@@ -26,6 +26,16 @@ small compiled driver around its own right-hand side::
 
 Only forward integration (t_bound > t0) is supported. Output is produced only at ``t_eval``,
 by the method's 7th-order continuous extension, exactly as ``solve_ivp(..., t_eval=...)``.
+
+The method itself
+-----------------
+The pieces of a step — stage points, the 8th-order solution, the error norm, the step-size
+factor, the initial step and the continuous extension — are the ``dop853_*`` kernels below,
+written once. The state machine above them is one driver; the coaxial ensemble
+(:mod:`spinlab.physics.coaxial_ensemble`) is the other: with a right-hand side a tenth of a
+microsecond long and events to locate after every step, it calls its right-hand side between
+the same kernels directly, because driving this state machine costs it 2.2–2.5× the time
+(``bench/bench_ensemble_stepper.py``).
 """
 
 from __future__ import annotations
@@ -40,11 +50,22 @@ from numpy.typing import ArrayLike, NDArray
 from scipy.integrate._ivp import dop853_coefficients as _coef
 
 __all__ = [
+    "N_DENSE",
+    "N_STAGES",
+    "N_STAGES_EXTENDED",
     "TQ",
     "Dop853Result",
     "Dop853Work",
     "dop853_advance",
+    "dop853_dense_coefficients",
+    "dop853_error_norm",
+    "dop853_initial_step",
+    "dop853_initial_trial",
+    "dop853_interpolate",
     "dop853_result",
+    "dop853_solution",
+    "dop853_stage_point",
+    "dop853_step_factor",
     "dop853_workspace",
 ]
 
@@ -98,9 +119,19 @@ _MESSAGES = {
     NOT_FINITE: "The right-hand side returned a non-finite value.",
 }
 
-_N_STAGES = _coef.N_STAGES  # 12
-_N_EXT = _coef.N_STAGES_EXTENDED  # 16
-_N_DENSE = _coef.INTERPOLATOR_POWER  # 7
+N_STAGES = _coef.N_STAGES  #: 12 stages of the 8th-order step (stage 12 is f at its end)
+N_STAGES_EXTENDED = _coef.N_STAGES_EXTENDED  #: 16 with the 3 stages of the dense output
+N_DENSE = _coef.INTERPOLATOR_POWER  #: 7 coefficients of the continuous extension
+_N_STAGES = N_STAGES
+_N_EXT = N_STAGES_EXTENDED
+_N_DENSE = N_DENSE
+#: The tableau, SciPy's: shapes (16, 16), (12,), (16,), (13,), (13,), (4, 16).
+_A = np.ascontiguousarray(_coef.A, dtype=np.float64)
+_B = np.ascontiguousarray(_coef.B, dtype=np.float64)
+_C = np.ascontiguousarray(_coef.C, dtype=np.float64)
+_E3 = np.ascontiguousarray(_coef.E3, dtype=np.float64)
+_E5 = np.ascontiguousarray(_coef.E5, dtype=np.float64)
+_D = np.ascontiguousarray(_coef.D, dtype=np.float64)
 _SAFETY = 0.9
 _MIN_FACTOR = 0.2
 _MAX_FACTOR = 10.0
@@ -114,8 +145,6 @@ class Dop853Work(NamedTuple):
     ----------
     fw, iw : ndarray
         Float and integer scalars of the state machine (indices are module constants).
-    a, b, c, e3, e5, d : ndarray
-        The DOP853 tableau: shapes (16, 16), (12,), (16,), (13,), (13,), (4, 16).
     atol : ndarray, shape (n,)
         Absolute tolerances.
     y, y_new, y_old, f, yq, fq : ndarray, shape (n,)
@@ -133,12 +162,6 @@ class Dop853Work(NamedTuple):
 
     fw: NDArray[np.float64]
     iw: NDArray[np.int64]
-    a: NDArray[np.float64]
-    b: NDArray[np.float64]
-    c: NDArray[np.float64]
-    e3: NDArray[np.float64]
-    e5: NDArray[np.float64]
-    d: NDArray[np.float64]
     atol: NDArray[np.float64]
     y: NDArray[np.float64]
     y_new: NDArray[np.float64]
@@ -246,12 +269,6 @@ def dop853_workspace(
     return Dop853Work(
         fw=fw,
         iw=iw,
-        a=np.ascontiguousarray(_coef.A, dtype=np.float64),
-        b=np.ascontiguousarray(_coef.B, dtype=np.float64),
-        c=np.ascontiguousarray(_coef.C, dtype=np.float64),
-        e3=np.ascontiguousarray(_coef.E3, dtype=np.float64),
-        e5=np.ascontiguousarray(_coef.E5, dtype=np.float64),
-        d=np.ascontiguousarray(_coef.D, dtype=np.float64),
         atol=atol_v,
         y=y,
         y_new=np.zeros(n),
@@ -280,24 +297,187 @@ def dop853_result(work: Dop853Work) -> Dop853Result:
     )
 
 
+@numba.njit(cache=True, nogil=True, inline="always")
+def dop853_stage_point(
+    k: NDArray[np.float64],
+    s: int,
+    t: float,
+    y: NDArray[np.float64],
+    h: float,
+    out: NDArray[np.float64],
+) -> float:  # pragma: no cover - compiled
+    """Point of stage ``s`` of a step (t, y, h): ``out`` = y + h Σ_{j<s} a[s, j] k[j].
+
+    ``k`` (16, n) holds the stages before ``s``; returns the stage's time t + c[s] h.
+    """
+    n = y.size
+    for i in range(n):
+        acc = 0.0
+        for j in range(s):
+            acc += k[j, i] * _A[s, j]
+        out[i] = y[i] + acc * h
+    return t + _C[s] * h
+
+
+@numba.njit(cache=True, nogil=True, inline="always")
+def dop853_solution(
+    k: NDArray[np.float64], y: NDArray[np.float64], h: float, out: NDArray[np.float64]
+) -> None:  # pragma: no cover - compiled
+    """The 8th-order solution at the end of the step: ``out`` = y + h Σ_{j<12} b[j] k[j]."""
+    n = y.size
+    for i in range(n):
+        acc = 0.0
+        for j in range(_N_STAGES):
+            acc += k[j, i] * _B[j]
+        out[i] = y[i] + h * acc
+
+
+@numba.njit(cache=True, nogil=True, inline="always")
+def dop853_error_norm(
+    k: NDArray[np.float64],
+    y: NDArray[np.float64],
+    y_new: NDArray[np.float64],
+    h: float,
+    rtol: float,
+    atol: NDArray[np.float64],
+) -> float:  # pragma: no cover - compiled
+    """SciPy's DOP853 error norm of a trial step (the 5th- and 3rd-order estimates combined).
+
+    ``k`` holds the 13 stages, the last f(t + h, y_new); the step is accepted below 1.
+    """
+    n = y.size
+    e5 = 0.0
+    e3 = 0.0
+    for i in range(n):
+        scale = atol[i] + max(abs(y[i]), abs(y_new[i])) * rtol
+        s5 = 0.0
+        s3 = 0.0
+        for j in range(_N_STAGES + 1):
+            s5 += k[j, i] * _E5[j]
+            s3 += k[j, i] * _E3[j]
+        e5 += (s5 / scale) ** 2
+        e3 += (s3 / scale) ** 2
+    if e5 == 0.0 and e3 == 0.0:
+        return 0.0
+    return abs(h) * e5 / math.sqrt((e5 + 0.01 * e3) * n)
+
+
+@numba.njit(cache=True, nogil=True, inline="always")
+def dop853_step_factor(err: float, rejected: bool) -> float:  # pragma: no cover - compiled
+    """Factor of the next step size after a trial step of error norm ``err``.
+
+    Accepted (err < 1): grow by at most 10, not at all right after a rejection; rejected: shrink
+    by at least 5 (an infinite ``err``, a step that went non-finite, gives exactly 1/5).
+    """
+    if err < 1.0:
+        factor = _MAX_FACTOR if err == 0.0 else min(_MAX_FACTOR, _SAFETY * err**_ERR_EXPONENT)
+        return min(1.0, factor) if rejected else factor
+    return max(_MIN_FACTOR, _SAFETY * err**_ERR_EXPONENT)
+
+
 @numba.njit(cache=True, nogil=True)
-def _rms(x: NDArray[np.float64]) -> float:  # pragma: no cover - compiled
-    s = 0.0
-    for v in x:
-        s += v * v
-    return math.sqrt(s / x.size)
+def dop853_initial_trial(
+    y: NDArray[np.float64],
+    f: NDArray[np.float64],
+    interval: float,
+    rtol: float,
+    atol: NDArray[np.float64],
+    y1: NDArray[np.float64],
+) -> tuple[float, float]:  # pragma: no cover - compiled
+    """First half of SciPy's select_initial_step (Hairer, Nørsett, Wanner, II.4).
+
+    Returns the trial step h0 and the norm d1 of f(t0, y); ``y1`` = y + h0 f, where the
+    caller evaluates f for :func:`dop853_initial_step`.
+    """
+    n = y.size
+    d0 = 0.0
+    d1 = 0.0
+    for i in range(n):
+        scale = atol[i] + abs(y[i]) * rtol
+        d0 += (y[i] / scale) ** 2
+        d1 += (f[i] / scale) ** 2
+    d0 = math.sqrt(d0 / n)
+    d1 = math.sqrt(d1 / n)
+    h0 = 1e-6 if (d0 < 1e-5 or d1 < 1e-5) else 0.01 * d0 / d1
+    h0 = min(h0, interval)
+    for i in range(n):
+        y1[i] = y[i] + h0 * f[i]
+    return h0, d1
+
+
+@numba.njit(cache=True, nogil=True)
+def dop853_initial_step(
+    y: NDArray[np.float64],
+    f: NDArray[np.float64],
+    f1: NDArray[np.float64],
+    h0: float,
+    d1: float,
+    interval: float,
+    max_step: float,
+    rtol: float,
+    atol: NDArray[np.float64],
+) -> float:  # pragma: no cover - compiled
+    """Second half of select_initial_step: the first step from f1 = f(t0 + h0, y1)."""
+    n = y.size
+    d2 = 0.0
+    for i in range(n):
+        scale = atol[i] + abs(y[i]) * rtol
+        d2 += ((f1[i] - f[i]) / scale) ** 2
+    d2 = math.sqrt(d2 / n) / h0
+    if d1 <= 1e-15 and d2 <= 1e-15:
+        h1 = max(1e-6, h0 * 1e-3)
+    else:
+        h1 = (0.01 / max(d1, d2)) ** (1.0 / 8.0)
+    return min(100.0 * h0, h1, interval, max_step)
+
+
+@numba.njit(cache=True, nogil=True, inline="always")
+def dop853_dense_coefficients(
+    k: NDArray[np.float64],
+    y_old: NDArray[np.float64],
+    y: NDArray[np.float64],
+    f: NDArray[np.float64],
+    h: float,
+    dense: NDArray[np.float64],
+) -> None:  # pragma: no cover - compiled
+    """Coefficients ``dense`` (7, n) of the continuous extension of the step y_old → y.
+
+    ``k`` holds all 16 stages (k[0] = f(t_old, y_old)); ``f`` = f(t_old + h, y).
+    """
+    n = y.size
+    for i in range(n):
+        dy = y[i] - y_old[i]
+        f_old = k[0, i]
+        dense[0, i] = dy
+        dense[1, i] = h * f_old - dy
+        dense[2, i] = 2.0 * dy - h * (f[i] + f_old)
+        for r in range(_N_DENSE - 3):
+            acc = 0.0
+            for j in range(_N_EXT):
+                acc += _D[r, j] * k[j, i]
+            dense[3 + r, i] = h * acc
+
+
+@numba.njit(cache=True, nogil=True, inline="always")
+def dop853_interpolate(
+    dense: NDArray[np.float64], y_old: NDArray[np.float64], x: float, out: NDArray[np.float64]
+) -> None:  # pragma: no cover - compiled
+    """The continuous extension at the fraction ``x`` of the step (0: y_old, 1: its end)."""
+    n = y_old.size
+    for i in range(n):
+        acc = 0.0
+        for r in range(_N_DENSE):
+            acc += dense[_N_DENSE - 1 - r, i]
+            if r % 2 == 0:
+                acc *= x
+            else:
+                acc *= 1.0 - x
+        out[i] = acc + y_old[i]
 
 
 @numba.njit(cache=True, nogil=True)
 def _request_stage(w: Dop853Work, s: int, t0: float, y0: NDArray[np.float64], h: float) -> None:
-    # y0 + h Σ_{j<s} a[s, j] k[j] at t0 + c[s] h
-    n = y0.size
-    for i in range(n):
-        acc = 0.0
-        for j in range(s):
-            acc += w.k[j, i] * w.a[s, j]
-        w.yq[i] = y0[i] + acc * h
-    w.fw[TQ] = t0 + w.c[s] * h
+    w.fw[TQ] = dop853_stage_point(w.k, s, t0, y0, h, w.yq)
 
 
 @numba.njit(cache=True, nogil=True)
@@ -348,53 +528,14 @@ def _try_step(w: Dop853Work) -> bool:
 
 
 @numba.njit(cache=True, nogil=True)
-def _error_norm(w: Dop853Work, h: float) -> float:
-    n = w.y.size
-    e5 = 0.0
-    e3 = 0.0
-    for i in range(n):
-        scale = w.atol[i] + max(abs(w.y[i]), abs(w.y_new[i])) * w.fw[RTOL]
-        s5 = 0.0
-        s3 = 0.0
-        for j in range(_N_STAGES + 1):
-            s5 += w.k[j, i] * w.e5[j]
-            s3 += w.k[j, i] * w.e3[j]
-        e5 += (s5 / scale) ** 2
-        e3 += (s3 / scale) ** 2
-    if e5 == 0.0 and e3 == 0.0:
-        return 0.0
-    return abs(h) * e5 / math.sqrt((e5 + 0.01 * e3) * n)
-
-
-@numba.njit(cache=True, nogil=True)
 def _emit_dense(w: Dop853Work) -> None:
     """Build the continuous extension of the last step and fill the outputs it covers."""
-    n = w.y.size
     h = w.fw[T] - w.fw[T_OLD]
-    for i in range(n):
-        dy = w.y[i] - w.y_old[i]
-        f_old = w.k[0, i]
-        w.dense[0, i] = dy
-        w.dense[1, i] = h * f_old - dy
-        w.dense[2, i] = 2.0 * dy - h * (w.f[i] + f_old)
-        for r in range(_N_DENSE - 3):
-            acc = 0.0
-            for j in range(_N_EXT):
-                acc += w.d[r, j] * w.k[j, i]
-            w.dense[3 + r, i] = h * acc
+    dop853_dense_coefficients(w.k, w.y_old, w.y, w.f, h, w.dense)
     m = w.t_eval.size
     j = w.iw[EVAL_I]
     while j < m and w.t_eval[j] <= w.fw[T]:
-        x = (w.t_eval[j] - w.fw[T_OLD]) / h
-        for i in range(n):
-            acc = 0.0
-            for r in range(_N_DENSE):
-                acc += w.dense[_N_DENSE - 1 - r, i]
-                if r % 2 == 0:
-                    acc *= x
-                else:
-                    acc *= 1.0 - x
-            w.y_eval[j, i] = acc + w.y_old[i]
+        dop853_interpolate(w.dense, w.y_old, (w.t_eval[j] - w.fw[T_OLD]) / h, w.y_eval[j])
         j += 1
     w.iw[EVAL_I] = j
 
@@ -415,7 +556,6 @@ def dop853_advance(w: Dop853Work) -> bool:
     must then write f(TQ, yq) into ``w.fq`` and call again. Returns False when the
     integration has ended; ``w.iw[STATUS]`` says how (SUCCEEDED or a failure code).
     """
-    n = w.y.size
     while True:
         phase = w.iw[PHASE]
         if phase == _P_START:
@@ -436,38 +576,24 @@ def dop853_advance(w: Dop853Work) -> bool:
             if w.fw[FIRST_STEP] > 0.0:
                 w.fw[H_ABS] = min(w.fw[FIRST_STEP], interval)
                 return _begin_step(w)
-            # SciPy's select_initial_step (Hairer, Nørsett, Wanner, II.4).
-            d0 = 0.0
-            d1 = 0.0
-            for i in range(n):
-                scale = w.atol[i] + abs(w.y[i]) * w.fw[RTOL]
-                d0 += (w.y[i] / scale) ** 2
-                d1 += (w.f[i] / scale) ** 2
-            d0 = math.sqrt(d0 / n)
-            d1 = math.sqrt(d1 / n)
-            h0 = 1e-6 if (d0 < 1e-5 or d1 < 1e-5) else 0.01 * d0 / d1
-            h0 = min(h0, interval)
+            h0, d1 = dop853_initial_trial(w.y, w.f, interval, w.fw[RTOL], w.atol, w.yq)
             w.fw[H0] = h0
             w.fw[H] = d1  # parked until the second evaluation comes back
-            for i in range(n):
-                w.yq[i] = w.y[i] + h0 * w.f[i]
             w.fw[TQ] = t0 + h0
             w.iw[PHASE] = _P_H1
             return True
         if phase == _P_H1:
-            h0 = w.fw[H0]
-            d1 = w.fw[H]
-            d2 = 0.0
-            for i in range(n):
-                scale = w.atol[i] + abs(w.y[i]) * w.fw[RTOL]
-                d2 += ((w.fq[i] - w.f[i]) / scale) ** 2
-            d2 = math.sqrt(d2 / n) / h0
-            if d1 <= 1e-15 and d2 <= 1e-15:
-                h1 = max(1e-6, h0 * 1e-3)
-            else:
-                h1 = (0.01 / max(d1, d2)) ** (1.0 / 8.0)
-            interval = w.fw[T_BOUND] - w.fw[T]
-            w.fw[H_ABS] = min(100.0 * h0, h1, interval, w.fw[MAX_STEP])
+            w.fw[H_ABS] = dop853_initial_step(
+                w.y,
+                w.f,
+                w.fq,
+                w.fw[H0],
+                w.fw[H],
+                w.fw[T_BOUND] - w.fw[T],
+                w.fw[MAX_STEP],
+                w.fw[RTOL],
+                w.atol,
+            )
             return _begin_step(w)
         if phase == _P_STAGE:
             s = w.iw[STAGE]
@@ -478,11 +604,7 @@ def dop853_advance(w: Dop853Work) -> bool:
                 w.iw[STAGE] = s
                 _request_stage(w, s, w.fw[T], w.y, h)
                 return True
-            for i in range(n):
-                acc = 0.0
-                for j in range(_N_STAGES):
-                    acc += w.k[j, i] * w.b[j]
-                w.y_new[i] = w.y[i] + h * acc
+            dop853_solution(w.k, w.y, h, w.y_new)
             w.yq[:] = w.y_new
             w.fw[TQ] = w.fw[T_NEW]
             w.iw[PHASE] = _P_FNEW
@@ -490,14 +612,9 @@ def dop853_advance(w: Dop853Work) -> bool:
         if phase == _P_FNEW:
             w.k[_N_STAGES, :] = w.fq
             h = w.fw[H]
-            err = _error_norm(w, h)
+            err = dop853_error_norm(w.k, w.y, w.y_new, h, w.fw[RTOL], w.atol)
+            w.fw[H_ABS] *= dop853_step_factor(err, w.iw[REJECTED] == 1)
             if err < 1.0:
-                factor = (
-                    _MAX_FACTOR if err == 0.0 else min(_MAX_FACTOR, _SAFETY * err**_ERR_EXPONENT)
-                )
-                if w.iw[REJECTED] == 1:
-                    factor = min(1.0, factor)
-                w.fw[H_ABS] *= factor
                 w.iw[NSTEPS] += 1
                 w.y_old[:] = w.y
                 w.fw[T_OLD] = w.fw[T]
@@ -511,7 +628,6 @@ def dop853_advance(w: Dop853Work) -> bool:
                     _request_stage(w, _N_STAGES + 1, w.fw[T_OLD], w.y_old, h)
                     return True
                 return _begin_step(w)
-            w.fw[H_ABS] *= max(_MIN_FACTOR, _SAFETY * err**_ERR_EXPONENT)
             w.iw[REJECTED] = 1
             w.iw[NREJECT] += 1
             if w.iw[NSTEPS] + w.iw[NREJECT] >= w.iw[MAX_STEPS]:
