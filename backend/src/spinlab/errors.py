@@ -19,6 +19,8 @@ classes above, and one exception handler in ``spinlab.api.problems`` maps them t
 
 from __future__ import annotations
 
+from collections.abc import Iterator
+from contextlib import contextmanager
 from typing import Any
 
 
@@ -85,3 +87,35 @@ class ComputationFailed(SpinlabError):
     status = 422
     title = "Computation failed"
     type_slug = "computation-failed"
+
+
+def rename_field(exc: SpinlabError, field: str) -> SpinlabError:
+    """Make ``exc`` name ``field`` instead of the field it names, and return it to re-raise.
+
+    The detail of a field error begins with the field's path (``base.a1: must be positive``);
+    that beginning is renamed with it. The error is changed in place, so that it keeps its
+    class, status, other members and cause.
+    """
+    old = exc.extra.get("field")
+    if isinstance(old, str) and old and exc.detail.startswith(old):
+        exc.detail = field + exc.detail[len(old) :]
+    exc.extra["field"] = field
+    return exc
+
+
+@contextmanager
+def fields_under(
+    prefix: str, kinds: tuple[type[SpinlabError], ...] = (SpinlabError,)
+) -> Iterator[None]:
+    """Name the field of an error of ``kinds`` raised inside by its path under ``prefix``.
+
+    ``fields_under("inputs.")`` turns ``base.a1`` into ``inputs.base.a1``, the place of the
+    input in a report's replay JSON; a field already under the prefix, or none, is left.
+    """
+    try:
+        yield
+    except kinds as exc:
+        field = exc.extra.get("field")
+        if isinstance(field, str) and field and not field.startswith(prefix):
+            rename_field(exc, prefix + field)
+        raise

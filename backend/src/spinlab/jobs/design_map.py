@@ -16,20 +16,19 @@ from dataclasses import asdict, replace
 from typing import Any
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, Field
 from sqlalchemy.orm import Session
 
-from spinlab.api.schemas.coaxial import METRIC_UNITS, CandidateIn, CoaxialInputs, Metric
+from spinlab.api.schemas.coaxial import METRIC_UNITS, CoaxialInputs, DesignMapGrid, Metric
 from spinlab.errors import ParameterError
 from spinlab.jobs.plan import (
     ChunkResult,
     ChunkTask,
     IndependentChunks,
     JobKind,
-    finite_or_none,
-    json_floats,
 )
 from spinlab.jobs.validation import field_path, physics_fields
+from spinlab.json_numbers import finite_or_none, json_floats
 from spinlab.physics.coaxial_analytic import design_criterion, design_region
 from spinlab.physics.coaxial_design_map import (
     MAX_CELLS,
@@ -43,25 +42,15 @@ from spinlab.physics.coaxial_params import (
     centre_of_mass_shift,
     coaxial_parameters,
 )
-from spinlab.physics.coaxial_presets import PAPER_DELTA_A_RANGE, PAPER_DELTA_C_RANGE
 
 #: The ensemble kernel is parallel numba code, whose default threading layer must not be
 #: entered by two threads of one process at once; a worker with several threads takes turns.
 KERNEL_LOCK = threading.Lock()
 
 
-class DesignMapParams(BaseModel):
+class DesignMapParams(DesignMapGrid):
     """The body of ``POST /coaxial/design-map`` (without curves), as large as 2^20 cells."""
 
-    model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
-
-    base: CoaxialInputs = Field(default_factory=CoaxialInputs)
-    delta_a_range: tuple[float, float] = Field(PAPER_DELTA_A_RANGE, description="kg·m²")
-    delta_c_range: tuple[float, float] = Field(PAPER_DELTA_C_RANGE, description="kg·m²")
-    n_a: int = Field(64, ge=2, le=MAX_CELLS // 2, description="Grid points along Δ_A")
-    n_c: int = Field(64, ge=2, le=MAX_CELLS // 2, description="Grid points along Δ_C")
-    metric: Metric = "mean_theta2"
-    candidates: list[CandidateIn] = Field(default_factory=list, max_length=100)
     cells_per_chunk: int = Field(
         4096, ge=4, le=65536, description="Cells per chunk (progress step and unit of work)"
     )

@@ -27,9 +27,10 @@ from spinlab.api.schemas.orientation import FluidDamperIn, SimulationRequest
 from spinlab.errors import ParameterError, SpinlabError
 from spinlab.fitting.spin_decay import fit_interval
 from spinlab.jobs.design_map import KERNEL_LOCK, centre_of_mass, parameters
-from spinlab.jobs.plan import ChunkResult, ChunkTask, IndependentChunks, JobKind, finite_or_none
+from spinlab.jobs.plan import ChunkResult, ChunkTask, IndependentChunks, JobKind
 from spinlab.jobs.satellite_simulation import si_inputs
 from spinlab.jobs.validation import field_path, parse_params
+from spinlab.json_numbers import finite_or_none
 from spinlab.physics.averaged_decay import decay_law
 from spinlab.physics.coaxial_ensemble import integrate_ensemble
 from spinlab.physics.dampers import Damper, fluid_damper, flywheel_damper

@@ -13,7 +13,6 @@ in which each segment starts from the state the previous one ended in (:class:`C
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any, Protocol
@@ -114,29 +113,6 @@ class JobKind:
     assemble_in_worker: bool = True
     """Whether the result is assembled by a worker (:func:`assemble_job`); a kind whose plan
     reads the database (refit) assembles in the runner, from small per-chunk summaries."""
-
-
-def finite_or_none(value: float) -> float | None:
-    """JSON has no NaN or infinity: a failed cell is stored as null."""
-    v = float(value)
-    return v if math.isfinite(v) else None
-
-
-def json_floats(values: Any) -> list[Any]:
-    """Nested lists of floats (any array-like) with NaN and infinities as null."""
-    if hasattr(values, "tolist"):
-        values = values.tolist()
-    if isinstance(values, list | tuple):
-        return [json_floats(v) if isinstance(v, list | tuple) else _scalar(v) for v in values]
-    raise TypeError(f"not an array: {type(values).__name__}")
-
-
-def _scalar(v: Any) -> Any:
-    if isinstance(v, bool) or v is None:
-        return v
-    if isinstance(v, int | float):
-        return finite_or_none(v)
-    return v
 
 
 def assemble_job(

@@ -33,8 +33,7 @@ import socket
 import threading
 import time
 import uuid
-from collections.abc import Callable, Iterator
-from contextlib import contextmanager
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from datetime import UTC, datetime, timedelta
 from typing import Any
@@ -47,7 +46,7 @@ from spinlab.jobs.backends import ChunkBackend, ChunkFailed, Handle, WorkerLost,
 from spinlab.jobs.kinds import KINDS
 from spinlab.jobs.plan import ChunkResult, ChunkTask, JobKind, JobPlan, assemble_job
 from spinlab.storage import jobs_repository as repo
-from spinlab.storage.database import EncodedJSON
+from spinlab.storage.database import EncodedJSON, transaction
 from spinlab.storage.models import Job, utcnow
 
 _log = logging.getLogger("spinlab.jobs")
@@ -155,18 +154,6 @@ class JobRunner:
     def running(self) -> bool:
         return self._thread is not None and self._thread.is_alive()
 
-    @contextmanager
-    def _tx(self) -> Iterator[Session]:
-        session = self.session_factory()
-        try:
-            yield session
-            session.commit()
-        except BaseException:
-            session.rollback()
-            raise
-        finally:
-            session.close()
-
     def _loop(self) -> None:
         backend_backoff = Backoff(1.0, self.config.backoff_max_s)
         while not self._stop.is_set():
@@ -241,7 +228,7 @@ class JobRunner:
     def _maintain(self, now_m: float) -> None:
         """Heartbeat, cancellation flags and recovery of other runners' stale jobs."""
         now = utcnow()
-        with self._tx() as session:
+        with transaction(self.session_factory) as session:
             ids = list(self.active)
             if now_m - self._last_maintenance >= self.config.heartbeat_s or not ids:
                 repo.heartbeat(session, self.runner_id, ids, now=now)
@@ -268,16 +255,16 @@ class JobRunner:
         free = self.config.max_jobs - len(self.active)
         if free <= 0 or self._stop.is_set():
             return
-        with self._tx() as session:
+        with transaction(self.session_factory) as session:
             candidates = repo.queued_job_ids(session, limit=free)
         for job_id in candidates:
-            with self._tx() as session:
+            with transaction(self.session_factory) as session:
                 if not repo.claim_job(session, job_id, self.runner_id, now=utcnow()):
                     continue
             self._start(job_id)
 
     def _start(self, job_id: str) -> None:
-        with self._tx() as session:
+        with transaction(self.session_factory) as session:
             job = session.get(Job, job_id)
             assert job is not None
             kind = KINDS.get(job.kind)
@@ -358,7 +345,7 @@ class JobRunner:
                 continue
             kept: dict[int, ChunkResult] = {}
             try:
-                with self._tx() as session:
+                with transaction(self.session_factory) as session:
                     if not repo.owns_job(session, job.id, self.runner_id):
                         job.abandoned = True
                         continue
@@ -426,7 +413,7 @@ class JobRunner:
         result: dict[str, Any] | EncodedJSON | None = None,
         error: str | None = None,
     ) -> None:
-        with self._tx() as session:
+        with transaction(self.session_factory) as session:
             owned = repo.finish_job(
                 session, job.id, status, now=utcnow(), result=result, error=error,
                 runner_id=self.runner_id,
@@ -451,7 +438,7 @@ class JobRunner:
         if not self.active:
             return
         self._flush()
-        with self._tx() as session:
+        with transaction(self.session_factory) as session:
             repo.release_jobs(session, self.runner_id, list(self.active))
         if self.backend is not None:
             for job in self.active.values():

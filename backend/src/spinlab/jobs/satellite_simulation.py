@@ -26,7 +26,8 @@ from sqlalchemy.orm import Session
 from spinlab import units
 from spinlab.api.schemas.orientation import FlywheelDamperIn, SimulationRequest
 from spinlab.errors import ParameterError
-from spinlab.jobs.plan import ChainedChunks, ChunkResult, ChunkTask, JobKind, json_floats
+from spinlab.jobs.plan import ChainedChunks, ChunkResult, ChunkTask, JobKind
+from spinlab.json_numbers import json_floats
 from spinlab.physics.applicability import applicability_domain
 from spinlab.physics.dampers import FlywheelDamper, flywheel_damper
 from spinlab.physics.orientation_comparison import validate_orientation_inputs

@@ -19,13 +19,11 @@ import math
 from typing import Any
 
 import numpy as np
-from numpy.typing import NDArray
 
 from spinlab.api.limits import require_at_most
 from spinlab.api.schemas.coaxial import (
     METRIC_UNITS,
     CandidateIn,
-    CoaxialInputs,
     CurvesOut,
     CurvesRequest,
     DesignMapOut,
@@ -35,9 +33,9 @@ from spinlab.api.schemas.coaxial import (
 )
 from spinlab.errors import ParameterError
 from spinlab.figures import coaxial as coaxial_figures
-from spinlab.jobs import design_map as design_map_jobs
-from spinlab.jobs.design_map import KERNEL_LOCK, centre_of_mass
+from spinlab.jobs.design_map import KERNEL_LOCK, centre_of_mass, parameters
 from spinlab.jobs.validation import physics_fields
+from spinlab.json_numbers import finite_or_none, json_floats, series_json
 from spinlab.physics import coaxial_ensemble
 from spinlab.physics.coaxial_analytic import design_criterion, point_region
 from spinlab.physics.coaxial_comparison import compare_with_approximations
@@ -61,11 +59,6 @@ JOB_KIND = "design-map"
 REFERENCE_LABEL = "constant inertia"
 
 
-def parameters(inputs: CoaxialInputs, prefix: str = "") -> CoaxialParameters:
-    """Validated numerics parameters; a rejection names the field under ``prefix``."""
-    return design_map_jobs.parameters(inputs, prefix)
-
-
 def nutation_periods(params: CoaxialParameters) -> float:
     """|rate|·T/2π for the fastest rate of the motion: the work of one integration.
 
@@ -86,18 +79,6 @@ def nutation_periods(params: CoaxialParameters) -> float:
     # A large amplitude G takes γ near the singularity of (2.14) once a period, and the steps
     # shrink there: measured, the work grows as G² beyond |G| ≈ 1 (G = 10: ~100× the steps).
     return rate * params.burn_time_s / (2.0 * math.pi) * max(1.0, params.g0**2)
-
-
-def _floats(values: NDArray[np.float64]) -> list[float | None]:
-    return [float(v) if math.isfinite(v) else None for v in np.asarray(values).ravel().tolist()]
-
-
-def _float_rows(values: NDArray[np.float64]) -> list[list[float | None]]:
-    return [_floats(row) for row in np.asarray(values)]
-
-
-def _finite(value: float) -> float | None:
-    return float(value) if math.isfinite(value) else None
 
 
 def _check_samples(settings: Settings, total: int, *, what: str, field: str) -> None:
@@ -197,22 +178,22 @@ def compute_simulation(request: SimulateRequest, settings: Settings) -> dict[str
     return {
         "inputs": request.model_dump(),
         "t_s": cmp.t_s.tolist(),
-        "theta_rad": _floats(sim.theta),
-        "theta_small_angle_rad": _floats(sim.theta_small_angle),
-        "theta_approx_rad": _floats(cmp.theta_fresnel),
-        "theta_averaged_rad": _floats(cmp.theta_averaged),
-        "gamma_rad": _floats(sim.gamma),
-        "psi_rad": _floats(sim.psi),
-        "phi_rad": _floats(sim.phi),
-        "delta_rad": _floats(sim.delta),
-        "p2_rad_s": _floats(sim.p2),
-        "q2_rad_s": _floats(sim.q2),
-        "r2_rad_s": _floats(sim.r2),
-        "sigma_rad_s": _floats(sim.sigma),
-        "gamma_approx_rad": _floats(cmp.gamma_fresnel),
-        "psi_approx_rad": _floats(cmp.psi_fresnel),
-        "gamma_averaged_rad": _floats(cmp.gamma_averaged),
-        "psi_averaged_rad": _floats(cmp.psi_averaged),
+        "theta_rad": series_json(sim.theta),
+        "theta_small_angle_rad": series_json(sim.theta_small_angle),
+        "theta_approx_rad": series_json(cmp.theta_fresnel),
+        "theta_averaged_rad": series_json(cmp.theta_averaged),
+        "gamma_rad": series_json(sim.gamma),
+        "psi_rad": series_json(sim.psi),
+        "phi_rad": series_json(sim.phi),
+        "delta_rad": series_json(sim.delta),
+        "p2_rad_s": series_json(sim.p2),
+        "q2_rad_s": series_json(sim.q2),
+        "r2_rad_s": series_json(sim.r2),
+        "sigma_rad_s": series_json(sim.sigma),
+        "gamma_approx_rad": series_json(cmp.gamma_fresnel),
+        "psi_approx_rad": series_json(cmp.psi_fresnel),
+        "gamma_averaged_rad": series_json(cmp.gamma_averaged),
+        "psi_averaged_rad": series_json(cmp.psi_averaged),
         "g": cmp.g,
         "transverse_rate_rad_s": cmp.transverse_rate_rad_s,
         "omega_rad_s": cmp.omega_rad_s,
@@ -223,15 +204,15 @@ def compute_simulation(request: SimulateRequest, settings: Settings) -> dict[str
         "criterion": cmp.criterion,
         "region": cmp.region,
         "k": cmp.k,
-        "mean_theta2": _finite(cmp.mean_theta2_full),
-        "mean_theta2_small_angle": _finite(sim.mean_theta2_small_angle),
+        "mean_theta2": finite_or_none(cmp.mean_theta2_full),
+        "mean_theta2_small_angle": finite_or_none(sim.mean_theta2_small_angle),
         "mean_theta2_averaged": cmp.mean_theta2_averaged,
-        "final_theta_rad": _finite(cmp.final_theta_full),
+        "final_theta_rad": finite_or_none(cmp.final_theta_full),
         "final_theta_averaged_rad": cmp.final_theta_averaged,
-        "max_theta_rad": _finite(cmp.max_theta_full),
+        "max_theta_rad": finite_or_none(cmp.max_theta_full),
         "max_theta_averaged_rad": cmp.max_theta_averaged,
-        "t_max_theta_s": _finite(sim.t_max_theta),
-        "errors": {k: _finite(v) for k, v in vars(cmp.errors).items()},
+        "t_max_theta_s": finite_or_none(sim.t_max_theta),
+        "errors": {k: finite_or_none(v) for k, v in vars(cmp.errors).items()},
         "warnings": _warnings(params, cmp.tau_bar, cmp.g, com)
         + ([] if cmp.success else [f"The full integration stopped early: {cmp.message}"]),
         "success": cmp.success,
@@ -266,10 +247,10 @@ def _curve_json(
         "criterion": crit,
         "region": point_region(curve.delta_a, curve.delta_c, base.a_total, base.c1),
         "t_s": curve.t_s.tolist(),
-        "theta_rad": _floats(curve.theta_full),
-        "theta_small_angle_rad": _floats(curve.theta_small_angle),
-        "theta_approx_rad": _floats(curve.theta_fresnel),
-        "theta_averaged_rad": _floats(curve.theta_averaged),
+        "theta_rad": series_json(curve.theta_full),
+        "theta_small_angle_rad": series_json(curve.theta_small_angle),
+        "theta_approx_rad": series_json(curve.theta_fresnel),
+        "theta_averaged_rad": series_json(curve.theta_averaged),
         "success": curve.success,
     }
 
@@ -347,9 +328,9 @@ def compute_design_map_json(request: DesignMapRequest, settings: Settings) -> di
         "grid": {
             "delta_a": dm.delta_a.tolist(),
             "delta_c": dm.delta_c.tolist(),
-            "metric_full": _float_rows(dm.metric_full),
-            "metric_averaged": _float_rows(dm.metric_averaged),
-            "criterion": _float_rows(dm.criterion),
+            "metric_full": json_floats(dm.metric_full),
+            "metric_averaged": json_floats(dm.metric_averaged),
+            "criterion": json_floats(dm.criterion),
             "region": dm.region.tolist(),
         },
         "candidates": [
@@ -361,13 +342,13 @@ def compute_design_map_json(request: DesignMapRequest, settings: Settings) -> di
                 "criterion": c.criterion,
                 "signed_distance": c.signed_distance,
                 "region": c.region,
-                "metric_full": _finite(c.metric_full),
-                "metric_averaged": _finite(c.metric_averaged),
+                "metric_full": finite_or_none(c.metric_full),
+                "metric_averaged": finite_or_none(c.metric_averaged),
             }
             for c in dm.candidates
         ],
         "constant_inertia": {
-            "metric_full": _finite(dm.constant_inertia_full),
+            "metric_full": finite_or_none(dm.constant_inertia_full),
             "metric_averaged": dm.constant_inertia_averaged,
         },
         "curves": curves,

@@ -8,7 +8,6 @@ integrations in nutation periods (:data:`MAX_SYNC_SCAN_PERIODS`), as one simulat
 
 from __future__ import annotations
 
-import math
 from typing import Any
 
 import numpy as np
@@ -21,7 +20,9 @@ from spinlab.api.schemas.coaxial_errors import (
 )
 from spinlab.errors import ParameterError
 from spinlab.figures import coaxial_errors as figures
+from spinlab.jobs.design_map import parameters
 from spinlab.jobs.validation import physics_fields
+from spinlab.json_numbers import series_json
 from spinlab.physics.coaxial_error_scaling import (
     CLOSED_FORMS,
     ScalingLaw,
@@ -30,7 +31,8 @@ from spinlab.physics.coaxial_error_scaling import (
 )
 from spinlab.physics.coaxial_params import ParameterValueError
 from spinlab.reports.html_report import Report, Table
-from spinlab.services.coaxial import MAX_SYNC_PERIODS, nutation_periods, parameters
+from spinlab.reports.number_text import significant
+from spinlab.services.coaxial import MAX_SYNC_PERIODS, nutation_periods
 from spinlab.services.coaxial_reports import under_inputs
 from spinlab.settings import Settings, get_settings
 
@@ -70,10 +72,6 @@ CLOSED_FORM_LABELS: dict[str, tuple[str, str]] = {
     "max_theta_4_4": ("max θ of (4.4)", "|Δ max θ|, relative to max θ"),
     "mean_theta2_4_5": ("⟨θ²⟩ of (4.5)", "|Δ⟨θ²⟩|, relative to ⟨θ²⟩ of the full equations"),
 }
-
-
-def _finite(value: float) -> float | None:
-    return float(value) if math.isfinite(value) else None
 
 
 def _law(law: ScalingLaw | None) -> dict[str, float] | None:
@@ -149,7 +147,7 @@ def compute_errors(request: ApproximationErrorsRequest, settings: Settings) -> d
                 "name": name,
                 "label": label,
                 "error_of": error_of,
-                "relative_errors": [_finite(v) for v in errors.tolist()],
+                "relative_errors": series_json(errors),
                 "at_solver_accuracy": exact,
                 "power_law": _law(power),
                 "floored_law": _law(floored),
@@ -166,7 +164,7 @@ def compute_errors(request: ApproximationErrorsRequest, settings: Settings) -> d
         "parameter_label": PARAMETER_LABELS[request.parameter],
         "values": [float(v) for v in scan.values],
         "closed_forms": closed_forms,
-        "mean_theta2_bound": [_finite(v) for v in scan.mean_theta2_bound.tolist()],
+        "mean_theta2_bound": series_json(scan.mean_theta2_bound),
         "success": scan.success,
         "message": scan.message,
         "warnings": warnings,
@@ -183,12 +181,6 @@ def approximation_errors(
     return ApproximationErrorScanOut.model_validate(result)
 
 
-def _num(value: float | None, digits: int = 3) -> str:
-    if value is None:
-        return "—"
-    return f"{value:.{digits}g}".replace("-", "−")
-
-
 def scaling_law_text(closed_form: dict[str, Any], symbol: str) -> str:
     """The fitted law as printed beside the figure: ``1.2e-3 + 4.1·|G|^1.99``."""
     if closed_form["at_solver_accuracy"]:
@@ -197,9 +189,9 @@ def scaling_law_text(closed_form: dict[str, Any], symbol: str) -> str:
     law = closed_form["floored_law"] if kind == "floored" else closed_form["power_law"]
     if law is None:
         return "—"
-    text = f"{_num(law['prefactor'])}·{symbol}^{law['exponent']:.2f}"
+    text = f"{significant(law['prefactor'], 3)}·{symbol}^{law['exponent']:.2f}"
     if law["floor"] > 0.0:
-        text = f"{_num(law['floor'])} + {text}"
+        text = f"{significant(law['floor'], 3)} + {text}"
     return text
 
 
@@ -219,7 +211,7 @@ def report(request: ApproximationErrorsRequest, settings: Settings) -> Report:
                 if cf["theory_exponent"] is None
                 else f"{cf['theory_exponent']:g}"
                 + (" above a floor" if cf["theory_with_floor"] else ""),
-                _num(
+                significant(
                     (cf["floored_law"] if cf["fitted_law"] == "floored" else cf["power_law"])[
                         "rms_log_residual"
                     ]
@@ -236,7 +228,10 @@ def report(request: ApproximationErrorsRequest, settings: Settings) -> Report:
         f"Relative errors at each value of {symbol}",
         [symbol, *[cf["label"] for cf in result["closed_forms"]]],
         [
-            [_num(x, 4), *[_num(cf["relative_errors"][i], 3) for cf in result["closed_forms"]]]
+            [
+                significant(x, 4),
+                *[significant(cf["relative_errors"][i], 3) for cf in result["closed_forms"]],
+            ]
             for i, x in enumerate(result["values"])
         ],
     )
@@ -248,9 +243,13 @@ def report(request: ApproximationErrorsRequest, settings: Settings) -> Report:
         f"equations (2.14)–(2.15), along {PARAMETER_LABELS[result['parameter']]}",
         inputs=[
             ("family parameter", PARAMETER_LABELS[result["parameter"]]),
-            ("values", ", ".join(_num(v, 4) for v in result["values"])),
+            ("values", ", ".join(significant(v, 4) for v in result["values"])),
             ("samples per run", str(inputs["n_samples"])),
-            *[(key, _num(value, 6)) for key, value in base.items() if isinstance(value, float)],
+            *[
+                (key, significant(value, 6))
+                for key, value in base.items()
+                if isinstance(value, float)
+            ],
         ],
         tables=[laws, errors],
         figures=figures.approximation_error_figures(result),

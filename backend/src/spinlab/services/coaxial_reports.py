@@ -7,8 +7,7 @@ answer of the route (the integrations are deterministic).
 
 from __future__ import annotations
 
-from collections.abc import Iterator
-from contextlib import contextmanager
+from contextlib import AbstractContextManager
 from typing import Any
 
 from spinlab.api.schemas.coaxial import (
@@ -19,7 +18,7 @@ from spinlab.api.schemas.coaxial import (
     DesignMapRequest,
     SimulateRequest,
 )
-from spinlab.errors import ParameterError
+from spinlab.errors import ParameterError, fields_under
 from spinlab.figures import coaxial as coaxial_figures
 from spinlab.physics.coaxial_analytic import REGION_MEANINGS, REGIONS_EXPLAINED
 from spinlab.reports.html_report import Report, Table
@@ -68,11 +67,7 @@ _INPUT_LABELS = (
 )
 
 
-def _num(value: float | None, digits: int = 5) -> str:
-    return significant(value, digits)
-
-
-def _input_rows(inputs: dict[str, Any], *, design_point: bool) -> list[tuple[str, str]]:
+def input_rows(inputs: dict[str, Any], *, design_point: bool) -> list[tuple[str, str]]:
     rows = []
     for key, label in _INPUT_LABELS:
         if not design_point and key in ("delta_a", "delta_c"):
@@ -94,17 +89,9 @@ def _replay(kind: str, request: SimulateRequest | DesignMapRequest) -> dict[str,
     return {"kind": kind, "inputs": request.model_dump(mode="json")}
 
 
-@contextmanager
-def under_inputs() -> Iterator[None]:
+def under_inputs() -> AbstractContextManager[None]:
     """Name a rejected field as a path in the replay JSON (``inputs.base.a1``)."""
-    try:
-        yield
-    except ParameterError as exc:
-        field = exc.extra.get("field")
-        if not field:
-            raise
-        extra = {**exc.extra, "field": f"inputs.{field}"}
-        raise ParameterError(f"inputs.{exc.detail}", **extra) from exc
+    return fields_under("inputs.", (ParameterError,))
 
 
 def replay_simulation(payload: dict[str, Any]) -> dict[str, Any]:
@@ -131,23 +118,24 @@ def simulation_report(request: SimulateRequest, settings: Settings) -> Report:
         [
             [
                 "⟨θ²⟩ = (1/T)∫θ² dt (rad²)",
-                _num(result["mean_theta2"]),
-                f"{_num(result['mean_theta2_averaged'])} (4.5)",
+                significant(result["mean_theta2"], 5),
+                f"{significant(result['mean_theta2_averaged'], 5)} (4.5)",
             ],
             [
                 "(1/T)∫(γ² + ψ²) dt (rad²)",
-                _num(result["mean_theta2_small_angle"]),
+                significant(result["mean_theta2_small_angle"], 5),
                 "—",
             ],
             [
                 "θ(T) (rad)",
-                _num(result["final_theta_rad"]),
-                f"{_num(result['final_theta_averaged_rad'])} (4.4)",
+                significant(result["final_theta_rad"], 5),
+                f"{significant(result['final_theta_averaged_rad'], 5)} (4.4)",
             ],
             [
                 "max θ (rad)",
-                f"{_num(result['max_theta_rad'])} at t = {_num(result['t_max_theta_s'], 4)} s",
-                f"{_num(result['max_theta_averaged_rad'])} (4.4)",
+                f"{significant(result['max_theta_rad'], 5)} at t = "
+                f"{significant(result['t_max_theta_s'], 4)} s",
+                f"{significant(result['max_theta_averaged_rad'], 5)} (4.4)",
             ],
         ],
     )
@@ -155,23 +143,23 @@ def simulation_report(request: SimulateRequest, settings: Settings) -> Report:
         "Parameters of the theory",
         ["quantity", "value"],
         [
-            ["ω of (3.2) (rad/s)", _num(result["omega_rad_s"])],
-            ["G = L₀ of (3.2)", _num(result["g"])],
-            ["|ωG|, transverse rate (rad/s)", _num(result["transverse_rate_rad_s"])],
-            ["κ of (3.5) (rad/s²)", _num(result["kappa_rad_s2"])],
-            ["τ̄ of §4", _num(result["tau_bar"])],
-            ["μ = Δ_A/A", _num(result["mu"])],
+            ["ω of (3.2) (rad/s)", significant(result["omega_rad_s"], 5)],
+            ["G = L₀ of (3.2)", significant(result["g"], 5)],
+            ["|ωG|, transverse rate (rad/s)", significant(result["transverse_rate_rad_s"], 5)],
+            ["κ of (3.5) (rad/s²)", significant(result["kappa_rad_s2"], 5)],
+            ["τ̄ of §4", significant(result["tau_bar"], 5)],
+            ["μ = Δ_A/A", significant(result["mu"], 5)],
             ["case of (3.10)", str(result["fresnel_case"])],
-            ["criterion Δ_A/A − Δ_C/C₁ (4.9)", _num(result["criterion"])],
+            ["criterion Δ_A/A − Δ_C/C₁ (4.9)", significant(result["criterion"], 5)],
             ["region", REGION_MEANINGS[result["region"]]],
-            ["k = A/C₁ of the line (4.10)", _num(result["k"])],
+            ["k = A/C₁ of the line (4.10)", significant(result["k"], 5)],
         ],
     )
     errors = Table(
         "Largest error of each approximation against the full equations over [0, T]",
         ["approximation", "max error", "unit"],
         [
-            [_ERROR_LABELS[key][0], _num(value, 3), _ERROR_LABELS[key][1]]
+            [_ERROR_LABELS[key][0], significant(value, 3), _ERROR_LABELS[key][1]]
             for key, value in result["errors"].items()
         ],
     )
@@ -180,7 +168,7 @@ def simulation_report(request: SimulateRequest, settings: Settings) -> Report:
         title="Coaxial bodies of variable mass: nutation under the burn",
         subtitle="Full equations (2.14)–(2.15) for the linear inertia laws (3.1), beside the "
         "Fresnel (3.10) and averaged (4.4)–(4.5) solutions",
-        inputs=[*_input_rows(inputs, design_point=True), ("samples", str(inputs["n_samples"]))],
+        inputs=[*input_rows(inputs, design_point=True), ("samples", str(inputs["n_samples"]))],
         tables=[metrics, theory, errors],
         figures=coaxial_figures.simulation_figures(result),
         replay=_replay(SIMULATION_KIND, request),
@@ -223,7 +211,7 @@ def design_map_report(request: DesignMapRequest, settings: Settings) -> Report:
     rows = []
     for c in result["candidates"]:
         ratio = (
-            _num(c["metric_full"] / ref, 4)
+            significant(c["metric_full"] / ref, 4)
             if c["metric_full"] is not None and ref not in (None, 0.0)
             else "—"
         )
@@ -231,12 +219,12 @@ def design_map_report(request: DesignMapRequest, settings: Settings) -> Report:
             [
                 str(c["rank"]),
                 c["label"],
-                _num(c["delta_a"]),
-                _num(c["delta_c"]),
-                _num(c["criterion"], 4),
+                significant(c["delta_a"], 5),
+                significant(c["delta_c"], 5),
+                significant(c["criterion"], 4),
                 c["region"],
-                _num(c["metric_full"]),
-                _num(c["metric_averaged"]),
+                significant(c["metric_full"], 5),
+                significant(c["metric_averaged"], 5),
                 ratio,
             ]
         )
@@ -259,15 +247,15 @@ def design_map_report(request: DesignMapRequest, settings: Settings) -> Report:
         "Line, reference and grid",
         ["quantity", "value"],
         [
-            ["k = A/C₁ of the line Δ_A = k·Δ_C (4.10)", _num(result["k"])],
+            ["k = A/C₁ of the line Δ_A = k·Δ_C (4.10)", significant(result["k"], 5)],
             ["regions", REGIONS_EXPLAINED],
             [
                 f"constant inertia (Δ_A = Δ_C = 0), full equations ({unit})",
-                _num(result["constant_inertia"]["metric_full"]),
+                significant(result["constant_inertia"]["metric_full"], 5),
             ],
             [
                 f"constant inertia, averaged ({unit})",
-                _num(result["constant_inertia"]["metric_averaged"]),
+                significant(result["constant_inertia"]["metric_averaged"], 5),
             ],
             ["cells", f"{inputs['n_a']} × {inputs['n_c']}"],
             ["cells whose integration failed", str(result["n_failed_cells"])],
@@ -290,7 +278,7 @@ def design_map_report(request: DesignMapRequest, settings: Settings) -> Report:
         subtitle="Every cell a full simulation of (2.14)–(2.15); region D, where (4.8) holds, lies "
         "above the line Δ_A = k·Δ_C (4.10), N below it, L on it",
         inputs=[
-            *_input_rows(inputs["base"], design_point=False),
+            *input_rows(inputs["base"], design_point=False),
             (
                 "Δ_A range (kg·m²)",
                 f"{inputs['delta_a_range'][0]:g} … {inputs['delta_a_range'][1]:g}",

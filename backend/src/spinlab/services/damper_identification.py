@@ -20,7 +20,7 @@ from spinlab.api.schemas.identification import (
     IdentifyOut,
     IdentifyRequest,
 )
-from spinlab.errors import InputError
+from spinlab.errors import InputError, rename_field
 from spinlab.fitting.damper_fit import identify_damper_from_fit
 from spinlab.fitting.spin_decay import fit_interval
 from spinlab.physics.damper_identification import DamperIdentification, identify_damper
@@ -151,9 +151,7 @@ def _given(
         field = str(exc.extra.get("field"))
         for numerics, api in fields.items():
             field = field.replace(numerics, api)
-        raise InputError(
-            exc.detail.replace(str(exc.extra.get("field")), field), field=field
-        ) from exc
+        raise InputError(rename_field(exc, field).detail, field=field) from exc
     return result, request.lam, request.omega0_deg_s
 
 

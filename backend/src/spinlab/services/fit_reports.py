@@ -22,10 +22,6 @@ MAX_REPORT_INTERVALS = 100
 MAX_POINT_ROWS = 2000
 
 
-def _num(value: float | None, digits: int = 4) -> str:
-    return significant(value, digits)
-
-
 def replay_inputs(source: FitSource) -> dict[str, Any]:
     """The stateless request that recomputes a stored fit."""
     intervals = [
@@ -68,7 +64,7 @@ def _bounded_replay(source: FitSource, warnings: list[str]) -> dict[str, Any]:
 def _interval_text(values: list[float | None] | None, digits: int = 4) -> str:
     if values is None:
         return "—"
-    return f"[{_num(values[0], digits)}, {_num(values[1], digits)}]"
+    return f"[{significant(values[0], digits)}, {significant(values[1], digits)}]"
 
 
 def _statistics_tables(result: dict[str, Any]) -> list[Table]:
@@ -86,17 +82,18 @@ def _statistics_tables(result: dict[str, Any]) -> list[Table]:
             [
                 iv["label"],
                 f"{iv['n_fitted']} of {iv['n_points']}",
-                _num(iv.get("omega0_tau_correlation"), 3),
+                significant(iv.get("omega0_tau_correlation"), 3),
                 "—"
                 if cov is None
-                else f"{_num(cov[0][0], 3)}, {_num(cov[0][1], 3)}, {_num(cov[1][1], 3)}",
-                _num(iv.get("aic"), 5),
-                _num(iv.get("bic"), 5),
+                else f"{significant(cov[0][0], 3)}, {significant(cov[0][1], 3)}, "
+                f"{significant(cov[1][1], 3)}",
+                significant(iv.get("aic"), 5),
+                significant(iv.get("bic"), 5),
                 _interval_text(iv["tau_ci95_days"]),
                 _interval_text(iv.get("tau_wald_ci95_days")),
                 _interval_text(iv.get("omega0_wald_ci95_deg_s")),
-                _num(iv.get("runs_test_p_value"), 3),
-                _num(iv.get("durbin_watson"), 3),
+                significant(iv.get("runs_test_p_value"), 3),
+                significant(iv.get("durbin_watson"), 3),
             ]
         )
     stats = Table(
@@ -126,11 +123,11 @@ def _statistics_tables(result: dict[str, Any]) -> list[Table]:
             row = [
                 iv["label"],
                 str(i),
-                _num(iv["t_days"][i], 6),
-                _num(iv["omega1_deg_s"][i]),
-                _num(iv["residuals_deg_s"][i], 3),
-                _num(h, 3),
-                _num(None if standardized is None else standardized[i], 3),
+                significant(iv["t_days"][i], 6),
+                significant(iv["omega1_deg_s"][i], 4),
+                significant(iv["residuals_deg_s"][i], 3),
+                significant(h, 3),
+                significant(None if standardized is None else standardized[i], 3),
                 "excluded" if marks[i] else "",
             ]
             # Excluded points first, then by leverage: what a truncated table keeps.
@@ -161,21 +158,24 @@ def _respin_table(plan: RespinPlanOut) -> Table:
     rows = [
         [
             e.date.date().isoformat(),
-            _num(e.after_days),
-            _num(e.rate_before_deg_s),
-            _num(e.rate_after_deg_s),
-            _num(e.delta_omega_mean_deg_s, 3),
-            _num(e.p_exit_before, 3),
+            significant(e.after_days, 4),
+            significant(e.rate_before_deg_s, 4),
+            significant(e.rate_after_deg_s, 4),
+            significant(e.delta_omega_mean_deg_s, 3),
+            significant(e.p_exit_before, 3),
         ]
         for e in plan.schedule
     ]
     caption = (
-        f"Re-spin plan: {plan.n_spinups} spin-up(s) in {_num(plan.horizon_days)} days from "
-        f"{plan.now.date().isoformat()}, every {_num(plan.cadence_days, 3)} days after the "
-        f"first (τ {_num(plan.tau_mean_days)} ± {_num(plan.tau_std_days, 3)} days, "
+        f"Re-spin plan: {plan.n_spinups} spin-up(s) in {significant(plan.horizon_days, 4)} days "
+        f"from "
+        f"{plan.now.date().isoformat()}, every {significant(plan.cadence_days, 3)} days after the "
+        f"first (τ {significant(plan.tau_mean_days, 4)} ± {significant(plan.tau_std_days, 3)} "
+        f"days, "
         f"{plan.tau_distribution}; confidence {plan.confidence:g} per free interval); total "
-        f"Δω {_num(plan.total_delta_omega_deg_s, 3)} deg/s; probability of leaving the domain "
-        f"over the horizon {_num(plan.p_exit_horizon, 3)}"
+        f"Δω {significant(plan.total_delta_omega_deg_s, 3)} deg/s; probability of leaving the "
+        f"domain "
+        f"over the horizon {significant(plan.p_exit_horizon, 3)}"
     )
     return Table(
         caption,
@@ -198,7 +198,7 @@ def build_report(source: FitSource) -> Report:
         ("ω₀ (deg/s)", f"{options['omega0_deg_s']}"),
         (
             "re-spin threshold (deg/s)",
-            _num(options.get("threshold_deg_s"))
+            significant(options.get("threshold_deg_s"), 4)
             if options.get("threshold_deg_s")
             else f"domain lower bound, {domain['omega_min_deg_s']:.4f}",
         ),
@@ -234,23 +234,30 @@ def build_report(source: FitSource) -> Report:
             iv["label"],
             (iv["t0"] or "—")[:10],
             str(iv["n_points"]),
-            _num(iv["tau_days"]),
-            _num(iv["tau_stderr_days"], 2),
-            f"[{_num(lo)}, {_num(hi)}]",
-            _num(iv["omega0_deg_s"]),
-            _num(iv["sigma_deg_s"], 3),
-            (iv["respin_date"] or "—")[:10] if iv["respin_date"] else _num(iv["respin_after_days"]),
+            significant(iv["tau_days"], 4),
+            significant(iv["tau_stderr_days"], 2),
+            f"[{significant(lo, 4)}, {significant(hi, 4)}]",
+            significant(iv["omega0_deg_s"], 4),
+            significant(iv["sigma_deg_s"], 3),
+            (iv["respin_date"] or "—")[:10]
+            if iv["respin_date"]
+            else significant(iv["respin_after_days"], 4),
         ]
         if has_scaled:
             scaled = iv.get("tau_ci95_scaled_days")
-            row.append("—" if scaled is None else f"[{_num(scaled[0])}, {_num(scaled[1])}]")
             row.append(
-                f"{_num(iv['chi2_reduced'], 3)}, p = {_num(iv.get('chi2_p_value'), 2)}"
+                "—"
+                if scaled is None
+                else f"[{significant(scaled[0], 4)}, {significant(scaled[1], 4)}]"
+            )
+            row.append(
+                f"{significant(iv['chi2_reduced'], 3)}, p = "
+                f"{significant(iv.get('chi2_p_value'), 2)}"
                 if iv.get("chi2_reduced") is not None
                 else "—"
             )
         if has_paper:
-            row.append(_num(iv.get("paper_tau_days")))
+            row.append(significant(iv.get("paper_tau_days"), 4))
         rows.append(row)
         warnings.extend(f"{interval_name(iv['label'])}: {w}" for w in iv["warnings"])
     columns = [
@@ -273,15 +280,17 @@ def build_report(source: FitSource) -> Report:
         "Across intervals",
         ["statistic", "value"],
         [
-            ["mean τ (days)", _num(s["tau_mean_days"])],
-            ["sample std of τ, n − 1 (days)", _num(s["tau_std_days"])],
+            ["mean τ (days)", significant(s["tau_mean_days"], 4)],
+            ["sample std of τ, n − 1 (days)", significant(s["tau_std_days"], 4)],
             [
                 "weighted mean τ (days)",
-                f"{_num(s['tau_weighted_days'])} ± {_num(s['tau_weighted_stderr_days'], 2)}",
+                f"{significant(s['tau_weighted_days'], 4)} ± "
+                f"{significant(s['tau_weighted_stderr_days'], 2)}",
             ],
             [
                 "χ² of one common τ",
-                f"{_num(s['chi2'])} on {s['dof']} dof, p = {_num(s['p_value'], 3)}",
+                f"{significant(s['chi2'], 4)} on {s['dof']} dof, "
+                f"p = {significant(s['p_value'], 3)}",
             ],
         ],
     )

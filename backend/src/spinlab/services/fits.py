@@ -25,6 +25,7 @@ from spinlab.fitting.fit_statistics import covariance_deg_s_days
 from spinlab.fitting.spin_decay import IntervalFit, fit_interval
 from spinlab.fitting.tau_summary import summarize_taus
 from spinlab.ingest import parse_log
+from spinlab.json_numbers import finite_or_none
 from spinlab.physics import interruption
 from spinlab.physics.applicability import applicability_domain
 from spinlab.services.datasets import SALYUT7_EXAMPLE
@@ -65,17 +66,6 @@ def bounded_fit_figures(result: dict[str, Any]) -> dict[str, Any]:
     return figures
 
 
-def _finite_or_none(value: float | None) -> float | None:
-    if value is None or not math.isfinite(value):
-        return None
-    return float(value)
-
-
-def _scaled(value: float | None, scale: float) -> float | None:
-    v = _finite_or_none(value)
-    return None if v is None else v / scale
-
-
 def _finite_list(values: Any) -> list[float] | None:
     if values is None:
         return None
@@ -102,10 +92,10 @@ def _statistics_result(fit: IntervalFit) -> dict[str, Any]:
     return {
         "n_fitted": fit.n_fitted,
         "excluded": excluded,
-        "omega0_tau_correlation": _finite_or_none(stats.correlation),
+        "omega0_tau_correlation": finite_or_none(stats.correlation),
         "covariance_deg_s_days": None if cov is None else [_finite_list(row) for row in cov],
-        "aic": _finite_or_none(aic),
-        "bic": _finite_or_none(bic),
+        "aic": finite_or_none(aic),
+        "bic": finite_or_none(bic),
         "wald_method": stats.wald_method,
         "tau_wald_ci95_days": None
         if tau_wald is None
@@ -115,7 +105,7 @@ def _statistics_result(fit: IntervalFit) -> dict[str, Any]:
         else _finite_list(np.asarray(omega_wald) / units.DEG),
         "runs_test_p_value": None if stats.runs is None else float(stats.runs.p_value),
         "runs_test_n_runs": None if stats.runs is None else int(stats.runs.n_runs),
-        "durbin_watson": _finite_or_none(stats.durbin_watson),
+        "durbin_watson": finite_or_none(stats.durbin_watson),
         "leverage": _finite_list(stats.leverage),
         "standardized_residuals": _finite_list(stats.standardized_residuals),
     }
@@ -160,9 +150,9 @@ def _interval_result(
     scaled_ci = (
         None
         if fit.tau_ci95_scaled_s is None
-        else [_scaled(end, units.DAY) for end in fit.tau_ci95_scaled_s]
+        else [finite_or_none(end, units.DAY) for end in fit.tau_ci95_scaled_s]
     )
-    respin_days = _scaled(fit.respin_after_s, units.DAY)
+    respin_days = finite_or_none(fit.respin_after_s, units.DAY)
     warnings = list(fit.warnings)
     respin_date = None
     if series.t0 is not None and respin_days is not None:
@@ -180,17 +170,17 @@ def _interval_result(
         "n_points": int(series.t_s.size),
         "t_days": (series.t_s / units.DAY).tolist(),
         "omega1_deg_s": (series.omega_rad_s / units.DEG).tolist(),
-        "omega0_deg_s": _scaled(fit.omega0_rad_s, units.DEG),
-        "omega0_stderr_deg_s": _scaled(fit.omega0_stderr_rad_s, units.DEG),
-        "tau_days": _scaled(fit.tau_s, units.DAY),
-        "tau_stderr_days": _scaled(fit.tau_stderr_s, units.DAY),
-        "tau_ci95_days": [_scaled(lo, units.DAY), _scaled(hi, units.DAY)],
+        "omega0_deg_s": finite_or_none(fit.omega0_rad_s, units.DEG),
+        "omega0_stderr_deg_s": finite_or_none(fit.omega0_stderr_rad_s, units.DEG),
+        "tau_days": finite_or_none(fit.tau_s, units.DAY),
+        "tau_stderr_days": finite_or_none(fit.tau_stderr_s, units.DAY),
+        "tau_ci95_days": [finite_or_none(lo, units.DAY), finite_or_none(hi, units.DAY)],
         "ci_method": fit.ci_method,
-        "sigma_deg_s": _scaled(fit.sigma_rad_s, units.DEG),
-        "chi2_reduced": _finite_or_none(fit.chi2_reduced),
+        "sigma_deg_s": finite_or_none(fit.sigma_rad_s, units.DEG),
+        "chi2_reduced": finite_or_none(fit.chi2_reduced),
         "chi2_p_value": fit.chi2_p_value,
-        "omega0_stderr_scaled_deg_s": _scaled(fit.omega0_stderr_scaled_rad_s, units.DEG),
-        "tau_stderr_scaled_days": _scaled(fit.tau_stderr_scaled_s, units.DAY),
+        "omega0_stderr_scaled_deg_s": finite_or_none(fit.omega0_stderr_scaled_rad_s, units.DEG),
+        "tau_stderr_scaled_days": finite_or_none(fit.tau_stderr_scaled_s, units.DAY),
         "tau_ci95_scaled_days": scaled_ci,
         "fitted_deg_s": (np.asarray(fit.fitted_rad_s) / units.DEG).tolist(),
         "residuals_deg_s": (np.asarray(fit.residuals_rad_s) / units.DEG).tolist(),
@@ -255,13 +245,13 @@ def compute_fit(
     summary = summarize_taus([f.tau_s for f in fits], [f.tau_stderr_s for f in fits])
     summary_out: dict[str, Any] = {
         "n_intervals": len(fits),
-        "tau_mean_days": _scaled(summary.tau_mean_s, units.DAY),
-        "tau_std_days": _scaled(summary.tau_std_s, units.DAY),
-        "tau_weighted_days": _scaled(summary.tau_weighted_s, units.DAY),
-        "tau_weighted_stderr_days": _scaled(summary.tau_weighted_stderr_s, units.DAY),
-        "chi2": _finite_or_none(summary.chi2),
+        "tau_mean_days": finite_or_none(summary.tau_mean_s, units.DAY),
+        "tau_std_days": finite_or_none(summary.tau_std_s, units.DAY),
+        "tau_weighted_days": finite_or_none(summary.tau_weighted_s, units.DAY),
+        "tau_weighted_stderr_days": finite_or_none(summary.tau_weighted_stderr_s, units.DAY),
+        "chi2": finite_or_none(summary.chi2),
         "dof": summary.dof,
-        "p_value": _finite_or_none(summary.p_value),
+        "p_value": finite_or_none(summary.p_value),
         "warnings": list(summary.warnings),
     }
     if example == SALYUT7_EXAMPLE:

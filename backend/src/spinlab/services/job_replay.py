@@ -25,9 +25,9 @@ from spinlab import units
 from spinlab.api.limits import check_time_budget, require_at_least, require_at_most
 from spinlab.api.schemas.coaxial import CoaxialInputs
 from spinlab.api.schemas.orientation import SimulationRequest
-from spinlab.errors import InputError, LimitExceeded, ParameterError
+from spinlab.errors import InputError, LimitExceeded, ParameterError, rename_field
 from spinlab.jobs import refit
-from spinlab.jobs.design_map import DesignMapParams
+from spinlab.jobs.design_map import DesignMapParams, parameters
 from spinlab.jobs.kinds import KINDS
 from spinlab.jobs.monte_carlo import MonteCarloParams
 from spinlab.jobs.plan import ChunkResult, JobPlan
@@ -55,7 +55,7 @@ def _check_design_map(params: DesignMapParams) -> None:
     field = "params.n_a" if params.n_a >= params.n_c else "params.n_c"
     what = "The number of cells n_a·n_c of the map"
     _limit("max_sync_cells", cells, coaxial.MAX_SYNC_CELLS, what, "design-map", field)
-    base = coaxial.parameters(params.base, "inputs.params.base")
+    base = parameters(params.base, "inputs.params.base")
     work = (cells + len(params.candidates) + 1) * coaxial.nutation_periods(base)
     what = "The work of the integration (cells × nutation periods |ω|T/2π)"
     _limit("max_sync_cell_periods", work, coaxial.MAX_SYNC_CELL_PERIODS, what, "design-map", field)
@@ -87,7 +87,7 @@ def _check_monte_carlo(params: MonteCarloParams, settings: Settings) -> None:
         what = "The number of samples of a coaxial study"
         _limit("max_replay_samples", n, MAX_REPLAY_COAXIAL_SAMPLES, what, kind, field)
         nominal = parse_params(CoaxialInputs, params.base, "inputs.params.base")
-        base = coaxial.parameters(nominal, "inputs.params.base")
+        base = parameters(nominal, "inputs.params.base")
         work = n * coaxial.nutation_periods(base)
         what = "The work of the integrations (samples × nutation periods |ω|T/2π)"
         _limit("max_sync_cell_periods", work, coaxial.MAX_SYNC_CELL_PERIODS, what, kind, field)
@@ -181,13 +181,6 @@ def _replay_refit(params: refit.RefitParams, payload: dict[str, Any]) -> dict[st
     }
 
 
-def _under_inputs(exc: ParameterError) -> ParameterError:
-    """A rejection by the kind's own checks (``params.…``), named by its path in the JSON."""
-    field = str(exc.extra.get("field") or "params")
-    extra = {**exc.extra, "field": f"inputs.{field}"}
-    return ParameterError(f"inputs.{exc.detail}", **extra)
-
-
 def replay(payload: dict[str, Any]) -> dict[str, Any]:
     """Recompute a job's result from the replay JSON of its report, within synchronous bounds."""
     inputs = payload["inputs"]
@@ -216,4 +209,6 @@ def replay(payload: dict[str, Any]) -> dict[str, Any]:
     except ParameterError as exc:
         if str(exc.extra.get("field", "")).startswith("inputs."):
             raise
-        raise _under_inputs(exc) from exc
+        # A rejection by the kind's own checks (``params.…``), named by its path in the JSON.
+        rename_field(exc, f"inputs.{exc.extra.get('field') or 'params'}")
+        raise

@@ -25,19 +25,15 @@ from spinlab.physics.coaxial_analytic import REGIONS_EXPLAINED
 from spinlab.reports.html_report import Report, Table
 from spinlab.reports.number_text import significant
 from spinlab.services import coaxial, orientation
-from spinlab.services.coaxial_reports import _input_rows as coaxial_input_rows
-from spinlab.services.orientation_reports import _common_inputs as orientation_inputs
-from spinlab.services.orientation_reports import _domain_table, _first_last
+from spinlab.services.coaxial_reports import input_rows as coaxial_input_rows
+from spinlab.services.orientation_reports import common_inputs as orientation_inputs
+from spinlab.services.orientation_reports import domain_table, first_last
 from spinlab.services.report_sources import JobSource
 from spinlab.settings import Settings
 from spinlab.storage.models import Job
 
 #: Samples of each θ(t) curve a design-map report draws (the synchronous report's default).
 CURVE_SAMPLES = 501
-
-
-def _num(value: float | None, digits: int = 5) -> str:
-    return significant(value, digits)
 
 
 def _count(value: int | None) -> str:
@@ -133,10 +129,10 @@ def _design_map_report(job: Job, settings: Settings) -> Report:
     ref = result["constant_inertia"]["metric_full"]
     rows = [
         [
-            str(c["rank"]), c["label"], _num(c["delta_a"]), _num(c["delta_c"]),
-            _num(c["criterion"], 4), c["region"], _num(c["metric_full"]),
-            _num(c["metric_averaged"]),
-            _num(c["metric_full"] / ref, 4)
+            str(c["rank"]), c["label"], significant(c["delta_a"], 5), significant(c["delta_c"], 5),
+            significant(c["criterion"], 4), c["region"], significant(c["metric_full"], 5),
+            significant(c["metric_averaged"], 5),
+            significant(c["metric_full"] / ref, 4)
             if c["metric_full"] is not None and ref not in (None, 0.0) else "—",
         ]
         for c in result["candidates"]
@@ -151,12 +147,12 @@ def _design_map_report(job: Job, settings: Settings) -> Report:
         "Line, reference and grid",
         ["quantity", "value"],
         [
-            ["k = A/C₁ of the line Δ_A = k·Δ_C (4.10)", _num(result["k"])],
+            ["k = A/C₁ of the line Δ_A = k·Δ_C (4.10)", significant(result["k"], 5)],
             ["regions", REGIONS_EXPLAINED],
-            [f"constant inertia (Δ_A = Δ_C = 0), full equations ({unit})", _num(ref)],
+            [f"constant inertia (Δ_A = Δ_C = 0), full equations ({unit})", significant(ref, 5)],
             [
                 f"constant inertia, averaged ({unit})",
-                _num(result["constant_inertia"]["metric_averaged"]),
+                significant(result["constant_inertia"]["metric_averaged"], 5),
             ],
             ["cells", f"{inputs['n_a']} × {inputs['n_c']}"],
             ["cells whose integration failed", str(result["n_failed_cells"])],
@@ -205,28 +201,33 @@ def _satellite_report(job: Job) -> Report:
         "Decay time τ",
         ["quantity", "value (days)"],
         [
-            ["τ of the fit (4.2) to the simulated ω₁", _num(result["fitted_tau_days"], 4)],
+            ["τ of the fit (4.2) to the simulated ω₁", significant(result["fitted_tau_days"], 4)],
             ["τ of the same fit to the averaged law (2.8)",
-             _num(result["fitted_tau_averaged_days"], 4)],
-            ["local τ = −Ω/Ω̇ of (3.3), start → end", _first_last(result["tau_local_days"])],
-            ["τ = b²/(εa), κ₂ = 0 exponential limit", _num(result["tau_exponential_days"], 4)],
+             significant(result["fitted_tau_averaged_days"], 4)],
+            ["local τ = −Ω/Ω̇ of (3.3), start → end", first_last(result["tau_local_days"])],
+            ["τ = b²/(εa), κ₂ = 0 exponential limit",
+             significant(result["tau_exponential_days"], 4)],
             ["synchronous limit (Ω reaches the largest resonance)",
-             _num(result["synchronous_limit_days"], 4)],
+             significant(result["synchronous_limit_days"], 4)],
         ],
     )  # fmt: skip
     agreement = Table(
         "Full equations (1.1)–(1.2) against the averaged theory",
         ["quantity", "value"],
         [
-            ["ω₁ at start → end (deg/s)", f"{_num(omega[0])} → {_num(omega[-1])}"],
-            ["averaged law at the end (deg/s)", _num(result["averaged_deg_s"][-1])],
-            ["closed form (3.4) at the end (deg/s)", _num(result["closed_form_deg_s"][-1])],
-            ["max |trend − averaged| / |averaged|", _num(result["max_relative_deviation"], 3)],
+            ["ω₁ at start → end (deg/s)", f"{significant(omega[0], 5)} → "
+                f"{significant(omega[-1], 5)}"],
+            ["averaged law at the end (deg/s)", significant(result["averaged_deg_s"][-1], 5)],
+            ["closed form (3.4) at the end (deg/s)",
+             significant(result["closed_form_deg_s"][-1], 5)],
+            ["max |trend − averaged| / |averaged|",
+             significant(result["max_relative_deviation"], 3)],
             ["drift of h + E_d over the whole run (relative)",
-             _num(result["invariant_drift"], 3)],
-            ["β₀ at Ω(0) (deg)", _num(result["beta0_initial_deg"], 4)],
-            ["P₀ at Ω(0) (deg/s)", _num(result["p0_initial_deg_s"], 4)],
-            ["orientation error, start → end (deg)", f"{_num(error[0], 4)} → {_num(error[-1], 4)}"],
+             significant(result["invariant_drift"], 3)],
+            ["β₀ at Ω(0) (deg)", significant(result["beta0_initial_deg"], 4)],
+            ["P₀ at Ω(0) (deg/s)", significant(result["p0_initial_deg_s"], 4)],
+            ["orientation error, start → end (deg)", f"{significant(error[0], 4)} → "
+                f"{significant(error[-1], 4)}"],
             ["DOP853 steps / evaluations", f"{result['nsteps']} / {result['nfev']}"],
             ["segments (chained chunks of whole revolutions)", str(result["segments"])],
         ],
@@ -244,7 +245,7 @@ def _satellite_report(job: Job) -> Report:
             ("samples (of the run)", f"{request.n_points} ({result['n_samples_run']})"),
             ("revolutions per segment", str(request.segment_revolutions or "automatic")),
         ],
-        tables=[_job_table(job), decay, agreement, _domain_table(result["applicability"])],
+        tables=[_job_table(job), decay, agreement, domain_table(result["applicability"])],
         figures=orientation.simulation_figures(request, result),
         replay={},
         warnings=list(result["warnings"]),
@@ -301,10 +302,16 @@ def _monte_carlo_report(job: Job) -> Report:
     )  # fmt: skip
     stats = [
         ["valid samples", f"{result['n_valid']} of {result['n_samples']}"],
-        [f"mean {symbol} ({unit})", _num(result["mean"])],
-        [f"sample std of {symbol}, n − 1 ({unit})", _num(result["std"])],
-        [f"min … max ({unit})", f"{_num(result.get('min'))} … {_num(result.get('max'))}"],
-        *[[f"{k}th percentile ({unit})", _num(v)] for k, v in result["percentiles"].items()],
+        [f"mean {symbol} ({unit})", significant(result["mean"], 5)],
+        [f"sample std of {symbol}, n − 1 ({unit})", significant(result["std"], 5)],
+        [
+            f"min … max ({unit})",
+            f"{significant(result.get('min'), 5)} … {significant(result.get('max'), 5)}",
+        ],
+        *[
+            [f"{k}th percentile ({unit})", significant(v, 5)]
+            for k, v in result["percentiles"].items()
+        ],
     ]
     tables = [_job_table(job), Table(f"Distribution of {symbol}, the {what}", ["statistic",
               "value"], stats), dispersions]  # fmt: skip
@@ -353,7 +360,7 @@ def _mean_std(values: list[float | None]) -> list[str]:
         return ["—", "—"]
     mean = sum(x) / len(x)
     std = (sum((v - mean) ** 2 for v in x) / (len(x) - 1)) ** 0.5
-    return [_num(mean), _num(std, 3)]
+    return [significant(mean, 5), significant(std, 3)]
 
 
 # -- refit -----------------------------------------------------------------------------------
@@ -369,11 +376,11 @@ def _refit_report(job: Job, entries: list[dict[str, Any]]) -> Report:
             [
                 e["name"], item["dataset_id"], e["sha256"] or "—", item.get("fit_id") or "—",
                 _count(item.get("n_intervals")),
-                f"{_num(item.get('tau_weighted_days'), 4)} ± "
-                f"{_num(item.get('tau_weighted_stderr_days'), 2)}",
-                _num(item.get("tau_mean_days"), 4), _num(item.get("tau_std_days"), 3),
-                f"{_num(item.get('chi2'), 4)} / {_count(item.get('dof'))}",
-                _num(item.get("p_value"), 3), item.get("error") or "fitted",
+                f"{significant(item.get('tau_weighted_days'), 4)} ± "
+                f"{significant(item.get('tau_weighted_stderr_days'), 2)}",
+                significant(item.get("tau_mean_days"), 4), significant(item.get("tau_std_days"), 3),
+                f"{significant(item.get('chi2'), 4)} / {_count(item.get('dof'))}",
+                significant(item.get("p_value"), 3), item.get("error") or "fitted",
             ]
         )  # fmt: skip
         if item.get("error"):
@@ -384,8 +391,8 @@ def _refit_report(job: Job, entries: list[dict[str, Any]]) -> Report:
             lo, hi = iv["tau_ci95_days"]
             per_interval.append(
                 [e["label"], iv["label"], (iv["t0"] or "—")[:10], str(iv["n_points"]),
-                 _num(iv["tau_days"], 4), f"[{_num(lo, 4)}, {_num(hi, 4)}]",
-                 _num(iv["omega0_deg_s"], 4), _num(iv["sigma_deg_s"], 3)]
+                 significant(iv["tau_days"], 4), f"[{significant(lo, 4)}, {significant(hi, 4)}]",
+                 significant(iv["omega0_deg_s"], 4), significant(iv["sigma_deg_s"], 3)]
             )  # fmt: skip
             warnings.extend(f"{e['label']}, interval {iv['label']}: {w}" for w in iv["warnings"])
     sigma = options.get("sigma_deg_s")
@@ -415,7 +422,10 @@ def _refit_report(job: Job, entries: list[dict[str, Any]]) -> Report:
             ("fit method", f"weighted, σ = {sigma} deg/s" if sigma else "unweighted (the paper's)"),
             ("λ = A/C", f"{options['lambda']}"),
             ("ω₀ (deg/s)", f"{options['omega0_deg_s']}"),
-            ("re-spin threshold (deg/s)", _num(threshold) if threshold else "domain lower bound"),
+            (
+                "re-spin threshold (deg/s)",
+                significant(threshold, 5) if threshold else "domain lower bound",
+            ),
         ],
         tables=tables,
         figures=refit_figures.refit_figures(entries),

@@ -28,6 +28,7 @@ from spinlab.api.schemas.orientation import (
 )
 from spinlab.errors import ComputationFailed, ParameterError
 from spinlab.figures import orientation as orientation_figures
+from spinlab.json_numbers import series_json
 from spinlab.physics.averaged_decay import decay_law, fluid_alpha_per_s, flywheel_coefficients
 from spinlab.physics.conical_precession import (
     beta0_rad,
@@ -59,7 +60,6 @@ from spinlab.services.orientation_inputs import (
     finite_series_json,
     guarded,
     resonance_json,
-    series_json,
     synchronous_limit_days,
 )
 from spinlab.services.orientation_preset import (

@@ -9,7 +9,6 @@ their own keyword (``lam``, ``axis``, ...); :func:`api_fields` renames it to the
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from functools import wraps
@@ -29,6 +28,7 @@ from spinlab.api.schemas.orientation import (
     SatelliteParameters,
 )
 from spinlab.errors import ComputationFailed, ParameterError
+from spinlab.json_numbers import finite_or_none
 from spinlab.physics.applicability import ApplicabilityDomain, applicability_domain
 from spinlab.physics.averaged_decay import synchronous_limit_s
 from spinlab.physics.conical_precession import existence_limit_rad_s
@@ -115,18 +115,6 @@ def check_satellite(request: SatelliteParameters) -> None:
 
 def deg(value_rad: float) -> float:
     return value_rad / units.DEG
-
-
-def finite_or_none(value: float | None) -> float | None:
-    if value is None or not math.isfinite(value):
-        return None
-    return float(value)
-
-
-def series_json(values: ArrayLike, scale: float = 1.0) -> list[float | None]:
-    """An array as JSON numbers in API units; non-finite entries (no value) become null."""
-    array = np.asarray(values, dtype=np.float64) / scale
-    return [float(v) if math.isfinite(v) else None for v in array.tolist()]
 
 
 def finite_series_json(values: ArrayLike, scale: float = 1.0) -> list[float]:

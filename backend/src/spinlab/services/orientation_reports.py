@@ -7,8 +7,6 @@ route (the integrations are deterministic: the replay equals the original to rou
 
 from __future__ import annotations
 
-from collections.abc import Iterator
-from contextlib import contextmanager
 from typing import Any
 
 from pydantic import BaseModel
@@ -19,7 +17,7 @@ from spinlab.api.schemas.orientation import (
     FlywheelDamperIn,
     SimulationRequest,
 )
-from spinlab.errors import SpinlabError
+from spinlab.errors import fields_under
 from spinlab.reports.html_report import Report, Table
 from spinlab.reports.number_text import significant
 from spinlab.services import orientation
@@ -29,38 +27,21 @@ SIMULATION_KIND = "orientation-simulation"
 DECAY_LAW_KIND = "orientation-decay-law"
 
 
-def _num(value: float | None, digits: int = 5) -> str:
-    return significant(value, digits)
-
-
 def _replay(kind: str, request: BaseModel) -> dict[str, Any]:
     return {"kind": kind, "inputs": request.model_dump(mode="json", by_alias=True)}
-
-
-@contextmanager
-def _inside_inputs() -> Iterator[None]:
-    """Name a rejected input by its place in the replay JSON, as validation errors are."""
-    try:
-        yield
-    except SpinlabError as exc:
-        field = exc.extra.get("field")
-        if isinstance(field, str) and not field.startswith("inputs."):
-            exc.extra["field"] = f"inputs.{field}"
-            exc.detail = f"inputs.{exc.detail}" if exc.detail.startswith(field) else exc.detail
-        raise
 
 
 def replay_simulation(payload: dict[str, Any]) -> dict[str, Any]:
     """Recompute a simulation from the replay JSON of its report."""
     request = SimulationRequest.model_validate(payload["inputs"])
-    with _inside_inputs():
+    with fields_under("inputs."):
         return orientation.compute_simulation(request, get_settings())
 
 
 def replay_decay_law(payload: dict[str, Any]) -> dict[str, Any]:
     """Recompute an averaged decay law from the replay JSON of its report."""
     request = DecayLawRequest.model_validate(payload["inputs"])
-    with _inside_inputs():
+    with fields_under("inputs."):
         return orientation.compute_decay_law(request, get_settings())
 
 
@@ -80,7 +61,7 @@ def _damper_rows(damper: FlywheelDamperIn | FluidDamperIn) -> list[tuple[str, st
     ]
 
 
-def _common_inputs(request: DecayLawRequest | SimulationRequest) -> list[tuple[str, str]]:
+def common_inputs(request: DecayLawRequest | SimulationRequest) -> list[tuple[str, str]]:
     return [
         ("λ = A/C", f"{request.lam:g}"),
         ("ω₀, orbital rate (deg/s)", f"{request.omega0_deg_s:g}"),
@@ -90,32 +71,32 @@ def _common_inputs(request: DecayLawRequest | SimulationRequest) -> list[tuple[s
     ]
 
 
-def _domain_table(applicability: dict[str, Any]) -> Table:
+def domain_table(applicability: dict[str, Any]) -> Table:
     return Table(
         "Applicability domain of the exponential law (4.1)",
         ["bound", "Ω (deg/s)", "Ω/ω₀", "set by"],
         [
             [
                 "lower",
-                _num(applicability["omega_min_deg_s"], 4),
-                _num(applicability["omega_min_over_omega0"], 4),
+                significant(applicability["omega_min_deg_s"], 4),
+                significant(applicability["omega_min_over_omega0"], 4),
                 applicability["limited_by"]["min"],
             ],
             [
                 "upper",
-                _num(applicability["omega_max_deg_s"], 4),
-                _num(applicability["omega_max_over_omega0"], 4),
+                significant(applicability["omega_max_deg_s"], 4),
+                significant(applicability["omega_max_over_omega0"], 4),
                 applicability["limited_by"]["max"],
             ],
         ],
     )
 
 
-def _first_last(values: list[float | None]) -> str:
+def first_last(values: list[float | None]) -> str:
     present = [v for v in values if v is not None]
     if not present:
         return "—"
-    return f"{_num(present[0], 4)} → {_num(present[-1], 4)}"
+    return f"{significant(present[0], 4)} → {significant(present[-1], 4)}"
 
 
 def simulation_report(request: SimulationRequest, settings: Settings) -> Report:
@@ -125,16 +106,19 @@ def simulation_report(request: SimulationRequest, settings: Settings) -> Report:
         "Decay time τ",
         ["quantity", "value (days)"],
         [
-            ["τ of the fit (4.2) to the simulated ω₁", _num(result["fitted_tau_days"], 4)],
+            ["τ of the fit (4.2) to the simulated ω₁", significant(result["fitted_tau_days"], 4)],
             [
                 "τ of the same fit to the averaged law (2.8)",
-                _num(result["fitted_tau_averaged_days"], 4),
+                significant(result["fitted_tau_averaged_days"], 4),
             ],
-            ["local τ = −Ω/Ω̇ of (3.3), start → end", _first_last(result["tau_local_days"])],
-            ["τ = b²/(εa), κ₂ = 0 exponential limit", _num(result["tau_exponential_days"], 4)],
+            ["local τ = −Ω/Ω̇ of (3.3), start → end", first_last(result["tau_local_days"])],
+            [
+                "τ = b²/(εa), κ₂ = 0 exponential limit",
+                significant(result["tau_exponential_days"], 4),
+            ],
             [
                 "synchronous limit (Ω reaches the largest resonance)",
-                _num(result["synchronous_limit_days"], 4),
+                significant(result["synchronous_limit_days"], 4),
             ],
         ],
     )
@@ -143,23 +127,32 @@ def simulation_report(request: SimulationRequest, settings: Settings) -> Report:
         "Full equations (1.1)–(1.2) against the averaged theory",
         ["quantity", "value"],
         [
-            ["ω₁ at start → end (deg/s)", f"{_num(omega[0], 5)} → {_num(omega[-1], 5)}"],
-            ["averaged law at the end (deg/s)", _num(result["averaged_deg_s"][-1], 5)],
-            ["closed form (3.4) at the end (deg/s)", _num(result["closed_form_deg_s"][-1], 5)],
-            ["max |trend − averaged| / |averaged|", _num(result["max_relative_deviation"], 3)],
-            ["drift of h + E_d (relative)", _num(result["invariant_drift"], 3)],
-            ["β₀ at Ω(0) (deg)", _num(result["beta0_initial_deg"], 4)],
-            ["P₀ at Ω(0) (deg/s)", _num(result["p0_initial_deg_s"], 4)],
+            [
+                "ω₁ at start → end (deg/s)",
+                f"{significant(omega[0], 5)} → {significant(omega[-1], 5)}",
+            ],
+            ["averaged law at the end (deg/s)", significant(result["averaged_deg_s"][-1], 5)],
+            [
+                "closed form (3.4) at the end (deg/s)",
+                significant(result["closed_form_deg_s"][-1], 5),
+            ],
+            [
+                "max |trend − averaged| / |averaged|",
+                significant(result["max_relative_deviation"], 3),
+            ],
+            ["drift of h + E_d (relative)", significant(result["invariant_drift"], 3)],
+            ["β₀ at Ω(0) (deg)", significant(result["beta0_initial_deg"], 4)],
+            ["P₀ at Ω(0) (deg/s)", significant(result["p0_initial_deg_s"], 4)],
             [
                 "orientation error, start → end (deg)",
-                f"{_num(result['orientation_error_deg'][0], 4)} → "
-                f"{_num(result['orientation_error_deg'][-1], 4)}",
+                f"{significant(result['orientation_error_deg'][0], 4)} → "
+                f"{significant(result['orientation_error_deg'][-1], 4)}",
             ],
             ["DOP853 steps / evaluations", f"{result['nsteps']} / {result['nfev']}"],
         ],
     )
     inputs = [
-        *_common_inputs(request),
+        *common_inputs(request),
         ("γ₀ (deg)", f"{request.gamma0_deg:g}"),
         ("εB/C, asymmetry", f"{request.epsilon_b_over_c:g}"),
         ("rtol of DOP853", f"{request.rtol:g}"),
@@ -171,7 +164,7 @@ def simulation_report(request: SimulationRequest, settings: Settings) -> Report:
         "orbit: equations (1.1)–(1.2) from the conical precession (2.3), beside the averaged "
         "law (2.8) and the closed form (3.4)",
         inputs=inputs,
-        tables=[decay, agreement, _domain_table(result["applicability"])],
+        tables=[decay, agreement, domain_table(result["applicability"])],
         figures=orientation.simulation_figures(request, result),
         replay=_replay(SIMULATION_KIND, request),
         warnings=list(result["warnings"]),
@@ -183,22 +176,22 @@ def decay_law_report(request: DecayLawRequest, settings: Settings) -> Report:
     result = orientation.compute_decay_law(request, settings)
     omega = result["omega_deg_s"]
     rows = [
-        ["Ω at start → end (deg/s)", f"{_num(omega[0], 5)} → {_num(omega[-1], 5)}"],
-        ["local τ = −Ω/Ω̇, start → end (days)", _first_last(result["tau_days_local"])],
-        ["synchronous limit (days)", _num(result["synchronous_limit_days"], 4)],
+        ["Ω at start → end (deg/s)", f"{significant(omega[0], 5)} → {significant(omega[-1], 5)}"],
+        ["local τ = −Ω/Ω̇, start → end (days)", first_last(result["tau_days_local"])],
+        ["synchronous limit (days)", significant(result["synchronous_limit_days"], 4)],
     ]
     if result["flywheel"] is not None:
         fly = result["flywheel"]
         rows += [
-            ["a of (3.3) (1/s³)", _num(fly["a_per_s3"], 4)],
-            ["b of (3.3) (1/s)", _num(fly["b_per_s"], 4)],
-            ["c of (3.3) (1/s)", _num(fly["c_per_s"], 4)],
-            ["τ = b²/(εa), κ₂ = 0 limit (days)", _num(fly["tau_exponential_days"], 4)],
+            ["a of (3.3) (1/s³)", significant(fly["a_per_s3"], 4)],
+            ["b of (3.3) (1/s)", significant(fly["b_per_s"], 4)],
+            ["c of (3.3) (1/s)", significant(fly["c_per_s"], 4)],
+            ["τ = b²/(εa), κ₂ = 0 limit (days)", significant(fly["tau_exponential_days"], 4)],
         ]
     if result["fluid"] is not None:
         rows += [
-            ["εα of (3.1) (1/s)", _num(result["fluid"]["eps_alpha_per_s"], 4)],
-            ["τ = 1/(εα) (days)", _num(result["fluid"]["tau_days"], 4)],
+            ["εα of (3.1) (1/s)", significant(result["fluid"]["eps_alpha_per_s"], 4)],
+            ["τ = 1/(εα) (days)", significant(result["fluid"]["tau_days"], 4)],
         ]
     law = (
         "exact average (2.8), cos²β₀ kept"
@@ -208,10 +201,10 @@ def decay_law_report(request: DecayLawRequest, settings: Settings) -> Report:
     return Report(
         title=f"Averaged spin decay of the {request.damper.type} damper",
         subtitle=f"Ω̇ = εQ₁(Ω) of (2.8)/(2.9): {law}",
-        inputs=[*_common_inputs(request), ("law", law), ("samples", str(request.n_points))],
+        inputs=[*common_inputs(request), ("law", law), ("samples", str(request.n_points))],
         tables=[
             Table("Decay", ["quantity", "value"], rows),
-            _domain_table(result["applicability"]),
+            domain_table(result["applicability"]),
         ],
         figures=orientation.decay_law_figures(request, result),
         replay=_replay(DECAY_LAW_KIND, request),

@@ -15,8 +15,9 @@ import numpy as np
 from spinlab import units
 from spinlab.api.limits import require_at_least, require_at_most, time_budget_remaining
 from spinlab.api.schemas.orientation import OrientationSimulationOut, SimulationRequest
-from spinlab.errors import ComputationFailed, LimitExceeded, ParameterError
+from spinlab.errors import ComputationFailed, LimitExceeded, ParameterError, rename_field
 from spinlab.figures import orientation as orientation_figures
+from spinlab.json_numbers import finite_or_none, series_json
 from spinlab.physics.applicability import ApplicabilityDomain
 from spinlab.physics.averaged_decay import decay_law
 from spinlab.physics.conical_precession import beta0_rad, p0_rad_s
@@ -32,10 +33,8 @@ from spinlab.services.orientation_inputs import (
     deg,
     domain_of,
     domain_warnings,
-    finite_or_none,
     finite_series_json,
     guarded,
-    series_json,
     synchronous_limit_days,
 )
 from spinlab.settings import Settings
@@ -82,8 +81,9 @@ def price_simulation(request: SimulationRequest, *, runs: int = 1, field_prefix:
         lam, omega0, omega_initial, duration = checked_inputs(request, damper)
         _check_work(request, lam, omega0, damper, omega_initial, duration, runs=runs)
     except (LimitExceeded, ParameterError) as exc:
-        if exc.extra.get("field"):
-            exc.extra["field"] = field_prefix + exc.extra["field"]
+        field = exc.extra.get("field")
+        if field:
+            rename_field(exc, field_prefix + field)
         raise
 
 

@@ -24,6 +24,7 @@ from spinlab.errors import InputError
 from spinlab.fitting.decay_forecast import decay_parameter_samples
 from spinlab.fitting.respin_plan import TAU_COMMON, plan_respins
 from spinlab.fitting.spin_decay import fit_interval
+from spinlab.json_numbers import finite_or_none
 from spinlab.physics.applicability import applicability_domain
 from spinlab.services.fit_series import SeriesInput
 
@@ -31,12 +32,6 @@ from spinlab.services.fit_series import SeriesInput
 N_SAMPLES = 20_000
 #: Fixed, so that a refit of the same points gives the same forecast.
 SEED = 15
-
-
-def _finite(value: float | None, scale: float = 1.0) -> float | None:
-    if value is None or not math.isfinite(value):
-        return None
-    return float(value) / scale
 
 
 def refit_current_interval(
@@ -92,10 +87,10 @@ def refit_current_interval(
     warnings.extend(fit.warnings)
     lo, hi = fit.tau_ci95_s
     out.update(
-        tau_days=_finite(fit.tau_s, units.DAY),
-        tau_ci95_days=[_finite(lo, units.DAY), _finite(hi, units.DAY)],
-        omega0_deg_s=_finite(fit.omega0_rad_s, units.DEG),
-        sigma_deg_s=_finite(fit.sigma_rad_s, units.DEG),
+        tau_days=finite_or_none(fit.tau_s, units.DAY),
+        tau_ci95_days=[finite_or_none(lo, units.DAY), finite_or_none(hi, units.DAY)],
+        omega0_deg_s=finite_or_none(fit.omega0_rad_s, units.DEG),
+        sigma_deg_s=finite_or_none(fit.sigma_rad_s, units.DEG),
     )
     if math.isfinite(fit.tau_s) and fit.tau_s > 0.0:
         out["omega1_deg_s"] = fit.omega0_rad_s * math.exp(-t_last / fit.tau_s) / units.DEG

@@ -240,12 +240,13 @@ class CandidateIn(BaseModel):
     )
 
 
-class DesignMapRequest(BaseModel):
-    """The Fig. 3 map over an n_a × n_c grid of {Δ_A, Δ_C}, with ranked candidates.
+class DesignMapGrid(BaseModel):
+    """The Fig. 3 map over an n_a × n_c grid of {Δ_A, Δ_C}: what the route and the job share.
 
-    At most 64 × 64 = 4096 cells are computed synchronously (``limit: max_sync_cells``);
-    larger grids go to the jobs API, ``POST /api/v1/jobs`` with kind ``design-map`` and this
-    body (without ``curve_labels``/``curve_samples``) as ``params``.
+    The synchronous route (:class:`DesignMapRequest`) adds the θ(t) curves; the
+    ``design-map`` job (``spinlab.jobs.design_map.DesignMapParams``) adds its chunking. The
+    number of cells is bounded apart: ``max_sync_cells`` for the route, 2²⁰ (1024 × 1024)
+    for a job.
     """
 
     model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
@@ -274,6 +275,16 @@ class DesignMapRequest(BaseModel):
     candidates: list[CandidateIn] = Field(
         default_factory=list, max_length=100, description="Design points to rank by (4.9)"
     )
+
+
+class DesignMapRequest(DesignMapGrid):
+    """The Fig. 3 map over an n_a × n_c grid of {Δ_A, Δ_C}, with ranked candidates.
+
+    At most 64 × 64 = 4096 cells are computed synchronously (``limit: max_sync_cells``);
+    larger grids go to the jobs API, ``POST /api/v1/jobs`` with kind ``design-map`` and this
+    body (without ``curve_labels``/``curve_samples``) as ``params``.
+    """
+
     curve_labels: list[str] = Field(
         default_factory=list,
         max_length=24,
