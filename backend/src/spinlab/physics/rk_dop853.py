@@ -316,7 +316,8 @@ def dop853_stage_point(
         for j in range(s):
             acc += k[j, i] * _A[s, j]
         out[i] = y[i] + acc * h
-    return t + _C[s] * h
+    t_stage: float = t + _C[s] * h
+    return t_stage
 
 
 @numba.njit(cache=True, nogil=True, inline="always")
@@ -372,7 +373,8 @@ def dop853_step_factor(err: float, rejected: bool) -> float:  # pragma: no cover
     if err < 1.0:
         factor = _MAX_FACTOR if err == 0.0 else min(_MAX_FACTOR, _SAFETY * err**_ERR_EXPONENT)
         return min(1.0, factor) if rejected else factor
-    return max(_MIN_FACTOR, _SAFETY * err**_ERR_EXPONENT)
+    shrink: float = max(_MIN_FACTOR, _SAFETY * err**_ERR_EXPONENT)
+    return shrink
 
 
 @numba.njit(cache=True, nogil=True)
