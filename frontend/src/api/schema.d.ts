@@ -4584,9 +4584,9 @@ export interface operations {
                      * @example {
                      *       "items": [
                      *         {
-                     *           "created_at": "2026-12-18T08:02:10.113478Z",
+                     *           "created_at": "2026-12-18T10:19:01.579236Z",
                      *           "created_by": "initial-admin",
-                     *           "id": "3587b4c973f54e96bcbfc7f625c68d4d",
+                     *           "id": "038d12732bc74f3b8bd7669c6d85d65a",
                      *           "kind": "decay-law",
                      *           "name": "fluid damper, 10 days",
                      *           "spinlab_version": "0.1.0"
@@ -4674,9 +4674,9 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T08:02:10.113478Z",
+                     *       "created_at": "2026-12-18T10:19:01.579236Z",
                      *       "created_by": "initial-admin",
-                     *       "id": "3587b4c973f54e96bcbfc7f625c68d4d",
+                     *       "id": "038d12732bc74f3b8bd7669c6d85d65a",
                      *       "inputs": {
                      *         "damper": {
                      *           "r22_plus_r33_over_a": 1.7,
@@ -4865,9 +4865,9 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T08:02:10.113478Z",
+                     *       "created_at": "2026-12-18T10:19:01.579236Z",
                      *       "created_by": "initial-admin",
-                     *       "id": "3587b4c973f54e96bcbfc7f625c68d4d",
+                     *       "id": "038d12732bc74f3b8bd7669c6d85d65a",
                      *       "inputs": {
                      *         "damper": {
                      *           "r22_plus_r33_over_a": 1.7,
@@ -5113,7 +5113,7 @@ export interface operations {
                     /**
                      * @example <!DOCTYPE html>
                      *     <html lang="en"><head><meta charset="utf-8">
-                     *     <meta http-equiv="Content-Security-Policy" content="default-src &#x27;none&#x27;; script-src &#x27;sha256-O24V1F27f8pb0glCkelh3cVHLNiHAJ5gCaVtq2aNch8=&#x27; &#x27;sha256-/bAbUWgpW2zR6yINidn0Kh49UtAm6yJa8SMFJohkkzE=&#x27;; style-src &#x27;u
+                     *     <meta http-equiv="Content-Security-Policy" content="default-src &#x27;none&#x27;; script-src &#x27;sha256-O24V1F27f8pb0glCkelh3cVHLNiHAJ5gCaVtq2aNch8=&#x27; &#x27;sha256-UxTkytnMHTKo4ojIRwXFeUJSPZF08UoTLj8Ep3ziNus=&#x27;; style-src &#x27;u
                      */
                     "text/html": string;
                 };
@@ -5468,7 +5468,7 @@ export interface operations {
                     /**
                      * @example <!DOCTYPE html>
                      *     <html lang="en"><head><meta charset="utf-8">
-                     *     <meta http-equiv="Content-Security-Policy" content="default-src &#x27;none&#x27;; script-src &#x27;sha256-O24V1F27f8pb0glCkelh3cVHLNiHAJ5gCaVtq2aNch8=&#x27; &#x27;sha256-/bAbUWgpW2zR6yINidn0Kh49UtAm6yJa8SMFJohkkzE=&#x27;; style-src &#x27;u
+                     *     <meta http-equiv="Content-Security-Policy" content="default-src &#x27;none&#x27;; script-src &#x27;sha256-O24V1F27f8pb0glCkelh3cVHLNiHAJ5gCaVtq2aNch8=&#x27; &#x27;sha256-UxTkytnMHTKo4ojIRwXFeUJSPZF08UoTLj8Ep3ziNus=&#x27;; style-src &#x27;u
                      */
                     "text/html": string;
                 };
@@ -6023,7 +6023,7 @@ export interface operations {
                     /**
                      * @example <!DOCTYPE html>
                      *     <html lang="en"><head><meta charset="utf-8">
-                     *     <meta http-equiv="Content-Security-Policy" content="default-src &#x27;none&#x27;; script-src &#x27;sha256-O24V1F27f8pb0glCkelh3cVHLNiHAJ5gCaVtq2aNch8=&#x27; &#x27;sha256-/bAbUWgpW2zR6yINidn0Kh49UtAm6yJa8SMFJohkkzE=&#x27;; style-src &#x27;u
+                     *     <meta http-equiv="Content-Security-Policy" content="default-src &#x27;none&#x27;; script-src &#x27;sha256-O24V1F27f8pb0glCkelh3cVHLNiHAJ5gCaVtq2aNch8=&#x27; &#x27;sha256-UxTkytnMHTKo4ojIRwXFeUJSPZF08UoTLj8Ep3ziNus=&#x27;; style-src &#x27;u
                      */
                     "text/html": string;
                 };
@@ -6474,7 +6474,7 @@ export interface operations {
                     /**
                      * @example <!DOCTYPE html>
                      *     <html lang="en"><head><meta charset="utf-8">
-                     *     <meta http-equiv="Content-Security-Policy" content="default-src &#x27;none&#x27;; script-src &#x27;sha256-O24V1F27f8pb0glCkelh3cVHLNiHAJ5gCaVtq2aNch8=&#x27; &#x27;sha256-/bAbUWgpW2zR6yINidn0Kh49UtAm6yJa8SMFJohkkzE=&#x27;; style-src &#x27;u
+                     *     <meta http-equiv="Content-Security-Policy" content="default-src &#x27;none&#x27;; script-src &#x27;sha256-O24V1F27f8pb0glCkelh3cVHLNiHAJ5gCaVtq2aNch8=&#x27; &#x27;sha256-UxTkytnMHTKo4ojIRwXFeUJSPZF08UoTLj8Ep3ziNus=&#x27;; style-src &#x27;u
                      */
                     "text/html": string;
                 };
@@ -6559,10 +6559,10 @@ export interface operations {
                      * @example {
                      *       "items": [
                      *         {
-                     *           "created_at": "2026-12-18T08:02:08.465871Z",
+                     *           "created_at": "2026-12-18T10:18:56.951115Z",
                      *           "filename": "salyut7-kosmos1686-1986.json",
                      *           "format": "json",
-                     *           "id": "7c42b978b8bc466887ba3b2521544520",
+                     *           "id": "1d12eb74389449589bcfc3dc52af15ec",
                      *           "intervals": [
                      *             {
                      *               "label": "interval 1",
@@ -6595,10 +6595,10 @@ export interface operations {
                      *           "sha256": "3ddee606fa6ee606af7b8770edc353f771182f5d361d1b9f2c46f4d38d62e947"
                      *         },
                      *         {
-                     *           "created_at": "2026-12-18T08:02:08.454892Z",
+                     *           "created_at": "2026-12-18T10:18:56.913698Z",
                      *           "filename": "log.csv",
                      *           "format": "csv",
-                     *           "id": "fd0ee910f61349e2aed8c67b21b1d60f",
+                     *           "id": "31f7654aafac4586a0157a889e99b423",
                      *           "intervals": [
                      *             {
                      *               "label": "1",
@@ -6613,10 +6613,10 @@ export interface operations {
                      *           "sha256": "3be97b345faecc07f57d4a637b1b8c853091dcf7dff636f75302cfef68755dc7"
                      *         },
                      *         {
-                     *           "created_at": "2026-12-18T08:02:08.442772Z",
+                     *           "created_at": "2026-12-18T10:18:56.825178Z",
                      *           "filename": "log.csv",
                      *           "format": "csv",
-                     *           "id": "cbd3aded15dd4c9286fa69ebbbe46ed4",
+                     *           "id": "1ff7cc5208214a28a562c37d60e1d0cf",
                      *           "intervals": [
                      *             {
                      *               "label": "1",
@@ -6702,10 +6702,10 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T08:02:08.442772Z",
+                     *       "created_at": "2026-12-18T10:18:56.825178Z",
                      *       "filename": "log.csv",
                      *       "format": "csv",
-                     *       "id": "cbd3aded15dd4c9286fa69ebbbe46ed4",
+                     *       "id": "1ff7cc5208214a28a562c37d60e1d0cf",
                      *       "intervals": [
                      *         {
                      *           "label": "1",
@@ -6801,10 +6801,10 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T08:02:08.442772Z",
+                     *       "created_at": "2026-12-18T10:18:56.825178Z",
                      *       "filename": "log.csv",
                      *       "format": "csv",
-                     *       "id": "cbd3aded15dd4c9286fa69ebbbe46ed4",
+                     *       "id": "1ff7cc5208214a28a562c37d60e1d0cf",
                      *       "intervals": [
                      *         {
                      *           "label": "1",
@@ -6974,15 +6974,15 @@ export interface operations {
                      * @example {
                      *       "items": [
                      *         {
-                     *           "created_at": "2026-12-18T08:02:08.498464Z",
-                     *           "dataset_id": "cbd3aded15dd4c9286fa69ebbbe46ed4",
+                     *           "created_at": "2026-12-18T10:18:57.017152Z",
+                     *           "dataset_id": "1ff7cc5208214a28a562c37d60e1d0cf",
                      *           "domain": {
                      *             "limited_by_max": "cos²β₀ ≥ 0.99",
                      *             "limited_by_min": "resonance l=1 (2.7)",
                      *             "omega_max_deg_s": 0.45847142857142875,
                      *             "omega_min_deg_s": 0.13323223427420655
                      *           },
-                     *           "id": "3d48aa9a58a24589874cffc03eaebc87",
+                     *           "id": "0db7de484f6b401ab8ca42636a9bd126",
                      *           "intervals": [
                      *             {
                      *               "aic": 8.089857388677942,
@@ -7200,15 +7200,15 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T08:02:08.498464Z",
-                     *       "dataset_id": "cbd3aded15dd4c9286fa69ebbbe46ed4",
+                     *       "created_at": "2026-12-18T10:18:57.017152Z",
+                     *       "dataset_id": "1ff7cc5208214a28a562c37d60e1d0cf",
                      *       "domain": {
                      *         "limited_by_max": "cos²β₀ ≥ 0.99",
                      *         "limited_by_min": "resonance l=1 (2.7)",
                      *         "omega_max_deg_s": 0.45847142857142875,
                      *         "omega_min_deg_s": 0.13323223427420655
                      *       },
-                     *       "id": "3d48aa9a58a24589874cffc03eaebc87",
+                     *       "id": "0db7de484f6b401ab8ca42636a9bd126",
                      *       "intervals": [
                      *         {
                      *           "aic": 8.089857388677942,
@@ -7434,15 +7434,15 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T08:02:08.498464Z",
-                     *       "dataset_id": "cbd3aded15dd4c9286fa69ebbbe46ed4",
+                     *       "created_at": "2026-12-18T10:18:57.017152Z",
+                     *       "dataset_id": "1ff7cc5208214a28a562c37d60e1d0cf",
                      *       "domain": {
                      *         "limited_by_max": "cos²β₀ ≥ 0.99",
                      *         "limited_by_min": "resonance l=1 (2.7)",
                      *         "omega_max_deg_s": 0.45847142857142875,
                      *         "omega_min_deg_s": 0.13323223427420655
                      *       },
-                     *       "id": "3d48aa9a58a24589874cffc03eaebc87",
+                     *       "id": "0db7de484f6b401ab8ca42636a9bd126",
                      *       "intervals": [
                      *         {
                      *           "aic": 8.089857388677942,
@@ -7726,7 +7726,7 @@ export interface operations {
                     /**
                      * @example <!DOCTYPE html>
                      *     <html lang="en"><head><meta charset="utf-8">
-                     *     <meta http-equiv="Content-Security-Policy" content="default-src &#x27;none&#x27;; script-src &#x27;sha256-O24V1F27f8pb0glCkelh3cVHLNiHAJ5gCaVtq2aNch8=&#x27; &#x27;sha256-/bAbUWgpW2zR6yINidn0Kh49UtAm6yJa8SMFJohkkzE=&#x27;; style-src &#x27;u
+                     *     <meta http-equiv="Content-Security-Policy" content="default-src &#x27;none&#x27;; script-src &#x27;sha256-O24V1F27f8pb0glCkelh3cVHLNiHAJ5gCaVtq2aNch8=&#x27; &#x27;sha256-UxTkytnMHTKo4ojIRwXFeUJSPZF08UoTLj8Ep3ziNus=&#x27;; style-src &#x27;u
                      */
                     "text/html": string;
                 };
@@ -7814,7 +7814,7 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "dataset_id": "cbd3aded15dd4c9286fa69ebbbe46ed4",
+                     *       "dataset_id": "1ff7cc5208214a28a562c37d60e1d0cf",
                      *       "extended_interval": "1",
                      *       "format": "csv",
                      *       "intervals": [
@@ -7995,7 +7995,7 @@ export interface operations {
                      * @example {
                      *       "items": [
                      *         {
-                     *           "created_at": "2026-12-18T08:02:08.442772Z",
+                     *           "created_at": "2026-12-18T10:18:56.825178Z",
                      *           "created_by": "initial-admin",
                      *           "format": "csv",
                      *           "n_intervals": 1,
@@ -8005,7 +8005,7 @@ export interface operations {
                      *           "sha256": "3be97b345faecc07f57d4a637b1b8c853091dcf7dff636f75302cfef68755dc7"
                      *         },
                      *         {
-                     *           "created_at": "2026-12-18T08:02:10.042042Z",
+                     *           "created_at": "2026-12-18T10:19:01.398108Z",
                      *           "created_by": "initial-admin",
                      *           "format": "csv",
                      *           "n_intervals": 1,
@@ -8160,11 +8160,11 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T08:02:09.977820Z",
-                     *       "dataset_id": "cbd3aded15dd4c9286fa69ebbbe46ed4",
+                     *       "created_at": "2026-12-18T10:19:01.271310Z",
+                     *       "dataset_id": "1ff7cc5208214a28a562c37d60e1d0cf",
                      *       "history": [
                      *         {
-                     *           "computed_at": "2026-12-18T08:02:10.018261Z",
+                     *           "computed_at": "2026-12-18T10:19:01.356841Z",
                      *           "confidence": 0.9,
                      *           "interval_label": "1",
                      *           "last_measurement_at": "1986-10-05T00:00:00Z",
@@ -8190,7 +8190,7 @@ export interface operations {
                      *           "warnings": []
                      *         },
                      *         {
-                     *           "computed_at": "2026-12-18T08:02:10.066633Z",
+                     *           "computed_at": "2026-12-18T10:19:01.434554Z",
                      *           "confidence": 0.9,
                      *           "interval_label": "1",
                      *           "last_measurement_at": "1986-10-07T00:00:00Z",
@@ -8217,7 +8217,7 @@ export interface operations {
                      *         }
                      *       ],
                      *       "latest": {
-                     *         "computed_at": "2026-12-18T08:02:10.066633Z",
+                     *         "computed_at": "2026-12-18T10:19:01.434554Z",
                      *         "confidence": 0.9,
                      *         "interval_label": "1",
                      *         "last_measurement_at": "1986-10-07T00:00:00Z",
@@ -8333,11 +8333,11 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T08:02:09.977820Z",
-                     *       "dataset_id": "cbd3aded15dd4c9286fa69ebbbe46ed4",
+                     *       "created_at": "2026-12-18T10:19:01.271310Z",
+                     *       "dataset_id": "1ff7cc5208214a28a562c37d60e1d0cf",
                      *       "history": [
                      *         {
-                     *           "computed_at": "2026-12-18T08:02:10.018261Z",
+                     *           "computed_at": "2026-12-18T10:19:01.356841Z",
                      *           "confidence": 0.9,
                      *           "interval_label": "1",
                      *           "last_measurement_at": "1986-10-05T00:00:00Z",
@@ -8364,7 +8364,7 @@ export interface operations {
                      *         }
                      *       ],
                      *       "latest": {
-                     *         "computed_at": "2026-12-18T08:02:10.018261Z",
+                     *         "computed_at": "2026-12-18T10:19:01.356841Z",
                      *         "confidence": 0.9,
                      *         "interval_label": "1",
                      *         "last_measurement_at": "1986-10-05T00:00:00Z",
@@ -8551,10 +8551,10 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T08:02:08.465871Z",
+                     *       "created_at": "2026-12-18T10:18:56.951115Z",
                      *       "filename": "salyut7-kosmos1686-1986.json",
                      *       "format": "json",
-                     *       "id": "7c42b978b8bc466887ba3b2521544520",
+                     *       "id": "1d12eb74389449589bcfc3dc52af15ec",
                      *       "intervals": [
                      *         {
                      *           "label": "interval 1",
@@ -8642,11 +8642,11 @@ export interface operations {
                     /**
                      * @example id: 1
                      *     event: job-finished
-                     *     data: {"job_id":"6732c027d8464663bef977153b04f9eb","status":"succeeded"}
+                     *     data: {"job_id":"9c05bef751064de89b4682c952a64f9a","status":"succeeded"}
                      *
                      *     id: 2
                      *     event: refit
-                     *     data: {"dataset_id":"cbd3aded15dd4c9286fa69ebbbe46ed4","revision":1,"interval_label":"1","tau_days":6.039046290174009,"omega1_deg_s":0.21472770178076328,"respin_due_at":"1986-10-07T07:35:57.499957+00:00"}
+                     *     data: {"dataset_id":"1ff7cc5208214a28a562c37d60e1d0cf","revision":1,"interval_label":"1","tau_days":6.039046290174009,"omega1_deg_s":0.21472770178076328,"respin_due_at":"1986-10-07T07:35:57.499957+00:00"}
                      */
                     "text/event-stream": string;
                 };
@@ -8946,13 +8946,14 @@ export interface operations {
                      *         {
                      *           "attempts": 1,
                      *           "cancel_requested": false,
-                     *           "created_at": "2026-12-18T08:02:10.126518Z",
+                     *           "created_at": "2026-12-18T10:19:01.603326Z",
                      *           "created_by": "initial-admin",
                      *           "error": null,
-                     *           "eta_s": 26.32221475,
+                     *           "eta_s": 115.90167749999999,
                      *           "finished_at": null,
-                     *           "id": "242c1d52e659466eb48cd7c028bc071a",
+                     *           "id": "43dd6d92593d46b594c1e540acc8541f",
                      *           "kind": "design-map",
+                     *           "name": null,
                      *           "params": {
                      *             "base": {
                      *               "a1": 2.5,
@@ -8991,22 +8992,23 @@ export interface operations {
                      *           },
                      *           "progress": {
                      *             "done": 4,
-                     *             "total": 17
+                     *             "total": 18
                      *           },
                      *           "result": null,
-                     *           "started_at": "2026-12-18T08:02:10.265882Z",
+                     *           "started_at": "2026-12-18T10:19:01.852646Z",
                      *           "status": "running"
                      *         },
                      *         {
                      *           "attempts": 1,
                      *           "cancel_requested": false,
-                     *           "created_at": "2026-12-18T08:02:08.683526Z",
+                     *           "created_at": "2026-12-18T10:18:57.690123Z",
                      *           "created_by": "initial-admin",
                      *           "error": null,
                      *           "eta_s": null,
-                     *           "finished_at": "2026-12-18T08:02:08.992736Z",
-                     *           "id": "6732c027d8464663bef977153b04f9eb",
+                     *           "finished_at": "2026-12-18T10:18:57.986048Z",
+                     *           "id": "9c05bef751064de89b4682c952a64f9a",
                      *           "kind": "design-map",
+                     *           "name": null,
                      *           "params": {
                      *             "base": {
                      *               "a1": 2.5,
@@ -9048,7 +9050,7 @@ export interface operations {
                      *             "total": 2
                      *           },
                      *           "result": null,
-                     *           "started_at": "2026-12-18T08:02:08.926174Z",
+                     *           "started_at": "2026-12-18T10:18:57.859340Z",
                      *           "status": "succeeded"
                      *         }
                      *       ],
@@ -9126,8 +9128,9 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "id": "6732c027d8464663bef977153b04f9eb",
+                     *       "id": "9c05bef751064de89b4682c952a64f9a",
                      *       "kind": "design-map",
+                     *       "name": null,
                      *       "status": "queued"
                      *     }
                      */
@@ -9214,13 +9217,14 @@ export interface operations {
                      * @example {
                      *       "attempts": 1,
                      *       "cancel_requested": false,
-                     *       "created_at": "2026-12-18T08:02:08.683526Z",
+                     *       "created_at": "2026-12-18T10:18:57.690123Z",
                      *       "created_by": "initial-admin",
                      *       "error": null,
                      *       "eta_s": null,
-                     *       "finished_at": "2026-12-18T08:02:08.992736Z",
-                     *       "id": "6732c027d8464663bef977153b04f9eb",
+                     *       "finished_at": "2026-12-18T10:18:57.986048Z",
+                     *       "id": "9c05bef751064de89b4682c952a64f9a",
                      *       "kind": "design-map",
+                     *       "name": null,
                      *       "params": {
                      *         "base": {
                      *           "a1": 2.5,
@@ -9418,11 +9422,11 @@ export interface operations {
                      *         },
                      *         "message": "ok",
                      *         "metric": "mean_theta2",
-                     *         "metric_unit": "rad^2",
+                     *         "metric_unit": "rad²",
                      *         "n_failed_cells": 0,
                      *         "success": true
                      *       },
-                     *       "started_at": "2026-12-18T08:02:08.926174Z",
+                     *       "started_at": "2026-12-18T10:18:57.859340Z",
                      *       "status": "succeeded"
                      *     }
                      */
@@ -9497,13 +9501,14 @@ export interface operations {
                      * @example {
                      *       "attempts": 1,
                      *       "cancel_requested": true,
-                     *       "created_at": "2026-12-18T08:02:10.126518Z",
+                     *       "created_at": "2026-12-18T10:19:01.603326Z",
                      *       "created_by": "initial-admin",
                      *       "error": null,
-                     *       "eta_s": 25.658684333333337,
+                     *       "eta_s": 103.141368,
                      *       "finished_at": null,
-                     *       "id": "242c1d52e659466eb48cd7c028bc071a",
+                     *       "id": "43dd6d92593d46b594c1e540acc8541f",
                      *       "kind": "design-map",
+                     *       "name": null,
                      *       "params": {
                      *         "base": {
                      *           "a1": 2.5,
@@ -9542,10 +9547,10 @@ export interface operations {
                      *       },
                      *       "progress": {
                      *         "done": 6,
-                     *         "total": 17
+                     *         "total": 18
                      *       },
                      *       "result": null,
-                     *       "started_at": "2026-12-18T08:02:10.265882Z",
+                     *       "started_at": "2026-12-18T10:19:01.852646Z",
                      *       "status": "running"
                      *     }
                      */
@@ -9699,7 +9704,7 @@ export interface operations {
                     /**
                      * @example <!DOCTYPE html>
                      *     <html lang="en"><head><meta charset="utf-8">
-                     *     <meta http-equiv="Content-Security-Policy" content="default-src &#x27;none&#x27;; script-src &#x27;sha256-O24V1F27f8pb0glCkelh3cVHLNiHAJ5gCaVtq2aNch8=&#x27; &#x27;sha256-/bAbUWgpW2zR6yINidn0Kh49UtAm6yJa8SMFJohkkzE=&#x27;; style-src &#x27;u
+                     *     <meta http-equiv="Content-Security-Policy" content="default-src &#x27;none&#x27;; script-src &#x27;sha256-O24V1F27f8pb0glCkelh3cVHLNiHAJ5gCaVtq2aNch8=&#x27; &#x27;sha256-UxTkytnMHTKo4ojIRwXFeUJSPZF08UoTLj8Ep3ziNus=&#x27;; style-src &#x27;u
                      */
                     "text/html": string;
                 };
@@ -9779,8 +9784,9 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "id": "de6f54fc85974b59b12b6bba80e80cbc",
+                     *       "id": "b9fae1d256a2415eb30c61cfd1e86242",
                      *       "kind": "design-map",
+                     *       "name": null,
                      *       "status": "queued"
                      *     }
                      */
@@ -10288,7 +10294,7 @@ export interface operations {
                     /**
                      * @example <!DOCTYPE html>
                      *     <html lang="en"><head><meta charset="utf-8">
-                     *     <meta http-equiv="Content-Security-Policy" content="default-src &#x27;none&#x27;; script-src &#x27;sha256-O24V1F27f8pb0glCkelh3cVHLNiHAJ5gCaVtq2aNch8=&#x27; &#x27;sha256-/bAbUWgpW2zR6yINidn0Kh49UtAm6yJa8SMFJohkkzE=&#x27;; style-src &#x27;u
+                     *     <meta http-equiv="Content-Security-Policy" content="default-src &#x27;none&#x27;; script-src &#x27;sha256-O24V1F27f8pb0glCkelh3cVHLNiHAJ5gCaVtq2aNch8=&#x27; &#x27;sha256-UxTkytnMHTKo4ojIRwXFeUJSPZF08UoTLj8Ep3ziNus=&#x27;; style-src &#x27;u
                      */
                     "text/html": string;
                 };
@@ -11179,7 +11185,7 @@ export interface operations {
                     /**
                      * @example <!DOCTYPE html>
                      *     <html lang="en"><head><meta charset="utf-8">
-                     *     <meta http-equiv="Content-Security-Policy" content="default-src &#x27;none&#x27;; script-src &#x27;sha256-O24V1F27f8pb0glCkelh3cVHLNiHAJ5gCaVtq2aNch8=&#x27; &#x27;sha256-/bAbUWgpW2zR6yINidn0Kh49UtAm6yJa8SMFJohkkzE=&#x27;; style-src &#x27;u
+                     *     <meta http-equiv="Content-Security-Policy" content="default-src &#x27;none&#x27;; script-src &#x27;sha256-O24V1F27f8pb0glCkelh3cVHLNiHAJ5gCaVtq2aNch8=&#x27; &#x27;sha256-UxTkytnMHTKo4ojIRwXFeUJSPZF08UoTLj8Ep3ziNus=&#x27;; style-src &#x27;u
                      */
                     "text/html": string;
                 };
@@ -11706,17 +11712,17 @@ export interface operations {
                      *       "items": [
                      *         {
                      *           "active": true,
-                     *           "created_at": "2026-12-18T08:02:01.667152Z",
-                     *           "id": "5cfb970c30904affb4d0b088c3805f98",
-                     *           "last_used_at": "2026-12-18T08:02:07.677422Z",
+                     *           "created_at": "2026-12-18T10:18:05.367414Z",
+                     *           "id": "53dfb1b5b7434746aa7a760b36d9fab8",
+                     *           "last_used_at": "2026-12-18T10:19:58.345230Z",
                      *           "name": "initial-admin",
                      *           "revoked_at": null,
                      *           "role": "admin"
                      *         },
                      *         {
                      *           "active": true,
-                     *           "created_at": "2026-12-18T08:02:10.073015Z",
-                     *           "id": "c73069ea78b64823ba590635f3f7261e",
+                     *           "created_at": "2026-12-18T10:19:01.446369Z",
+                     *           "id": "a6bb198eac1f495b89506c809473c2a9",
                      *           "last_used_at": null,
                      *           "name": "spare",
                      *           "revoked_at": null,
@@ -11794,8 +11800,8 @@ export interface operations {
                     /**
                      * @example {
                      *       "active": true,
-                     *       "created_at": "2026-12-18T08:02:29.773203Z",
-                     *       "id": "4877d0a0963a40cba2695a7fe085af96",
+                     *       "created_at": "2026-12-18T10:20:09.996777Z",
+                     *       "id": "7e5a12d19d874e8da1784d06eca0abd3",
                      *       "last_used_at": null,
                      *       "name": "pipeline",
                      *       "revoked_at": null,
@@ -11882,11 +11888,11 @@ export interface operations {
                     /**
                      * @example {
                      *       "active": false,
-                     *       "created_at": "2026-12-18T08:02:10.073015Z",
-                     *       "id": "c73069ea78b64823ba590635f3f7261e",
+                     *       "created_at": "2026-12-18T10:19:01.446369Z",
+                     *       "id": "a6bb198eac1f495b89506c809473c2a9",
                      *       "last_used_at": null,
                      *       "name": "spare",
-                     *       "revoked_at": "2026-12-18T08:02:29.781581Z",
+                     *       "revoked_at": "2026-12-18T10:20:10.014433Z",
                      *       "role": "viewer"
                      *     }
                      */
@@ -11959,7 +11965,7 @@ export interface operations {
                      * @example {
                      *       "name": "initial-admin",
                      *       "role": "admin",
-                     *       "token_id": "5cfb970c30904affb4d0b088c3805f98"
+                     *       "token_id": "53dfb1b5b7434746aa7a760b36d9fab8"
                      *     }
                      */
                     "application/json": components["schemas"]["Identity"];
