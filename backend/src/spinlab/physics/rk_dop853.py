@@ -34,7 +34,7 @@ factor, the initial step and the continuous extension — are the ``dop853_*`` k
 written once. The state machine of :func:`dop853_advance` is one driver; the coaxial ensemble
 (:mod:`spinlab.physics.coaxial_ensemble`) is the other: with a right-hand side a tenth of a
 microsecond long and events to locate after every step, it calls its right-hand side between
-the same kernels directly, because driving this state machine costs it 2–2.7× the time
+the same kernels directly, because driving this state machine costs it 1.5–2.7× the time
 (``bench/bench_ensemble_stepper.py``).
 """
 
