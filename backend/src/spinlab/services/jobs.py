@@ -23,6 +23,7 @@ from spinlab.api.schemas.jobs import (
     JobProgress,
     JobStatus,
 )
+from spinlab.auth.tokens import Principal
 from spinlab.errors import Conflict, LimitExceeded, NotFound
 from spinlab.jobs.design_map import DesignMapParams
 from spinlab.jobs.kinds import KINDS
@@ -75,10 +76,11 @@ def job_out(job: Job, *, with_result: bool = True, now: datetime | None = None) 
     )
 
 
-def _check_capacity(session: Session, settings: Settings, created_by: str | None) -> None:
+def _check_capacity(session: Session, settings: Settings, submitter: Principal | None) -> None:
     """Refuse a job beyond the caps on queued + running jobs: overall (503) and per token (429).
 
-    A job's owner is the name of the token that submitted it, as the job records it.
+    A token's jobs are counted by the token's id (names need not be unique), see
+    :func:`spinlab.storage.jobs_repository.count_active`.
     """
     active = repo.count_active(session)
     if active >= settings.max_active_jobs:
@@ -90,9 +92,9 @@ def _check_capacity(session: Session, settings: Settings, created_by: str | None
             maximum=settings.max_active_jobs,
             retry_after_s=JOB_RETRY_AFTER_S,
         )
-    if created_by is None:
+    if submitter is None:
         return
-    mine = repo.count_active(session, created_by=created_by)
+    mine = repo.count_active(session, token=(submitter.token_id, submitter.name))
     if mine >= settings.max_active_jobs_per_token:
         raise LimitExceeded(
             f"This token has {mine} jobs queued or running, the most one token may have "
@@ -124,26 +126,27 @@ def submit_job(
     session: Session,
     body: JobCreate,
     *,
-    created_by: str | None = None,
+    submitter: Principal | None = None,
     settings: Settings | None = None,
 ) -> JobAccepted:
     """Validate the parameters with the kind's model and numerics, then queue the job.
 
-    With ``settings`` (the API's), the caps on queued and running jobs and on the cells of one
-    map apply.
+    The job records the ``submitter``'s name and token id. With ``settings`` (the API's), the
+    caps on queued and running jobs and on the cells of one map apply.
     """
     kind = KINDS[body.kind]
     params = kind.normalise(parse_params(kind.params_model, body.params))
     if settings is not None:
         _check_cells(params, settings)
-        _check_capacity(session, settings, created_by)
+        _check_capacity(session, settings, submitter)
     plan = kind.plan(params, session)
     job = repo.add_job(
         session,
         kind=kind.name,
         params=params.model_dump(mode="json", by_alias=True),
         progress_total=plan.total,
-        created_by=created_by,
+        created_by=submitter.name if submitter is not None else None,
+        created_by_token_id=submitter.token_id if submitter is not None else None,
         name=body.name,
     )
     return JobAccepted(id=job.id, kind=body.kind, name=job.name, status="queued")
@@ -203,7 +206,7 @@ def resubmit_job(
     session: Session,
     job_id: str,
     *,
-    created_by: str | None = None,
+    submitter: Principal | None = None,
     settings: Settings | None = None,
 ) -> JobAccepted:
     """Queue a new job with the kind and parameters of a finished one."""
@@ -211,7 +214,7 @@ def resubmit_job(
     if job.status in (repo.QUEUED, repo.RUNNING):
         raise Conflict(f"Job {job_id!r} is still {job.status}.", field="job_id")
     body = JobCreate(kind=cast(JobKindName, job.kind), name=job.name, params=dict(job.params))
-    return submit_job(session, body, created_by=created_by, settings=settings)
+    return submit_job(session, body, submitter=submitter, settings=settings)
 
 
 def list_kinds() -> JobKindList:

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 from datetime import datetime
 from typing import Any
 
-from sqlalchemy import ForeignKey, Integer, delete, func, select, update
+from sqlalchemy import ForeignKey, Integer, and_, delete, func, or_, select, update
 from sqlalchemy.orm import Mapped, Session, defer, mapped_column
 
 from spinlab.storage.database import EncodedJSON
@@ -47,6 +47,7 @@ def add_job(
     params: dict[str, Any],
     progress_total: int,
     created_by: str | None = None,
+    created_by_token_id: str | None = None,
     name: str | None = None,
 ) -> Job:
     job = Job(
@@ -61,6 +62,7 @@ def add_job(
         run_done_start=0,
         created_at=utcnow(),
         created_by=created_by,
+        created_by_token_id=created_by_token_id,
     )
     session.add(job)
     session.flush()
@@ -101,11 +103,21 @@ def count_jobs(session: Session, *, status: str | None = None, kind: str | None 
     return int(session.scalar(query) or 0)
 
 
-def count_active(session: Session, *, created_by: str | None = None) -> int:
-    """Jobs queued or running, all of them or those submitted under the name ``created_by``."""
+def count_active(session: Session, *, token: tuple[str, str] | None = None) -> int:
+    """Jobs queued or running, all of them or those of ``token`` (its id and name).
+
+    A token's jobs are those recording its id, and those without a token id that record its
+    name: jobs from before the id was recorded whose name no single token had (migration 0007).
+    """
     query = select(func.count()).select_from(Job).where(Job.status.in_((QUEUED, RUNNING)))
-    if created_by is not None:
-        query = query.where(Job.created_by == created_by)
+    if token is not None:
+        token_id, name = token
+        query = query.where(
+            or_(
+                Job.created_by_token_id == token_id,
+                and_(Job.created_by_token_id.is_(None), Job.created_by == name),
+            )
+        )
     return int(session.scalar(query) or 0)
 
 

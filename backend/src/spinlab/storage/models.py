@@ -233,6 +233,9 @@ class Job(Base):
     started_at: Mapped[datetime | None] = mapped_column()
     finished_at: Mapped[datetime | None] = mapped_column()
     created_by: Mapped[str | None] = mapped_column(String(100))
+    # The submitting token's id: the per-token job cap counts by it, since names need not be
+    # unique. NULL for jobs from before it was recorded whose name no single token had.
+    created_by_token_id: Mapped[str | None] = mapped_column(String(32), index=True)
     # Start of the current attempt and the progress it began with (a resumed job starts with
     # the chunks its earlier attempts stored): the time-left estimate uses this attempt's rate.
     run_started_at: Mapped[datetime | None] = mapped_column()

@@ -57,7 +57,7 @@ def submit_job(
     queued or running at once: beyond, 429 (the token's) or 503 (the service's), with
     ``Retry-After``. One design map has at most ``max_job_cells`` cells (422).
     """
-    accepted = service.submit_job(session, body, created_by=principal.name, settings=settings)
+    accepted = service.submit_job(session, body, submitter=principal, settings=settings)
     response.headers["Location"] = _JOB_PATH.format(id=accepted.id)
     return accepted
 
@@ -119,6 +119,6 @@ def resubmit_job(
     response: Response,
 ) -> JobAccepted:
     """Queue a new job with the kind and parameters of a finished (or failed) one."""
-    accepted = service.resubmit_job(session, job_id, created_by=principal.name, settings=settings)
+    accepted = service.resubmit_job(session, job_id, submitter=principal, settings=settings)
     response.headers["Location"] = _JOB_PATH.format(id=accepted.id)
     return accepted
