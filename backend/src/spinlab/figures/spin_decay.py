@@ -11,8 +11,16 @@ from typing import Any
 import numpy as np
 import plotly.graph_objects as go
 
-from spinlab.figures.palette import BAND_FILL, BAND_LINE, BASE_LAYOUT, colour
+from spinlab.figures.palette import (
+    BAND_FILL,
+    BAND_LINE,
+    BASE_LAYOUT,
+    SUBTITLE_MARGIN_TOP,
+    colour,
+    titled,
+)
 from spinlab.figures.plotly_json import escape_text, figure_json, interval_name
+from spinlab.figures.point_thinning import thinned_indices, thinning_note, trace_budget
 
 CURVE_SAMPLES = 120
 #: Above this many samples an interval is drawn as a line: thousands of markers (a simulated
@@ -42,25 +50,62 @@ def _curve(interval: dict[str, Any]) -> tuple[list[float], list[float]] | None:
     return grid.tolist(), (omega0 * np.exp(-grid / tau)).tolist()
 
 
+def _pick(values: list[Any], keep: Any) -> list[Any]:
+    return values if len(keep) == len(values) else [values[i] for i in keep]
+
+
+def _thinned_title(text: str, thinned: list[tuple[str, int, int]]) -> dict[str, Any]:
+    """The title, with a subtitle saying which series are thinned for drawing and how much."""
+    if not thinned:
+        return {"text": text}
+    if len(thinned) == 1:
+        name, drawn, total = thinned[0]
+        which = f"{name}: {thinning_note(drawn, total)}"
+    else:
+        most = max(total for _, _, total in thinned)
+        which = (
+            f"{len(thinned)} dense intervals thinned to at most {max(d for _, d, _ in thinned):,} "
+            f"points each (of up to {most:,}; min and max per time bin, hover for each)"
+        )
+    return titled(text, f"{which}; every point is in the fit's CSV export")
+
+
+def _thinned_layout(title: dict[str, Any], thinned: list[tuple[str, int, int]]) -> dict[str, Any]:
+    layout: dict[str, Any] = {"title": title}
+    if thinned:
+        layout["margin"] = {"t": SUBTITLE_MARGIN_TOP}
+    return layout
+
+
 def decay_figure(result: dict[str, Any]) -> dict[str, Any]:
     """Measured ω₁ and the fitted Ω(t) = Ω₀·exp(−(t−t₀)/τ) (4.2) of every interval.
 
-    The legend has one entry per interval (its measurements and its fit toggle together).
+    The legend has one entry per interval (its measurements and its fit toggle together). A
+    dense interval draws at most :func:`~spinlab.figures.point_thinning.trace_budget` of its
+    measurements (min and max per time bin), and says so in its hover label and the subtitle.
     """
     fig = go.Figure()
+    budget = trace_budget(len(result["intervals"]))
+    thinned: list[tuple[str, int, int]] = []
     for index, interval in enumerate(result["intervals"]):
         label = str(interval["label"])
         name = escape_text(interval_name(label))
         c = colour(index)
         tau = interval.get("tau_days")
         tau_text = f"τ = {tau:.2f} d" if tau is not None else "τ not estimated"
-        outside = interval.get("outside_domain") or []
-        dense = len(interval["t_days"]) > DENSE_POINTS
+        total = len(interval["t_days"])
+        keep = thinned_indices(interval["omega1_deg_s"], budget)
+        outside = _pick(interval.get("outside_domain") or [], keep)
+        dense = total > DENSE_POINTS
         symbols = ["circle-open" if o else "circle" for o in outside] or "circle"
+        note = ""
+        if len(keep) < total:
+            thinned.append((name, len(keep), total))
+            note = f"<br>{thinning_note(len(keep), total)}"
         fig.add_trace(
             go.Scatter(
-                x=interval["t_days"],
-                y=interval["omega1_deg_s"],
+                x=_pick(interval["t_days"], keep),
+                y=_pick(interval["omega1_deg_s"], keep),
                 mode="lines" if dense else "markers",
                 name=f"{name}: {tau_text}",
                 legendgroup=label,
@@ -69,8 +114,13 @@ def decay_figure(result: dict[str, Any]) -> dict[str, Any]:
                 opacity=0.6 if dense else 1.0,
                 customdata=[["outside domain" if o else ""] for o in outside] or None,
                 hovertemplate=f"{name}, measured<br>t − t₀ = %{{x:.3f}} d"
-                "<br>ω₁ = %{y:.4f} deg/s<br>%{customdata[0]}<extra></extra>",
-                meta={"interval": label, "role": "measured"},
+                f"<br>ω₁ = %{{y:.4f}} deg/s{note}<br>%{{customdata[0]}}<extra></extra>",
+                meta={
+                    "interval": label,
+                    "role": "measured",
+                    "points_drawn": len(keep),
+                    "points_total": total,
+                },
             )
         )
         curve = _curve(interval)
@@ -101,44 +151,63 @@ def decay_figure(result: dict[str, Any]) -> dict[str, Any]:
     )
     fig.update_layout(
         **BASE_LAYOUT,
-        title_text="Spin rate ω₁ and fitted exponential decay per interval",
         xaxis={"title": {"text": "t − t₀ (days)"}, "range": _x_range(result)},
         yaxis_title="ω₁ (deg/s)",
         meta={"kind": "spin-decay", "figure": "decay"},
     )
+    title = "Spin rate ω₁ and fitted exponential decay per interval"
+    fig.update_layout(_thinned_layout(_thinned_title(title, thinned), thinned))
     return figure_json(fig)
 
 
 def residuals_figure(result: dict[str, Any]) -> dict[str, Any]:
-    """Residuals ω₁ − Ω(tᵢ) of every interval, with the paper's 0.005 deg/s accuracy marked."""
+    """Residuals ω₁ − Ω(tᵢ) of every interval, with the paper's 0.005 deg/s accuracy marked.
+
+    A dense interval draws its largest and smallest residual per time bin, as in
+    :func:`decay_figure`, so every outlier stays visible.
+    """
     fig = go.Figure()
+    budget = trace_budget(len(result["intervals"]))
+    thinned: list[tuple[str, int, int]] = []
     for index, interval in enumerate(result["intervals"]):
         label = str(interval["label"])
         name = escape_text(interval_name(label))
-        dense = len(interval["t_days"]) > DENSE_POINTS
+        total = len(interval["t_days"])
+        dense = total > DENSE_POINTS
+        keep = thinned_indices(interval["residuals_deg_s"], budget)
+        note = ""
+        if len(keep) < total:
+            thinned.append((name, len(keep), total))
+            note = f"<br>{thinning_note(len(keep), total)}"
         fig.add_trace(
             go.Scatter(
-                x=interval["t_days"],
-                y=interval["residuals_deg_s"],
+                x=_pick(interval["t_days"], keep),
+                y=_pick(interval["residuals_deg_s"], keep),
                 # Residuals are independent points: a line between them would suggest a trend.
                 mode="markers",
                 name=name,
                 legendgroup=label,
                 marker={"color": colour(index), "size": 3 if dense else 7},
                 hovertemplate=f"{name}<br>t − t₀ = %{{x:.3f}} d"
-                "<br>residual = %{y:.4f} deg/s<extra></extra>",
-                meta={"interval": label, "role": "residual"},
+                f"<br>residual = %{{y:.4f}} deg/s{note}<extra></extra>",
+                meta={
+                    "interval": label,
+                    "role": "residual",
+                    "points_drawn": len(keep),
+                    "points_total": total,
+                },
             )
         )
     fig.add_hrect(y0=-0.005, y1=0.005, fillcolor="rgba(0,0,0,0.06)", line_width=0, layer="below")
     fig.add_hline(y=0.0, line={"color": "#555", "width": 1})
     fig.update_layout(
         **BASE_LAYOUT,
-        title_text="Residuals ω₁ − Ω(tᵢ) (band: ±0.005 deg/s measurement accuracy)",
         xaxis={"title": {"text": "t − t₀ (days)"}, "range": _x_range(result)},
         yaxis_title="residual (deg/s)",
         meta={"kind": "spin-decay", "figure": "residuals"},
     )
+    title = "Residuals ω₁ − Ω(tᵢ) (band: ±0.005 deg/s measurement accuracy)"
+    fig.update_layout(_thinned_layout(_thinned_title(title, thinned), thinned))
     return figure_json(fig)
 
 
