@@ -29,6 +29,8 @@ export const QUANTITY_HELP: Readonly<Record<string, string>> = {
   "local τ start → end": "Local decay time −Ω/Ω̇ of the averaged law at the start and the end",
   "τ = 1/(εα) of (3.1)": "Decay time of the closed-form exponential (3.1) of the damper",
   "Ω start → end": "Spin rate of the averaged law at the first and the last output time",
+  "resonances passed (2.7)":
+    "Resonances of (2.7) the exact average crossed during the run, and the time of the first",
   // Jobs
   "Mean ± standard deviation": "Sample mean of the valid samples ± their sample standard deviation",
   Range: "Smallest and largest valid sample",

@@ -1,41 +1,52 @@
+import { readFileSync } from "node:fs";
+import { fileURLToPath } from "node:url";
+
 import { describe, expect, it } from "vitest";
 
 import { quantityHelp } from "../../src/components/help-texts";
 
-// Every label of a derived quantity on the summary cards (the spin-decay summary, the orientation
-// results, the job results); the e2e layout test checks the drawn cards carry the tooltips.
-const CARD_LABELS = [
-  "Applicability domain",
-  "Cells that failed",
-  "Constant inertia (Δ_A = Δ_C = 0)",
-  "Drift of h + E_d (relative)",
-  "Duration",
-  "Final ω₁",
-  "Mean ± standard deviation",
-  "Mean τ ± sd",
-  "Metric over the map (full equations)",
-  "Range",
-  "Segments · samples · evaluations",
-  "Slope k = A/C₁ of (4.10)",
-  "Valid samples",
-  "Weighted mean τ",
-  "drift of h + E_d",
-  "local τ start → end",
-  "max |trend − averaged| / averaged",
-  "synchronous limit",
-  "Ω start → end",
-  "β₀ at Ω(0)",
-  "τ = 1/(εα) of (3.1)",
-  "τ = b²/(εa), κ₂ = 0 limit",
-  "τ fitted to the averaged law",
-  "τ fitted to ω₁ (4.2)",
-  "τ fitted to ω₁(t), full equations",
-  "χ² / dof (one τ)",
-  "ω₁ start → end",
+// The summary cards of derived quantities: the spin-decay summary, the orientation results and
+// the job results. Their stats are read from the components' source, so a stat added to a card
+// without a line of help fails here (the e2e layout test checks the drawn cards' tooltips).
+const CARDS = [
+  "src/workspaces/spin-decay/SummaryCard.tsx",
+  "src/workspaces/orientation/OrientationResults.tsx",
+  "src/workspaces/jobs/ResultSummary.tsx",
 ];
 
+function source(path: string): string {
+  return readFileSync(fileURLToPath(new URL(`../../${path}`, import.meta.url)), "utf8");
+}
+
+/** Every stat of a card: `<Stat label="…"` and `<dt title={quantityHelp("…")}`. */
+function statsOf(text: string): { labels: string[]; unlabelled: string[] } {
+  const labels: string[] = [];
+  const unlabelled: string[] = [];
+  for (const match of text.matchAll(/<Stat\b([^>]*?)\/>/gs)) {
+    const label = /\blabel="([^"]+)"/.exec(match[1] ?? "");
+    if (label?.[1] === undefined) unlabelled.push(match[0]);
+    else labels.push(label[1]);
+  }
+  for (const match of text.matchAll(/<dt\b[^>]*>/gs)) {
+    const help = /title=\{quantityHelp\((?:"([^"]+)"|label)\)\}/.exec(match[0]);
+    if (help === null) unlabelled.push(match[0]);
+    else if (help[1] !== undefined) labels.push(help[1]);
+  }
+  return { labels, unlabelled };
+}
+
+const STATS = CARDS.flatMap((card) => statsOf(source(card)).labels.map((l) => [card, l]));
+
 describe("help text of the derived quantities on the cards", () => {
-  it.each(CARD_LABELS)("%s has one line of help", (label) => {
+  it("finds the stats of every card", () => {
+    for (const card of CARDS) expect(statsOf(source(card)).labels.length).toBeGreaterThan(3);
+  });
+
+  it.each(CARDS)("every stat of %s has a literal label and its dt a help title", (card) => {
+    expect(statsOf(source(card)).unlabelled).toEqual([]);
+  });
+
+  it.each(STATS)("%s: %s has one line of help", (_card, label) => {
     const help = quantityHelp(label);
     expect(help).toBeTruthy();
     expect(help).not.toContain("\n");

@@ -53,7 +53,7 @@ def test_a_burn_that_adds_more_than_the_inertia_is_refused_before_it_runs(
 ) -> None:
     # kept a worker at 100% for minutes: C₁ grew from 0.9 to 10⁶ kg·m² over the burn
     problem = _problem(client.post(SIMULATE, json={"delta_c": -1e6, "n_samples": 201}), "delta_c")
-    assert "c1" in problem["detail"]
+    assert "C₁ = 0.9 kg·m²" in problem["detail"]
 
 
 #: (field, a value just outside its range, the default's scale for inside values)

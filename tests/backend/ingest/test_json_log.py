@@ -221,7 +221,7 @@ def test_integer_beyond_double_range_is_rejected() -> None:
 def test_lengths_of_times_and_rates_must_match() -> None:
     error = error_of(with_interval(omega1_deg_s=[0.44, 0.34]))
     assert error.extra["field"] == "intervals[1].omega1_deg_s"
-    assert "2 values but t_days has 4" in error.detail
+    assert "2 values of ω₁ for 4 times" in error.detail
 
 
 def test_empty_interval() -> None:

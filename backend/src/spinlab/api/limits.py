@@ -55,6 +55,21 @@ def _job_hint(job_kind: str | None) -> str:
     return f'Run it as a job instead: POST {JOBS_ROUTE} with {{"kind": "{job_kind}", ...}}.'
 
 
+def amount_text(value: float) -> str:
+    """A count or amount as an analyst reads it: 10,000,000 rather than 1e+07."""
+    if math.isfinite(value) and value == int(value) and abs(value) < 1e15:
+        return f"{int(value):,}"
+    return f"{value:.4g}"
+
+
+def _bound_text(value: float, bound: float, unit: str | None, per_unit: float) -> tuple[str, str]:
+    suffix = f" {unit}" if unit else ""
+    return (
+        f"{amount_text(value / per_unit)}{suffix}",
+        f"{amount_text(bound / per_unit)}{suffix}",
+    )
+
+
 def require_at_most(
     limit: str,
     value: float,
@@ -63,16 +78,21 @@ def require_at_most(
     what: str,
     job_kind: str | None = None,
     field: str | None = None,
+    unit: str | None = None,
+    per_unit: float = 1.0,
 ) -> None:
     """Refuse (422) a request whose ``value`` of ``what`` exceeds the setting ``limit``.
 
     Call it before allocating or computing anything; the answer names the limit, its value
-    and how to submit the work as a job.
+    and how to submit the work as a job. ``what`` is said in the analyst's words, and the
+    value is shown in ``unit``, of which one is ``per_unit`` of ``value`` (days for a duration
+    held in seconds); ``maximum`` and ``value`` of the problem keep the setting's own unit.
     """
     if not value <= maximum:  # also refuses NaN
+        shown, bound = _bound_text(value, maximum, unit, per_unit)
         raise LimitExceeded(
-            f"{what} is {value:g}, above the limit of {maximum:g} ({limit}) for a synchronous "
-            f"request. {_job_hint(job_kind)}",
+            f"{what} is {shown}, above the limit of {bound} for a synchronous request "
+            f"({limit}). {_job_hint(job_kind)}",
             limit=limit,
             maximum=maximum,
             value=value if math.isfinite(value) else None,
@@ -93,8 +113,8 @@ def require_at_least(
     """Refuse (422) a request whose ``value`` is below the setting ``limit`` (tolerances)."""
     if not value >= minimum:
         raise LimitExceeded(
-            f"{what} is {value:g}, below the limit of {minimum:g} ({limit}) for a synchronous "
-            f"request. {_job_hint(job_kind)}",
+            f"{what} is {value:g}, below the limit of {minimum:g} for a synchronous request "
+            f"({limit}). {_job_hint(job_kind)}",
             limit=limit,
             minimum=minimum,
             value=value if math.isfinite(value) else None,

@@ -191,7 +191,7 @@ def _interval_columns(raw: Any, path: str) -> tuple[list[Any], list[Any]]:
         )
     if len(omega) != len(t_days):
         raise parse_error(
-            f"{path}.omega1_deg_s has {len(omega)} values but t_days has {len(t_days)}",
+            f"{path}.omega1_deg_s: {len(omega)} values of ω₁ for {len(t_days)} times",
             expected="as many rates as times",
             field=f"{path}.omega1_deg_s",
         )

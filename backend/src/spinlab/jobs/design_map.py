@@ -180,7 +180,8 @@ def plan_design_map(raw: BaseModel, _session: Session) -> IndependentChunks:
     params = DesignMapParams.model_validate(raw)
     if params.n_a * params.n_c > MAX_CELLS:
         raise ParameterError(
-            f"params.n_a: n_a * n_c = {params.n_a * params.n_c} exceeds {MAX_CELLS} cells",
+            f"params.n_a: the map has {params.n_a} × {params.n_c} = "
+            f"{params.n_a * params.n_c:,} cells, more than {MAX_CELLS:,}",
             field="params.n_a",
             limit="design_map_cells",
         )

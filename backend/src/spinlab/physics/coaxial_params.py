@@ -157,34 +157,34 @@ class CoaxialParameters:
         # |Δ_C| < C₁, so that A₁(t), C₁(t) stay within a factor two of their start.
         if not abs(self.delta_a) < self.a1:
             raise ParameterValueError(
-                "delta_a", f"|delta_a| must be below a1 = {self.a1!r} kg·m², got {self.delta_a!r}"
+                "delta_a", f"|Δ_A| must be below A₁ = {self.a1:g} kg·m², got {self.delta_a:g}"
             )
         if not abs(self.delta_c) < self.c1:
             raise ParameterValueError(
-                "delta_c", f"|delta_c| must be below c1 = {self.c1!r} kg·m², got {self.delta_c!r}"
+                "delta_c", f"|Δ_C| must be below C₁ = {self.c1:g} kg·m², got {self.delta_c:g}"
             )
         if self.a1 - self.delta_a <= 0.0:
             raise ParameterValueError(
                 "delta_a",
-                f"the final inertia A1f = a1 - delta_a = {self.a1 - self.delta_a!r} must stay "
+                f"the final inertia A₁ − Δ_A = {self.a1 - self.delta_a:g} kg·m² must stay "
                 "positive (condition (4.2))",
             )
         if self.c1 - self.delta_c <= 0.0:
             raise ParameterValueError(
                 "delta_c",
-                f"the final inertia C1f = c1 - delta_c = {self.c1 - self.delta_c!r} must stay "
+                f"the final inertia C₁ − Δ_C = {self.c1 - self.delta_c:g} kg·m² must stay "
                 "positive (condition (4.2))",
             )
         if abs(self.gamma0_rad) >= GAMMA_LIMIT_RAD:
             raise ParameterValueError(
                 "gamma0_rad",
-                f"|gamma0| must be below {GAMMA_LIMIT_RAD} rad: the angles (2.14) are singular "
-                "at |gamma| = pi/2",
+                f"|γ(0)| must be below {GAMMA_LIMIT_RAD:g} rad: the angles (2.14) are singular "
+                "at |γ| = π/2",
             )
         if self.omega == 0.0:
             raise ParameterValueError(
                 "sigma0_rad_s",
-                "the characteristic rate omega of (3.2) is zero, so the amplitude G is undefined",
+                "the characteristic rate ω of (3.2) is zero, so the amplitude G is undefined",
             )
 
     @property

@@ -109,20 +109,20 @@ def _check_candidates(
                 f"{where}.label: the label {c.label!r} is used twice", field=f"{where}.label"
             )
         seen.add(c.label)
-        for name, value, initial, initial_name in (
-            ("delta_a", c.delta_a, base.a1, "a1"),
-            ("delta_c", c.delta_c, base.c1, "c1"),
+        for name, value, initial, symbol, initial_symbol in (
+            ("delta_a", c.delta_a, base.a1, "Δ_A", "A₁"),
+            ("delta_c", c.delta_c, base.c1, "Δ_C", "C₁"),
         ):
             if not initial - value > 0.0:
                 raise ParameterError(
-                    f"{where}.{name}: {initial_name} - {name} = {initial - value:g} must stay "
-                    "positive (condition (4.2))",
+                    f"{where}.{name}: {initial_symbol} − {symbol} = {initial - value:g} kg·m² "
+                    "must stay positive (condition (4.2))",
                     field=f"{where}.{name}",
                 )
             if not -initial < value:
                 raise ParameterError(
-                    f"{where}.{name}: {value:g} is below -{initial_name} = {-initial:g}: a "
-                    "burn may at most double the inertia of body 1",
+                    f"{where}.{name}: {symbol} = {value:g} kg·m² is below −{initial_symbol} = "
+                    f"{-initial:g} kg·m²: a burn may at most double the inertia of body 1",
                     field=f"{where}.{name}",
                 )
         points.append(Candidate(c.label, float(c.delta_a), float(c.delta_c)))
@@ -163,7 +163,7 @@ def compute_simulation(request: SimulateRequest, settings: Settings) -> dict[str
     params = parameters(request)
     com = centre_of_mass(request, params)
     _check_samples(
-        settings, request.n_samples, what="The number of samples n_samples", field="n_samples"
+        settings, request.n_samples, what="The number of samples", field="n_samples"
     )
     require_at_most(
         "max_sync_periods",
@@ -274,7 +274,7 @@ def compute_design_map_json(request: DesignMapRequest, settings: Settings) -> di
         "max_sync_cells",
         cells,
         MAX_SYNC_CELLS,
-        what="The number of cells n_a·n_c of the map",
+        what="The number of cells of the map (along Δ_A × along Δ_C)",
         job_kind=JOB_KIND,
         # The larger dimension is the one to reduce.
         field="n_a" if request.n_a >= request.n_c else "n_c",

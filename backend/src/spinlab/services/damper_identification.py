@@ -35,6 +35,9 @@ _NUMERICS = {
     "kappa2_per_s2": "kappa2_per_s2",
 }
 _FLYWHEEL = ("j_over_a", "kappa1_per_s", "kappa2_per_s2")
+#: How a free parameter reads in a message.
+_SYMBOLS = {"r22_plus_r33_over_a": "(R₂₂ + R₃₃)/A", "j_over_a": "ε = J/A",
+            "kappa1_per_s": "κ₁", "kappa2_per_s2": "κ₂"}  # fmt: skip
 #: A placeholder for the free parameter while the damper is built (its value is ignored).
 _PLACEHOLDER = {"r22_plus_r33_over_a": 1.0, "j_over_a": 0.01, "kappa1_per_s": 0.01,
                 "kappa2_per_s2": 0.0}  # fmt: skip
@@ -44,15 +47,16 @@ def _damper(spec: IdentifyDamperIn, free: str) -> Damper:
     if spec.type == "fluid":
         if free != "r22_plus_r33_over_a":
             raise InputError(
-                f"free_parameter: a fluid damper's free parameter is r22_plus_r33_over_a, not "
-                f"{free}.",
+                "free_parameter: a fluid damper's free parameter is (R₂₂ + R₃₃)/A, "
+                f"not {_SYMBOLS.get(free, free)}.",
                 field="free_parameter",
             )
         with api_fields():
             return fluid_damper(_PLACEHOLDER[free])
     if free not in _FLYWHEEL:
         raise InputError(
-            f"free_parameter: a flywheel's free parameter is one of {', '.join(_FLYWHEEL)}.",
+            "free_parameter: a flywheel's free parameter is one of "
+            f"{', '.join(_SYMBOLS[name] for name in _FLYWHEEL)}.",
             field="free_parameter",
         )
     values: dict[str, float] = {}
@@ -126,8 +130,8 @@ def _given(
         if getattr(request, name) is None:
             field = "lambda" if name == "lam" else name
             raise InputError(
-                f"{field}: without a stored fit, give tau_days, tau_ci95_days, "
-                "omega_range_deg_s, lambda and omega0_deg_s.",
+                f"{field}: without a stored fit, give τ and its 95% interval (days), the range "
+                "of Ω the fit covers (deg/s), λ and ω₀ (deg/s).",
                 field=field,
             )
     assert request.tau_days is not None and request.tau_ci95_days is not None

@@ -46,14 +46,27 @@ MAX_REPLAY_AVERAGED_SAMPLES = 2000
 
 
 # -- bounds of a replay ----------------------------------------------------------------------
-def _limit(limit: str, value: float, maximum: float, what: str, kind: str, field: str) -> None:
-    require_at_most(limit, value, maximum, what=what, job_kind=kind, field=f"inputs.{field}")
+def _limit(
+    limit: str,
+    value: float,
+    maximum: float,
+    what: str,
+    kind: str,
+    field: str,
+    *,
+    in_days: bool = False,
+) -> None:
+    """``require_at_most`` for a replay's inputs; ``in_days``: a duration in s, shown in days."""
+    require_at_most(
+        limit, value, maximum, what=what, job_kind=kind, field=f"inputs.{field}",
+        unit="days" if in_days else None, per_unit=units.DAY if in_days else 1.0,
+    )  # fmt: skip
 
 
 def _check_design_map(params: DesignMapParams) -> None:
     cells = params.n_a * params.n_c
     field = "params.n_a" if params.n_a >= params.n_c else "params.n_c"
-    what = "The number of cells n_a·n_c of the map"
+    what = "The number of cells of the map (along Δ_A × along Δ_C)"
     _limit("max_sync_cells", cells, coaxial.MAX_SYNC_CELLS, what, "design-map", field)
     base = parameters(params.base, "inputs.params.base")
     work = (cells + len(params.candidates) + 1) * coaxial.nutation_periods(base)
@@ -67,9 +80,9 @@ def _check_satellite(params: SatelliteSimulationParams, settings: Settings) -> N
     what = "The samples of the run"
     _limit("max_sync_samples", samples, settings.max_sync_samples, what, kind, "params.n_points")
     duration = units.days_to_s(params.duration_days)
-    what = "The simulated duration (s)"
+    what = "The simulated duration"
     maximum = settings.max_sync_duration_s
-    _limit("max_sync_duration_s", duration, maximum, what, kind, "params.duration_days")
+    _limit("max_sync_duration_s", duration, maximum, what, kind, "params.duration_days", in_days=True)
     require_at_least(
         "min_sync_rtol", params.rtol, settings.min_sync_rtol, what="The relative tolerance",
         job_kind=kind, field="inputs.params.rtol",
@@ -98,9 +111,9 @@ def _check_monte_carlo(params: MonteCarloParams, settings: Settings) -> None:
         # All samples together may simulate as long as one synchronous simulation.
         nominal_run = parse_params(SimulationRequest, params.base, "inputs.params.base")
         total = n * units.days_to_s(nominal_run.duration_days)
-        what = "The simulated time of all samples together, n_samples × duration (s)"
+        what = "The simulated time of all samples together (samples × duration)"
         maximum = settings.max_sync_duration_s
-        _limit("max_sync_duration_s", total, maximum, what, kind, field)
+        _limit("max_sync_duration_s", total, maximum, what, kind, field, in_days=True)
         # The nominal run, priced n times: the dispersed runs cost about as much.
         orientation_simulation.price_simulation(
             nominal_run, runs=n, field_prefix="inputs.params.base."

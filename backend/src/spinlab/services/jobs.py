@@ -113,8 +113,9 @@ def _check_cells(params: BaseModel, settings: Settings) -> None:
     cells = params.n_a * params.n_c
     if cells > settings.max_job_cells:
         raise LimitExceeded(
-            f"The map has n_a·n_c = {cells} cells, above the {settings.max_job_cells} one "
-            "design-map job may compute (max_job_cells); split the ranges into several jobs.",
+            f"The map has {params.n_a} × {params.n_c} = {cells:,} cells, above the "
+            f"{settings.max_job_cells:,} one design-map job may compute (max_job_cells); split "
+            "the ranges of Δ_A and Δ_C into several jobs.",
             limit="max_job_cells",
             maximum=settings.max_job_cells,
             value=cells,

@@ -145,8 +145,9 @@ def find_resonances(request: ResonancesRequest) -> ResonancesOut:
             "sync_time_budget_s",
             pairs * SECONDS_PER_HARMONIC_PAIR,
             max(time_budget_remaining(), 0.0),
-            what="the estimated time for the (l, m) harmonics (s)",
+            what="The estimated time for the (l, m) harmonics",
             field="m_max",
+            unit="s",
         )
     with api_fields():
         found = resonances(request.lam, omega0, l_max=request.l_max, m_max=request.m_max)
@@ -181,7 +182,7 @@ def compute_decay_law(request: DecayLawRequest, settings: Settings) -> dict[str,
         "max_sync_samples",
         request.n_points,
         settings.max_sync_samples,
-        what="n_points",
+        what="The number of output points",
         field="n_points",
     )
     damper = damper_from(request.damper)

@@ -136,9 +136,10 @@ def _require_evaluations(evaluations: float, budget: float) -> None:
         "sync_time_budget_s",
         evaluations / EVALUATIONS_PER_SECOND,
         budget / EVALUATIONS_PER_SECOND,
-        what="the estimated integration time (s)",
+        what="The estimated integration time",
         job_kind=SIMULATION_JOB,
         field="duration_days",
+        unit="s",
     )
 
 
@@ -154,7 +155,7 @@ def run_simulation(request: SimulationRequest, settings: Settings) -> Simulation
         "max_sync_samples",
         request.n_points,
         settings.max_sync_samples,
-        what="n_points",
+        what="The number of output points",
         job_kind=SIMULATION_JOB,
         field="n_points",
     )
@@ -162,7 +163,7 @@ def run_simulation(request: SimulationRequest, settings: Settings) -> Simulation
         "min_sync_rtol",
         request.rtol,
         settings.min_sync_rtol,
-        what="rtol",
+        what="The relative tolerance",
         job_kind=SIMULATION_JOB,
         field="rtol",
     )
@@ -172,9 +173,11 @@ def run_simulation(request: SimulationRequest, settings: Settings) -> Simulation
         "max_sync_duration_s",
         duration,
         settings.max_sync_duration_s,
-        what="the simulated duration (s)",
+        what="The simulated duration",
         job_kind=SIMULATION_JOB,
         field="duration_days",
+        unit="days",
+        per_unit=units.DAY,
     )
     _check_work(request, lam, omega0, damper, omega_initial, duration)
     n_run, _ = _run_samples(request.n_points)

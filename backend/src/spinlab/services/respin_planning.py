@@ -65,15 +65,15 @@ class _Inputs:
         explicit = request.tau_mean_days is not None or request.tau_std_days is not None
         if fit is not None and explicit:
             raise InputError(
-                "tau_mean_days: give a stored fit (dataset_id, fit_id) or τ's mean and spread, "
-                "not both.",
+                "tau_mean_days: give a stored fit or τ's mean and spread (days), not both.",
                 field="tau_mean_days",
             )
         self.interval: dict[str, Any] | None = None
         if fit is None:
             if request.tau_mean_days is None or request.tau_std_days is None:
                 raise InputError(
-                    "tau_mean_days: without a stored fit, give tau_mean_days and tau_std_days.",
+                    "tau_mean_days: without a stored fit, give τ's mean and its standard "
+                    "deviation (days).",
                     field="tau_mean_days" if request.tau_mean_days is None else "tau_std_days",
                 )
             self.tau_mean, self.tau_std = request.tau_mean_days, request.tau_std_days

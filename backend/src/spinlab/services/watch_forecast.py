@@ -49,7 +49,7 @@ def refit_current_interval(
     if domain.is_empty and options.threshold_deg_s is None:
         raise InputError(
             "The applicability domain of the exponential law is empty for these λ and ω₀: "
-            "give the re-spin threshold (threshold_deg_s).",
+            "give the re-spin threshold (deg/s).",
             field="lambda",
         )
     sigma = units.deg_s_to_rad_s(options.sigma_deg_s) if options.sigma_deg_s else None

@@ -250,12 +250,12 @@ export function parseDesignMapRequest(
   };
   const deltaARange = range("delta_a_range", map.deltaALo, map.deltaAHi, "Δ_A");
   const deltaCRange = range("delta_c_range", map.deltaCLo, map.deltaCHi, "Δ_C");
-  const nA = count("n_a", map.nA, "n_a");
-  const nC = count("n_c", map.nC, "n_c");
+  const nA = count("n_a", map.nA, "Cells along Δ_A");
+  const nC = count("n_c", map.nC, "Cells along Δ_C");
   // Above MAX_SYNC_CELLS the server refuses the synchronous map and the map runs as a job.
   if (Number.isFinite(nA) && Number.isFinite(nC) && nA * nC > MAX_JOB_CELLS) {
     errors[nA >= nC ? "n_a" : "n_c"] =
-      `n_a·n_c = ${nA * nC} cells: at most ${MAX_JOB_CELLS} (1024 × 1024), even as a job`;
+      `${nA} × ${nC} = ${nA * nC} cells: at most ${MAX_JOB_CELLS} (1024 × 1024), even as a job`;
   }
 
   if (rows.length > MAX_CANDIDATES) {
