@@ -1,5 +1,6 @@
 """Every workspace fits a phone (390×844) and a small laptop (1024×768) without sideways
-scrolling, and no heading changes its symbols to upper case.
+scrolling, and no heading changes its symbols to upper case. At both sizes the workspace tabs
+collapse into a menu, and no chart's title runs past its chart.
 
 At 390 px the page was 658 px wide: "Jobs", "API docs" and "Sign out" were off-screen and tables
 were cut. Each workspace is checked with content on it (a fit, a simulation, a small map), so
@@ -7,6 +8,8 @@ that charts and tables are measured, not only the empty forms.
 """
 
 from __future__ import annotations
+
+from pathlib import Path
 
 import pytest
 from playwright.sync_api import Page, expect
@@ -50,6 +53,23 @@ def _fill_in(page: Page, workspace: str) -> None:
 
 
 WORKSPACES = ("spin-decay", "orientation", "design-space", "jobs")
+# Every drawn chart's title (and subtitle) box against the chart's own box.
+TITLES_PAST_CHART = """() => [...document.querySelectorAll('.js-plotly-plot')].flatMap(chart => {
+  const box = chart.getBoundingClientRect();
+  return [...chart.querySelectorAll('.g-gtitle text')]
+    .filter(t => t.textContent.trim() !== '')
+    .filter(t => { const r = t.getBoundingClientRect();
+                   return r.left < box.left - 1 || r.right > box.right + 1; })
+    .map(t => t.textContent);
+})"""
+
+
+def _open(page: Page, workspace: str) -> None:
+    """Go to a workspace as an analyst does at this size: by its tab, or through the menu."""
+    menu = page.get_by_test_id("workspace-menu-button")
+    if menu.is_visible():
+        menu.click()
+    page.get_by_test_id(f"workspace-tab-{workspace}").click()
 
 
 @pytest.mark.parametrize("workspace", WORKSPACES)
@@ -58,8 +78,8 @@ def test_no_workspace_overflows_the_viewport(
     page: Page, width: int, height: int, workspace: str
 ) -> None:
     page.set_viewport_size({"width": width, "height": height})
+    _open(page, workspace)
     tab = page.get_by_test_id(f"workspace-tab-{workspace}")
-    tab.click()
     expect(tab).to_have_attribute("aria-current", "page")
     _fill_in(page, workspace)
     page.wait_for_timeout(300)  # plotly's resize after the layout settles
@@ -69,3 +89,48 @@ def test_no_workspace_overflows_the_viewport(
     box = page.get_by_test_id("sign-out").bounding_box()
     assert box is not None and box["x"] + box["width"] <= inner_width
     assert page.evaluate(TRANSFORMED) == []
+    assert page.evaluate(TITLES_PAST_CHART) == [], f"{workspace} at {width}×{height}"
+
+
+@pytest.mark.parametrize(("width", "height"), SIZES, ids=[f"{w}x{h}" for w, h in SIZES])
+def test_the_navigation_collapses_into_a_menu_that_opens_and_navigates(
+    page: Page, width: int, height: int, artifacts_dir: Path
+) -> None:
+    page.set_viewport_size({"width": width, "height": height})
+    menu = page.get_by_test_id("workspace-menu-button")
+    switcher = page.get_by_test_id("workspace-switcher")
+    # Collapsed: one button naming the workspace shown, no tabs, all in one header row.
+    expect(menu).to_be_visible()
+    expect(menu).to_have_attribute("aria-expanded", "false")
+    expect(menu).to_contain_text("Spin decay")
+    expect(switcher).to_be_hidden()
+    header = page.locator(".app-header").bounding_box()
+    assert header is not None and header["height"] <= 60, header
+    page.screenshot(path=str(artifacts_dir / f"nav-collapsed-{width}.png"))
+
+    menu.click()
+    expect(menu).to_have_attribute("aria-expanded", "true")
+    for workspace in WORKSPACES:
+        expect(page.get_by_test_id(f"workspace-tab-{workspace}")).to_be_visible()
+        box = page.get_by_test_id(f"workspace-tab-{workspace}").bounding_box()
+        assert box is not None and box["x"] + box["width"] <= width
+    page.screenshot(path=str(artifacts_dir / f"nav-open-{width}.png"))
+
+    page.get_by_test_id("workspace-tab-orientation").click()
+    expect(page.get_by_test_id("workspace-tab-orientation")).to_have_attribute(
+        "aria-current", "page"
+    )
+    expect(switcher).to_be_hidden()
+    expect(menu).to_contain_text("Orientation")
+    expect(page.get_by_test_id("orientation-param-lambda")).to_be_visible()
+    # Escape closes an open menu without navigating.
+    menu.click()
+    expect(switcher).to_be_visible()
+    page.keyboard.press("Escape")
+    expect(switcher).to_be_hidden()
+
+
+def test_wide_windows_keep_the_tabs(page: Page) -> None:
+    page.set_viewport_size({"width": 1440, "height": 900})
+    expect(page.get_by_test_id("workspace-menu-button")).to_be_hidden()
+    expect(page.get_by_test_id("workspace-tab-jobs")).to_be_visible()

@@ -68,11 +68,39 @@ function WorkspaceView({ workspace }: { readonly workspace: WorkspaceDefinition 
   return <Workspace />;
 }
 
+/**
+ * Whether the collapsed navigation's workspace list is open: it closes when a workspace is
+ * chosen, on Escape and on a click elsewhere. Wide windows show the list as tabs (CSS) and
+ * ignore the state.
+ */
+function useMenu(active: WorkspaceDefinition | undefined) {
+  const [open, setOpen] = useState(false);
+  useEffect(() => setOpen(false), [active]);
+  useEffect(() => {
+    if (!open) return;
+    const onKey = (event: KeyboardEvent) => {
+      if (event.key === "Escape") setOpen(false);
+    };
+    const onClick = (event: MouseEvent) => {
+      const target = event.target;
+      if (target instanceof Element && target.closest(".app-header") === null) setOpen(false);
+    };
+    window.addEventListener("keydown", onKey);
+    window.addEventListener("click", onClick);
+    return () => {
+      window.removeEventListener("keydown", onKey);
+      window.removeEventListener("click", onClick);
+    };
+  }, [open]);
+  return { open, toggle: () => setOpen((was) => !was), close: () => setOpen(false) };
+}
+
 export function App() {
   const active = useActiveWorkspace();
   const session = useSession(tokens);
   const signedIn = session.token !== null;
   const identity = useIdentity(session.token);
+  const menu = useMenu(active);
   useEffect(() => {
     document.title = active ? `${active.title} · Spinlab` : "Spinlab";
   }, [active]);
@@ -83,7 +111,28 @@ export function App() {
         <a class="brand" href={active ? hashFor(active) : "#/"}>
           Spinlab
         </a>
-        <nav class="workspace-switcher" aria-label="Workspaces">
+        {/* Shown instead of the tabs on narrow windows (phones, small laptops): the tabs of
+            four workspaces and the header's links did not fit in one row. */}
+        <button
+          type="button"
+          class="workspace-menu-button"
+          data-testid="workspace-menu-button"
+          aria-expanded={menu.open}
+          aria-controls="workspace-switcher"
+          aria-label={`Workspaces (now ${active?.title ?? "none"})`}
+          onClick={menu.toggle}
+        >
+          <span class="menu-icon" aria-hidden="true">
+            ☰
+          </span>
+          <span class="menu-current">{active?.title ?? "Workspaces"}</span>
+        </button>
+        <nav
+          id="workspace-switcher"
+          class={menu.open ? "workspace-switcher open" : "workspace-switcher"}
+          aria-label="Workspaces"
+          data-testid="workspace-switcher"
+        >
           {WORKSPACES.map((workspace) => (
             <a
               key={workspace.id}
@@ -92,6 +141,7 @@ export function App() {
               class={workspace === active ? "workspace-tab active" : "workspace-tab"}
               aria-current={workspace === active ? "page" : undefined}
               data-testid={`workspace-tab-${workspace.id}`}
+              onClick={menu.close}
             >
               {workspace.title}
             </a>
@@ -107,7 +157,8 @@ export function App() {
             data-role={identity.role}
             title={identity.role === "viewer" ? VIEWER_TOOLTIP : `Signed in as ${identity.name}`}
           >
-            {identity.name} <span class="header-role">{identity.role}</span>
+            <span class="header-name">{identity.name}</span>{" "}
+            <span class="header-role">{identity.role}</span>
           </span>
         )}
         {signedIn && (

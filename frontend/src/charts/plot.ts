@@ -14,6 +14,7 @@ import {
   withXRange,
   xRangeFromRelayout,
 } from "./figure";
+import { fullTitle, type MeasureText, withFittedTitle } from "./title-fit";
 
 type Plotly = typeof import("plotly.js-dist-min").default;
 
@@ -23,6 +24,23 @@ let plotlyModule: Promise<Plotly> | null = null;
 function loadPlotly(): Promise<Plotly> {
   plotlyModule ??= import("plotly.js-dist-min").then((module) => module.default);
   return plotlyModule;
+}
+
+let measureContext: CanvasRenderingContext2D | null | undefined;
+
+/** The width of `text` in the chart's font, measured on a canvas (0 without one). */
+function measureIn(layout: Readonly<Record<string, unknown>>): MeasureText {
+  const font = layout["font"];
+  const family =
+    typeof font === "object" && font !== null && "family" in font && typeof font.family === "string"
+      ? font.family
+      : "sans-serif";
+  return (text, fontPx) => {
+    measureContext ??= document.createElement("canvas").getContext("2d");
+    if (measureContext === null) return 0;
+    measureContext.font = `${fontPx}px ${family}`;
+    return measureContext.measureText(text).width;
+  };
 }
 
 /** View state applied on top of the server's figure. */
@@ -96,6 +114,8 @@ export class Chart {
   #queue: Promise<void> = Promise.resolve();
   #resizeObserver: ResizeObserver | null = null;
   #destroyed = false;
+  /** The layout last drawn before its title was fitted to the chart's width. */
+  #layout: Readonly<Record<string, unknown>> = {};
 
   constructor(root: HTMLElement) {
     this.#root = root;
@@ -117,18 +137,45 @@ export class Chart {
     if (this.#destroyed) return;
     const data = withHiddenGroups(figure.data, view.hiddenGroups);
     const layout = withXRange(withUiRevision(figure.layout, view.revision), view.xRange);
+    this.#layout = layout;
+    const fitted = withFittedTitle(layout, this.#root.clientWidth, measureIn(layout));
     // The server's figure JSON comes from plotly's own Python figure classes, so it has the
     // shape plotly.js expects; its attributes are only typed as open records on our side.
     const graph = await plotly.react(
       this.#root,
       data as Data[],
-      layout as Partial<Layout>,
+      fitted as Partial<Layout>,
       plotConfig(figure.config, view.imageName),
     );
+    this.#titleHover(graph);
     if (this.#graph === null && !this.#destroyed) {
       this.#graph = graph;
       this.#listen(graph, plotly);
     }
+  }
+
+  /** The full title as the hover text of the title, which may be shortened to fit. */
+  #titleHover(graph: PlotlyHTMLElement): void {
+    const full = fullTitle(this.#layout);
+    const group = graph.querySelector(".g-gtitle");
+    if (full === null || group === null) return;
+    group.setAttribute("data-full-title", full);
+    (group as SVGGElement).style.pointerEvents = "all";
+    let hover = group.querySelector(":scope > title");
+    if (hover === null) {
+      hover = document.createElementNS("http://www.w3.org/2000/svg", "title");
+      group.prepend(hover);
+    }
+    hover.textContent = full;
+  }
+
+  /** After a resize, the title fitted to the new width (a no-op while it is unchanged). */
+  async #refitTitle(graph: PlotlyHTMLElement, plotly: Plotly): Promise<void> {
+    const fitted = withFittedTitle(this.#layout, this.#root.clientWidth, measureIn(this.#layout));
+    const shown = (graph as unknown as { layout?: { title?: unknown } }).layout?.title;
+    if (JSON.stringify(fitted["title"]) === JSON.stringify(shown)) return;
+    await plotly.relayout(graph, { title: fitted["title"] } as Partial<Layout>);
+    this.#titleHover(graph);
   }
 
   #listen(graph: PlotlyHTMLElement, plotly: Plotly): void {
@@ -168,7 +215,11 @@ export class Chart {
       this.#resizeObserver = new ResizeObserver(() => {
         // A chart taken out of the page (its workspace closed) is not resized: plotly rejects
         // that with "Resize must be passed a displayed plot div element".
-        if (!this.#destroyed && graph.isConnected) void plotly.Plots.resize(graph);
+        if (!this.#destroyed && graph.isConnected) {
+          void Promise.resolve(plotly.Plots.resize(graph)).then(() =>
+            this.#refitTitle(graph, plotly),
+          );
+        }
       });
       this.#resizeObserver.observe(this.#root);
     }

@@ -1,21 +1,22 @@
-import { readFileSync } from "node:fs";
-import { fileURLToPath } from "node:url";
-
 import { describe, expect, it } from "vitest";
 
 import { quantityHelp } from "../../src/components/help-texts";
+import jobResults from "../../src/workspaces/jobs/ResultSummary.tsx?raw";
+import orientationResults from "../../src/workspaces/orientation/OrientationResults.tsx?raw";
+import spinDecaySummary from "../../src/workspaces/spin-decay/SummaryCard.tsx?raw";
 
 // The summary cards of derived quantities: the spin-decay summary, the orientation results and
 // the job results. Their stats are read from the components' source, so a stat added to a card
 // without a line of help fails here (the e2e layout test checks the drawn cards' tooltips).
-const CARDS = [
-  "src/workspaces/spin-decay/SummaryCard.tsx",
-  "src/workspaces/orientation/OrientationResults.tsx",
-  "src/workspaces/jobs/ResultSummary.tsx",
-];
+const SOURCES: Readonly<Record<string, string>> = {
+  "spin-decay/SummaryCard.tsx": spinDecaySummary,
+  "orientation/OrientationResults.tsx": orientationResults,
+  "jobs/ResultSummary.tsx": jobResults,
+};
+const CARDS = Object.keys(SOURCES);
 
-function source(path: string): string {
-  return readFileSync(fileURLToPath(new URL(`../../${path}`, import.meta.url)), "utf8");
+function source(card: string): string {
+  return SOURCES[card] ?? "";
 }
 
 /** Every stat of a card: `<Stat label="…"` and `<dt title={quantityHelp("…")}`. */
