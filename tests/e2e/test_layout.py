@@ -75,7 +75,7 @@ def _open(page: Page, workspace: str) -> None:
 @pytest.mark.parametrize("workspace", WORKSPACES)
 @pytest.mark.parametrize(("width", "height"), SIZES, ids=[f"{w}x{h}" for w, h in SIZES])
 def test_no_workspace_overflows_the_viewport(
-    page: Page, width: int, height: int, workspace: str
+    page: Page, width: int, height: int, workspace: str, artifacts_dir: Path
 ) -> None:
     page.set_viewport_size({"width": width, "height": height})
     _open(page, workspace)
@@ -90,6 +90,7 @@ def test_no_workspace_overflows_the_viewport(
     assert box is not None and box["x"] + box["width"] <= inner_width
     assert page.evaluate(TRANSFORMED) == []
     assert page.evaluate(TITLES_PAST_CHART) == [], f"{workspace} at {width}×{height}"
+    page.screenshot(path=str(artifacts_dir / f"layout-{workspace}-{width}.png"), full_page=True)
 
 
 @pytest.mark.parametrize(("width", "height"), SIZES, ids=[f"{w}x{h}" for w, h in SIZES])
@@ -114,6 +115,8 @@ def test_the_navigation_collapses_into_a_menu_that_opens_and_navigates(
         expect(page.get_by_test_id(f"workspace-tab-{workspace}")).to_be_visible()
         box = page.get_by_test_id(f"workspace-tab-{workspace}").bounding_box()
         assert box is not None and box["x"] + box["width"] <= width
+    if width < 480:  # who is signed in moves from the header into the menu
+        expect(page.get_by_test_id("menu-identity")).to_contain_text("Signed in as")
     page.screenshot(path=str(artifacts_dir / f"nav-open-{width}.png"))
 
     page.get_by_test_id("workspace-tab-orientation").click()

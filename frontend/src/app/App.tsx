@@ -146,6 +146,11 @@ export function App() {
               {workspace.title}
             </a>
           ))}
+          {signedIn && identity !== null && (
+            <span class="menu-identity" data-testid="menu-identity">
+              Signed in as {identity.name} ({identity.role})
+            </span>
+          )}
         </nav>
         <a class="header-link" href="/docs" target="_blank" rel="noopener">
           API docs
@@ -157,8 +162,7 @@ export function App() {
             data-role={identity.role}
             title={identity.role === "viewer" ? VIEWER_TOOLTIP : `Signed in as ${identity.name}`}
           >
-            <span class="header-name">{identity.name}</span>{" "}
-            <span class="header-role">{identity.role}</span>
+            {identity.name} <span class="header-role">{identity.role}</span>
           </span>
         )}
         {signedIn && (

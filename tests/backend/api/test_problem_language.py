@@ -61,14 +61,19 @@ def _map(**changes: Any) -> dict[str, Any]:
 
 CASES: dict[str, tuple[str, dict[str, Any]]] = {
     "beyond the synchronous limit": (
-        "/api/v1/orientation/simulate", _orientation(duration_days=200)
+        "/api/v1/orientation/simulate",
+        _orientation(duration_days=200),
     ),
     "below the largest resonance": (
-        "/api/v1/orientation/simulate", _orientation(omega_initial_deg_s=0.01)
+        "/api/v1/orientation/simulate",
+        _orientation(omega_initial_deg_s=0.01),
     ),
     "too many output points": ("/api/v1/orientation/simulate", _orientation(n_points=10**7)),
     "too fine a tolerance": ("/api/v1/orientation/simulate", _orientation(rtol=1e-20)),
-    "zero flywheel axis": ("/api/v1/orientation/simulate", _orientation(**{"damper.axis": [0, 0, 0]})),
+    "zero flywheel axis": (
+        "/api/v1/orientation/simulate",
+        _orientation(**{"damper.axis": [0, 0, 0]}),
+    ),
     "λ out of range": ("/api/v1/orientation/simulate", _orientation(**{"lambda": 1.5})),
     "decay law of too many points": (
         "/api/v1/orientation/decay-law",
@@ -88,15 +93,23 @@ CASES: dict[str, tuple[str, dict[str, Any]]] = {
     "re-spin plan without τ": ("/api/v1/planning/respin", {"omega_now_deg_s": 0.4}),
     "identification without a fit": (
         "/api/v1/orientation/identify",
-        {"damper": {"type": "flywheel", "axis": [0, 1, 0], "kappa1_per_s": 0.02,
-                    "kappa2_per_s2": 0.0}, "free_parameter": "j_over_a"},
-    ),  # fmt: skip
+        {
+            "damper": {
+                "type": "flywheel",
+                "axis": [0, 1, 0],
+                "kappa1_per_s": 0.02,
+                "kappa2_per_s2": 0.0,
+            },
+            "free_parameter": "j_over_a",
+        },
+    ),
     "fluid damper with a flywheel's free parameter": (
         "/api/v1/orientation/identify",
         {"damper": {"type": "fluid"}, "free_parameter": "kappa1_per_s", "tau_days": 7.0},
     ),
     "design-map job above its cells": (
-        "/api/v1/jobs", {"kind": "design-map", "params": {"n_a": 1024, "n_c": 1024}}
+        "/api/v1/jobs",
+        {"kind": "design-map", "params": {"n_a": 1024, "n_c": 1024}},
     ),
     "simulation job beyond the synchronous limit": (
         "/api/v1/jobs",
@@ -104,9 +117,14 @@ CASES: dict[str, tuple[str, dict[str, Any]]] = {
     ),
     "replay of a long simulation job": (
         "/api/v1/replay",
-        {"kind": "job", "inputs": {"kind": "satellite-simulation",
-                                   "params": _orientation(duration_days=60, n_points=201)}},
-    ),  # fmt: skip
+        {
+            "kind": "job",
+            "inputs": {
+                "kind": "satellite-simulation",
+                "params": _orientation(duration_days=60, n_points=201),
+            },
+        },
+    ),
 }
 
 

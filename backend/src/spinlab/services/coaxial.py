@@ -162,9 +162,7 @@ def compute_simulation(request: SimulateRequest, settings: Settings) -> dict[str
     """The full equations and every approximation for one design point, in API shape."""
     params = parameters(request)
     com = centre_of_mass(request, params)
-    _check_samples(
-        settings, request.n_samples, what="The number of samples", field="n_samples"
-    )
+    _check_samples(settings, request.n_samples, what="The number of samples", field="n_samples")
     require_at_most(
         "max_sync_periods",
         nutation_periods(params),

@@ -82,7 +82,9 @@ def _check_satellite(params: SatelliteSimulationParams, settings: Settings) -> N
     duration = units.days_to_s(params.duration_days)
     what = "The simulated duration"
     maximum = settings.max_sync_duration_s
-    _limit("max_sync_duration_s", duration, maximum, what, kind, "params.duration_days", in_days=True)
+    _limit(
+        "max_sync_duration_s", duration, maximum, what, kind, "params.duration_days", in_days=True
+    )
     require_at_least(
         "min_sync_rtol", params.rtol, settings.min_sync_rtol, what="The relative tolerance",
         job_kind=kind, field="inputs.params.rtol",

@@ -33,9 +33,7 @@ def upgrade() -> None:
         sa.column("created_by_token_id", sa.String),
     )
     tokens = sa.table("api_tokens", sa.column("id", sa.String), sa.column("name", sa.String))
-    unique_names = (
-        sa.select(tokens.c.name).group_by(tokens.c.name).having(sa.func.count() == 1)
-    )
+    unique_names = sa.select(tokens.c.name).group_by(tokens.c.name).having(sa.func.count() == 1)
     token_of_name = (
         sa.select(tokens.c.id).where(tokens.c.name == jobs.c.created_by).scalar_subquery()
     )
