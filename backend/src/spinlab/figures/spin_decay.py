@@ -6,6 +6,7 @@ result (API units: days and deg/s).
 
 from __future__ import annotations
 
+from datetime import datetime, timedelta
 from typing import Any
 
 import numpy as np
@@ -54,6 +55,67 @@ def _pick(values: list[Any], keep: Any) -> list[Any]:
     return values if len(keep) == len(values) else [values[i] for i in keep]
 
 
+def _excluded(interval: dict[str, Any]) -> list[bool]:
+    """Per point: left out of the fit (fits stored before exclusions have no mask)."""
+    mask = interval.get("excluded")
+    return [bool(e) for e in mask] if mask else [False] * len(interval["t_days"])
+
+
+def _symbols(interval: dict[str, Any]) -> list[str]:
+    outside = interval.get("outside_domain") or [False] * len(interval["t_days"])
+    return ["circle-open" if o else "circle" for o in outside]
+
+
+def _point_data(interval: dict[str, Any], indices: list[int]) -> list[list[Any]]:
+    """Per point ``[interval label, index in the interval, note]``: a click on a point names
+    the point to exclude (``excluded_points``) whatever trace it was drawn in. The label is
+    escaped like every label in a figure (a hover template may show customdata as markup);
+    the dashboard decodes it."""
+    label = escape_text(interval["label"])
+    outside = interval.get("outside_domain") or [False] * len(interval["t_days"])
+    return [[label, i, "outside domain" if outside[i] else ""] for i in indices]
+
+
+def _add_excluded(fig: go.Figure, interval: dict[str, Any], key: str, what: str, c: str) -> None:
+    """The interval's excluded points as crosses in its colour, in its legend group, so that
+    they show and hide with it and read as outliers the fit left out."""
+    excluded = [i for i, e in enumerate(_excluded(interval)) if e]
+    if not excluded:
+        return
+    label = str(interval["label"])
+    name = escape_text(interval_name(label))
+    fig.add_trace(
+        go.Scatter(
+            x=_pick(interval["t_days"], excluded),
+            y=_pick(interval[key], excluded),
+            mode="markers",
+            name=f"{name}: excluded",
+            legendgroup=label,
+            showlegend=False,
+            marker={
+                "color": c,
+                "size": 10,
+                "symbol": "x-thin-open",
+                "line": {"width": 2, "color": c},
+            },
+            customdata=[[escape_text(label), i, "excluded from the fit"] for i in excluded],
+            hovertemplate=f"{name}, excluded point %{{customdata[1]}}<br>t − t₀ = %{{x:.3f}} d"
+            f"<br>{what} = %{{y:.4f}} deg/s<br>left out of the fit; click to include it again"
+            "<extra></extra>",
+            meta={"interval": label, "role": "excluded"},
+        )
+    )
+
+
+def _kept_thinned(interval: dict[str, Any], key: str, budget: int) -> list[int]:
+    """Indices of the fitted (not excluded) points to draw: all of them, or a dense
+    interval's min and max per time bin (the excluded ones are drawn apart, every one)."""
+    kept = [i for i, e in enumerate(_excluded(interval)) if not e]
+    values = interval[key]
+    sub = thinned_indices([values[i] for i in kept], budget)
+    return [kept[int(j)] for j in sub]
+
+
 def _thinned_title(text: str, thinned: list[tuple[str, int, int]]) -> dict[str, Any]:
     """The title, with a subtitle saying which series are thinned for drawing and how much."""
     if not thinned:
@@ -94,10 +156,8 @@ def decay_figure(result: dict[str, Any]) -> dict[str, Any]:
         tau = interval.get("tau_days")
         tau_text = f"τ = {tau:.2f} d" if tau is not None else "τ not estimated"
         total = len(interval["t_days"])
-        keep = thinned_indices(interval["omega1_deg_s"], budget)
-        outside = _pick(interval.get("outside_domain") or [], keep)
+        keep = _kept_thinned(interval, "omega1_deg_s", budget)
         dense = total > DENSE_POINTS
-        symbols = ["circle-open" if o else "circle" for o in outside] or "circle"
         note = ""
         if len(keep) < total:
             thinned.append((name, len(keep), total))
@@ -109,12 +169,12 @@ def decay_figure(result: dict[str, Any]) -> dict[str, Any]:
                 mode="lines" if dense else "markers",
                 name=f"{name}: {tau_text}",
                 legendgroup=label,
-                marker={"color": c, "size": 8, "symbol": symbols},
+                marker={"color": c, "size": 8, "symbol": _pick(_symbols(interval), keep)},
                 line={"color": c, "width": 1},
                 opacity=0.6 if dense else 1.0,
-                customdata=[["outside domain" if o else ""] for o in outside] or None,
+                customdata=_point_data(interval, keep),
                 hovertemplate=f"{name}, measured<br>t − t₀ = %{{x:.3f}} d"
-                f"<br>ω₁ = %{{y:.4f}} deg/s{note}<br>%{{customdata[0]}}<extra></extra>",
+                f"<br>ω₁ = %{{y:.4f}} deg/s{note}<br>%{{customdata[2]}}<extra></extra>",
                 meta={
                     "interval": label,
                     "role": "measured",
@@ -123,6 +183,7 @@ def decay_figure(result: dict[str, Any]) -> dict[str, Any]:
                 },
             )
         )
+        _add_excluded(fig, interval, "omega1_deg_s", "ω₁", c)
         curve = _curve(interval)
         if curve is not None:
             fig.add_trace(
@@ -174,7 +235,7 @@ def residuals_figure(result: dict[str, Any]) -> dict[str, Any]:
         name = escape_text(interval_name(label))
         total = len(interval["t_days"])
         dense = total > DENSE_POINTS
-        keep = thinned_indices(interval["residuals_deg_s"], budget)
+        keep = _kept_thinned(interval, "residuals_deg_s", budget)
         note = ""
         if len(keep) < total:
             thinned.append((name, len(keep), total))
@@ -188,6 +249,7 @@ def residuals_figure(result: dict[str, Any]) -> dict[str, Any]:
                 name=name,
                 legendgroup=label,
                 marker={"color": colour(index), "size": 3 if dense else 7},
+                customdata=_point_data(interval, keep),
                 hovertemplate=f"{name}<br>t − t₀ = %{{x:.3f}} d"
                 f"<br>residual = %{{y:.4f}} deg/s{note}<extra></extra>",
                 meta={
@@ -198,6 +260,7 @@ def residuals_figure(result: dict[str, Any]) -> dict[str, Any]:
                 },
             )
         )
+        _add_excluded(fig, interval, "residuals_deg_s", "residual", colour(index))
     fig.add_hrect(y0=-0.005, y1=0.005, fillcolor="rgba(0,0,0,0.06)", line_width=0, layer="below")
     fig.add_hline(y=0.0, line={"color": "#555", "width": 1})
     fig.update_layout(
@@ -211,6 +274,122 @@ def residuals_figure(result: dict[str, Any]) -> dict[str, Any]:
     return figure_json(fig)
 
 
+def _dates(t0: datetime, days: list[float]) -> list[str]:
+    return [(t0 + timedelta(days=float(d))).isoformat() for d in days]
+
+
+def calendar_figure(result: dict[str, Any]) -> dict[str, Any] | None:
+    """The log on absolute dates: every interval's measurements and its fitted curve (4.2)
+    placed at t₀ + t, and a mark at every spin-up (the start of each interval after the
+    first, where ω₁ jumps up). ``None`` when an interval has no date (a log in days from an
+    unknown origin has no calendar)."""
+    intervals = result["intervals"]
+    if not intervals or any(not iv.get("t0") for iv in intervals):
+        return None
+    fig = go.Figure()
+    budget = trace_budget(len(intervals))
+    starts: list[tuple[str, float, str]] = []
+    for index, interval in enumerate(intervals):
+        label = str(interval["label"])
+        name = escape_text(interval_name(label))
+        c = colour(index)
+        t0 = datetime.fromisoformat(str(interval["t0"]))
+        excluded = _excluded(interval)
+        kept = _kept_thinned(interval, "omega1_deg_s", budget)
+        dense = len(interval["t_days"]) > DENSE_POINTS
+        tau = interval.get("tau_days")
+        tau_text = f"τ = {tau:.2f} d" if tau is not None else "τ not estimated"
+        fig.add_trace(
+            go.Scatter(
+                x=_dates(t0, _pick(interval["t_days"], kept)),
+                y=_pick(interval["omega1_deg_s"], kept),
+                mode="lines" if dense else "markers",
+                # The interval's name only: the calendar's legend has a spin-up entry too, and
+                # τ is in the hover text and the decay chart's legend.
+                name=name,
+                legendgroup=label,
+                marker={"color": c, "size": 7},
+                line={"color": c, "width": 1},
+                customdata=_point_data(interval, kept),
+                hovertemplate=f"{name}, measured<br>%{{x|%Y-%m-%d %H:%M}}"
+                "<br>ω₁ = %{y:.4f} deg/s<extra></extra>",
+                meta={"interval": label, "role": "measured"},
+            )
+        )
+        gone = [i for i, e in enumerate(excluded) if e]
+        if gone:
+            fig.add_trace(
+                go.Scatter(
+                    x=_dates(t0, _pick(interval["t_days"], gone)),
+                    y=_pick(interval["omega1_deg_s"], gone),
+                    mode="markers",
+                    name=f"{name}: excluded",
+                    legendgroup=label,
+                    showlegend=False,
+                    marker={"color": c, "size": 9, "symbol": "x-thin-open",
+                            "line": {"width": 2, "color": c}},
+                    customdata=[[escape_text(label), i, "excluded from the fit"] for i in gone],
+                    hovertemplate=f"{name}, excluded point %{{customdata[1]}}"
+                    "<br>%{x|%Y-%m-%d %H:%M}<br>ω₁ = %{y:.4f} deg/s<extra></extra>",
+                    meta={"interval": label, "role": "excluded"},
+                )
+            )  # fmt: skip
+        curve = _curve(interval)
+        if curve is not None:
+            fig.add_trace(
+                go.Scatter(
+                    x=_dates(t0, curve[0]),
+                    y=curve[1],
+                    mode="lines",
+                    name=f"{name}: fit, {tau_text}",
+                    legendgroup=label,
+                    showlegend=False,
+                    line={"color": c, "width": 2},
+                    hovertemplate=f"{name}, fit (4.2), {tau_text}<br>%{{x|%Y-%m-%d %H:%M}}"
+                    "<br>Ω = %{y:.4f} deg/s<extra></extra>",
+                    meta={"interval": label, "role": "fit"},
+                )
+            )
+        if index > 0 and interval["omega1_deg_s"]:
+            starts.append((t0.isoformat(), float(interval["omega1_deg_s"][0]), label))
+    if starts:
+        fig.add_trace(
+            go.Scatter(
+                x=[s[0] for s in starts],
+                y=[s[1] for s in starts],
+                mode="markers",
+                name="spin-up",
+                marker={"color": "#333", "size": 11, "symbol": "triangle-up"},
+                customdata=[[escape_text(interval_name(s[2]))] for s in starts],
+                hovertemplate="spin-up: %{customdata[0]} starts<br>%{x|%Y-%m-%d %H:%M}"
+                "<br>ω₁ = %{y:.4f} deg/s<extra></extra>",
+                meta={"role": "spin-up"},
+            )
+        )
+        for start, _, _ in starts:
+            fig.add_vline(x=start, line={"color": "#888", "width": 1, "dash": "dot"})
+    domain = result["domain"]
+    fig.add_hrect(
+        y0=domain["omega_min_deg_s"],
+        y1=domain["omega_max_deg_s"],
+        fillcolor=BAND_FILL,
+        line={"color": BAND_LINE, "width": 1, "dash": "dot"},
+        layer="below",
+    )
+    fig.update_layout(
+        **BASE_LAYOUT,
+        title_text="The log on the calendar: intervals, spin-ups and fitted decay",
+        xaxis={"title": {"text": "date"}, "type": "date"},
+        yaxis_title="ω₁ (deg/s)",
+        meta={"kind": "spin-decay", "figure": "calendar"},
+    )
+    return figure_json(fig)
+
+
 def fit_figures(result: dict[str, Any]) -> dict[str, dict[str, Any]]:
-    """Every figure of a fit, by name."""
-    return {"decay": decay_figure(result), "residuals": residuals_figure(result)}
+    """Every figure of a fit, by name (the calendar only for a log with dates)."""
+    figures = {"decay": decay_figure(result), "residuals": residuals_figure(result)}
+    calendar = calendar_figure(result)
+    if calendar is not None:
+        figures["calendar"] = calendar
+    return figures
