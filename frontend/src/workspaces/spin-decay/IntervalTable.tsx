@@ -1,4 +1,5 @@
 import { Fragment } from "preact";
+import { useState } from "preact/hooks";
 
 import type { IntervalFit } from "../../api/types";
 import {
@@ -8,6 +9,8 @@ import {
   formatRange,
   formatWithError,
 } from "../../format/numbers";
+import { hasStatistics, statisticRows } from "./fit-statistics";
+import { type ExcludedPoint, excludedIndices } from "./outliers";
 
 interface IntervalTableProps {
   readonly intervals: readonly IntervalFit[];
@@ -16,6 +19,54 @@ interface IntervalTableProps {
   readonly highlighted: string | null;
   readonly onToggle: (label: string) => void;
   readonly onHighlight: (label: string | null) => void;
+  /** Include an excluded point again (a refit); absent while a fit is running. */
+  readonly onInclude?: (point: ExcludedPoint) => void;
+}
+
+interface DetailsProps {
+  readonly interval: IntervalFit;
+  readonly columns: number;
+  readonly classes: string;
+  readonly onInclude?: (point: ExcludedPoint) => void;
+}
+
+/** The interval's full statistics (as the report's table), and its excluded points. */
+function StatisticsDetails({ interval, columns, classes, onInclude }: DetailsProps) {
+  const excluded = excludedIndices(interval);
+  return (
+    <tr class={`${classes} details-row`} data-testid="interval-statistics">
+      <td colSpan={columns}>
+        <dl class="fit-statistics">
+          {statisticRows(interval).map((row) => (
+            <div key={row.key} data-stat={row.key} title={row.help}>
+              <dt>{row.label}</dt>
+              <dd>{row.value}</dd>
+            </div>
+          ))}
+        </dl>
+        {excluded.length > 0 && (
+          <ul class="excluded-points" aria-label={`Excluded points of ${intervalName(interval.label)}`}>
+            {excluded.map((index) => (
+              <li key={index} data-testid="excluded-point" data-index={index}>
+                #{index}: t − t₀ = {formatFixed(interval.t_days[index], 3)} d, ω₁ ={" "}
+                {formatFixed(interval.omega1_deg_s[index], 4)} deg/s, residual{" "}
+                {formatFixed(interval.residuals_deg_s[index], 4)} deg/s{" "}
+                <button
+                  type="button"
+                  class="button link"
+                  disabled={onInclude === undefined}
+                  data-testid="include-point"
+                  onClick={() => onInclude?.({ interval: interval.label, index })}
+                >
+                  Include again
+                </button>
+              </li>
+            ))}
+          </ul>
+        )}
+      </td>
+    </tr>
+  );
 }
 
 function outsideCount(interval: IntervalFit): string {
@@ -50,12 +101,22 @@ function intervalName(label: string): string {
 
 /** Per-interval results of the fit (4.2); the checkbox shows or hides the interval's traces. */
 export function IntervalTable(props: IntervalTableProps) {
-  const { intervals, colours, hiddenGroups, highlighted, onToggle, onHighlight } = props;
+  const { intervals, colours, hiddenGroups, highlighted, onToggle, onHighlight, onInclude } =
+    props;
+  const [expanded, setExpanded] = useState<ReadonlySet<string>>(new Set());
+  const toggleDetails = (label: string) =>
+    setExpanded((previous) => {
+      const next = new Set(previous);
+      if (!next.delete(label)) next.add(label);
+      return next;
+    });
+  const withStatistics = intervals.some(hasStatistics);
   const withPaper = intervals.some((interval) => interval.paper_tau_days != null);
   const withDates = intervals.some((interval) => interval.t0 !== null);
   const weighted = intervals.some((interval) => interval.chi2_reduced !== null);
   const methods = ciMethods(intervals);
-  const columns = 8 + Number(withDates) + Number(withPaper) + Number(weighted);
+  const columns =
+    8 + Number(withDates) + Number(withPaper) + Number(weighted) + Number(withStatistics);
 
   return (
     <section class="card table-card" aria-labelledby="intervals-heading">
@@ -102,6 +163,11 @@ export function IntervalTable(props: IntervalTableProps) {
               <th scope="col" title="When the fitted rate falls below the re-spin threshold">
                 Re-spin
               </th>
+              {withStatistics && (
+                <th scope="col" title="Correlation, covariance, AIC/BIC, Wald and profile intervals, runs test, Durbin–Watson, leverage">
+                  Statistics
+                </th>
+              )}
             </tr>
           </thead>
           <tbody>
@@ -146,7 +212,15 @@ export function IntervalTable(props: IntervalTableProps) {
                       </label>
                     </th>
                     {withDates && <td>{formatDate(interval.t0)}</td>}
-                    <td class="num">{interval.n_points}</td>
+                    <td class="num" data-testid="n-points">
+                      {interval.n_fitted != null && interval.n_fitted !== interval.n_points ? (
+                        <span title="Points fitted of the interval's points: the others are excluded">
+                          {interval.n_fitted} of {interval.n_points}
+                        </span>
+                      ) : (
+                        interval.n_points
+                      )}
+                    </td>
                     <td class="num">
                       {formatWithError(interval.omega0_deg_s, interval.omega0_stderr_deg_s, 3)}
                     </td>
@@ -183,7 +257,30 @@ export function IntervalTable(props: IntervalTableProps) {
                     <td class="respin" data-testid="respin-value">
                       <Respin interval={interval} />
                     </td>
+                    {withStatistics && (
+                      <td>
+                        {hasStatistics(interval) && (
+                          <button
+                            type="button"
+                            class="button link"
+                            aria-expanded={expanded.has(interval.label)}
+                            data-testid="toggle-statistics"
+                            onClick={() => toggleDetails(interval.label)}
+                          >
+                            {expanded.has(interval.label) ? "Hide" : "Show"}
+                          </button>
+                        )}
+                      </td>
+                    )}
                   </tr>
+                  {expanded.has(interval.label) && (
+                    <StatisticsDetails
+                      interval={interval}
+                      columns={columns}
+                      classes={classes.join(" ")}
+                      onInclude={onInclude}
+                    />
+                  )}
                   {notes.length > 0 && (
                     <tr class={`${classes.join(" ")} notes-row`} data-testid="interval-warnings">
                       <td colSpan={columns}>

@@ -1,9 +1,11 @@
 import { useMemo, useState } from "preact/hooks";
 
+import "./spin-decay.css";
+
 import { ApiError, api } from "../../api/client";
 import { ProblemMessage } from "../../components/ProblemMessage";
 import { downloadText } from "../../browser/download";
-import { groupColours } from "../../charts/figure";
+import { type Figure, groupColours } from "../../charts/figure";
 import type { PlotEvents } from "../../charts/plot";
 import { PlotlyChart } from "../../charts/PlotlyChart";
 import { formatDate } from "../../format/numbers";
@@ -11,6 +13,7 @@ import { DatasetList } from "./DatasetList";
 import { exportBaseName, fitToCsv, fitToJson } from "./fit-export";
 import { FitOptionsForm } from "./FitOptionsForm";
 import { IntervalTable } from "./IntervalTable";
+import { type ExcludedPoint, clickedMeasurement, exclusionsOf } from "./outliers";
 import { SummaryCard } from "./SummaryCard";
 import { UploadPanel } from "./UploadPanel";
 import { type ShownFit, type SpinDecayState, useSpinDecay } from "./useSpinDecay";
@@ -32,6 +35,35 @@ function EmptyState() {
   );
 }
 
+interface ExclusionBarProps {
+  readonly excluded: readonly ExcludedPoint[];
+  readonly disabled: boolean;
+  readonly onIncludeAll: () => void;
+}
+
+/** The shown fit's excluded points, and a refit with all of them back in. */
+function ExclusionBar({ excluded, disabled, onIncludeAll }: ExclusionBarProps) {
+  return (
+    <div class="exclusion-bar" data-testid="exclusion-bar">
+      <span>
+        {excluded.length === 1 ? "1 point" : `${excluded.length} points`} left out of this fit:{" "}
+        <span data-testid="excluded-list">
+          {excluded.map((p) => `${p.interval} #${p.index}`).join(", ")}
+        </span>
+      </span>
+      <button
+        type="button"
+        class="button secondary"
+        disabled={disabled}
+        data-testid="include-all"
+        onClick={onIncludeAll}
+      >
+        Refit with every point
+      </button>
+    </div>
+  );
+}
+
 type ReportState =
   { readonly state: "idle" | "loading" } | { readonly state: "failed"; readonly error: ApiError };
 
@@ -48,12 +80,20 @@ function Results({ state, shown, datasetName }: ResultsProps) {
     [figures],
   );
   const baseName = exportBaseName(datasetName, fit);
-  const events: PlotEvents = {
+  const refitting = state.busy !== null;
+  // A click on a measurement excludes it (or includes it again) and refits; a click on a
+  // curve highlights its interval.
+  const eventsOf = (figure: Figure | undefined): PlotEvents => ({
     onLegendClick: state.toggleGroup,
     onLegendDoubleClick: state.isolateGroup,
     onXRangeChange: state.setXRange,
-    onPointClick: (point) => state.setHighlighted(point.group),
-  };
+    onPointClick: (point) => {
+      const measurement = figure ? clickedMeasurement(figure, point) : null;
+      if (measurement !== null && !refitting) void state.toggleExcluded(measurement);
+      else state.setHighlighted(point.group);
+    },
+  });
+  const excluded = exclusionsOf(fit.options);
   const weighted = typeof fit.options["sigma_deg_s"] === "number";
   const [report, setReport] = useState<ReportState>({ state: "idle" });
 
@@ -156,11 +196,15 @@ function Results({ state, shown, datasetName }: ResultsProps) {
                 xRange: state.xRange,
                 imageName: `${baseName}-decay`,
               }}
-              events={events}
+              events={eventsOf(figures.decay)}
             />
           ) : (
             <p class="chart-placeholder muted">{figuresError ?? "Loading chart…"}</p>
           )}
+          <p class="chart-hint">
+            Click a measured point to leave it out and refit (a new fit; this one is kept); a
+            cross is an excluded point, click it to include it again.
+          </p>
         </section>
         <section class="card chart-card" aria-labelledby="residuals-heading">
           <h2 id="residuals-heading">Residuals</h2>
@@ -175,7 +219,7 @@ function Results({ state, shown, datasetName }: ResultsProps) {
                 xRange: state.xRange,
                 imageName: `${baseName}-residuals`,
               }}
-              events={events}
+              events={eventsOf(figures.residuals)}
             />
           ) : (
             <p class="chart-placeholder muted">{figuresError ?? "Loading chart…"}</p>
@@ -183,7 +227,16 @@ function Results({ state, shown, datasetName }: ResultsProps) {
         </section>
       </div>
 
+      {excluded.length > 0 && (
+        <ExclusionBar
+          excluded={excluded}
+          disabled={refitting}
+          onIncludeAll={() => void state.toggleExcluded("all")}
+        />
+      )}
+
       <IntervalTable
+        onInclude={refitting ? undefined : (point) => void state.toggleExcluded(point)}
         intervals={fit.intervals}
         colours={colours}
         hiddenGroups={state.hiddenGroups}

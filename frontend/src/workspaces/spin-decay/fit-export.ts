@@ -1,5 +1,6 @@
 // Export of a stored fit as CSV (one row per measurement, the interval's fitted parameters
-// repeated on each row, so the file loads as one tidy table) and as JSON (the API's own body).
+// and statistics repeated on each row, so the file loads as one tidy table) and as JSON (the
+// API's own body, statistics included).
 
 import type { Fit } from "../../api/types";
 import { csvRow } from "../../format/csv";
@@ -23,6 +24,26 @@ export const CSV_COLUMNS = [
   "chi2_reduced",
   "respin_after_days",
   "respin_date",
+  // Per point: left out of the fit, its leverage and standardized residual.
+  "excluded",
+  "leverage",
+  "standardized_residual",
+  // Per interval: the full statistics (empty for a fit stored before them).
+  "n_fitted",
+  "omega0_tau_correlation",
+  "cov_omega0_omega0_deg2_s2",
+  "cov_omega0_tau_deg_s_days",
+  "cov_tau_tau_days2",
+  "aic",
+  "bic",
+  "wald_method",
+  "tau_wald_ci95_lo_days",
+  "tau_wald_ci95_hi_days",
+  "omega0_wald_ci95_lo_deg_s",
+  "omega0_wald_ci95_hi_deg_s",
+  "runs_test_p_value",
+  "runs_test_n_runs",
+  "durbin_watson",
 ] as const;
 
 /**
@@ -34,6 +55,9 @@ export function fitToCsv(fit: Fit): string {
   const lines = [csvRow(CSV_COLUMNS)];
   for (const interval of fit.intervals) {
     const [ciLo, ciHi] = interval.tau_ci95_days;
+    const cov = interval.covariance_deg_s_days;
+    const [tauWaldLo, tauWaldHi] = interval.tau_wald_ci95_days ?? [];
+    const [omegaWaldLo, omegaWaldHi] = interval.omega0_wald_ci95_deg_s ?? [];
     interval.t_days.forEach((t, index) => {
       lines.push(
         csvRow([
@@ -55,6 +79,24 @@ export function fitToCsv(fit: Fit): string {
           interval.chi2_reduced,
           interval.respin_after_days,
           interval.respin_date,
+          interval.excluded?.[index],
+          interval.leverage?.[index],
+          interval.standardized_residuals?.[index],
+          interval.n_fitted,
+          interval.omega0_tau_correlation,
+          cov?.[0]?.[0],
+          cov?.[0]?.[1],
+          cov?.[1]?.[1],
+          interval.aic,
+          interval.bic,
+          interval.wald_method,
+          tauWaldLo,
+          tauWaldHi,
+          omegaWaldLo,
+          omegaWaldHi,
+          interval.runs_test_p_value,
+          interval.runs_test_n_runs,
+          interval.durbin_watson,
         ]),
       );
     });

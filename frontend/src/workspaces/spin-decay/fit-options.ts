@@ -3,6 +3,7 @@
 // in its range.
 
 import type { FitOptions } from "../../api/types";
+import { type ExcludedPoint, exclusionsOf } from "./outliers";
 
 export interface FitOptionsDraft {
   /** Weighted least squares with a per-point sigma; unweighted as in the paper otherwise. */
@@ -12,9 +13,11 @@ export interface FitOptionsDraft {
   readonly omega0: string;
   /** Empty: the applicability domain's lower bound. */
   readonly threshold: string;
+  /** Points left out of the fit: chosen by clicking them on the charts, not typed. */
+  readonly excluded: readonly ExcludedPoint[];
 }
 
-export type DraftField = Exclude<keyof FitOptionsDraft, "weighted">;
+export type DraftField = Exclude<keyof FitOptionsDraft, "weighted" | "excluded">;
 
 export type FieldErrors = Partial<Record<DraftField, string>>;
 
@@ -30,6 +33,7 @@ export const DEFAULT_DRAFT: FitOptionsDraft = {
   lambda: "0.056",
   omega0: "0.067",
   threshold: "",
+  excluded: [],
 };
 
 /** The request field each form field fills, to place the server's `field` errors. */
@@ -98,6 +102,7 @@ export function parseFitOptions(draft: FitOptionsDraft): ParsedOptions {
       lambda,
       omega0_deg_s: omega0,
       threshold_deg_s: threshold,
+      excluded_points: [...draft.excluded],
     },
   };
 }
@@ -115,5 +120,6 @@ export function draftFromOptions(options: Readonly<Record<string, unknown>>): Fi
     lambda: text("lambda", DEFAULT_DRAFT.lambda),
     omega0: text("omega0_deg_s", DEFAULT_DRAFT.omega0),
     threshold: text("threshold_deg_s", ""),
+    excluded: exclusionsOf(options),
   };
 }

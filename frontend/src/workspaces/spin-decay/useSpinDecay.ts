@@ -17,6 +17,7 @@ import {
   parseFitOptions,
 } from "./fit-options";
 import { detailForField } from "../../api/field-labels";
+import { type ExcludedPoint, exclusionsOf, toggledExclusion } from "./outliers";
 
 export interface FitFigures {
   readonly decay: Figure;
@@ -171,6 +172,23 @@ export function useSpinDecay() {
     await fitWith(selectedId, selection.current, draftRef.current);
   }, [fitWith, selectedId]);
 
+  /**
+   * Refits the shown fit's options with `point` excluded (or included again, if it was out):
+   * the answer is a new stored fit beside the shown one, which stays as it was.
+   */
+  const toggleExcluded = useCallback(
+    async (point: ExcludedPoint | "all") => {
+      if (selectedId === null || shown === null || busy !== null) return;
+      const base = draftFromOptions(shown.fit.options);
+      const excluded =
+        point === "all" ? [] : toggledExclusion(exclusionsOf(shown.fit.options), point);
+      const next = { ...base, excluded };
+      setDraft(next);
+      await fitWith(selectedId, selection.current, next);
+    },
+    [busy, fitWith, selectedId, shown],
+  );
+
   const showStoredFit = useCallback(
     async (fitId: string) => {
       const fit = fits.find((candidate) => candidate.id === fitId);
@@ -304,6 +322,7 @@ export function useSpinDecay() {
     select,
     runFit,
     showStoredFit,
+    toggleExcluded,
     upload,
     loadExample,
     remove,

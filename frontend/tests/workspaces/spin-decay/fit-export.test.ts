@@ -103,6 +103,74 @@ describe("fitToCsv", () => {
   );
 });
 
+describe("the fit statistics in the exports", () => {
+  const stats = intervalFit({
+    n_fitted: 2,
+    excluded: [false, false, true],
+    omega0_tau_correlation: -0.8125,
+    covariance_deg_s_days: [
+      [1.6e-5, -0.001],
+      [-0.001, 0.0961],
+    ],
+    aic: -41.25,
+    bic: -43.06,
+    wald_method: "student-t",
+    tau_wald_ci95_days: [5.1, 6.74],
+    omega0_wald_ci95_deg_s: [0.41, 0.426],
+    runs_test_p_value: 0.667,
+    runs_test_n_runs: 2,
+    durbin_watson: 1.92,
+    leverage: [0.9, 1.1, 2.5],
+    standardized_residuals: [0.5, -0.7, -3.2],
+  });
+
+  it("writes every statistic of the interval and the leverage of each point", () => {
+    const rows = parseCsv(fitToCsv(fit({ intervals: [stats] })));
+    const cell = (row: number, name: (typeof CSV_COLUMNS)[number]) =>
+      rows[row]?.[CSV_COLUMNS.indexOf(name)];
+    expect(rows).toHaveLength(4);
+    expect(rows.every((row) => row.length === CSV_COLUMNS.length)).toBe(true);
+    expect([1, 2, 3].map((r) => cell(r, "excluded"))).toEqual(["false", "false", "true"]);
+    expect([1, 2, 3].map((r) => cell(r, "leverage"))).toEqual(["0.9", "1.1", "2.5"]);
+    expect(cell(3, "standardized_residual")).toBe("-3.2");
+    expect(cell(1, "n_fitted")).toBe("2");
+    expect(cell(1, "omega0_tau_correlation")).toBe("-0.8125");
+    expect(cell(1, "cov_omega0_omega0_deg2_s2")).toBe("0.000016");
+    expect(cell(1, "cov_omega0_tau_deg_s_days")).toBe("-0.001");
+    expect(cell(1, "cov_tau_tau_days2")).toBe("0.0961");
+    expect([cell(1, "aic"), cell(1, "bic")]).toEqual(["-41.25", "-43.06"]);
+    expect(cell(2, "wald_method")).toBe("student-t");
+    expect([cell(1, "tau_wald_ci95_lo_days"), cell(1, "tau_wald_ci95_hi_days")]).toEqual([
+      "5.1",
+      "6.74",
+    ]);
+    expect([cell(1, "tau_ci95_lo_days"), cell(1, "tau_ci95_hi_days")]).toEqual(["5.3", "6.6"]);
+    expect(cell(1, "omega0_wald_ci95_hi_deg_s")).toBe("0.426");
+    expect([cell(1, "runs_test_p_value"), cell(1, "runs_test_n_runs")]).toEqual(["0.667", "2"]);
+    expect(cell(1, "durbin_watson")).toBe("1.92");
+  });
+
+  it("leaves them empty for a fit stored before the statistics", () => {
+    const rows = parseCsv(fitToCsv(fit()));
+    for (const name of ["excluded", "leverage", "aic", "durbin_watson", "cov_tau_tau_days2"] as const) {
+      expect(rows[1]?.[CSV_COLUMNS.indexOf(name)]).toBe("");
+    }
+  });
+
+  it("keeps them in the JSON export", () => {
+    const parsed = JSON.parse(fitToJson(fit({ intervals: [stats] }))) as {
+      intervals: Record<string, unknown>[];
+    };
+    expect(parsed.intervals[0]).toMatchObject({
+      omega0_tau_correlation: -0.8125,
+      tau_wald_ci95_days: [5.1, 6.74],
+      runs_test_p_value: 0.667,
+      durbin_watson: 1.92,
+      leverage: [0.9, 1.1, 2.5],
+    });
+  });
+});
+
 describe("fitToJson", () => {
   it("is the fit's body without the figures", () => {
     const withFigures = fit({ figures: { decay: { data: [] } } });

@@ -12,14 +12,26 @@ describe("parseFitOptions", () => {
     expect(DEFAULT_DRAFT.weighted).toBe(false);
     expect(parseFitOptions(DEFAULT_DRAFT)).toEqual({
       ok: true,
-      options: { sigma_deg_s: null, lambda: 0.056, omega0_deg_s: 0.067, threshold_deg_s: null },
+      options: {
+        sigma_deg_s: null,
+        lambda: 0.056,
+        omega0_deg_s: 0.067,
+        threshold_deg_s: null,
+        excluded_points: [],
+      },
     });
   });
 
   it("keeps the paper's measurement accuracy one click away", () => {
     expect(parseFitOptions({ ...DEFAULT_DRAFT, weighted: true })).toEqual({
       ok: true,
-      options: { sigma_deg_s: 0.005, lambda: 0.056, omega0_deg_s: 0.067, threshold_deg_s: null },
+      options: {
+        sigma_deg_s: 0.005,
+        lambda: 0.056,
+        omega0_deg_s: 0.067,
+        threshold_deg_s: null,
+        excluded_points: [],
+      },
     });
   });
 
@@ -45,6 +57,7 @@ describe("parseFitOptions", () => {
       lambda: "1.2",
       omega0: "fast",
       threshold: "0",
+      excluded: [],
     });
     expect(parsed).toEqual({
       ok: false,
@@ -75,6 +88,21 @@ describe("server fields and stored options", () => {
         omega0_deg_s: 0.06,
         threshold_deg_s: 0.2,
       }),
-    ).toEqual({ weighted: false, sigma: "0.005", lambda: "0.1", omega0: "0.06", threshold: "0.2" });
+    ).toEqual({
+      weighted: false,
+      sigma: "0.005",
+      lambda: "0.1",
+      omega0: "0.06",
+      threshold: "0.2",
+      excluded: [],
+    });
+  });
+
+  it("keeps a stored fit's excluded points, so a refit from the form keeps them out", () => {
+    const points = [{ interval: "interval 4", index: 5 }];
+    const draft = draftFromOptions({ lambda: 0.056, omega0_deg_s: 0.067, excluded_points: points });
+    expect(draft.excluded).toEqual(points);
+    const parsed = parseFitOptions(draft);
+    expect(parsed.ok && parsed.options.excluded_points).toEqual(points);
   });
 });
