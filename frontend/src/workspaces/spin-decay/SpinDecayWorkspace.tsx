@@ -13,6 +13,7 @@ import { DatasetList } from "./DatasetList";
 import { exportBaseName, fitToCsv, fitToJson } from "./fit-export";
 import { FitOptionsForm } from "./FitOptionsForm";
 import { IntervalTable } from "./IntervalTable";
+import { RespinPlanner } from "./RespinPlanner";
 import { type ExcludedPoint, clickedMeasurement, exclusionsOf } from "./outliers";
 import { SummaryCard } from "./SummaryCard";
 import { UploadPanel } from "./UploadPanel";
@@ -244,6 +245,8 @@ function Results({ state, shown, datasetName }: ResultsProps) {
         onToggle={state.toggleGroup}
         onHighlight={state.setHighlighted}
       />
+
+      <RespinPlanner key={fit.id} fit={fit} baseName={baseName} />
     </div>
   );
 }

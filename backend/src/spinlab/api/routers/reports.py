@@ -51,6 +51,10 @@ async def fit_report(
     ] = False,
     horizon_days: Annotated[float, Query(gt=0, le=3650, description="Plan's horizon")] = 90.0,
     confidence: Annotated[float, Query(gt=0, lt=1, description="Plan's confidence")] = 0.95,
+    omega_restored_deg_s: Annotated[
+        float | None,
+        Query(gt=0, le=1e6, description="|Ω| a spin-up restores, deg/s; omitted: Ω_max"),
+    ] = None,
 ) -> HTMLResponse:
     """A self-contained HTML report of a stored fit (opens with no network access); with
     ``respin=true`` it includes the re-spin schedule and the forecast of |Ω| from the fit."""
@@ -61,6 +65,7 @@ async def fit_report(
             fit_id=fit_id,
             horizon_days=horizon_days,
             confidence=confidence,
+            omega_restored_deg_s=omega_restored_deg_s,
         )
         source = replace(source, respin=plan)
     html = await run_task(http, settings, "spinlab.tasks.reports:fit_report", source)
