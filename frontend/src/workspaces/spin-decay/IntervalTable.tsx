@@ -45,7 +45,10 @@ function StatisticsDetails({ interval, columns, classes, onInclude }: DetailsPro
           ))}
         </dl>
         {excluded.length > 0 && (
-          <ul class="excluded-points" aria-label={`Excluded points of ${intervalName(interval.label)}`}>
+          <ul
+            class="excluded-points"
+            aria-label={`Excluded points of ${intervalName(interval.label)}`}
+          >
             {excluded.map((index) => (
               <li key={index} data-testid="excluded-point" data-index={index}>
                 #{index}: t − t₀ = {formatFixed(interval.t_days[index], 3)} d, ω₁ ={" "}
@@ -101,8 +104,7 @@ function intervalName(label: string): string {
 
 /** Per-interval results of the fit (4.2); the checkbox shows or hides the interval's traces. */
 export function IntervalTable(props: IntervalTableProps) {
-  const { intervals, colours, hiddenGroups, highlighted, onToggle, onHighlight, onInclude } =
-    props;
+  const { intervals, colours, hiddenGroups, highlighted, onToggle, onHighlight, onInclude } = props;
   const [expanded, setExpanded] = useState<ReadonlySet<string>>(new Set());
   const toggleDetails = (label: string) =>
     setExpanded((previous) => {
@@ -164,7 +166,10 @@ export function IntervalTable(props: IntervalTableProps) {
                 Re-spin
               </th>
               {withStatistics && (
-                <th scope="col" title="Correlation, covariance, AIC/BIC, Wald and profile intervals, runs test, Durbin–Watson, leverage">
+                <th
+                  scope="col"
+                  title="Correlation, covariance, AIC/BIC, Wald and profile intervals, runs test, Durbin–Watson, leverage"
+                >
                   Statistics
                 </th>
               )}

@@ -171,8 +171,8 @@ export function RespinPlanner({ fit, baseName }: RespinPlannerProps) {
       <h2 id="respin-heading">Re-spin planner</h2>
       <p class="hint">
         Spin-up dates that keep |Ω| inside the applicability domain with the chosen confidence per
-        free interval, by Monte Carlo over τ (the mean and spread of this fit's intervals), from
-        the last interval's fitted rate.
+        free interval, by Monte Carlo over τ (the mean and spread of this fit's intervals), from the
+        last interval's fitted rate.
       </p>
       <form
         class="planner-form"
@@ -240,17 +240,21 @@ export function RespinPlanner({ fit, baseName }: RespinPlannerProps) {
             </span>
             <span>
               First after <strong>{formatFixed(plan.plan.first_spinup_days, 2)} d</strong>, then
-              every <strong data-testid="respin-cadence">{formatFixed(plan.plan.cadence_days, 2)} d</strong>
+              every{" "}
+              <strong data-testid="respin-cadence">
+                {formatFixed(plan.plan.cadence_days, 2)} d
+              </strong>
             </span>
             <span>
               Total Δω <strong>{formatFixed(plan.plan.total_delta_omega_deg_s, 3)} deg/s</strong>
             </span>
             <span title="Per free interval, the largest probability that |Ω| leaves the domain before the next spin-up">
-              P(leave domain between spin-ups) ≤ <strong>{formatPValue(plan.plan.p_exit_max)}</strong>
+              P(leave domain between spin-ups) ≤{" "}
+              <strong>{formatPValue(plan.plan.p_exit_max)}</strong>
             </span>
             <span>
-              τ = {formatFixed(plan.plan.tau_mean_days, 2)} ± {formatFixed(plan.plan.tau_std_days, 2)}{" "}
-              d ({plan.plan.tau_distribution})
+              τ = {formatFixed(plan.plan.tau_mean_days, 2)} ±{" "}
+              {formatFixed(plan.plan.tau_std_days, 2)} d ({plan.plan.tau_distribution})
             </span>
           </div>
           {plan.plan.warnings.map((warning) => (

@@ -114,7 +114,12 @@ function Results({ state, shown, datasetName }: ResultsProps) {
   };
 
   return (
-    <div class="results" data-testid="fit-results" data-fit-id={fit.id}>
+    <div
+      class="results"
+      data-testid="fit-results"
+      data-fit-id={fit.id}
+      data-dataset-id={fit.dataset_id}
+    >
       <div class="results-header">
         <div>
           <h1 class="results-title">{datasetName}</h1>
@@ -203,8 +208,8 @@ function Results({ state, shown, datasetName }: ResultsProps) {
             <p class="chart-placeholder muted">{figuresError ?? "Loading chart…"}</p>
           )}
           <p class="chart-hint">
-            Click a measured point to leave it out and refit (a new fit; this one is kept); a
-            cross is an excluded point, click it to include it again.
+            Click a measured point to leave it out and refit (a new fit; this one is kept); a cross
+            is an excluded point, click it to include it again.
           </p>
         </section>
         <section class="card chart-card" aria-labelledby="residuals-heading">

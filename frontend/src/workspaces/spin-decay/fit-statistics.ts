@@ -110,7 +110,9 @@ export function statisticRows(interval: IntervalFit): StatisticRow[] {
     {
       key: "leverage",
       label: "Highest leverage",
-      value: leverage ? `h = ${formatFixed(leverage.value, 3)} at point #${leverage.index}` : MISSING,
+      value: leverage
+        ? `h = ${formatFixed(leverage.value, 3)} at point #${leverage.index}`
+        : MISSING,
       help: "Leverage hᵢ of the linearised model; the fitted points' leverages sum to 2",
     },
   ];

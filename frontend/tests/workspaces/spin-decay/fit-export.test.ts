@@ -152,7 +152,13 @@ describe("the fit statistics in the exports", () => {
 
   it("leaves them empty for a fit stored before the statistics", () => {
     const rows = parseCsv(fitToCsv(fit()));
-    for (const name of ["excluded", "leverage", "aic", "durbin_watson", "cov_tau_tau_days2"] as const) {
+    for (const name of [
+      "excluded",
+      "leverage",
+      "aic",
+      "durbin_watson",
+      "cov_tau_tau_days2",
+    ] as const) {
       expect(rows[1]?.[CSV_COLUMNS.indexOf(name)]).toBe("");
     }
   });

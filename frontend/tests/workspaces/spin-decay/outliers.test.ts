@@ -34,19 +34,23 @@ function click(meta: Record<string, unknown> | null, pointIndex: number): PlotPo
 
 describe("clickedMeasurement", () => {
   it("names the point by the figure's customdata, not by its place in the trace", () => {
-    expect(clickedMeasurement(decay, click({ interval: "interval 4", role: "measured" }, 2))).toEqual(
-      { interval: "interval 4", index: 3 },
-    );
-    expect(clickedMeasurement(decay, click({ interval: "interval 4", role: "excluded" }, 0))).toEqual(
-      { interval: "interval 4", index: 2 },
-    );
+    expect(
+      clickedMeasurement(decay, click({ interval: "interval 4", role: "measured" }, 2)),
+    ).toEqual({ interval: "interval 4", index: 3 });
+    expect(
+      clickedMeasurement(decay, click({ interval: "interval 4", role: "excluded" }, 0)),
+    ).toEqual({ interval: "interval 4", index: 2 });
   });
 
   it("ignores clicks on curves, on traces without meta and past the customdata", () => {
     expect(clickedMeasurement(decay, click({ interval: "interval 4", role: "fit" }, 0))).toBeNull();
     expect(clickedMeasurement(decay, click(null, 0))).toBeNull();
-    expect(clickedMeasurement(decay, click({ interval: "interval 4", role: "measured" }, 9))).toBeNull();
-    expect(clickedMeasurement(decay, click({ interval: "interval 9", role: "measured" }, 0))).toBeNull();
+    expect(
+      clickedMeasurement(decay, click({ interval: "interval 4", role: "measured" }, 9)),
+    ).toBeNull();
+    expect(
+      clickedMeasurement(decay, click({ interval: "interval 9", role: "measured" }, 0)),
+    ).toBeNull();
   });
 });
 
