@@ -33,6 +33,7 @@ PUBLISHED = {
     "GET /api/v1/datasets/{dataset_id}/fits/{fit_id}/figures": "get_fit_figures",
     "GET /api/v1/datasets/{dataset_id}/fits/{fit_id}/report.html": "get_fit_report",
     "POST /api/v1/fits/spin-decay": "fit_spin_decay",
+    "POST /api/v1/fits/compare": "compare_fits",
     "POST /api/v1/replay": "replay",
     "POST /api/v1/planning/respin": "plan_respin",
     "GET /api/v1/jobs": "list_jobs",

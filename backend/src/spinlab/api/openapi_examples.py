@@ -81,6 +81,12 @@ def _requests(ids: dict[str, str]) -> list[tuple[str, str, str, dict[str, Any]]]
         ("get_fit_report", "GET", f"/api/v1/datasets/{d}/fits/{f}/report.html", {}),
         ("fit_spin_decay", "POST", "/api/v1/fits/spin-decay", {"json": _STATELESS}),
         (
+            "compare_fits",
+            "POST",
+            "/api/v1/fits/compare",
+            {"json": {"fit_ids": [f, ids["unweighted_fit"]]}},
+        ),
+        (
             "plan_respin",
             "POST",
             "/api/v1/planning/respin",
@@ -234,6 +240,8 @@ def generate() -> dict[str, dict[str, Any]]:
             dataset = up.json()["id"]
             fit = record("create_fit", "POST", f"/api/v1/datasets/{dataset}/fits",
                          json={"sigma_deg_s": 0.005})  # fmt: skip
+            # the same log fitted unweighted, to compare with the weighted fit
+            unweighted = client.post(f"/api/v1/datasets/{dataset}/fits", json={}).json()["id"]
             job = record("submit_job", "POST", "/api/v1/jobs",
                          json={"kind": "design-map", "params": _MAP})  # fmt: skip
             job_id = job.json()["id"]
@@ -256,6 +264,7 @@ def generate() -> dict[str, dict[str, Any]]:
             running = client.post("/api/v1/jobs", json={"kind": "design-map",
                                   "params": {"n_a": 256, "n_c": 256}}).json()["id"]  # fmt: skip
             ids = {"dataset": dataset, "fit": fit.json()["id"], "job": job_id,
+                   "unweighted_fit": unweighted,
                    "token": created.json()["id"], "spare": spare, "running": running,
                    "analysis": analysis.json()["id"]}  # fmt: skip
             for operation, method, url, kwargs in _requests(ids):

@@ -7,7 +7,8 @@ from typing import Any
 import pydantic_core
 
 from spinlab.api.schemas.fits import FigureSet, FitOptions, FitOut, StatelessFitRequest
-from spinlab.services import fits
+from spinlab.services import fit_comparison, fits
+from spinlab.services.fit_comparison import ComparedFit
 from spinlab.services.fit_series import SeriesInput
 from spinlab.tasks.answers import json_bytes
 
@@ -39,3 +40,8 @@ def stored_fit(identity: dict[str, Any], result: dict[str, Any]) -> bytes:
 def figures_of(result: dict[str, Any]) -> bytes:
     """The figures of a stored fit (``GET .../fits/{id}/figures``)."""
     return json_bytes(FigureSet(figures=fits.bounded_fit_figures(result)))
+
+
+def compare_fits(fits_to_compare: list[ComparedFit], figures: bool) -> bytes:
+    """Stored fits side by side (``POST /fits/compare``)."""
+    return json_bytes(fit_comparison.compare(fits_to_compare, figures=figures))

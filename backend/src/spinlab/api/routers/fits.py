@@ -19,7 +19,9 @@ from spinlab.api.schemas.fits import (
     FitResultOut,
     StatelessFitRequest,
 )
+from spinlab.api.schemas.fit_comparison import FitComparisonOut, FitComparisonRequest
 from spinlab.auth.guard import PrincipalDep
+from spinlab.services import fit_comparison
 from spinlab.services import stored_fits as service
 
 router = APIRouter(tags=["fits"])
@@ -102,3 +104,17 @@ async def fit_spin_decay(
 ) -> Response:
     """Stateless spin-decay fit of intervals given in the JSON upload shape; nothing is stored."""
     return await compute(http, settings, "spinlab.tasks.fits:fit_stateless", request, figures)
+
+
+@router.post("/fits/compare", response_model=FitComparisonOut)
+async def compare_fits(
+    http: Request,
+    session: SessionDep,
+    settings: SettingsDep,
+    request: FitComparisonRequest,
+    figures: Annotated[bool, Query(description="Include plotly figure JSON")] = False,
+) -> Response:
+    """Two or more stored fits side by side: τ with its 95 % interval per interval (matched by
+    label), and every fit's difference from the first with the uncertainty of the difference."""
+    stored = await run_in_threadpool(fit_comparison.load_fits, session, request.fit_ids)
+    return await compute(http, settings, "spinlab.tasks.fits:compare_fits", stored, figures)
