@@ -4,6 +4,7 @@ excluded points are drawn apart, as crosses, in their interval's legend group.""
 
 from __future__ import annotations
 
+from datetime import datetime, timedelta
 from typing import Any
 
 from fastapi.testclient import TestClient
@@ -53,3 +54,40 @@ def test_excluded_points_are_drawn_apart_and_still_name_themselves(client: TestC
             kept = [i for i, e in enumerate(iv["excluded"]) if not e]
             assert [c[1] for c in trace["customdata"]] == kept
             assert trace["y"] == [iv[key][i] for i in kept]
+
+
+def test_the_calendar_draws_every_interval_on_its_dates_with_the_spinups_marked(
+    client: TestClient,
+) -> None:
+    fit, figures = _figures(client, {"excluded_points": EXCLUDED})
+    calendar = figures["calendar"]
+    assert calendar["layout"]["meta"] == {"kind": "spin-decay", "figure": "calendar"}
+    assert calendar["layout"]["xaxis"]["type"] == "date"
+    measured = _traces(calendar, "measured")
+    fits = _traces(calendar, "fit")
+    assert [t["legendgroup"] for t in measured] == [iv["label"] for iv in fit["intervals"]]
+    assert len(fits) == 6
+    for trace, curve, iv in zip(measured, fits, fit["intervals"], strict=True):
+        t0 = datetime.fromisoformat(iv["t0"])
+        kept = [i for i, e in enumerate(iv["excluded"]) if not e]
+        on_dates = [t0 + timedelta(days=iv["t_days"][i]) for i in kept]
+        assert [datetime.fromisoformat(x) for x in trace["x"]] == on_dates
+        assert datetime.fromisoformat(curve["x"][0]) == t0
+        assert [c[1] for c in trace["customdata"]] == kept
+        # the curve is the fit's (4.2) at its start
+        assert curve["y"][0] == iv["omega0_deg_s"]
+    (spinups,) = _traces(calendar, "spin-up")
+    assert [x[:10] for x in spinups["x"]] == [iv["t0"][:10] for iv in fit["intervals"][1:]]
+    assert spinups["y"] == [iv["omega1_deg_s"][0] for iv in fit["intervals"][1:]]
+    assert [t["meta"]["interval"] for t in _traces(calendar, "excluded")] == [
+        "interval 2",
+        "interval 4",
+    ]
+
+
+def test_a_log_without_dates_has_no_calendar(client: TestClient) -> None:
+    log = "t_days,omega1_deg_s\n0,0.42\n1,0.37\n2,0.33\n"
+    dataset = client.post("/api/v1/datasets", files={"file": ("d.csv", log, "text/csv")}).json()
+    fit = client.post(f"/api/v1/datasets/{dataset['id']}/fits", json={}).json()
+    figures = client.get(f"/api/v1/datasets/{dataset['id']}/fits/{fit['id']}/figures").json()
+    assert set(figures["figures"]) == {"decay", "residuals"}

@@ -386,6 +386,115 @@ def calendar_figure(result: dict[str, Any]) -> dict[str, Any] | None:
     return figure_json(fig)
 
 
+def _dates(t0: datetime, days: list[float]) -> list[str]:
+    return [(t0 + timedelta(days=float(d))).isoformat() for d in days]
+
+
+def calendar_figure(result: dict[str, Any]) -> dict[str, Any] | None:
+    """The log on absolute dates: every interval's measurements and its fitted curve (4.2)
+    placed at t₀ + t, and a mark at every spin-up (the start of each interval after the
+    first, where ω₁ jumps up). ``None`` when an interval has no date (a log in days from an
+    unknown origin has no calendar)."""
+    intervals = result["intervals"]
+    if not intervals or any(not iv.get("t0") for iv in intervals):
+        return None
+    fig = go.Figure()
+    starts: list[tuple[str, float, str]] = []
+    for index, interval in enumerate(intervals):
+        label = str(interval["label"])
+        name = escape_text(interval_name(label))
+        c = colour(index)
+        t0 = datetime.fromisoformat(str(interval["t0"]))
+        excluded = _excluded(interval)
+        kept = [i for i, e in enumerate(excluded) if not e]
+        dense = len(kept) > DENSE_POINTS
+        tau = interval.get("tau_days")
+        tau_text = f"τ = {tau:.2f} d" if tau is not None else "τ not estimated"
+        fig.add_trace(
+            go.Scatter(
+                x=_dates(t0, _pick(interval["t_days"], kept)),
+                y=_pick(interval["omega1_deg_s"], kept),
+                mode="lines" if dense else "markers",
+                name=f"{name}: {tau_text}",
+                legendgroup=label,
+                marker={"color": c, "size": 7},
+                line={"color": c, "width": 1},
+                customdata=_point_data(interval, kept),
+                hovertemplate=f"{name}, measured<br>%{{x|%Y-%m-%d %H:%M}}"
+                "<br>ω₁ = %{y:.4f} deg/s<extra></extra>",
+                meta={"interval": label, "role": "measured"},
+            )
+        )
+        gone = [i for i, e in enumerate(excluded) if e]
+        if gone:
+            fig.add_trace(
+                go.Scatter(
+                    x=_dates(t0, _pick(interval["t_days"], gone)),
+                    y=_pick(interval["omega1_deg_s"], gone),
+                    mode="markers",
+                    name=f"{name}: excluded",
+                    legendgroup=label,
+                    showlegend=False,
+                    marker={"color": c, "size": 9, "symbol": "x-thin-open",
+                            "line": {"width": 2, "color": c}},
+                    customdata=[[label, i, "excluded from the fit"] for i in gone],
+                    hovertemplate=f"{name}, excluded point %{{customdata[1]}}"
+                    "<br>%{x|%Y-%m-%d %H:%M}<br>ω₁ = %{y:.4f} deg/s<extra></extra>",
+                    meta={"interval": label, "role": "excluded"},
+                )
+            )  # fmt: skip
+        curve = _curve(interval)
+        if curve is not None:
+            fig.add_trace(
+                go.Scatter(
+                    x=_dates(t0, curve[0]),
+                    y=curve[1],
+                    mode="lines",
+                    name=f"{name}: fit, {tau_text}",
+                    legendgroup=label,
+                    showlegend=False,
+                    line={"color": c, "width": 2},
+                    hovertemplate=f"{name}, fit (4.2), {tau_text}<br>%{{x|%Y-%m-%d %H:%M}}"
+                    "<br>Ω = %{y:.4f} deg/s<extra></extra>",
+                    meta={"interval": label, "role": "fit"},
+                )
+            )
+        if index > 0 and interval["omega1_deg_s"]:
+            starts.append((t0.isoformat(), float(interval["omega1_deg_s"][0]), label))
+    if starts:
+        fig.add_trace(
+            go.Scatter(
+                x=[s[0] for s in starts],
+                y=[s[1] for s in starts],
+                mode="markers",
+                name="spin-up",
+                marker={"color": "#333", "size": 11, "symbol": "triangle-up"},
+                customdata=[[escape_text(interval_name(s[2]))] for s in starts],
+                hovertemplate="spin-up: %{customdata[0]} starts<br>%{x|%Y-%m-%d %H:%M}"
+                "<br>ω₁ = %{y:.4f} deg/s<extra></extra>",
+                meta={"role": "spin-up"},
+            )
+        )
+        for start, _, _ in starts:
+            fig.add_vline(x=start, line={"color": "#888", "width": 1, "dash": "dot"})
+    domain = result["domain"]
+    fig.add_hrect(
+        y0=domain["omega_min_deg_s"],
+        y1=domain["omega_max_deg_s"],
+        fillcolor=BAND_FILL,
+        line={"color": BAND_LINE, "width": 1, "dash": "dot"},
+        layer="below",
+    )
+    fig.update_layout(
+        **BASE_LAYOUT,
+        title_text="The log on the calendar: intervals, spin-ups and fitted decay",
+        xaxis={"title": {"text": "date"}, "type": "date"},
+        yaxis_title="ω₁ (deg/s)",
+        meta={"kind": "spin-decay", "figure": "calendar"},
+    )
+    return figure_json(fig)
+
+
 def fit_figures(result: dict[str, Any]) -> dict[str, dict[str, Any]]:
     """Every figure of a fit, by name (the calendar only for a log with dates)."""
     figures = {"decay": decay_figure(result), "residuals": residuals_figure(result)}
