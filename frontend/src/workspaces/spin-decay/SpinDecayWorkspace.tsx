@@ -13,6 +13,7 @@ import { DatasetList } from "./DatasetList";
 import { exportBaseName, fitToCsv, fitToJson } from "./fit-export";
 import { FitOptionsForm } from "./FitOptionsForm";
 import { IntervalTable } from "./IntervalTable";
+import { CompareFits } from "./CompareFits";
 import { RespinPlanner } from "./RespinPlanner";
 import { type ExcludedPoint, clickedMeasurement, exclusionsOf } from "./outliers";
 import { SummaryCard } from "./SummaryCard";
@@ -233,6 +234,36 @@ function Results({ state, shown, datasetName }: ResultsProps) {
         </section>
       </div>
 
+      {figures?.calendar && (
+        <section class="card chart-card" aria-labelledby="calendar-heading">
+          <h2 id="calendar-heading">Calendar</h2>
+          <PlotlyChart
+            figure={figures.calendar}
+            testId="calendar-chart"
+            label="The log on absolute dates, with the spin-ups and the fitted curves"
+            view={{
+              revision: fit.id,
+              hiddenGroups: state.hiddenGroups,
+              xRange: null,
+              imageName: `${baseName}-calendar`,
+            }}
+            events={{
+              onLegendClick: state.toggleGroup,
+              onLegendDoubleClick: state.isolateGroup,
+              onPointClick: (point) => {
+                if (point.group === null) return;
+                state.isolateGroup(point.group);
+                state.setHighlighted(point.group);
+              },
+            }}
+          />
+          <p class="chart-hint">
+            Click an interval to show only it in the charts above (click again to show every
+            interval); the legend hides and shows intervals in every chart.
+          </p>
+        </section>
+      )}
+
       {excluded.length > 0 && (
         <ExclusionBar
           excluded={excluded}
@@ -252,6 +283,14 @@ function Results({ state, shown, datasetName }: ResultsProps) {
       />
 
       <RespinPlanner key={fit.id} fit={fit} baseName={baseName} />
+
+      <CompareFits
+        key={`compare-${fit.id}`}
+        fit={fit}
+        fits={state.fits}
+        datasetName={datasetName}
+        datasets={state.datasets}
+      />
     </div>
   );
 }

@@ -22,6 +22,8 @@ import { type ExcludedPoint, exclusionsOf, toggledExclusion } from "./outliers";
 export interface FitFigures {
   readonly decay: Figure;
   readonly residuals: Figure;
+  /** The log on absolute dates; only for a log whose intervals have dates. */
+  readonly calendar: Figure | null;
 }
 
 export interface ShownFit {
@@ -49,6 +51,8 @@ function parseFigures(raw: Readonly<Record<string, unknown>>): FitFigures {
   return {
     decay: parseFigure(raw["decay"], "figures.decay"),
     residuals: parseFigure(raw["residuals"], "figures.residuals"),
+    calendar:
+      raw["calendar"] === undefined ? null : parseFigure(raw["calendar"], "figures.calendar"),
   };
 }
 
