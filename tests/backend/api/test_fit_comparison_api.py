@@ -96,6 +96,9 @@ def test_fits_of_different_logs_and_the_figures(storage_client: TestClient) -> N
     assert tau["data"][0]["error_y"]["array"][0] == pytest.approx(hi - t0)
     assert tau["data"][0]["error_y"]["arrayminus"][0] == pytest.approx(t0 - lo)
     assert tau["layout"]["xaxis"]["ticktext"][0] == "interval 1"
+    # fits of several datasets are named by dataset (cut to 28 characters) and time
+    assert tau["data"][1]["name"] == f"#2 other {second['created_at'][:16].replace('T', ' ')}"
+    assert tau["data"][0]["name"].startswith("#1 Salyut-7–Kosmos-1686, Octob… ")
     diffs = body["figures"]["differences"]
     assert [t["meta"]["role"] for t in diffs["data"]] == ["difference"]
     assert diffs["data"][0]["y"] == [iv1["differences"][0]["delta_tau_days"]]

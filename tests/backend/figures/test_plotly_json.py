@@ -18,7 +18,7 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from spinlab.figures import coaxial, monte_carlo, orientation, refit, spin_decay
+from spinlab.figures import coaxial, fit_comparison, monte_carlo, orientation, refit, spin_decay
 from spinlab.figures.plotly_json import PLOT_CONFIG, escape_text, interval_name
 
 LINK = '<a href="https://evil.example/login">CLICK</a>'
@@ -123,10 +123,44 @@ def _curves(labels: list[str]) -> list[dict[str, Any]]:
     ]
 
 
+def _calendar(labels: list[str]) -> dict[str, Any]:
+    fit = _fit(labels)
+    for k, iv in enumerate(fit["intervals"]):
+        iv["t0"] = f"1986-10-{1 + 7 * k:02d}T00:00:00"
+        iv["excluded"] = [False, False, False, False, True]
+    figure = spin_decay.calendar_figure(fit)
+    assert figure is not None
+    return figure
+
+
+def _comparison(labels: list[str]) -> dict[str, Any]:
+    """Two fits of two datasets named by the labels, with intervals labelled by them."""
+    tau = {"fit_id": "f", "present": True, "tau_days": 8.0, "tau_stderr_days": 0.5,
+           "tau_ci95_days": [7.0, 9.0], "n_fitted": 5}  # fmt: skip
+    diff = {"fit_id": "g", "delta_tau_days": 0.5, "delta_tau_stderr_days": 0.7,
+            "delta_tau_ci95_days": [-0.9, 1.9], "z": 0.7, "p_value": 0.48}  # fmt: skip
+    return {
+        "fits": [
+            {"fit_id": f"fit-{k}", "dataset_id": f"d{k}", "dataset_name": label,
+             "created_at": "2026-12-18T09:56:00Z"}
+            for k, label in enumerate(labels)
+        ],
+        "intervals": [
+            {"label": label, "fits": [tau] * len(labels), "differences": [diff] * (len(labels) - 1)}
+            for label in labels
+        ],
+    }  # fmt: skip
+
+
 FigureBuilder = Callable[[list[str]], dict[str, Any]]
 LABELLED_FIGURES: dict[str, FigureBuilder] = {
     "spin-decay decay": lambda labels: spin_decay.decay_figure(_fit(labels)),
     "spin-decay residuals": lambda labels: spin_decay.residuals_figure(_fit(labels)),
+    "spin-decay calendar": lambda labels: _calendar(labels),
+    "fit comparison tau": lambda labels: fit_comparison.tau_figure(_comparison(labels)),
+    "fit comparison differences": lambda labels: fit_comparison.differences_figure(
+        _comparison(labels)
+    ),
     "refit tau": lambda labels: refit.tau_figure(
         [{"label": label, "name": label, "fit": _fit(labels)} for label in labels]
     ),

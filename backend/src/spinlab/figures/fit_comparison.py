@@ -14,10 +14,23 @@ from spinlab.figures.plotly_json import escape_text, figure_json, interval_name
 SPREAD = 0.5
 
 
-def fit_name(index: int, fit: dict[str, Any]) -> str:
-    """ "#1 Salyut-7 (2026-12-18 09:56)": the fit's place, its dataset and when it was made."""
+#: Characters of a dataset's name a legend entry keeps (the table has the whole name).
+NAME_CHARS = 28
+
+
+def fit_name(index: int, fit: dict[str, Any], one_dataset: bool) -> str:
+    """ "#2 2026-12-18 09:56" for fits of one dataset, "#2 Salyut-7 2026-12-18 09:56" for
+    fits of several: the fit's place, its dataset when that tells fits apart, and its time."""
     when = str(fit["created_at"])[:16].replace("T", " ")
-    return f"#{index + 1} {escape_text(fit['dataset_name'])} ({when})"
+    if one_dataset:
+        return f"#{index + 1} {when}"
+    name = str(fit["dataset_name"])
+    short = name if len(name) <= NAME_CHARS else name[: NAME_CHARS - 1] + "…"
+    return f"#{index + 1} {escape_text(short)} {when}"
+
+
+def _one_dataset(comparison: dict[str, Any]) -> bool:
+    return len({f["dataset_id"] for f in comparison["fits"]}) == 1
 
 
 def _offsets(n: int) -> list[float]:
@@ -55,9 +68,9 @@ def tau_figure(comparison: dict[str, Any]) -> dict[str, Any]:
             ys.append(tau)
             plus.append(None if hi is None else hi - tau)
             minus.append(None if lo is None else tau - lo)
-            custom.append([iv["label"], "open" if lo is None else f"{lo:.2f}",
+            custom.append([escape_text(interval_name(iv["label"])), "open" if lo is None else f"{lo:.2f}",
                            "open" if hi is None else f"{hi:.2f}"])  # fmt: skip
-        name = fit_name(k, fit)
+        name = fit_name(k, fit, _one_dataset(comparison))
         fig.add_trace(
             go.Scatter(
                 x=xs,
@@ -102,9 +115,9 @@ def differences_figure(comparison: dict[str, Any]) -> dict[str, Any]:
             se = d["delta_tau_stderr_days"]
             errors.append(None if se is None else 1.959963984540054 * se)
             p = d["p_value"]
-            custom.append([iv["label"], "—" if se is None else f"{se:.2f}",
+            custom.append([escape_text(interval_name(iv["label"])), "—" if se is None else f"{se:.2f}",
                            "—" if p is None else f"{p:.3g}"])  # fmt: skip
-        name = fit_name(k + 1, fit)
+        name = fit_name(k + 1, fit, _one_dataset(comparison))
         fig.add_trace(
             go.Scatter(
                 x=xs,

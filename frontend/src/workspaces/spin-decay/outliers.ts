@@ -12,6 +12,18 @@ export type ExcludedPoint = NonNullable<FitOptions["excluded_points"]>[number];
 /** Traces whose points are measurements (kept or excluded), not fitted curves or bands. */
 const POINT_ROLES: ReadonlySet<string> = new Set(["measured", "excluded", "residual"]);
 
+/**
+ * A label as the analyst typed it, from its form in a figure: the server writes labels in
+ * figures as plotly-inert text, `&`, `<`, `>`, quotes and `%` as entities (figures/plotly_json).
+ */
+export function figureText(text: string): string {
+  return text
+    .replace(/&#(\d+);/g, (_, code: string) => String.fromCodePoint(Number(code)))
+    .replace(/&lt;/g, "<")
+    .replace(/&gt;/g, ">")
+    .replace(/&amp;/g, "&");
+}
+
 function isRecord(value: unknown): value is Readonly<Record<string, unknown>> {
   return typeof value === "object" && value !== null && !Array.isArray(value);
 }
@@ -38,7 +50,7 @@ export function clickedMeasurement(figure: Figure, point: PlotPoint): ExcludedPo
   if (typeof interval !== "string" || typeof index !== "number" || !Number.isInteger(index)) {
     return null;
   }
-  return { interval, index };
+  return { interval: figureText(interval), index };
 }
 
 function samePoint(a: ExcludedPoint, b: ExcludedPoint): boolean {

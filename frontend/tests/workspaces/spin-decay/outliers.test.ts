@@ -6,6 +6,7 @@ import {
   clickedMeasurement,
   excludedIndices,
   exclusionsOf,
+  figureText,
   toggledExclusion,
 } from "../../../src/workspaces/spin-decay/outliers";
 import { intervalFit } from "../../fixtures";
@@ -51,6 +52,26 @@ describe("clickedMeasurement", () => {
     expect(
       clickedMeasurement(decay, click({ interval: "interval 9", role: "measured" }, 0)),
     ).toBeNull();
+  });
+});
+
+describe("labels in figures", () => {
+  it("decodes the server's inert form of a label back to what was typed", () => {
+    expect(figureText("&lt;b&gt; &#34;R&amp;D&#34; &#39;50&#37;&#39;")).toBe(`<b> "R&D" '50%'`);
+    expect(figureText("&amp;lt;")).toBe("&lt;");
+    const hostile: Figure = {
+      data: [
+        {
+          meta: { interval: "<i>x</i>", role: "measured" },
+          customdata: [["&lt;i&gt;x&lt;/i&gt;", 0, ""]],
+        },
+      ],
+      layout: {},
+    };
+    const point = { group: null, traceName: null, x: 0, y: 0, pointIndex: 0 };
+    expect(
+      clickedMeasurement(hostile, { ...point, meta: { interval: "<i>x</i>", role: "measured" } }),
+    ).toEqual({ interval: "<i>x</i>", index: 0 });
   });
 });
 
