@@ -28,7 +28,9 @@ def test_every_measured_point_names_its_interval_and_index(client: TestClient) -
     measured = _traces(figures["decay"], "measured")
     assert [t["meta"]["interval"] for t in measured] == [iv["label"] for iv in fit["intervals"]]
     for trace, iv in zip(measured, fit["intervals"], strict=True):
-        assert [c[:2] for c in trace["customdata"]] == [[iv["label"], i] for i in range(iv["n_points"])]
+        assert [c[:2] for c in trace["customdata"]] == [
+            [iv["label"], i] for i in range(iv["n_points"])
+        ]
         assert trace["y"] == iv["omega1_deg_s"]
     assert _traces(figures["decay"], "excluded") == []
     assert _traces(figures["residuals"], "excluded") == []

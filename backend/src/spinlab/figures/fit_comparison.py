@@ -10,6 +10,8 @@ import plotly.graph_objects as go
 from spinlab.figures.palette import BASE_LAYOUT, colour
 from spinlab.figures.plotly_json import escape_text, figure_json, interval_name
 
+#: Two-sided 95 % quantile of the normal distribution, Φ⁻¹(0.975).
+Z95 = 1.959963984540054
 #: Horizontal spread of one interval's markers, in category widths, so error bars do not overlap.
 SPREAD = 0.5
 
@@ -68,7 +70,8 @@ def tau_figure(comparison: dict[str, Any]) -> dict[str, Any]:
             ys.append(tau)
             plus.append(None if hi is None else hi - tau)
             minus.append(None if lo is None else tau - lo)
-            custom.append([escape_text(interval_name(iv["label"])), "open" if lo is None else f"{lo:.2f}",
+            shown = escape_text(interval_name(iv["label"]))
+            custom.append([shown, "open" if lo is None else f"{lo:.2f}",
                            "open" if hi is None else f"{hi:.2f}"])  # fmt: skip
         name = fit_name(k, fit, _one_dataset(comparison))
         fig.add_trace(
@@ -113,9 +116,10 @@ def differences_figure(comparison: dict[str, Any]) -> dict[str, Any]:
             xs.append(i + offsets[k])
             ys.append(d["delta_tau_days"])
             se = d["delta_tau_stderr_days"]
-            errors.append(None if se is None else 1.959963984540054 * se)
+            errors.append(None if se is None else Z95 * se)
             p = d["p_value"]
-            custom.append([escape_text(interval_name(iv["label"])), "—" if se is None else f"{se:.2f}",
+            shown = escape_text(interval_name(iv["label"]))
+            custom.append([shown, "—" if se is None else f"{se:.2f}",
                            "—" if p is None else f"{p:.3g}"])  # fmt: skip
         name = fit_name(k + 1, fit, _one_dataset(comparison))
         fig.add_trace(

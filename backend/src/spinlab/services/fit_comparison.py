@@ -6,18 +6,17 @@ two logs of one campaign match interval by interval). Differences take the two f
 errors as independent: right for fits of different logs; for two fits of one log (other
 options, an excluded point) the errors are positively correlated and the stated uncertainty of
 the difference is larger than the true one (the test is conservative), which the answer says.
+
+Computed in a worker (:func:`spinlab.tasks.fits.compare_fits`); the fits are read by
+:mod:`spinlab.services.compared_fits` in the API process.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
-from datetime import datetime
 from typing import Any
 
 from scipy.stats import norm
-from sqlalchemy import select
-from sqlalchemy.orm import Session
 
 from spinlab.api.schemas.fit_comparison import (
     ComparedFitOut,
@@ -27,52 +26,11 @@ from spinlab.api.schemas.fit_comparison import (
     SummaryDifferenceOut,
     TauDifferenceOut,
 )
-from spinlab.errors import InputError, NotFound
 from spinlab.figures.fit_comparison import comparison_figures
-from spinlab.storage.models import Dataset, Fit
+from spinlab.services.compared_fits import ComparedFit
 
 #: Two-sided 95 % quantile of the normal distribution.
 Z95 = float(norm.ppf(0.975))
-
-
-@dataclass(frozen=True)
-class ComparedFit:
-    """A stored fit read for a comparison: its identity, its dataset's name and its result."""
-
-    fit_id: str
-    dataset_id: str
-    dataset_name: str
-    created_at: datetime
-    result: dict[str, Any]
-
-
-def load_fits(session: Session, fit_ids: list[str]) -> list[ComparedFit]:
-    """The stored fits, in the order asked; 404 naming the first id that is not stored, 422
-    for an id given twice."""
-    for k, fit_id in enumerate(fit_ids):
-        if fit_id in fit_ids[:k]:
-            raise InputError(
-                f"fit_ids[{k}]: the fit {fit_id!r} is listed twice.", field=f"fit_ids[{k}]"
-            )
-    rows = session.execute(
-        select(Fit, Dataset.name).join(Dataset, Fit.dataset_id == Dataset.id).where(
-            Fit.id.in_(fit_ids)
-        )
-    ).all()
-    found = {fit.id: (fit, name) for fit, name in rows}
-    for k, fit_id in enumerate(fit_ids):
-        if fit_id not in found:
-            raise NotFound(f"fit_ids[{k}]: no stored fit {fit_id!r}.", field=f"fit_ids[{k}]")
-    return [
-        ComparedFit(
-            fit_id=fit.id,
-            dataset_id=fit.dataset_id,
-            dataset_name=name,
-            created_at=fit.created_at,
-            result=fit.result,
-        )
-        for fit, name in (found[i] for i in fit_ids)
-    ]
 
 
 def _finite(value: Any) -> float | None:
@@ -88,9 +46,7 @@ def options_text(options: dict[str, Any]) -> str:
     if options.get("threshold_deg_s"):
         parts.append(f"threshold {options['threshold_deg_s']:g} deg/s")
     excluded = options.get("excluded_points") or []
-    parts.append(
-        "no point excluded" if not excluded else f"{len(excluded)} point(s) excluded"
-    )
+    parts.append("no point excluded" if not excluded else f"{len(excluded)} point(s) excluded")
     return ", ".join(parts)
 
 
@@ -148,7 +104,9 @@ def _summary_difference(ref: dict[str, Any], other: dict[str, Any], fit_id: str,
     return SummaryDifferenceOut(
         fit_id=fit_id,
         delta_tau_weighted_days=None if w is None or w_ref is None else w - w_ref,
-        delta_tau_weighted_stderr_days=None if sw is None or sw_ref is None else math.hypot(sw, sw_ref),
+        delta_tau_weighted_stderr_days=None
+        if sw is None or sw_ref is None
+        else math.hypot(sw, sw_ref),
         delta_tau_mean_days=None if m is None or m_ref is None else m - m_ref,
         delta_tau_mean_stderr_days=mean_se,
     )

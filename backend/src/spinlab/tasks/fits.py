@@ -8,7 +8,7 @@ import pydantic_core
 
 from spinlab.api.schemas.fits import FigureSet, FitOptions, FitOut, StatelessFitRequest
 from spinlab.services import fit_comparison, fits
-from spinlab.services.fit_comparison import ComparedFit
+from spinlab.services.compared_fits import ComparedFit
 from spinlab.services.fit_series import SeriesInput
 from spinlab.tasks.answers import json_bytes
 

@@ -11,6 +11,7 @@ from spinlab.api.computations import compute, run_task
 from spinlab.api.dependencies import SessionDep, SettingsDep
 from spinlab.api.reads import read_json
 from spinlab.api.schemas.common import MAX_PAGE, Limit, Offset
+from spinlab.api.schemas.fit_comparison import FitComparisonOut, FitComparisonRequest
 from spinlab.api.schemas.fits import (
     FigureSet,
     FitList,
@@ -19,9 +20,8 @@ from spinlab.api.schemas.fits import (
     FitResultOut,
     StatelessFitRequest,
 )
-from spinlab.api.schemas.fit_comparison import FitComparisonOut, FitComparisonRequest
 from spinlab.auth.guard import PrincipalDep
-from spinlab.services import fit_comparison
+from spinlab.services import compared_fits
 from spinlab.services import stored_fits as service
 
 router = APIRouter(tags=["fits"])
@@ -116,5 +116,5 @@ async def compare_fits(
 ) -> Response:
     """Two or more stored fits side by side: τ with its 95 % interval per interval (matched by
     label), and every fit's difference from the first with the uncertainty of the difference."""
-    stored = await run_in_threadpool(fit_comparison.load_fits, session, request.fit_ids)
+    stored = await run_in_threadpool(compared_fits.load_fits, session, request.fit_ids)
     return await compute(http, settings, "spinlab.tasks.fits:compare_fits", stored, figures)
