@@ -673,6 +673,27 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/v1/fits/compare": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Compare Fits
+         * @description Two or more stored fits side by side: τ with its 95 % interval per interval (matched by
+         *     label), and every fit's difference from the first with the uncertainty of the difference.
+         */
+        post: operations["compare_fits"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/v1/fits/spin-decay": {
         parameters: {
             query?: never;
@@ -1846,6 +1867,35 @@ export interface components {
              */
             transverse_rate_sign: 1 | -1;
         };
+        /** ComparedFitOut */
+        ComparedFitOut: {
+            /**
+             * Created At
+             * Format: date-time
+             */
+            created_at: string;
+            /** Dataset Id */
+            dataset_id: string;
+            /** Dataset Name */
+            dataset_name: string;
+            /** Fit Id */
+            fit_id: string;
+            /** N Intervals */
+            n_intervals: number;
+            /**
+             * Options Text
+             * @description The fit's options in one line (method, λ, ω₀, excluded)
+             */
+            options_text: string;
+            /** Tau Mean Days */
+            tau_mean_days: number | null;
+            /** Tau Std Days */
+            tau_std_days: number | null;
+            /** Tau Weighted Days */
+            tau_weighted_days: number | null;
+            /** Tau Weighted Stderr Days */
+            tau_weighted_stderr_days: number | null;
+        };
         /**
          * CurveOut
          * @description θ(t) of one design point: full equations and the approximations (Fig. 4).
@@ -2312,6 +2362,40 @@ export interface components {
                 };
             };
         };
+        /** FitComparisonOut */
+        FitComparisonOut: {
+            /** Figures */
+            figures?: {
+                [key: string]: {
+                    [key: string]: unknown;
+                };
+            } | null;
+            /** Fits */
+            fits: components["schemas"]["ComparedFitOut"][];
+            /**
+             * Intervals
+             * @description Intervals matched by label, in the order they first appear
+             */
+            intervals: components["schemas"]["IntervalComparisonOut"][];
+            /** Reference Fit Id */
+            reference_fit_id: string;
+            /** Summary Differences */
+            summary_differences: components["schemas"]["SummaryDifferenceOut"][];
+            /** Warnings */
+            warnings: string[];
+        };
+        /**
+         * FitComparisonRequest
+         * @description Two or more stored fits (of one dataset with other options, or of different datasets);
+         *     the first is the reference every difference is taken from.
+         */
+        FitComparisonRequest: {
+            /**
+             * Fit Ids
+             * @description Ids of the stored fits; the first is the reference
+             */
+            fit_ids: string[];
+        };
         /** FitList */
         FitList: {
             /** Items */
@@ -2774,6 +2858,21 @@ export interface components {
             /** Token Id */
             token_id: string;
         };
+        /** IntervalComparisonOut */
+        IntervalComparisonOut: {
+            /**
+             * Differences
+             * @description Every fit after the reference, minus the reference
+             */
+            differences: components["schemas"]["TauDifferenceOut"][];
+            /**
+             * Fits
+             * @description In the order of fit_ids
+             */
+            fits: components["schemas"]["IntervalTauOut"][];
+            /** Label */
+            label: string;
+        };
         /** IntervalFitOut */
         IntervalFitOut: {
             /**
@@ -2963,6 +3062,27 @@ export interface components {
              * @description Days since the interval's first sample
              */
             t_days: number[];
+        };
+        /**
+         * IntervalTauOut
+         * @description One fit's τ of the interval; null fields where that fit has no such interval.
+         */
+        IntervalTauOut: {
+            /** Fit Id */
+            fit_id: string;
+            /** N Fitted */
+            n_fitted?: number | null;
+            /** Present */
+            present: boolean;
+            /**
+             * Tau Ci95 Days
+             * @description Profile [lo, hi]
+             */
+            tau_ci95_days?: (number | null)[] | null;
+            /** Tau Days */
+            tau_days?: number | null;
+            /** Tau Stderr Days */
+            tau_stderr_days?: number | null;
         };
         /** IntervalWithPoints */
         IntervalWithPoints: {
@@ -4423,6 +4543,49 @@ export interface components {
              */
             threshold_deg_s?: number | null;
         };
+        /** SummaryDifferenceOut */
+        SummaryDifferenceOut: {
+            /** Delta Tau Mean Days */
+            delta_tau_mean_days: number | null;
+            /**
+             * Delta Tau Mean Stderr Days
+             * @description √(sd₁²/n₁ + sd₂²/n₂): the standard error of a difference of means
+             */
+            delta_tau_mean_stderr_days: number | null;
+            /** Delta Tau Weighted Days */
+            delta_tau_weighted_days: number | null;
+            /** Delta Tau Weighted Stderr Days */
+            delta_tau_weighted_stderr_days: number | null;
+            /** Fit Id */
+            fit_id: string;
+        };
+        /**
+         * TauDifferenceOut
+         * @description τ of a fit minus τ of the reference, with the uncertainty of the difference.
+         */
+        TauDifferenceOut: {
+            /**
+             * Delta Tau Ci95 Days
+             * @description Δτ ± 1.960·stderr
+             */
+            delta_tau_ci95_days: number[] | null;
+            /** Delta Tau Days */
+            delta_tau_days: number | null;
+            /**
+             * Delta Tau Stderr Days
+             * @description √(s₁² + s₂²), the two fits' standard errors taken as independent
+             */
+            delta_tau_stderr_days: number | null;
+            /** Fit Id */
+            fit_id: string;
+            /**
+             * P Value
+             * @description Two-sided, normal: 2(1 − Φ(|z|))
+             */
+            p_value: number | null;
+            /** Z */
+            z: number | null;
+        };
         /** TokenCreate */
         TokenCreate: {
             /**
@@ -4584,9 +4747,9 @@ export interface operations {
                      * @example {
                      *       "items": [
                      *         {
-                     *           "created_at": "2026-12-18T10:19:01.579236Z",
+                     *           "created_at": "2026-12-18T10:43:17.549390Z",
                      *           "created_by": "initial-admin",
-                     *           "id": "038d12732bc74f3b8bd7669c6d85d65a",
+                     *           "id": "5e8112b6fa5f482e83014c26cb66996c",
                      *           "kind": "decay-law",
                      *           "name": "fluid damper, 10 days",
                      *           "spinlab_version": "0.1.0"
@@ -4674,9 +4837,9 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T10:19:01.579236Z",
+                     *       "created_at": "2026-12-18T10:43:17.549390Z",
                      *       "created_by": "initial-admin",
-                     *       "id": "038d12732bc74f3b8bd7669c6d85d65a",
+                     *       "id": "5e8112b6fa5f482e83014c26cb66996c",
                      *       "inputs": {
                      *         "damper": {
                      *           "r22_plus_r33_over_a": 1.7,
@@ -4865,9 +5028,9 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T10:19:01.579236Z",
+                     *       "created_at": "2026-12-18T10:43:17.549390Z",
                      *       "created_by": "initial-admin",
-                     *       "id": "038d12732bc74f3b8bd7669c6d85d65a",
+                     *       "id": "5e8112b6fa5f482e83014c26cb66996c",
                      *       "inputs": {
                      *         "damper": {
                      *           "r22_plus_r33_over_a": 1.7,
@@ -6559,10 +6722,10 @@ export interface operations {
                      * @example {
                      *       "items": [
                      *         {
-                     *           "created_at": "2026-12-18T10:18:56.951115Z",
+                     *           "created_at": "2026-12-18T10:43:11.472837Z",
                      *           "filename": "salyut7-kosmos1686-1986.json",
                      *           "format": "json",
-                     *           "id": "1d12eb74389449589bcfc3dc52af15ec",
+                     *           "id": "02dfdd893bf74a58a95aa4a05916fe8c",
                      *           "intervals": [
                      *             {
                      *               "label": "interval 1",
@@ -6595,10 +6758,10 @@ export interface operations {
                      *           "sha256": "3ddee606fa6ee606af7b8770edc353f771182f5d361d1b9f2c46f4d38d62e947"
                      *         },
                      *         {
-                     *           "created_at": "2026-12-18T10:18:56.913698Z",
+                     *           "created_at": "2026-12-18T10:43:11.454283Z",
                      *           "filename": "log.csv",
                      *           "format": "csv",
-                     *           "id": "31f7654aafac4586a0157a889e99b423",
+                     *           "id": "e8b40ca82a294c548d598d576750699e",
                      *           "intervals": [
                      *             {
                      *               "label": "1",
@@ -6613,10 +6776,10 @@ export interface operations {
                      *           "sha256": "3be97b345faecc07f57d4a637b1b8c853091dcf7dff636f75302cfef68755dc7"
                      *         },
                      *         {
-                     *           "created_at": "2026-12-18T10:18:56.825178Z",
+                     *           "created_at": "2026-12-18T10:43:11.391363Z",
                      *           "filename": "log.csv",
                      *           "format": "csv",
-                     *           "id": "1ff7cc5208214a28a562c37d60e1d0cf",
+                     *           "id": "c284f62d8b8d4808ac902d54e19059e4",
                      *           "intervals": [
                      *             {
                      *               "label": "1",
@@ -6702,10 +6865,10 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T10:18:56.825178Z",
+                     *       "created_at": "2026-12-18T10:43:11.391363Z",
                      *       "filename": "log.csv",
                      *       "format": "csv",
-                     *       "id": "1ff7cc5208214a28a562c37d60e1d0cf",
+                     *       "id": "c284f62d8b8d4808ac902d54e19059e4",
                      *       "intervals": [
                      *         {
                      *           "label": "1",
@@ -6801,10 +6964,10 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T10:18:56.825178Z",
+                     *       "created_at": "2026-12-18T10:43:11.391363Z",
                      *       "filename": "log.csv",
                      *       "format": "csv",
-                     *       "id": "1ff7cc5208214a28a562c37d60e1d0cf",
+                     *       "id": "c284f62d8b8d4808ac902d54e19059e4",
                      *       "intervals": [
                      *         {
                      *           "label": "1",
@@ -6974,15 +7137,15 @@ export interface operations {
                      * @example {
                      *       "items": [
                      *         {
-                     *           "created_at": "2026-12-18T10:18:57.017152Z",
-                     *           "dataset_id": "1ff7cc5208214a28a562c37d60e1d0cf",
+                     *           "created_at": "2026-12-18T10:43:12.128879Z",
+                     *           "dataset_id": "c284f62d8b8d4808ac902d54e19059e4",
                      *           "domain": {
                      *             "limited_by_max": "cos²β₀ ≥ 0.99",
                      *             "limited_by_min": "resonance l=1 (2.7)",
                      *             "omega_max_deg_s": 0.45847142857142875,
                      *             "omega_min_deg_s": 0.13323223427420655
                      *           },
-                     *           "id": "0db7de484f6b401ab8ca42636a9bd126",
+                     *           "id": "9136f7512e6344be9519f546df1d1e72",
                      *           "intervals": [
                      *             {
                      *               "aic": 8.089857388677942,
@@ -7115,6 +7278,144 @@ export interface operations {
                      *               "only one interval has a standard error: no χ² test of a common τ"
                      *             ]
                      *           }
+                     *         },
+                     *         {
+                     *           "created_at": "2026-12-18T10:43:12.205671Z",
+                     *           "dataset_id": "c284f62d8b8d4808ac902d54e19059e4",
+                     *           "domain": {
+                     *             "limited_by_max": "cos²β₀ ≥ 0.99",
+                     *             "limited_by_min": "resonance l=1 (2.7)",
+                     *             "omega_max_deg_s": 0.45847142857142875,
+                     *             "omega_min_deg_s": 0.13323223427420655
+                     *           },
+                     *           "id": "2304b17ed7984ba4b5b719b1a56f082a",
+                     *           "intervals": [
+                     *             {
+                     *               "aic": -34.296681543706335,
+                     *               "bic": -35.52409282146656,
+                     *               "chi2_p_value": null,
+                     *               "chi2_reduced": null,
+                     *               "ci_method": "profile-likelihood-F",
+                     *               "covariance_deg_s_days": [
+                     *                 [
+                     *                   0.00010320670939579338,
+                     *                   -0.003148042097201284
+                     *                 ],
+                     *                 [
+                     *                   -0.003148042097201284,
+                     *                   0.22439947842610725
+                     *                 ]
+                     *               ],
+                     *               "durbin_watson": 2.2590186239767194,
+                     *               "excluded": [
+                     *                 false,
+                     *                 false,
+                     *                 false,
+                     *                 false
+                     *               ],
+                     *               "fitted_deg_s": [
+                     *                 0.4164335741659893,
+                     *                 0.35288347484214394,
+                     *                 0.25339759637373854,
+                     *                 0.21472770178076328
+                     *               ],
+                     *               "label": "1",
+                     *               "leverage": [
+                     *                 0.7424843483889308,
+                     *                 0.3129150525387232,
+                     *                 0.40182703704714673,
+                     *                 0.542773562025199
+                     *               ],
+                     *               "message": "`ftol` termination condition is satisfied.",
+                     *               "n_fitted": 4,
+                     *               "n_points": 4,
+                     *               "omega0_deg_s": 0.4164335741659893,
+                     *               "omega0_stderr_deg_s": 0.010159070301744809,
+                     *               "omega0_stderr_scaled_deg_s": null,
+                     *               "omega0_tau_correlation": -0.6541474368903757,
+                     *               "omega0_wald_ci95_deg_s": [
+                     *                 0.3727226226004703,
+                     *                 0.4601445257315083
+                     *               ],
+                     *               "omega1_deg_s": [
+                     *                 0.42,
+                     *                 0.35,
+                     *                 0.242,
+                     *                 0.22599999999999998
+                     *               ],
+                     *               "outside_domain": [
+                     *                 false,
+                     *                 false,
+                     *                 false,
+                     *                 false
+                     *               ],
+                     *               "paper_sigma_deg_s": null,
+                     *               "paper_tau_days": null,
+                     *               "residuals_deg_s": [
+                     *                 0.0035664258340107054,
+                     *                 -0.0028834748421439674,
+                     *                 -0.011397596373738552,
+                     *                 0.011272298219236709
+                     *               ],
+                     *               "respin_after_days": 6.88229786123521,
+                     *               "respin_date": "1986-10-07T21:10:30.535211Z",
+                     *               "runs_test_n_runs": 3,
+                     *               "runs_test_p_value": 1,
+                     *               "sigma_deg_s": 0.008336721937261093,
+                     *               "standardized_residuals": [
+                     *                 0.5961026709439831,
+                     *                 -0.2950534080590934,
+                     *                 -1.249941159785168,
+                     *                 1.4139579320871183
+                     *               ],
+                     *               "success": true,
+                     *               "t0": "1986-10-01T00:00:00Z",
+                     *               "t_days": [
+                     *                 0,
+                     *                 1,
+                     *                 3,
+                     *                 4
+                     *               ],
+                     *               "tau_ci95_days": [
+                     *                 4.460277632445207,
+                     *                 9.013799288895472
+                     *               ],
+                     *               "tau_ci95_scaled_days": null,
+                     *               "tau_days": 6.039046290174009,
+                     *               "tau_stderr_days": 0.47370822077108526,
+                     *               "tau_stderr_scaled_days": null,
+                     *               "tau_wald_ci95_days": [
+                     *                 4.000844320968539,
+                     *                 8.077248259379479
+                     *               ],
+                     *               "wald_method": "student-t",
+                     *               "warnings": []
+                     *             }
+                     *           ],
+                     *           "options": {
+                     *             "excluded_points": [],
+                     *             "lambda": 0.056,
+                     *             "omega0_deg_s": 0.067,
+                     *             "sigma_deg_s": null,
+                     *             "threshold_deg_s": null
+                     *           },
+                     *           "revision": 1,
+                     *           "spinlab_version": "0.1.0",
+                     *           "summary": {
+                     *             "chi2": null,
+                     *             "dof": null,
+                     *             "n_intervals": 1,
+                     *             "p_value": null,
+                     *             "paper_tau_mean_days": null,
+                     *             "paper_tau_std_days": null,
+                     *             "tau_mean_days": 6.039046290174009,
+                     *             "tau_std_days": null,
+                     *             "tau_weighted_days": 6.039046290174009,
+                     *             "tau_weighted_stderr_days": 0.47370822077108526,
+                     *             "warnings": [
+                     *               "only one interval has a standard error: no χ² test of a common τ"
+                     *             ]
+                     *           }
                      *         }
                      *       ]
                      *     }
@@ -7200,15 +7501,15 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T10:18:57.017152Z",
-                     *       "dataset_id": "1ff7cc5208214a28a562c37d60e1d0cf",
+                     *       "created_at": "2026-12-18T10:43:12.128879Z",
+                     *       "dataset_id": "c284f62d8b8d4808ac902d54e19059e4",
                      *       "domain": {
                      *         "limited_by_max": "cos²β₀ ≥ 0.99",
                      *         "limited_by_min": "resonance l=1 (2.7)",
                      *         "omega_max_deg_s": 0.45847142857142875,
                      *         "omega_min_deg_s": 0.13323223427420655
                      *       },
-                     *       "id": "0db7de484f6b401ab8ca42636a9bd126",
+                     *       "id": "9136f7512e6344be9519f546df1d1e72",
                      *       "intervals": [
                      *         {
                      *           "aic": 8.089857388677942,
@@ -7434,15 +7735,15 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T10:18:57.017152Z",
-                     *       "dataset_id": "1ff7cc5208214a28a562c37d60e1d0cf",
+                     *       "created_at": "2026-12-18T10:43:12.128879Z",
+                     *       "dataset_id": "c284f62d8b8d4808ac902d54e19059e4",
                      *       "domain": {
                      *         "limited_by_max": "cos²β₀ ≥ 0.99",
                      *         "limited_by_min": "resonance l=1 (2.7)",
                      *         "omega_max_deg_s": 0.45847142857142875,
                      *         "omega_min_deg_s": 0.13323223427420655
                      *       },
-                     *       "id": "0db7de484f6b401ab8ca42636a9bd126",
+                     *       "id": "9136f7512e6344be9519f546df1d1e72",
                      *       "intervals": [
                      *         {
                      *           "aic": 8.089857388677942,
@@ -7705,6 +8006,8 @@ export interface operations {
                 download?: boolean;
                 /** @description Plan's horizon */
                 horizon_days?: number;
+                /** @description |Ω| a spin-up restores, deg/s; omitted: Ω_max */
+                omega_restored_deg_s?: number | null;
                 /** @description Include a re-spin plan from this fit (POST /planning/respin) */
                 respin?: boolean;
             };
@@ -7814,7 +8117,7 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "dataset_id": "1ff7cc5208214a28a562c37d60e1d0cf",
+                     *       "dataset_id": "c284f62d8b8d4808ac902d54e19059e4",
                      *       "extended_interval": "1",
                      *       "format": "csv",
                      *       "intervals": [
@@ -7995,7 +8298,7 @@ export interface operations {
                      * @example {
                      *       "items": [
                      *         {
-                     *           "created_at": "2026-12-18T10:18:56.825178Z",
+                     *           "created_at": "2026-12-18T10:43:11.391363Z",
                      *           "created_by": "initial-admin",
                      *           "format": "csv",
                      *           "n_intervals": 1,
@@ -8005,7 +8308,7 @@ export interface operations {
                      *           "sha256": "3be97b345faecc07f57d4a637b1b8c853091dcf7dff636f75302cfef68755dc7"
                      *         },
                      *         {
-                     *           "created_at": "2026-12-18T10:19:01.398108Z",
+                     *           "created_at": "2026-12-18T10:43:17.265451Z",
                      *           "created_by": "initial-admin",
                      *           "format": "csv",
                      *           "n_intervals": 1,
@@ -8160,11 +8463,11 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T10:19:01.271310Z",
-                     *       "dataset_id": "1ff7cc5208214a28a562c37d60e1d0cf",
+                     *       "created_at": "2026-12-18T10:43:16.895116Z",
+                     *       "dataset_id": "c284f62d8b8d4808ac902d54e19059e4",
                      *       "history": [
                      *         {
-                     *           "computed_at": "2026-12-18T10:19:01.356841Z",
+                     *           "computed_at": "2026-12-18T10:43:17.167365Z",
                      *           "confidence": 0.9,
                      *           "interval_label": "1",
                      *           "last_measurement_at": "1986-10-05T00:00:00Z",
@@ -8190,7 +8493,7 @@ export interface operations {
                      *           "warnings": []
                      *         },
                      *         {
-                     *           "computed_at": "2026-12-18T10:19:01.434554Z",
+                     *           "computed_at": "2026-12-18T10:43:17.337464Z",
                      *           "confidence": 0.9,
                      *           "interval_label": "1",
                      *           "last_measurement_at": "1986-10-07T00:00:00Z",
@@ -8217,7 +8520,7 @@ export interface operations {
                      *         }
                      *       ],
                      *       "latest": {
-                     *         "computed_at": "2026-12-18T10:19:01.434554Z",
+                     *         "computed_at": "2026-12-18T10:43:17.337464Z",
                      *         "confidence": 0.9,
                      *         "interval_label": "1",
                      *         "last_measurement_at": "1986-10-07T00:00:00Z",
@@ -8333,11 +8636,11 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T10:19:01.271310Z",
-                     *       "dataset_id": "1ff7cc5208214a28a562c37d60e1d0cf",
+                     *       "created_at": "2026-12-18T10:43:16.895116Z",
+                     *       "dataset_id": "c284f62d8b8d4808ac902d54e19059e4",
                      *       "history": [
                      *         {
-                     *           "computed_at": "2026-12-18T10:19:01.356841Z",
+                     *           "computed_at": "2026-12-18T10:43:17.167365Z",
                      *           "confidence": 0.9,
                      *           "interval_label": "1",
                      *           "last_measurement_at": "1986-10-05T00:00:00Z",
@@ -8364,7 +8667,7 @@ export interface operations {
                      *         }
                      *       ],
                      *       "latest": {
-                     *         "computed_at": "2026-12-18T10:19:01.356841Z",
+                     *         "computed_at": "2026-12-18T10:43:17.167365Z",
                      *         "confidence": 0.9,
                      *         "interval_label": "1",
                      *         "last_measurement_at": "1986-10-05T00:00:00Z",
@@ -8551,10 +8854,10 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T10:18:56.951115Z",
+                     *       "created_at": "2026-12-18T10:43:11.472837Z",
                      *       "filename": "salyut7-kosmos1686-1986.json",
                      *       "format": "json",
-                     *       "id": "1d12eb74389449589bcfc3dc52af15ec",
+                     *       "id": "02dfdd893bf74a58a95aa4a05916fe8c",
                      *       "intervals": [
                      *         {
                      *           "label": "interval 1",
@@ -8642,11 +8945,11 @@ export interface operations {
                     /**
                      * @example id: 1
                      *     event: job-finished
-                     *     data: {"job_id":"9c05bef751064de89b4682c952a64f9a","status":"succeeded"}
+                     *     data: {"job_id":"fe0ad65d17f64ab18bfc05ac1b54ada0","status":"succeeded"}
                      *
                      *     id: 2
                      *     event: refit
-                     *     data: {"dataset_id":"1ff7cc5208214a28a562c37d60e1d0cf","revision":1,"interval_label":"1","tau_days":6.039046290174009,"omega1_deg_s":0.21472770178076328,"respin_due_at":"1986-10-07T07:35:57.499957+00:00"}
+                     *     data: {"dataset_id":"c284f62d8b8d4808ac902d54e19059e4","revision":1,"interval_label":"1","tau_days":6.039046290174009,"omega1_deg_s":0.21472770178076328,"respin_due_at":"1986-10-07T07:35:57.499957+00:00"}
                      */
                     "text/event-stream": string;
                 };
@@ -8662,6 +8965,180 @@ export interface operations {
             };
             /** @description The token's role may not do this */
             403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Invalid input (problem+json naming the field, line, column or limit) */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Retry after the Retry-After seconds: too many changes or computations at once, or the database is unavailable */
+            503: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    compare_fits: {
+        parameters: {
+            query?: {
+                /** @description Include plotly figure JSON */
+                figures?: boolean;
+            };
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                /**
+                 * @example {
+                 *       "fit_ids": [
+                 *         "9136f7512e6344be9519f546df1d1e72",
+                 *         "2304b17ed7984ba4b5b719b1a56f082a"
+                 *       ]
+                 *     }
+                 */
+                "application/json": components["schemas"]["FitComparisonRequest"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    /**
+                     * @example {
+                     *       "fits": [
+                     *         {
+                     *           "created_at": "2026-12-18T10:43:12.128879Z",
+                     *           "dataset_id": "c284f62d8b8d4808ac902d54e19059e4",
+                     *           "dataset_name": "first interval",
+                     *           "fit_id": "9136f7512e6344be9519f546df1d1e72",
+                     *           "n_intervals": 1,
+                     *           "options_text": "weighted, σ = 0.005 deg/s, λ = 0.056, ω₀ = 0.067 deg/s, no point excluded",
+                     *           "tau_mean_days": 6.039046290174009,
+                     *           "tau_std_days": null,
+                     *           "tau_weighted_days": 6.039046290174009,
+                     *           "tau_weighted_stderr_days": 0.20089568641718167
+                     *         },
+                     *         {
+                     *           "created_at": "2026-12-18T10:43:12.205671Z",
+                     *           "dataset_id": "c284f62d8b8d4808ac902d54e19059e4",
+                     *           "dataset_name": "first interval",
+                     *           "fit_id": "2304b17ed7984ba4b5b719b1a56f082a",
+                     *           "n_intervals": 1,
+                     *           "options_text": "unweighted, λ = 0.056, ω₀ = 0.067 deg/s, no point excluded",
+                     *           "tau_mean_days": 6.039046290174009,
+                     *           "tau_std_days": null,
+                     *           "tau_weighted_days": 6.039046290174009,
+                     *           "tau_weighted_stderr_days": 0.47370822077108526
+                     *         }
+                     *       ],
+                     *       "intervals": [
+                     *         {
+                     *           "differences": [
+                     *             {
+                     *               "delta_tau_ci95_days": [
+                     *                 -1.0084934741525848,
+                     *                 1.0084934741525848
+                     *               ],
+                     *               "delta_tau_days": 0,
+                     *               "delta_tau_stderr_days": 0.5145469417333445,
+                     *               "fit_id": "2304b17ed7984ba4b5b719b1a56f082a",
+                     *               "p_value": 1,
+                     *               "z": 0
+                     *             }
+                     *           ],
+                     *           "fits": [
+                     *             {
+                     *               "fit_id": "9136f7512e6344be9519f546df1d1e72",
+                     *               "n_fitted": 4,
+                     *               "present": true,
+                     *               "tau_ci95_days": [
+                     *                 5.664479620852626,
+                     *                 6.460545383699506
+                     *               ],
+                     *               "tau_days": 6.039046290174009,
+                     *               "tau_stderr_days": 0.20089568641718167
+                     *             },
+                     *             {
+                     *               "fit_id": "2304b17ed7984ba4b5b719b1a56f082a",
+                     *               "n_fitted": 4,
+                     *               "present": true,
+                     *               "tau_ci95_days": [
+                     *                 4.460277632445207,
+                     *                 9.013799288895472
+                     *               ],
+                     *               "tau_days": 6.039046290174009,
+                     *               "tau_stderr_days": 0.47370822077108526
+                     *             }
+                     *           ],
+                     *           "label": "1"
+                     *         }
+                     *       ],
+                     *       "reference_fit_id": "9136f7512e6344be9519f546df1d1e72",
+                     *       "summary_differences": [
+                     *         {
+                     *           "delta_tau_mean_days": 0,
+                     *           "delta_tau_mean_stderr_days": null,
+                     *           "delta_tau_weighted_days": 0,
+                     *           "delta_tau_weighted_stderr_days": 0.5145469417333445,
+                     *           "fit_id": "2304b17ed7984ba4b5b719b1a56f082a"
+                     *         }
+                     *       ],
+                     *       "warnings": [
+                     *         "Some compared fits are of the same dataset: their errors are positively correlated, so the standard error of a difference, taken as for independent fits, is larger than the true one (the differences' p-values are conservative)."
+                     *       ]
+                     *     }
+                     */
+                    "application/json": components["schemas"]["FitComparisonOut"];
+                };
+            };
+            /** @description The request body cannot be read as its declared content type */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Missing, unknown or revoked API token */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description The token's role may not do this */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description The request body is over its size limit (the limit is named) */
+            413: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -8946,12 +9423,12 @@ export interface operations {
                      *         {
                      *           "attempts": 1,
                      *           "cancel_requested": false,
-                     *           "created_at": "2026-12-18T10:19:01.603326Z",
+                     *           "created_at": "2026-12-18T10:43:17.603870Z",
                      *           "created_by": "initial-admin",
                      *           "error": null,
-                     *           "eta_s": 115.90167749999999,
+                     *           "eta_s": 94.207404,
                      *           "finished_at": null,
-                     *           "id": "43dd6d92593d46b594c1e540acc8541f",
+                     *           "id": "a30552c9f34b4fcdbca0d28876b0a1d6",
                      *           "kind": "design-map",
                      *           "name": null,
                      *           "params": {
@@ -8991,22 +9468,22 @@ export interface operations {
                      *             "n_c": 256
                      *           },
                      *           "progress": {
-                     *             "done": 4,
+                     *             "done": 6,
                      *             "total": 18
                      *           },
                      *           "result": null,
-                     *           "started_at": "2026-12-18T10:19:01.852646Z",
+                     *           "started_at": "2026-12-18T10:43:17.759658Z",
                      *           "status": "running"
                      *         },
                      *         {
                      *           "attempts": 1,
                      *           "cancel_requested": false,
-                     *           "created_at": "2026-12-18T10:18:57.690123Z",
+                     *           "created_at": "2026-12-18T10:43:12.465700Z",
                      *           "created_by": "initial-admin",
                      *           "error": null,
                      *           "eta_s": null,
-                     *           "finished_at": "2026-12-18T10:18:57.986048Z",
-                     *           "id": "9c05bef751064de89b4682c952a64f9a",
+                     *           "finished_at": "2026-12-18T10:43:12.847552Z",
+                     *           "id": "fe0ad65d17f64ab18bfc05ac1b54ada0",
                      *           "kind": "design-map",
                      *           "name": null,
                      *           "params": {
@@ -9050,7 +9527,7 @@ export interface operations {
                      *             "total": 2
                      *           },
                      *           "result": null,
-                     *           "started_at": "2026-12-18T10:18:57.859340Z",
+                     *           "started_at": "2026-12-18T10:43:12.650116Z",
                      *           "status": "succeeded"
                      *         }
                      *       ],
@@ -9128,7 +9605,7 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "id": "9c05bef751064de89b4682c952a64f9a",
+                     *       "id": "fe0ad65d17f64ab18bfc05ac1b54ada0",
                      *       "kind": "design-map",
                      *       "name": null,
                      *       "status": "queued"
@@ -9217,12 +9694,12 @@ export interface operations {
                      * @example {
                      *       "attempts": 1,
                      *       "cancel_requested": false,
-                     *       "created_at": "2026-12-18T10:18:57.690123Z",
+                     *       "created_at": "2026-12-18T10:43:12.465700Z",
                      *       "created_by": "initial-admin",
                      *       "error": null,
                      *       "eta_s": null,
-                     *       "finished_at": "2026-12-18T10:18:57.986048Z",
-                     *       "id": "9c05bef751064de89b4682c952a64f9a",
+                     *       "finished_at": "2026-12-18T10:43:12.847552Z",
+                     *       "id": "fe0ad65d17f64ab18bfc05ac1b54ada0",
                      *       "kind": "design-map",
                      *       "name": null,
                      *       "params": {
@@ -9426,7 +9903,7 @@ export interface operations {
                      *         "n_failed_cells": 0,
                      *         "success": true
                      *       },
-                     *       "started_at": "2026-12-18T10:18:57.859340Z",
+                     *       "started_at": "2026-12-18T10:43:12.650116Z",
                      *       "status": "succeeded"
                      *     }
                      */
@@ -9501,12 +9978,12 @@ export interface operations {
                      * @example {
                      *       "attempts": 1,
                      *       "cancel_requested": true,
-                     *       "created_at": "2026-12-18T10:19:01.603326Z",
+                     *       "created_at": "2026-12-18T10:43:17.603870Z",
                      *       "created_by": "initial-admin",
                      *       "error": null,
-                     *       "eta_s": 103.141368,
+                     *       "eta_s": 81.10377,
                      *       "finished_at": null,
-                     *       "id": "43dd6d92593d46b594c1e540acc8541f",
+                     *       "id": "a30552c9f34b4fcdbca0d28876b0a1d6",
                      *       "kind": "design-map",
                      *       "name": null,
                      *       "params": {
@@ -9546,11 +10023,11 @@ export interface operations {
                      *         "n_c": 256
                      *       },
                      *       "progress": {
-                     *         "done": 6,
+                     *         "done": 8,
                      *         "total": 18
                      *       },
                      *       "result": null,
-                     *       "started_at": "2026-12-18T10:19:01.852646Z",
+                     *       "started_at": "2026-12-18T10:43:17.759658Z",
                      *       "status": "running"
                      *     }
                      */
@@ -9784,7 +10261,7 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "id": "b9fae1d256a2415eb30c61cfd1e86242",
+                     *       "id": "293739596fb042b2916197e3f241ae68",
                      *       "kind": "design-map",
                      *       "name": null,
                      *       "status": "queued"
@@ -11712,17 +12189,17 @@ export interface operations {
                      *       "items": [
                      *         {
                      *           "active": true,
-                     *           "created_at": "2026-12-18T10:18:05.367414Z",
-                     *           "id": "53dfb1b5b7434746aa7a760b36d9fab8",
-                     *           "last_used_at": "2026-12-18T10:19:58.345230Z",
+                     *           "created_at": "2026-12-18T10:40:24.300312Z",
+                     *           "id": "bedc646ce03445d4865378b40d77eeab",
+                     *           "last_used_at": "2026-12-18T10:44:13.676093Z",
                      *           "name": "initial-admin",
                      *           "revoked_at": null,
                      *           "role": "admin"
                      *         },
                      *         {
                      *           "active": true,
-                     *           "created_at": "2026-12-18T10:19:01.446369Z",
-                     *           "id": "a6bb198eac1f495b89506c809473c2a9",
+                     *           "created_at": "2026-12-18T10:43:17.400923Z",
+                     *           "id": "0f3864689f794b7da6e7a4327598cfc7",
                      *           "last_used_at": null,
                      *           "name": "spare",
                      *           "revoked_at": null,
@@ -11800,8 +12277,8 @@ export interface operations {
                     /**
                      * @example {
                      *       "active": true,
-                     *       "created_at": "2026-12-18T10:20:09.996777Z",
-                     *       "id": "7e5a12d19d874e8da1784d06eca0abd3",
+                     *       "created_at": "2026-12-18T10:44:39.373382Z",
+                     *       "id": "9120fa87cd794d61a1406f75840ff160",
                      *       "last_used_at": null,
                      *       "name": "pipeline",
                      *       "revoked_at": null,
@@ -11888,11 +12365,11 @@ export interface operations {
                     /**
                      * @example {
                      *       "active": false,
-                     *       "created_at": "2026-12-18T10:19:01.446369Z",
-                     *       "id": "a6bb198eac1f495b89506c809473c2a9",
+                     *       "created_at": "2026-12-18T10:43:17.400923Z",
+                     *       "id": "0f3864689f794b7da6e7a4327598cfc7",
                      *       "last_used_at": null,
                      *       "name": "spare",
-                     *       "revoked_at": "2026-12-18T10:20:10.014433Z",
+                     *       "revoked_at": "2026-12-18T10:44:39.428020Z",
                      *       "role": "viewer"
                      *     }
                      */
@@ -11965,7 +12442,7 @@ export interface operations {
                      * @example {
                      *       "name": "initial-admin",
                      *       "role": "admin",
-                     *       "token_id": "53dfb1b5b7434746aa7a760b36d9fab8"
+                     *       "token_id": "bedc646ce03445d4865378b40d77eeab"
                      *     }
                      */
                     "application/json": components["schemas"]["Identity"];

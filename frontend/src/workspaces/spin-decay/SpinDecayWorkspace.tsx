@@ -13,6 +13,7 @@ import { DatasetList } from "./DatasetList";
 import { exportBaseName, fitToCsv, fitToJson } from "./fit-export";
 import { FitOptionsForm } from "./FitOptionsForm";
 import { IntervalTable } from "./IntervalTable";
+import { optionsSummary } from "./compare";
 import { CompareFits } from "./CompareFits";
 import { RespinPlanner } from "./RespinPlanner";
 import { type ExcludedPoint, clickedMeasurement, exclusionsOf } from "./outliers";
@@ -139,7 +140,8 @@ function Results({ state, shown, datasetName }: ResultsProps) {
               >
                 {state.fits.map((candidate, index) => (
                   <option key={candidate.id} value={candidate.id}>
-                    #{index + 1} · {formatDate(candidate.created_at)}
+                    #{index + 1} · {formatDate(candidate.created_at)} ·{" "}
+                    {optionsSummary(candidate.options)}
                   </option>
                 ))}
               </select>
