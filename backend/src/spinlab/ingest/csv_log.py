@@ -35,6 +35,7 @@ from spinlab.ingest.log_model import (
     ParsedLog,
 )
 from spinlab.ingest.segmentation import (
+    change_points,
     first_unordered_sample,
     free_motion_starts,
     interval_bounds,
@@ -53,6 +54,10 @@ _EXPECTED_LABEL = (
     f"a non-empty interval label of at most {MAX_LABEL_LENGTH} characters, "
     "without control characters"
 )
+
+
+_LabelRuns = tuple[NDArray[np.intp], list[str]]
+"""Where each run of equal cells of the interval column starts, and its stripped label."""
 
 
 @dataclass(frozen=True)
@@ -96,24 +101,29 @@ def parse_csv(
     """
     if "\r" in text:
         text = text.replace("\r\n", "\n").replace("\r", "\n")
-    lines = text.split("\n")
-    header_index = next((i for i, line in enumerate(lines) if line.strip()), None)
-    if header_index is None:
+    # The header is the first line that is not blank, found without splitting the file.
+    first_visible = len(text) - len(text.lstrip())
+    if first_visible == len(text):
         raise parse_error("the file is empty", expected=_EXPECTED_HEADER, line=1)
-    header_text = lines[header_index]
+    header_start = text.rfind("\n", 0, first_visible) + 1
+    header_end = text.find("\n", header_start)
+    if header_end == -1:
+        header_end = len(text)
+    header_text = text[header_start:header_end]
     separator = _detect_separator(header_text)
-    header_line = header_index + 1
+    header_line = text.count("\n", 0, header_start) + 1
     header = _read_header(
         _split_row(header_text, separator, '"' in header_text, header_line), header_line
     )
 
-    body = lines[header_index + 1 :]
-    while body and not body[-1].strip():
-        body.pop()
-    if not body:
+    # The data rows, without the blank lines at the end.
+    rest = text[header_end + 1 :]
+    content_end = len(rest.rstrip())
+    if content_end == 0:
         raise _no_rows(header_line)
-    quoted = '"' in text and '"' in "\n".join(body)
-    cells, line_numbers = _cells(body, header_line + 1, separator, quoted, header.width)
+    cut = rest.find("\n", content_end)
+    body = rest if cut == -1 else rest[:cut]
+    cells, line_numbers = _cells(body, header_line + 1, separator, '"' in body, header.width)
     n_rows = int(line_numbers.shape[0])
     if n_rows == 0:  # defensive: the last line is never blank here
         raise _no_rows(header_line)
@@ -234,17 +244,21 @@ def _only_one(
 
 
 def _cells(
-    body: list[str], first_line: int, separator: str, quoted: bool, width: int
+    text: str, first_line: int, separator: str, quoted: bool, width: int
 ) -> tuple[list[str], NDArray[np.int64]]:
-    """All cells of the data rows as one flat row-major list, and each row's line number."""
+    """All cells of the data rows (``text``, their lines) as one flat row-major list, and each
+    row's line number."""
     positions: list[int] | None = None
     if quoted:
-        flat, positions = _quoted_cells(body, first_line, separator, width)
+        flat, positions = _quoted_cells(text.split("\n"), first_line, separator, width)
+        return flat, np.asarray(positions, dtype=np.int64) + first_line
     else:
-        joined = "\n".join(body)
+        joined = text
         counts = _separators_per_line(joined, separator)
+        n_lines = int(counts.shape[0])
         mismatched = np.flatnonzero(counts != width - 1)
         if mismatched.shape[0]:
+            body = text.split("\n")
             for i in mismatched.tolist():
                 if body[i].strip():
                     raise _ragged(first_line + i, int(counts[i]) + 1, width, separator)
@@ -252,11 +266,10 @@ def _cells(
             keep = np.ones(len(body), dtype=bool)
             keep[mismatched] = False
             positions = np.flatnonzero(keep).tolist()
-            body = [body[i] for i in positions]
-            joined = "\n".join(body)
+            joined = "\n".join([body[i] for i in positions])
         flat = joined.replace("\n", separator).split(separator)
     if positions is None:
-        line_numbers = np.arange(first_line, first_line + len(body), dtype=np.int64)
+        line_numbers = np.arange(first_line, first_line + n_lines, dtype=np.int64)
     else:
         line_numbers = np.asarray(positions, dtype=np.int64) + first_line
     return flat, line_numbers
@@ -337,17 +350,22 @@ def _build_log(
     max_intervals: int,
 ) -> ParsedLog:
     time_cells = cells[header.time :: header.width]
-    t, omega, labels = _read_columns(header, cells, line_numbers, decimal_comma=decimal_comma)
-    if labels is None:
+    t, omega, runs = _read_columns(header, cells, line_numbers, decimal_comma=decimal_comma)
+    labels: list[str] | None = None
+    if runs is None:
         starts = free_motion_starts(
             t, omega, spinup_threshold_rad_s=spinup_threshold_rad_s, max_gap_s=max_gap_s
         )
     else:
-        starts, repeated = label_run_starts(labels)
+        # Runs of equal cells that strip to the same label are one interval.
+        run_starts, run_labels = runs
+        merged, repeated = label_run_starts(run_labels)
+        starts = run_starts[merged]
+        labels = [run_labels[k] for k in merged.tolist()]
         if repeated is not None:
-            line = int(line_numbers[repeated])
+            line = int(line_numbers[run_starts[repeated]])
             raise parse_error(
-                f"line {line}: the rows of interval {quote(labels[repeated])} are not "
+                f"line {line}: the rows of interval {quote(run_labels[repeated])} are not "
                 "contiguous (the label appears again after another interval)",
                 expected="the rows of each interval together, intervals one after another",
                 line=line,
@@ -398,8 +416,9 @@ def _build_log(
 
 def _read_columns(
     header: _Header, cells: list[str], line_numbers: NDArray[np.int64], *, decimal_comma: bool
-) -> tuple[NDArray[np.float64], NDArray[np.float64], list[str] | None]:
-    """Times (s, or s since the epoch for dates), rates (rad/s) and labels of all rows."""
+) -> tuple[NDArray[np.float64], NDArray[np.float64], _LabelRuns | None]:
+    """Times (s, or s since the epoch for dates) and rates (rad/s) of all rows, and the runs of
+    equal cells of the interval column."""
     width = header.width
     failures: list[tuple[BadCell, int]] = []
     t = omega = np.zeros(0)
@@ -421,13 +440,19 @@ def _read_columns(
         )
     except BadCell as exc:
         failures.append((exc, header.rate))
-    labels: list[str] | None = None
+    runs: _LabelRuns | None = None
     if header.interval is not None:
-        labels = [cell.strip() for cell in cells[header.interval :: width]]
+        # Only the first cell of each run of equal cells is stripped and checked: the others
+        # are the same text, and the first bad row of a column is always such a first cell.
+        label_cells = cells[header.interval :: width]
+        run_starts = change_points(label_cells)
+        labels = [label_cells[i].strip() for i in run_starts.tolist()]
         bad_label = first_bad_text(labels, what="interval label", max_length=MAX_LABEL_LENGTH)
         if bad_label is not None:
             index, reason = bad_label
-            failures.append((BadCell(index, reason, _EXPECTED_LABEL), header.interval))
+            failure = BadCell(int(run_starts[index]), reason, _EXPECTED_LABEL)
+            failures.append((failure, header.interval))
+        runs = (run_starts, labels)
     if failures:
         # Report the bad cell nearest the top of the file, as a reader scanning it would.
         first, column = min(failures, key=lambda failure: (failure[0].index, failure[1]))
@@ -438,7 +463,7 @@ def _read_columns(
             line=line,
             column=header.names[column],
         )
-    return t, omega, labels
+    return t, omega, runs
 
 
 def _intervals(
@@ -451,6 +476,7 @@ def _intervals(
     starts: NDArray[np.intp],
     line_numbers: NDArray[np.int64],
 ) -> list[ParsedInterval]:
+    """The intervals beginning at ``starts``, labelled ``labels`` (one per interval) or 1, 2, …"""
     dated = TIME_COLUMNS[header.time_key] is None
     # Calendar times become log time relative to the first row, like a t_s column would be.
     origin = float(t[0]) if dated else 0.0
@@ -458,7 +484,7 @@ def _intervals(
     for number, (begin, end) in enumerate(interval_bounds(starts, t.shape[0]), start=1):
         intervals.append(
             ParsedInterval(
-                label=labels[begin] if labels is not None else str(number),
+                label=labels[number - 1] if labels is not None else str(number),
                 t0=parse_calendar_time(time_cells[begin]) if dated else None,
                 t_s=relative[begin:end].copy(),
                 omega_rad_s=omega[begin:end].copy(),

@@ -18,7 +18,9 @@ All functions work on whole arrays; indices are positions in the log's sample or
 
 from __future__ import annotations
 
+import operator
 from collections.abc import Sequence
+from itertools import islice
 
 import numpy as np
 from numpy.typing import NDArray
@@ -58,6 +60,22 @@ def free_motion_starts(
     boundary = (rise > spinup_threshold_rad_s) | (step > max_gap_s)
     starts = np.flatnonzero(boundary) + 1
     return np.concatenate((np.zeros(1, dtype=np.intp), starts.astype(np.intp)))
+
+
+def change_points(values: Sequence[str]) -> NDArray[np.intp]:
+    """Index of the first value and of every value that differs from the one before it.
+
+    The comparison runs at C speed (``map`` of ``operator.ne``), without an array of strings:
+    a column of 100,000 labels costs milliseconds. Equal neighbours stay equal after any
+    per-value transformation, so callers that strip or validate labels need do it only here.
+    """
+    n = len(values)
+    if n == 0:
+        return np.zeros(0, dtype=np.intp)
+    differs = np.fromiter(
+        map(operator.ne, islice(values, 1, None), values), dtype=bool, count=n - 1
+    )
+    return np.concatenate((np.zeros(1, dtype=np.intp), np.flatnonzero(differs) + 1))
 
 
 def label_run_starts(labels: Sequence[str]) -> tuple[NDArray[np.intp], int | None]:
