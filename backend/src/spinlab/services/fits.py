@@ -67,17 +67,26 @@ def bounded_fit_figures(result: dict[str, Any]) -> dict[str, Any]:
 
 
 def _finite_list(values: Any) -> list[float] | None:
+    """``values`` as a list of floats, or ``None`` if one of them is not finite."""
     if values is None:
         return None
-    out = [float(v) for v in np.ravel(values)]
-    return out if all(math.isfinite(v) for v in out) else None
+    array = np.ravel(np.asarray(values, dtype=np.float64))
+    if not np.isfinite(array).all():
+        return None
+    out: list[float] = array.tolist()
+    return out
+
+
+def _flags(values: Any) -> list[bool]:
+    out: list[bool] = np.ravel(np.asarray(values, dtype=bool)).tolist()
+    return out
 
 
 def _statistics_result(fit: IntervalFit) -> dict[str, Any]:
     """The full statistics of a fit in API units (deg/s, days), as lmfit would report them
     on the answer's own numbers."""
     stats = fit.statistics
-    excluded = [bool(x) for x in fit.excluded]
+    excluded = _flags(fit.excluded)
     if stats is None:
         return {"n_fitted": fit.n_fitted, "excluded": excluded}
     aic, bic = stats.aic, stats.bic
@@ -184,7 +193,7 @@ def _interval_result(
         "tau_ci95_scaled_days": scaled_ci,
         "fitted_deg_s": (np.asarray(fit.fitted_rad_s) / units.DEG).tolist(),
         "residuals_deg_s": (np.asarray(fit.residuals_rad_s) / units.DEG).tolist(),
-        "outside_domain": [bool(x) for x in fit.outside_domain],
+        "outside_domain": _flags(fit.outside_domain),
         "respin_after_days": respin_days,
         "respin_date": respin_date,
         "warnings": warnings,
@@ -270,7 +279,7 @@ def compute_fit(
     }
 
 
-def _jsonable(result: dict[str, Any]) -> dict[str, Any]:
+def jsonable(result: dict[str, Any]) -> dict[str, Any]:
     """The result as plain JSON types (datetimes as ISO strings) for storage.
 
     pydantic-core's converter, because a 100,000-point fit carries four series of that
@@ -294,7 +303,7 @@ def compute_fit_json(
     intervals: Sequence[SeriesInput], options: FitOptions, *, example: str | None = None
 ) -> dict[str, Any]:
     """:func:`compute_fit` with plain JSON types, as stored and as replayed."""
-    return _jsonable(compute_fit(intervals, options, example=example))
+    return jsonable(compute_fit(intervals, options, example=example))
 
 
 def fit_stateless(request: StatelessFitRequest, *, figures: bool = False) -> FitResultOut:

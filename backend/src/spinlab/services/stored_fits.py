@@ -12,16 +12,16 @@ from dataclasses import dataclass
 from datetime import datetime
 from typing import Any
 
-import pydantic_core
 from sqlalchemy.exc import IntegrityError
 from sqlalchemy.orm import Session
 
 from spinlab import __version__
-from spinlab.api.schemas.fits import FitList, FitOut
+from spinlab.api.schemas.fits import FitList, FitOptions, FitOut
 from spinlab.errors import NotFound
 from spinlab.services.datasets import require_dataset
 from spinlab.services.fit_series import SeriesInput, dataset_series
 from spinlab.storage import repository
+from spinlab.storage.database import EncodedJSON
 from spinlab.storage.models import Fit, new_id, utcnow
 
 
@@ -60,14 +60,19 @@ def prepare_fit(session: Session, dataset_id: str) -> PreparedFit:
 
 
 def store_fit(
-    session: Session, prepared: PreparedFit, result_json: bytes, *, created_by: str | None
+    session: Session,
+    prepared: PreparedFit,
+    options: FitOptions,
+    result_json: bytes,
+    *,
+    created_by: str | None,
 ) -> Fit:
-    """Store the result computed for ``prepared`` (its JSON, as the worker encoded it).
+    """Store the result computed for ``prepared`` with ``options`` (its JSON, as the worker
+    encoded it: stored as it is, not decoded and encoded again in the API process).
 
     The dataset may have been deleted while its fit ran in a worker: the fit then has nothing
     to belong to, and the answer is 404 (the foreign key refuses the row), not a 500.
     """
-    result: dict[str, Any] = pydantic_core.from_json(result_json)
     gone = NotFound(
         f"The dataset {prepared.dataset_id!r} was deleted while its fit ran; the fit was not "
         "stored.",
@@ -79,8 +84,8 @@ def store_fit(
         fit = repository.add_fit(
             session,
             dataset_id=prepared.dataset_id,
-            options=result["options"],
-            result=result,
+            options=options.model_dump(by_alias=True),
+            result=EncodedJSON(result_json.decode()),
             spinlab_version=__version__,
             created_by=created_by,
             fit_id=prepared.fit_id,

@@ -15,6 +15,7 @@ from numpy.typing import NDArray
 from sqlalchemy import delete, func, select
 from sqlalchemy.orm import Session, selectinload
 
+from spinlab.storage.database import EncodedJSON
 from spinlab.storage.models import (
     Dataset,
     DatasetRevision,
@@ -147,7 +148,7 @@ def add_fit(
     *,
     dataset_id: str,
     options: dict[str, Any],
-    result: dict[str, Any],
+    result: dict[str, Any] | EncodedJSON,
     spinlab_version: str,
     created_by: str | None = None,
     fit_id: str | None = None,

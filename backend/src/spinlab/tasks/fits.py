@@ -20,9 +20,14 @@ def fit_dataset(
     identity: dict[str, Any],
     figures: bool,
 ) -> tuple[bytes, bytes]:
-    """The JSON of the result to store, and of the answer (the stored fit, with figures)."""
-    result = fits.compute_fit_json(series, options, example=example)
-    extra = {"figures": fits.bounded_fit_figures(result)} if figures else {}
+    """The JSON of the result to store, and of the answer (the stored fit, with figures).
+
+    The result is encoded once as it is (pydantic-core writes its dates as the stored JSON
+    has them) and validated once, as the answer; a 100,000-point fit carries eight series of
+    that length.
+    """
+    result = fits.compute_fit(series, options, example=example)
+    extra = {"figures": fits.bounded_fit_figures(fits.jsonable(result))} if figures else {}
     answer = FitOut(**identity, **result, **extra)
     return pydantic_core.to_json(result), json_bytes(answer)
 

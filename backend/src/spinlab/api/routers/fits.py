@@ -43,14 +43,15 @@ async def create_fit(
 ) -> Response:
     """Fit Ω(t)=Ω₀·exp(−(t−t₀)/τ) (4.2) to every interval of a dataset and store the fit."""
     prepared = await run_in_threadpool(service.prepare_fit, session, dataset_id)
+    chosen = options or FitOptions()
     result, answer = await run_task(
         http, settings, "spinlab.tasks.fits:fit_dataset",
-        prepared.series, options or FitOptions(), prepared.example, prepared.identity(), figures,
+        prepared.series, chosen, prepared.example, prepared.identity(), figures,
         job_kind="refit",
     )  # fmt: skip
 
     def store() -> None:
-        service.store_fit(session, prepared, result, created_by=principal.name)
+        service.store_fit(session, prepared, chosen, result, created_by=principal.name)
         # Committed in this thread: the write lock is never held across a trip to the pool.
         session.commit()
 
