@@ -55,7 +55,7 @@ def _median_s(fn: Callable[[], object], n: int) -> float:
     return float(np.median(times))
 
 
-def measure(tree: Path, workdir: Path) -> dict[str, float]:
+def measure(tree: Path, workdir: Path, *, ingest_only: bool = False) -> dict[str, float]:
     """The figures of one server (this checkout, or a baseline tree)."""
     token = secrets.token_urlsafe(32)
     n = len(list(workdir.glob("*.sqlite3")))
@@ -77,6 +77,8 @@ def measure(tree: Path, workdir: Path) -> dict[str, float]:
                 client.post(f"/api/v1/datasets/{r.json()['id']}/fits", json={}).raise_for_status()
 
             out["ingest_fit_s"] = _median_s(ingest_and_fit, 3)
+            if ingest_only:
+                return out
 
             def design_map() -> None:
                 r = client.post("/api/v1/coaxial/design-map?figures=true", json={})
@@ -112,6 +114,9 @@ def measure(tree: Path, workdir: Path) -> dict[str, float]:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--baseline-commit", help="also measure this commit in the same run")
+    parser.add_argument(
+        "--ingest-only", action="store_true", help="measure the upload + fit only (1)"
+    )
     args = parser.parse_args()
     results = []
     with (
@@ -124,7 +129,7 @@ def main() -> None:
             trees.append((baseline, f"baseline {args.baseline_commit}"))
         for tree, label in trees:
             load = os.getloadavg()[0]
-            results.append((label, measure(tree, Path(tmp)), load))
+            results.append((label, measure(tree, Path(tmp), ingest_only=args.ingest_only), load))
     rows = [
         ("upload + fit, 100,000 points (s)", "ingest_fit_s", "{:.3f}"),
         ("64 x 64 design map with figures (s)", "map_s", "{:.3f}"),
@@ -135,12 +140,16 @@ def main() -> None:
     ]
     print(f"{'':40}" + "".join(f"{label[:28]:>30}" for label, _, _ in results))
     for name, key, fmt in rows:
+        if key not in results[0][1]:
+            continue
         cells = []
         for _, r, _ in results:
             value = r[key] / 1e6 if key == "map_bytes" else r[key]
             cells.append(fmt.format(value))
         print(f"{name:40}" + "".join(f"{c:>30}" for c in cells))
     print(f"{'load average at the start':40}" + "".join(f"{x:>30.1f}" for _, _, x in results))
+    if args.ingest_only:
+        return
 
     series = [
         SeriesInput(
