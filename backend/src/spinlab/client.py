@@ -351,9 +351,16 @@ class Client:
         return result
 
     def list_analyses(
-        self, *, kind: str | None = None, limit: int | None = None, offset: int | None = None
+        self,
+        *,
+        kind: str | None = None,
+        limit: int | None = None,
+        offset: int | None = None,
+        jobs: bool | None = None,
     ) -> AnalysisList:
-        params = {"kind": kind, "limit": limit, "offset": offset}
+        """Stored analyses and succeeded jobs (``jobs=False``: the analyses only)."""
+        params = {"kind": kind, "limit": limit, "offset": offset,
+                  "jobs": None if jobs is None else str(jobs).lower()}  # fmt: skip
         response = self._send("list_analyses", params=params)
         result: AnalysisList = self._model("list_analyses", response)
         return result

@@ -13,7 +13,8 @@ export interface paths {
         };
         /**
          * List Analyses
-         * @description Stored analyses, newest first, without their results.
+         * @description Stored analyses and succeeded jobs, newest first, without their results, each with
+         *     the links to read it, its report and its view in the dashboard.
          */
         get: operations["list_analyses"];
         put?: never;
@@ -1240,9 +1241,43 @@ export interface components {
              * Items
              * @description Newest first, without results
              */
-            items: components["schemas"]["AnalysisSummary"][];
+            items: components["schemas"]["AnalysisListItem"][];
             /** Total */
             total: number;
+        };
+        /**
+         * AnalysisListItem
+         * @description A stored analysis, or a succeeded job (kind ``job:<job kind>``, with ``job_id``).
+         */
+        AnalysisListItem: {
+            /**
+             * Created At
+             * Format: date-time
+             * @description When the result was stored (a job: finished)
+             */
+            created_at: string;
+            /**
+             * Created By
+             * @description Name of the token that stored or submitted it
+             */
+            created_by: string | null;
+            /** Id */
+            id: string;
+            /**
+             * Job Id
+             * @description The job's id, for a job entry
+             */
+            job_id?: string | null;
+            /** Kind */
+            kind: ("orientation-simulation" | "decay-law" | "coaxial-simulation" | "design-map") | ("job:design-map" | "job:satellite-simulation" | "job:monte-carlo" | "job:refit");
+            links: components["schemas"]["EntryLinks"];
+            /** Name */
+            name: string;
+            /**
+             * Spinlab Version
+             * @description None for a job
+             */
+            spinlab_version: string | null;
         };
         /** AnalysisOut */
         AnalysisOut: {
@@ -1285,30 +1320,6 @@ export interface components {
             result: {
                 [key: string]: unknown;
             };
-            /** Spinlab Version */
-            spinlab_version: string;
-        };
-        /** AnalysisSummary */
-        AnalysisSummary: {
-            /**
-             * Created At
-             * Format: date-time
-             */
-            created_at: string;
-            /**
-             * Created By
-             * @description Name of the token that stored it
-             */
-            created_by: string | null;
-            /** Id */
-            id: string;
-            /**
-             * Kind
-             * @enum {string}
-             */
-            kind: "orientation-simulation" | "decay-law" | "coaxial-simulation" | "design-map";
-            /** Name */
-            name: string;
             /** Spinlab Version */
             spinlab_version: string;
         };
@@ -2312,6 +2323,27 @@ export interface components {
             omega_max_deg_s: number;
             /** Omega Min Deg S */
             omega_min_deg_s: number;
+        };
+        /**
+         * EntryLinks
+         * @description Where an entry of the list is read, reported and shown.
+         */
+        EntryLinks: {
+            /**
+             * Api
+             * @description The stored analysis or job, in this API
+             */
+            api: string;
+            /**
+             * Dashboard
+             * @description The dashboard's address of the view showing it (a hash of `/`), if any
+             */
+            dashboard: string | null;
+            /**
+             * Report
+             * @description Its self-contained HTML report
+             */
+            report: string;
         };
         /**
          * ExcludedPoint
@@ -4727,7 +4759,9 @@ export interface operations {
     list_analyses: {
         parameters: {
             query?: {
-                kind?: ("orientation-simulation" | "decay-law" | "coaxial-simulation" | "design-map") | null;
+                /** @description List the succeeded jobs too (kind `job:<job kind>`) */
+                jobs?: boolean;
+                kind?: ("orientation-simulation" | "decay-law" | "coaxial-simulation" | "design-map") | ("job:design-map" | "job:satellite-simulation" | "job:monte-carlo" | "job:refit") | null;
                 limit?: number;
                 offset?: number;
             };
@@ -4801,7 +4835,10 @@ export interface operations {
     };
     create_analysis: {
         parameters: {
-            query?: never;
+            query?: {
+                /** @description Answer with the plotly figures too (they are not stored) */
+                figures?: boolean;
+            };
             header?: never;
             path?: never;
             cookie?: never;

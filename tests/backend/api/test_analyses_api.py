@@ -3,6 +3,7 @@ computes them, stored with their inputs, listed, read with figures, reported and
 
 from __future__ import annotations
 
+import time
 from typing import Any
 
 import pytest
@@ -105,3 +106,65 @@ def test_viewers_read_analyses_and_analysts_store_them(
     assert client.get(url, headers=role_headers["viewer"]).status_code == 200
     assert client.delete(url, headers=role_headers["viewer"]).status_code == 403
     assert client.delete(url, headers=role_headers["analyst"]).status_code == 204
+
+
+def _wait_for_job(client: TestClient, job_id: str, timeout_s: float = 120.0) -> dict[str, Any]:
+    deadline = time.monotonic() + timeout_s
+    while time.monotonic() < deadline:
+        job: dict[str, Any] = client.get(f"/api/v1/jobs/{job_id}").json()
+        if job["status"] in ("succeeded", "failed", "cancelled"):
+            return job
+        time.sleep(0.1)
+    raise TimeoutError(job_id)
+
+
+def test_succeeded_jobs_are_listed_with_the_analyses_and_linked(
+    storage_client: TestClient,
+) -> None:
+    before = storage_client.post(ROUTE, json={"kind": "coaxial-simulation", "name": "before",
+                                              "inputs": {"n_samples": 21}}).json()  # fmt: skip
+    job_body = {"kind": "design-map", "name": "big map",
+                "params": {"n_a": 3, "n_c": 2, "cells_per_chunk": 6}}  # fmt: skip
+    job_id = storage_client.post("/api/v1/jobs", json=job_body).json()["id"]
+    assert _wait_for_job(storage_client, job_id)["status"] == "succeeded"
+    after = storage_client.post(ROUTE, json={"kind": "design-map", "name": "after",
+                                             "inputs": {"n_a": 4, "n_c": 3}}).json()  # fmt: skip
+
+    listed = storage_client.get(ROUTE).json()
+    entries = listed["items"]
+    assert [e["id"] for e in entries] == [after["id"], job_id, before["id"]]
+    assert listed["total"] == 3
+    job_entry = entries[1]
+    assert job_entry["kind"] == "job:design-map" and job_entry["job_id"] == job_id
+    assert job_entry["name"] == "big map" and job_entry["spinlab_version"] is None
+    assert job_entry["links"] == {
+        "api": f"/api/v1/jobs/{job_id}",
+        "report": f"/api/v1/jobs/{job_id}/report.html",
+        "dashboard": f"#/design-space/job/{job_id}",
+    }
+    assert entries[0]["links"]["dashboard"] == f"#/design-space/{after['id']}"
+    assert entries[2]["links"]["dashboard"] is None and entries[0]["job_id"] is None
+    for entry in entries:
+        assert storage_client.get(entry["links"]["api"]).status_code == 200
+        assert storage_client.get(entry["links"]["report"]).status_code == 200
+
+    jobs_only = storage_client.get(f"{ROUTE}?kind=job:design-map").json()
+    assert [e["id"] for e in jobs_only["items"]] == [job_id] and jobs_only["total"] == 1
+    analyses_only = storage_client.get(f"{ROUTE}?jobs=false").json()
+    assert {e["id"] for e in analyses_only["items"]} == {before["id"], after["id"]}
+    paged = storage_client.get(f"{ROUTE}?limit=1&offset=1").json()
+    assert paged["items"][0]["id"] == job_id
+    assert storage_client.get(f"{ROUTE}?kind=job:horoscope").status_code == 422
+
+
+def test_an_analysis_can_answer_with_its_figures_without_storing_them(
+    storage_client: TestClient,
+) -> None:
+    kind, inputs, route = KINDS[1]
+    created = storage_client.post(f"{ROUTE}?figures=true",
+                                  json={"kind": kind, "name": "d", "inputs": inputs})  # fmt: skip
+    assert created.status_code == 201, created.text
+    expected = storage_client.post(f"{route}?figures=true", json=inputs).json()["figures"]
+    assert created.json()["figures"].keys() == expected.keys()
+    stored = storage_client.get(f"{ROUTE}/{created.json()['id']}").json()
+    assert stored["figures"] is None and stored["result"] == created.json()["result"]

@@ -16,7 +16,13 @@ from pydantic import BaseModel, ValidationError
 from sqlalchemy.orm import Session
 
 from spinlab import __version__
-from spinlab.api.schemas.analyses import AnalysisCreate, AnalysisList, AnalysisOut, AnalysisSummary
+from spinlab.api.schemas.analyses import (
+    AnalysisCreate,
+    AnalysisList,
+    AnalysisListItem,
+    AnalysisOut,
+    EntryLinks,
+)
 from spinlab.api.schemas.coaxial import DesignMapRequest, SimulateRequest
 from spinlab.api.schemas.orientation import DecayLawRequest, SimulationRequest
 from spinlab.errors import InputError, NotFound
@@ -120,13 +126,55 @@ def analysis_out(row: Analysis, figures: dict[str, Any] | None = None) -> Analys
     )
 
 
-def list_analyses(session: Session, kind: str | None, limit: int, offset: int) -> AnalysisList:
-    rows, total = repo.list_analyses(session, kind=kind, limit=limit, offset=offset)
-    fields = ("id", "kind", "name", "spinlab_version", "created_at", "created_by")
-    return AnalysisList(
-        items=[AnalysisSummary(**dict(zip(fields, row, strict=True))) for row in rows],
-        total=total,
+#: The dashboard's view of a stored analysis, by kind (a coaxial simulation has none).
+DASHBOARD_VIEWS: dict[str, str] = {
+    "orientation-simulation": "#/orientation/{id}",
+    "decay-law": "#/orientation/{id}",
+    "design-map": "#/design-space/{id}",
+}
+#: A design-map job opens in Design space, as its synchronous map does; other jobs in Jobs.
+JOB_DASHBOARD_VIEWS: dict[str, str] = {"design-map": "#/design-space/job/{id}"}
+
+
+def entry_links(entry_id: str, kind: str, *, is_job: bool) -> EntryLinks:
+    if is_job:
+        view = JOB_DASHBOARD_VIEWS.get(kind.removeprefix(repo.JOB_PREFIX), "#/jobs/{id}")
+        return EntryLinks(
+            api=f"/api/v1/jobs/{entry_id}",
+            report=f"/api/v1/jobs/{entry_id}/report.html",
+            dashboard=view.format(id=entry_id),
+        )
+    view = DASHBOARD_VIEWS.get(kind)
+    return EntryLinks(
+        api=f"/api/v1/analyses/{entry_id}",
+        report=f"/api/v1/analyses/{entry_id}/report.html",
+        dashboard=None if view is None else view.format(id=entry_id),
     )
+
+
+def list_analyses(
+    session: Session, kind: str | None, limit: int, offset: int, with_jobs: bool = True
+) -> AnalysisList:
+    rows, total = repo.list_analyses(
+        session, kind=kind, limit=limit, offset=offset, with_jobs=with_jobs
+    )
+    items = []
+    for entry_id, entry_kind, name, version, created_at, created_by, is_job in rows:
+        job = bool(is_job)
+        items.append(
+            AnalysisListItem(
+                id=entry_id,
+                kind=entry_kind,
+                # An unnamed job is listed by its kind, as the Jobs workspace lists it.
+                name=name or f"{entry_kind.removeprefix(repo.JOB_PREFIX)} job",
+                spinlab_version=version,
+                created_at=created_at,
+                created_by=created_by,
+                job_id=entry_id if job else None,
+                links=entry_links(entry_id, entry_kind, is_job=job),
+            )
+        )
+    return AnalysisList(items=items, total=total)
 
 
 def require_analysis(session: Session, analysis_id: str) -> Analysis:

@@ -14,7 +14,13 @@ from spinlab.api.computations import run_task, worker_settings
 from spinlab.api.dependencies import SessionDep, SettingsDep
 from spinlab.api.reads import read_json
 from spinlab.api.routers.reports import report_response
-from spinlab.api.schemas.analyses import AnalysisCreate, AnalysisKind, AnalysisList, AnalysisOut
+from spinlab.api.schemas.analyses import (
+    AnalysisCreate,
+    AnalysisKind,
+    AnalysisList,
+    AnalysisOut,
+    JobEntryKind,
+)
 from spinlab.auth.guard import PrincipalDep
 from spinlab.services import analyses as service
 
@@ -28,13 +34,16 @@ async def create_analysis(
     settings: SettingsDep,
     principal: PrincipalDep,
     body: AnalysisCreate,
+    figures: Annotated[
+        bool, Query(description="Answer with the plotly figures too (they are not stored)")
+    ] = False,
 ) -> AnalysisOut:
     """Compute ``inputs`` as the kind's synchronous route does (same bounds, same deadline,
     the same 422 naming the job kind past them) and store inputs and result."""
     prepared = service.prepare(body)
     kind = service.KINDS[body.kind]
     answer = await run_task(
-        http, settings, kind.task, prepared.request, worker_settings(settings), False,
+        http, settings, kind.task, prepared.request, worker_settings(settings), figures,
         job_kind=kind.job_kind,
     )  # fmt: skip
 
@@ -43,18 +52,27 @@ async def create_analysis(
         session.commit()
         return out
 
-    return await run_in_threadpool(store)
+    stored = await run_in_threadpool(store)
+    if not figures:
+        return stored
+    # The dashboard shows what it stored at once, without computing the figures again.
+    built = pydantic_core.from_json(answer).get("figures") or {}
+    return stored.model_copy(update={"figures": built})
 
 
 @router.get("", response_model=AnalysisList)
 async def list_analyses(
     request: Request,
-    kind: AnalysisKind | None = None,
+    kind: AnalysisKind | JobEntryKind | None = None,
     limit: Annotated[int, Query(ge=1, le=500)] = 100,
     offset: Annotated[int, Query(ge=0)] = 0,
+    jobs: Annotated[
+        bool, Query(description="List the succeeded jobs too (kind `job:<job kind>`)")
+    ] = True,
 ) -> Response:
-    """Stored analyses, newest first, without their results."""
-    return await read_json(request, service.list_analyses, kind, limit, offset)
+    """Stored analyses and succeeded jobs, newest first, without their results, each with
+    the links to read it, its report and its view in the dashboard."""
+    return await read_json(request, service.list_analyses, kind, limit, offset, jobs)
 
 
 @router.get("/{analysis_id}", response_model=AnalysisOut)

@@ -10,6 +10,8 @@ from pydantic import BaseModel, ConfigDict, Field
 from spinlab.api.schemas.common import FigureJSON
 
 AnalysisKind = Literal["orientation-simulation", "decay-law", "coaxial-simulation", "design-map"]
+#: The kind of a succeeded job as an entry of the list of analyses: ``job:<job kind>``.
+JobEntryKind = Literal["job:design-map", "job:satellite-simulation", "job:monte-carlo", "job:refit"]
 
 
 class AnalysisCreate(BaseModel):
@@ -42,6 +44,29 @@ class AnalysisOut(AnalysisSummary):
     figures: dict[str, FigureJSON] | None = None
 
 
+class EntryLinks(BaseModel):
+    """Where an entry of the list is read, reported and shown."""
+
+    api: str = Field(description="The stored analysis or job, in this API")
+    report: str = Field(description="Its self-contained HTML report")
+    dashboard: str | None = Field(
+        description="The dashboard's address of the view showing it (a hash of `/`), if any"
+    )
+
+
+class AnalysisListItem(BaseModel):
+    """A stored analysis, or a succeeded job (kind ``job:<job kind>``, with ``job_id``)."""
+
+    id: str
+    kind: AnalysisKind | JobEntryKind
+    name: str
+    spinlab_version: str | None = Field(description="None for a job")
+    created_at: datetime = Field(description="When the result was stored (a job: finished)")
+    created_by: str | None = Field(description="Name of the token that stored or submitted it")
+    job_id: str | None = Field(default=None, description="The job's id, for a job entry")
+    links: EntryLinks
+
+
 class AnalysisList(BaseModel):
-    items: list[AnalysisSummary] = Field(description="Newest first, without results")
+    items: list[AnalysisListItem] = Field(description="Newest first, without results")
     total: int
