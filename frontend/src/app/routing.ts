@@ -1,11 +1,16 @@
 import type { WorkspaceDefinition } from "../workspaces/workspace";
 
+/** The workspace id a location hash names (`#/spin-decay/…` gives `spin-decay`). */
+export function hashWorkspace(hash: string): string {
+  return hash.replace(/^#\/?/, "").split(/[/?&]/)[0] ?? "";
+}
+
 /** The workspace a location hash (`#/spin-decay`) names, or the first one. */
 export function workspaceForHash(
   hash: string,
   workspaces: readonly WorkspaceDefinition[],
 ): WorkspaceDefinition | undefined {
-  const id = hash.replace(/^#\/?/, "").split(/[/?]/)[0] ?? "";
+  const id = hashWorkspace(hash);
   return workspaces.find((workspace) => workspace.id === id) ?? workspaces[0];
 }
 
@@ -57,6 +62,7 @@ export interface SpinDecayRoute {
 
 /** `#/spin-decay/<dataset>/<fit>`; the older `#/spin-decay?dataset=ID` still opens a dataset. */
 export function spinDecayRoute(hash: string): SpinDecayRoute {
+  if (hashWorkspace(hash) !== "spin-decay") return { dataset: null, fit: null };
   const [dataset, fit] = hashSegments(hash);
   return {
     dataset: dataset ?? hashParams(hash).get("dataset"),
@@ -85,7 +91,7 @@ export type OrientationRoute =
 /** `#/orientation/<analysis>`, `#/orientation/identify?dataset=D&fit=F&interval=L`. */
 export function orientationRoute(hash: string): OrientationRoute {
   const [first] = hashSegments(hash);
-  if (first === undefined) return { view: "form" };
+  if (first === undefined || hashWorkspace(hash) !== "orientation") return { view: "form" };
   if (first !== "identify") return { view: "analysis", analysis: first };
   const params = hashParams(hash);
   const dataset = params.get("dataset");
@@ -113,7 +119,7 @@ export type DesignSpaceRoute =
 /** `#/design-space/<analysis>`, `#/design-space/job/<job>`. */
 export function designSpaceRoute(hash: string): DesignSpaceRoute {
   const [first, second] = hashSegments(hash);
-  if (first === undefined) return { view: "form" };
+  if (first === undefined || hashWorkspace(hash) !== "design-space") return { view: "form" };
   if (first === "job")
     return second === undefined ? { view: "form" } : { view: "job", job: second };
   return { view: "analysis", analysis: first };

@@ -54,6 +54,8 @@ describe("result addresses", () => {
     // the older form of the link, still sent by older pages and bookmarks
     ["#/spin-decay?dataset=d9", { dataset: "d9", fit: null }],
     ["#/spin-decay/d1/f2&token=secret", { dataset: "d1", fit: "f2" }],
+    // another workspace's address is not a Spin decay view
+    ["#/orientation/a1", { dataset: null, fit: null }],
   ])("reads the Spin decay view of %j", (hash, route) => {
     expect(spinDecayRoute(hash)).toEqual(route);
   });
@@ -74,6 +76,7 @@ describe("result addresses", () => {
       { view: "identify", from: { dataset: "d", fit: "f", interval: "I 1" } },
     ],
     ["#/orientation/identify?dataset=d", { view: "identify", from: null }],
+    ["#/design-space/a1", { view: "form" }],
   ])("reads the Orientation view of %j", (hash, route) => {
     expect(orientationRoute(hash)).toEqual(route);
     expect(orientationRoute(orientationHash(route))).toEqual(route);
@@ -84,6 +87,7 @@ describe("result addresses", () => {
     ["#/design-space/a1", { view: "analysis", analysis: "a1" }],
     ["#/design-space/job/j1", { view: "job", job: "j1" }],
     ["#/design-space/job", { view: "form" }],
+    ["#/orientation/a1", { view: "form" }],
   ])("reads the Design space view of %j", (hash, route) => {
     expect(designSpaceRoute(hash)).toEqual(route);
     if (route.view !== "form") expect(designSpaceHash(route)).toBe(hash);

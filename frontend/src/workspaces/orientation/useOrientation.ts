@@ -6,7 +6,7 @@
 import { useCallback, useEffect, useRef, useState } from "preact/hooks";
 
 import { ApiError, api } from "../../api/client";
-import { hashFor } from "../../app/routing";
+import { spinDecayHash } from "../../app/routing";
 import { downloadText } from "../../browser/download";
 import { type Figure, type XRange, parseFigure } from "../../charts/figure";
 import {
@@ -255,7 +255,7 @@ export function useOrientation() {
       const dataset = await api.uploadDataset(file, `${exportBaseName(shown.request)}.json`, {
         name: runName(shown.request),
       });
-      window.location.hash = hashFor({ id: "spin-decay" }, { dataset: dataset.id });
+      window.location.hash = spinDecayHash(dataset.id);
     } catch (raw) {
       setActionError(asApiError(raw));
       setBusy(null);

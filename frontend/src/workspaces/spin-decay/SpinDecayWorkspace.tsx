@@ -3,6 +3,8 @@ import { useMemo, useState } from "preact/hooks";
 import "./spin-decay.css";
 
 import { ApiError, api } from "../../api/client";
+import { orientationHash, spinDecayHash } from "../../app/routing";
+import { CopyLink } from "../../components/CopyLink";
 import { ProblemMessage } from "../../components/ProblemMessage";
 import { downloadText } from "../../browser/download";
 import { type Figure, groupColours } from "../../charts/figure";
@@ -147,6 +149,18 @@ function Results({ state, shown, datasetName }: ResultsProps) {
               </select>
             </label>
           )}
+          <CopyLink hash={spinDecayHash(fit.dataset_id, fit.id)} />
+          <a
+            class="button secondary"
+            data-testid="identify-damper-link"
+            title="Find the damper parameter that reproduces this fit's τ"
+            href={orientationHash({
+              view: "identify",
+              from: { dataset: fit.dataset_id, fit: fit.id, interval: null },
+            })}
+          >
+            Identify damper
+          </a>
           <button
             type="button"
             class="button secondary"

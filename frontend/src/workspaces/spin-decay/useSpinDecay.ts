@@ -6,7 +6,7 @@ import { useCallback, useEffect, useRef, useState } from "preact/hooks";
 
 import { ApiError, api } from "../../api/client";
 import type { DatasetSummary, Fit, UploadOptions } from "../../api/types";
-import { hashFor, hashParams } from "../../app/routing";
+import { replaceHash, spinDecayHash, spinDecayRoute } from "../../app/routing";
 import { type Figure, type XRange, parseFigure } from "../../charts/figure";
 import {
   DEFAULT_DRAFT,
@@ -143,7 +143,10 @@ export function useSpinDecay() {
   );
 
   const select = useCallback(
-    async (datasetId: string, options: { readonly refit?: boolean } = {}): Promise<void> => {
+    async (
+      datasetId: string,
+      options: { readonly refit?: boolean; readonly fit?: string | null } = {},
+    ): Promise<void> => {
       const token = ++selection.current;
       setSelectedId(datasetId);
       setShown(null);
@@ -154,7 +157,8 @@ export function useSpinDecay() {
         const stored = options.refit ? [] : (await api.listFits(datasetId)).items;
         if (token !== selection.current) return;
         setFits(stored);
-        const last = latest(stored);
+        // A link names the fit to show; without one (or if it is gone) the latest is shown.
+        const last = stored.find((candidate) => candidate.id === options.fit) ?? latest(stored);
         if (last !== undefined) {
           setDraft(draftFromOptions(last.options));
           setFieldErrors({});
@@ -250,6 +254,7 @@ export function useSpinDecay() {
         await api.deleteDataset(datasetId);
         if (datasetId === selectedId) {
           selection.current += 1;
+          replaceHash(spinDecayHash(null));
           setSelectedId(null);
           setShown(null);
           setFits([]);
@@ -296,14 +301,23 @@ export function useSpinDecay() {
   }, []);
 
   useEffect(() => {
-    // A link to `#/spin-decay?dataset=ID` (e.g. another workspace sending its result here)
-    // opens with that dataset selected; the parameter is dropped from the address once read.
-    const requested = hashParams(window.location.hash).get("dataset");
-    if (requested !== null) window.history.replaceState(null, "", hashFor({ id: "spin-decay" }));
-    void refreshDatasets().then(() => {
-      if (requested !== null) void select(requested);
-    });
+    // A link to `#/spin-decay/<dataset>/<fit>` (or the older `#/spin-decay?dataset=ID`) opens
+    // with that dataset and fit shown; a link pasted later into the address bar too.
+    const open = () => {
+      const route = spinDecayRoute(window.location.hash);
+      if (route.dataset !== null) void select(route.dataset, { fit: route.fit });
+    };
+    void refreshDatasets().then(open);
+    window.addEventListener("hashchange", open);
+    return () => window.removeEventListener("hashchange", open);
   }, [refreshDatasets, select]);
+
+  // The address says what is on screen, so that a reload or a copied link shows it again.
+  useEffect(() => {
+    if (shown !== null) replaceHash(spinDecayHash(shown.fit.dataset_id, shown.fit.id));
+    else if (selectedId === null && spinDecayRoute(window.location.hash).dataset === null)
+      replaceHash(spinDecayHash(null));
+  }, [shown, selectedId]);
 
   const selectedDataset = datasets.find((dataset) => dataset.id === selectedId) ?? null;
 
