@@ -2,6 +2,8 @@ import type { XRange } from "../../charts/figure";
 import type { Figure } from "../../charts/figure";
 import type { PlotEvents } from "../../charts/plot";
 import { PlotlyChart } from "../../charts/PlotlyChart";
+import { orientationHash } from "../../app/routing";
+import { CopyLink } from "../../components/CopyLink";
 import { ProblemMessage } from "../../components/ProblemMessage";
 import { formatFixed, formatSignificant } from "../../format/numbers";
 import type { DecayLaw, Simulation } from "./orientation-api";
@@ -167,6 +169,9 @@ export function OrientationResults({ state, shown }: ResultsProps) {
           </p>
         </div>
         <div class="results-actions">
+          {shown.analysisId !== null && (
+            <CopyLink hash={orientationHash({ view: "analysis", analysis: shown.analysisId })} />
+          )}
           {shown.kind === "simulation" && (
             <button
               type="button"

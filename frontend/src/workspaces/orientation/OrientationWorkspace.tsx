@@ -1,5 +1,10 @@
 import { PlotlyChart } from "../../charts/PlotlyChart";
 import { ProblemMessage } from "../../components/ProblemMessage";
+import { useMemo } from "preact/hooks";
+
+import { useWriteAccess } from "../../app/identity";
+import { orientationRoute } from "../../app/routing";
+import { IdentifyPanel } from "./IdentifyPanel";
 import { OrientationResults } from "./OrientationResults";
 import { ParameterPanel } from "./ParameterPanel";
 import { useOrientation } from "./useOrientation";
@@ -27,7 +32,11 @@ function Introduction() {
 
 /** The Orientation regime workspace: precession, resonances, damping and the full dynamics. */
 export default function OrientationWorkspace() {
-  const state = useOrientation();
+  const write = useWriteAccess();
+  const state = useOrientation(write.allowed);
+  // A link from a fit (`#/orientation/identify?dataset=…&fit=…`) opens the identification.
+  const route = useMemo(() => orientationRoute(window.location.hash), []);
+  const from = route.view === "identify" ? route.from : null;
   const { shown, beta0, domainWarnings } = state;
   return (
     <div class="workspace orientation" data-testid="orientation-workspace">
@@ -40,6 +49,17 @@ export default function OrientationWorkspace() {
           onChange={state.updateDraft}
           onRun={state.run}
           onPreset={state.resetToPreset}
+        />
+        <IdentifyPanel
+          params={state.draft}
+          from={from}
+          open={route.view === "identify"}
+          onSimulate={(damper, satellite) => {
+            state.fillDamper(damper, satellite);
+            document
+              .querySelector<HTMLElement>("[data-testid=orientation-form]")
+              ?.scrollIntoView({ block: "start", behavior: "smooth" });
+          }}
         />
       </aside>
       <div class="workspace-main" aria-live="polite" aria-busy={state.busy === "run"}>

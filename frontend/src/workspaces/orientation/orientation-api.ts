@@ -21,6 +21,8 @@ export type DecayLawRequest = Body<"/api/v1/orientation/decay-law">;
 export type DecayLaw = Answer<"/api/v1/orientation/decay-law">;
 export type SimulationRequest = Body<"/api/v1/orientation/simulate">;
 export type Simulation = Answer<"/api/v1/orientation/simulate">;
+export type IdentifyRequest = Body<"/api/v1/orientation/identify">;
+export type Identification = Answer<"/api/v1/orientation/identify">;
 export type Damper = SimulationRequest["damper"];
 export type FlywheelDamper = Extract<Damper, { type: "flywheel" }>;
 export type FluidDamper = Extract<Damper, { type: "fluid" }>;
@@ -53,6 +55,11 @@ export class OrientationApi {
 
   simulate(request: SimulationRequest): Promise<Simulation> {
     return this.#json("POST", "/simulate?figures=true", request);
+  }
+
+  /** The damper parameter that reproduces a fitted τ (from a stored fit, or given). */
+  identify(request: IdentifyRequest): Promise<Identification> {
+    return this.#json("POST", "/identify", request);
   }
 
   /** The self-contained HTML report of the result of `request`, as text (to save as a file). */

@@ -231,3 +231,41 @@ export function applicabilityRequest(draft: ParamsDraft): Parsed<ApplicabilityRe
   if (!c.ok) return { ok: false, errors: c.errors };
   return { ok: true, request: { ...body, cos2_min: 0.99, l_max: 8 } };
 }
+
+/**
+ * The form that gives `request` (a stored analysis's inputs), on top of `base` for the fields
+ * the request does not hold (the other damper's constants, rtol of a decay law).
+ */
+export function draftFromRequest(
+  request: SimulationRequest | DecayLawRequest,
+  base: ParamsDraft,
+): ParamsDraft {
+  const common = {
+    ...base,
+    lambda: text(request.lambda),
+    omega0: text(request.omega0_deg_s),
+    omegaInitial: text(request.omega_initial_deg_s),
+    duration: text(request.duration_days),
+    nPoints: text(request.n_points ?? Number(base.nPoints)),
+    law: "law" in request && request.law !== undefined ? request.law : base.law,
+    rtol: "rtol" in request && request.rtol !== undefined ? text(request.rtol) : base.rtol,
+  };
+  return { ...common, ...damperDraft(request.damper) };
+}
+
+/** The damper fields of the form that give `damper`. */
+export function damperDraft(damper: Damper): Partial<ParamsDraft> {
+  if (damper.type === "fluid") {
+    return { damperType: "fluid", r22r33: text(damper.r22_plus_r33_over_a) };
+  }
+  const [n1, n2, n3] = damper.axis ?? [0, 1, 0];
+  return {
+    damperType: "flywheel",
+    jOverA: text(damper.j_over_a),
+    kappa1: text(damper.kappa1_per_s),
+    kappa2: text(damper.kappa2_per_s2 ?? 0),
+    axis1: text(n1 ?? 0),
+    axis2: text(n2 ?? 0),
+    axis3: text(n3 ?? 0),
+  };
+}

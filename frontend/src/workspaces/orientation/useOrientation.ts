@@ -6,12 +6,14 @@
 import { useCallback, useEffect, useRef, useState } from "preact/hooks";
 
 import { ApiError, api } from "../../api/client";
-import { spinDecayHash } from "../../app/routing";
+import { analysesApi } from "../../api/analyses-api";
+import { orientationHash, orientationRoute, replaceHash, spinDecayHash } from "../../app/routing";
 import { downloadText } from "../../browser/download";
 import { type Figure, type XRange, parseFigure } from "../../charts/figure";
 import {
   type DecayLaw,
   type DecayLawRequest,
+  type Damper,
   type Simulation,
   type SimulationRequest,
   orientationApi,
@@ -21,8 +23,10 @@ import {
   type ParamErrors,
   type ParamsDraft,
   applicabilityRequest,
+  damperDraft,
   decayLawRequest,
   draftFromPreset,
+  draftFromRequest,
   paramFieldOf,
   simulationRequest,
 } from "./orientation-params";
@@ -42,7 +46,7 @@ export interface SimulationFigures {
   readonly beta0: Figure;
 }
 
-export type Shown =
+export type Shown = (
   | {
       readonly kind: "simulation";
       readonly request: SimulationRequest;
@@ -54,11 +58,43 @@ export type Shown =
       readonly request: DecayLawRequest;
       readonly result: DecayLaw;
       readonly figures: { readonly decay: Figure; readonly beta0: Figure };
-    };
+    }
+) & {
+  /** The stored analysis this is (null: computed for a viewer, who cannot store). */
+  readonly analysisId: string | null;
+};
+
+type FigureMap = Readonly<Record<string, unknown>> | null | undefined;
+
+function simulationShown(
+  request: SimulationRequest,
+  result: Simulation,
+  raw: FigureMap,
+  analysisId: string | null,
+): Shown {
+  const f = figureSet(raw, ["omega", "orientation_error", "residuals", "beta0"]);
+  const figures: SimulationFigures = {
+    omega: f.omega,
+    orientationError: f.orientation_error,
+    residuals: f.residuals,
+    beta0: f.beta0,
+  };
+  return { kind: "simulation", request, result, figures, analysisId };
+}
+
+function decayLawShown(
+  request: DecayLawRequest,
+  result: DecayLaw,
+  raw: FigureMap,
+  analysisId: string | null,
+): Shown {
+  const figures = figureSet(raw, ["decay", "beta0"]);
+  return { kind: "decay-law", request, result, figures, analysisId };
+}
 
 export type Busy = "preset" | "run" | "report" | "send" | null;
 
-function asApiError(error: unknown): ApiError {
+export function asApiError(error: unknown): ApiError {
   if (error instanceof ApiError) return error;
   const detail = error instanceof Error ? error.message : String(error);
   return new ApiError({ status: 0, title: "Unexpected error", detail });
@@ -75,7 +111,13 @@ function figureSet<K extends string>(
   return out;
 }
 
-export function useOrientation() {
+/**
+ * The workspace's state. With `canStore` (an analyst) every result is computed as a stored
+ * analysis, so that the address names it (`#/orientation/<analysis>`) and can be shared.
+ */
+export function useOrientation(canStore: boolean) {
+  const storing = useRef(canStore);
+  storing.current = canStore;
   const [draft, setDraftState] = useState<ParamsDraft>(FALLBACK_DRAFT);
   // The latest draft, also before the next render: a click on Run that lands between an
   // input event and the re-render it schedules must submit what was typed, not the last
@@ -160,15 +202,16 @@ export function useOrientation() {
         }
         const request = parsed.request;
         await show(token, async () => {
-          const result = await orientationApi.simulate(request);
-          const f = figureSet(result.figures, ["omega", "orientation_error", "residuals", "beta0"]);
-          const figures: SimulationFigures = {
-            omega: f.omega,
-            orientationError: f.orientation_error,
-            residuals: f.residuals,
-            beta0: f.beta0,
-          };
-          return { kind: "simulation", request, result, figures };
+          if (!storing.current) {
+            const result = await orientationApi.simulate(request);
+            return simulationShown(request, result, result.figures, null);
+          }
+          const stored = await analysesApi.create(
+            "orientation-simulation",
+            runName(request),
+            request,
+          );
+          return simulationShown(request, stored.result as Simulation, stored.figures, stored.id);
         });
       } else {
         const parsed = decayLawRequest(formDraft);
@@ -178,35 +221,111 @@ export function useOrientation() {
         }
         const request = parsed.request;
         await show(token, async () => {
-          const result = await orientationApi.decayLaw(request);
-          const figures = figureSet(result.figures, ["decay", "beta0"]);
-          return { kind: "decay-law", request, result, figures };
+          if (!storing.current) {
+            const result = await orientationApi.decayLaw(request);
+            return decayLawShown(request, result, result.figures, null);
+          }
+          const stored = await analysesApi.create("decay-law", runName(request), request);
+          return decayLawShown(request, stored.result as DecayLaw, stored.figures, stored.id);
         });
       }
     },
     [show],
   );
 
+  // The analysis on screen, for the hashchange listener.
+  const shownId = useRef<string | null>(null);
+
+  /** Shows the stored analysis `id`, its inputs in the form. */
+  const open = useCallback(
+    async (id: string) => {
+      const token = ++generation.current;
+      // The stored inputs are what the analyst last chose: a preset arriving later keeps them.
+      edited.current = true;
+      await show(token, async () => {
+        const stored = await analysesApi.get(id);
+        if (stored.kind === "orientation-simulation") {
+          const request = stored.inputs as unknown as SimulationRequest;
+          setDraft(draftFromRequest(request, latestDraft.current));
+          return simulationShown(request, stored.result as Simulation, stored.figures, stored.id);
+        }
+        if (stored.kind === "decay-law") {
+          const request = stored.inputs as unknown as DecayLawRequest;
+          setDraft(draftFromRequest(request, latestDraft.current));
+          return decayLawShown(request, stored.result as DecayLaw, stored.figures, stored.id);
+        }
+        throw new ApiError({
+          status: 0,
+          title: "Not an orientation result",
+          detail: `Analysis ${id} is a ${stored.kind}; it is shown in Design space.`,
+        });
+      });
+    },
+    [setDraft, show],
+  );
+
   useEffect(() => {
-    const token = ++generation.current;
+    const route = orientationRoute(window.location.hash);
+    const token = generation.current;
+    if (route.view === "analysis") void open(route.analysis);
     orientationApi.preset().then(
       async (preset) => {
-        if (token !== generation.current) return;
         const filled = draftFromPreset(preset);
         if (!edited.current) setDraft(filled);
         setPresetDraft(filled);
         setPresetNotes(preset.notes);
-        setBusy(null);
-        await drawDomain(edited.current ? latestDraft.current : filled, token);
+        setBusy((previous) => (previous === "preset" ? null : previous));
+        // The domain of the form, unless a result (which draws its own) came meanwhile.
+        if (token === generation.current) await drawDomain(latestDraft.current, token);
       },
       (raw: unknown) => {
+        setBusy((previous) => (previous === "preset" ? null : previous));
         if (token !== generation.current) return;
-        setBusy(null);
         fail(raw);
         void drawDomain(FALLBACK_DRAFT, token);
       },
     );
-  }, [drawDomain, fail, setDraft]);
+    // A link pasted into the address bar of the open workspace shows its analysis too.
+    const onHash = () => {
+      const next = orientationRoute(window.location.hash);
+      if (next.view === "analysis" && next.analysis !== shownId.current) void open(next.analysis);
+    };
+    window.addEventListener("hashchange", onHash);
+    return () => window.removeEventListener("hashchange", onHash);
+  }, [drawDomain, fail, open, setDraft]);
+
+  // The address names the stored result on screen (a viewer's results have no address).
+  useEffect(() => {
+    shownId.current = shown?.analysisId ?? null;
+    if (shown === null) return;
+    const route = orientationRoute(window.location.hash);
+    if (shown.analysisId !== null)
+      replaceHash(orientationHash({ view: "analysis", analysis: shown.analysisId }));
+    else if (route.view === "analysis") replaceHash(orientationHash({ view: "form" }));
+  }, [shown]);
+
+  /** Puts `damper` (and the satellite it was identified for) into the form, to simulate. */
+  const fillDamper = useCallback(
+    (
+      damper: Damper,
+      satellite: {
+        readonly lambda: number;
+        readonly omega0_deg_s: number;
+        readonly omega_initial_deg_s: number;
+      },
+    ) => {
+      edited.current = true;
+      setFieldErrors({});
+      setDraft({
+        ...latestDraft.current,
+        ...damperDraft(damper),
+        lambda: String(satellite.lambda),
+        omega0: String(satellite.omega0_deg_s),
+        omegaInitial: String(satellite.omega_initial_deg_s),
+      });
+    },
+    [setDraft],
+  );
 
   const updateDraft = useCallback(
     (patch: Partial<ParamsDraft>) => {
@@ -277,6 +396,7 @@ export function useOrientation() {
     updateDraft,
     resetToPreset,
     run: () => void run(latestDraft.current),
+    fillDamper,
     exportCsv,
     downloadReport: () => void downloadReport(),
     sendToSpinDecay: () => void sendToSpinDecay(),

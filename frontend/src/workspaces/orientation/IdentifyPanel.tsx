@@ -1,0 +1,304 @@
+// Damper identification: the one damper parameter that reproduces a fitted τ through the
+// averaged law, with its interval from τ's; "Simulate with this damper" puts it into the
+// simulation form. Opened from a stored fit by `#/orientation/identify?dataset=…&fit=…`.
+
+import { useState } from "preact/hooks";
+
+import type { ApiError } from "../../api/client";
+import { type IdentifyFrom, orientationHash, replaceHash } from "../../app/routing";
+import { useWriteAccess } from "../../app/identity";
+import { ProblemMessage } from "../../components/ProblemMessage";
+import { formatSignificant } from "../../format/numbers";
+import {
+  DEFAULT_IDENTIFY,
+  FREE_LABELS,
+  FREE_PARAMETERS,
+  type FreeParameter,
+  type IdentifyDraft,
+  type IdentifyErrors,
+  type IdentifyField,
+  identifiedDamper,
+  identifyRequest,
+} from "./identify-form";
+import { type Damper, type Identification, orientationApi } from "./orientation-api";
+import type { Law, ParamsDraft } from "./orientation-params";
+import { asApiError } from "./useOrientation";
+
+/** [lo, hi] to `digits` significant digits (κ₂ is of order 1e-5), "open" for a missing end. */
+function range(bounds: readonly (number | null)[], digits = 4): string {
+  const end = (value: number | null | undefined) =>
+    value === null || value === undefined ? "open" : formatSignificant(value, digits);
+  return `${end(bounds[0])} – ${end(bounds[1])}`;
+}
+
+export interface Satellite {
+  readonly lambda: number;
+  readonly omega0_deg_s: number;
+  readonly omega_initial_deg_s: number;
+}
+
+interface IdentifyPanelProps {
+  readonly params: ParamsDraft;
+  /** The stored fit the address names, if any. */
+  readonly from: IdentifyFrom | null;
+  /** Shown open (the address asks for the identification). */
+  readonly open: boolean;
+  readonly onSimulate: (damper: Damper, satellite: Satellite) => void;
+}
+
+function Field(props: {
+  readonly field: IdentifyField;
+  readonly label: string;
+  readonly unit: string;
+  readonly draft: IdentifyDraft;
+  readonly errors: IdentifyErrors;
+  readonly onInput: (patch: Partial<IdentifyDraft>) => void;
+}) {
+  const { field, label, unit, draft, errors, onInput } = props;
+  const id = `identify-${field}`;
+  return (
+    <div class="field">
+      <label for={id}>
+        {label} <span class="unit">{unit}</span>
+      </label>
+      <input
+        id={id}
+        type="text"
+        inputMode="decimal"
+        autoComplete="off"
+        value={draft[field]}
+        aria-invalid={errors[field] !== undefined}
+        data-testid={id}
+        onInput={(event) => onInput({ [field]: event.currentTarget.value })}
+      />
+      {errors[field] && <p class="field-error">{errors[field]}</p>}
+    </div>
+  );
+}
+
+export function IdentifyPanel({ params, from, open, onSimulate }: IdentifyPanelProps) {
+  const [draft, setDraft] = useState<IdentifyDraft>(() => ({
+    ...DEFAULT_IDENTIFY,
+    source: from === null ? "given" : "fit",
+  }));
+  const [errors, setErrors] = useState<IdentifyErrors>({});
+  const [busy, setBusy] = useState(false);
+  const [error, setError] = useState<ApiError | null>(null);
+  const [answer, setAnswer] = useState<Identification | null>(null);
+  const write = useWriteAccess();
+  const model = params.damperType;
+  const frees = FREE_PARAMETERS[model];
+  const free = frees.includes(draft.free) ? draft.free : (frees[0] as FreeParameter);
+  const update = (patch: Partial<IdentifyDraft>) => setDraft((d) => ({ ...d, ...patch }));
+
+  const identify = async () => {
+    const parsed = identifyRequest({ ...draft, free }, params, from);
+    if (!parsed.ok) {
+      setErrors(parsed.errors);
+      return;
+    }
+    setErrors({});
+    setError(null);
+    setBusy(true);
+    try {
+      setAnswer(await orientationApi.identify(parsed.request));
+    } catch (raw) {
+      setAnswer(null);
+      setError(asApiError(raw));
+    } finally {
+      setBusy(false);
+    }
+  };
+
+  return (
+    <details
+      class="card identify-panel"
+      open={open}
+      data-testid="identify-panel"
+      onToggle={(event) => {
+        // An open panel is part of what the address says is on screen.
+        if (event.currentTarget.open) replaceHash(orientationHash({ view: "identify", from }));
+      }}
+    >
+      <summary>
+        <h2>Identify the damper</h2>
+      </summary>
+      <p class="muted small">
+        The {model} damper parameter that gives a fitted τ through the averaged law, with λ, ω₀ and
+        the other damper constants of the form above.
+      </p>
+      <form
+        noValidate
+        data-testid="identify-form"
+        onSubmit={(event) => {
+          event.preventDefault();
+          void identify();
+        }}
+      >
+        <div class="field">
+          <label for="identify-source">τ from</label>
+          <select
+            id="identify-source"
+            value={draft.source}
+            data-testid="identify-source"
+            onChange={(event) =>
+              update({ source: event.currentTarget.value as IdentifyDraft["source"] })
+            }
+          >
+            <option value="fit" disabled={from === null}>
+              {from === null
+                ? "a stored fit (open one from Spin decay)"
+                : `fit ${from.fit.slice(0, 8)}`}
+            </option>
+            <option value="given">the values below</option>
+          </select>
+        </div>
+        {draft.source === "given" && (
+          <>
+            <Field
+              field="tau"
+              label="Fitted τ"
+              unit="days"
+              {...{ draft, errors }}
+              onInput={update}
+            />
+            <div class="field-pair">
+              <Field
+                field="tauLo"
+                label="τ 95% low"
+                unit="days"
+                {...{ draft, errors }}
+                onInput={update}
+              />
+              <Field
+                field="tauHi"
+                label="τ 95% high"
+                unit="days"
+                {...{ draft, errors }}
+                onInput={update}
+              />
+            </div>
+            <div class="field-pair">
+              <Field
+                field="rateLo"
+                label="Lowest rate"
+                unit="deg/s"
+                {...{ draft, errors }}
+                onInput={update}
+              />
+              <Field
+                field="rateHi"
+                label="Highest rate"
+                unit="deg/s"
+                {...{ draft, errors }}
+                onInput={update}
+              />
+            </div>
+          </>
+        )}
+        <div class="field">
+          <label for="identify-free">Free parameter</label>
+          <select
+            id="identify-free"
+            value={free}
+            data-testid="identify-free"
+            onChange={(event) => update({ free: event.currentTarget.value as FreeParameter })}
+          >
+            {frees.map((name) => (
+              <option key={name} value={name}>
+                {FREE_LABELS[name]}
+              </option>
+            ))}
+          </select>
+        </div>
+        <div class="field">
+          <label for="identify-law">Averaged law</label>
+          <select
+            id="identify-law"
+            value={draft.law}
+            onChange={(event) => update({ law: event.currentTarget.value as Law })}
+          >
+            <option value="exact-average">Exact average (2.8)</option>
+            <option value="closed-form">Exponential (3.1)/(3.3)</option>
+          </select>
+        </div>
+        {errors.form && <p class="field-error">{errors.form}</p>}
+        <button
+          type="submit"
+          class="button primary"
+          data-testid="identify-run"
+          disabled={busy || !write.allowed}
+          title={write.title}
+        >
+          {busy ? "Identifying…" : "Identify"}
+        </button>
+      </form>
+      {error && (
+        <ProblemMessage
+          error={error}
+          context="damper identification"
+          testId="identify-problem"
+          onDismiss={() => setError(null)}
+        />
+      )}
+      {answer && <IdentifyAnswer answer={answer} onSimulate={onSimulate} />}
+    </details>
+  );
+}
+
+function IdentifyAnswer({
+  answer,
+  onSimulate,
+}: {
+  readonly answer: Identification;
+  readonly onSimulate: (damper: Damper, satellite: Satellite) => void;
+}) {
+  const label = FREE_LABELS[answer.free_parameter as FreeParameter] ?? answer.free_parameter;
+  const satellite: Satellite = {
+    lambda: answer.lambda,
+    omega0_deg_s: answer.omega0_deg_s,
+    omega_initial_deg_s: Math.max(...answer.omega_range_deg_s),
+  };
+  return (
+    <div class="identify-answer" data-testid="identify-answer">
+      <p class="small">
+        τ {formatSignificant(answer.tau_days, 4)} days, 95% {range(answer.tau_ci95_days)} days,
+        between {range(answer.omega_range_deg_s, 3)} deg/s; λ {answer.lambda}, ω₀{" "}
+        {answer.omega0_deg_s} deg/s{answer.refined ? "; refined against fits of (4.2)" : ""}.
+      </p>
+      {answer.solutions.length === 0 ? (
+        <p class="warning-list" data-testid="identify-none">
+          {answer.message} No value of {label} gives it: the reachable τ is{" "}
+          {range(answer.tau_reachable_days)} days.
+        </p>
+      ) : (
+        <ul class="identify-solutions">
+          {answer.solutions.map((solution, index) => {
+            const damper = identifiedDamper(solution.damper);
+            return (
+              <li key={index} data-testid="identify-solution">
+                <strong data-testid="identify-value">
+                  {label} = {formatSignificant(solution.value, 4)}
+                </strong>{" "}
+                <span class="muted small">
+                  95% {range(solution.interval)} ({solution.branch})
+                </span>
+                {damper && (
+                  <button
+                    type="button"
+                    class="button secondary"
+                    data-testid="simulate-with-damper"
+                    title="Put this damper, λ and ω₀ into the simulation form"
+                    onClick={() => onSimulate(damper, satellite)}
+                  >
+                    Simulate with this damper
+                  </button>
+                )}
+              </li>
+            );
+          })}
+        </ul>
+      )}
+    </div>
+  );
+}
