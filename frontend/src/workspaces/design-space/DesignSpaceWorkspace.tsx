@@ -28,10 +28,10 @@ function EmptyState() {
 
 /** The Design space workspace: the Fig. 3 map of the coaxial bodies and the Fig. 4 curves. */
 export default function DesignSpaceWorkspace() {
-  const state = useDesignSpace();
+  const write = useWriteAccess();
+  const state = useDesignSpace(write.allowed);
   const { system, mapDraft, map, mapStatus, preset } = state;
   const computing = mapStatus.state === "loading";
-  const write = useWriteAccess();
 
   return (
     <div class="workspace design-space" data-testid="design-space-workspace">

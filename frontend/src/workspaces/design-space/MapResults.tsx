@@ -1,7 +1,9 @@
 import { useMemo, useRef, useState } from "preact/hooks";
 
 import { ApiError } from "../../api/client";
+import { designSpaceHash } from "../../app/routing";
 import { downloadText } from "../../browser/download";
+import { CopyLink } from "../../components/CopyLink";
 import { groupColours } from "../../charts/figure";
 import type { Chart } from "../../charts/plot";
 import { PlotlyChart } from "../../charts/PlotlyChart";
@@ -194,6 +196,7 @@ export function MapResults({ state, shown }: MapResultsProps) {
           </p>
         </div>
         <div class="results-actions">
+          {shown.address && <CopyLink hash={designSpaceHash(shown.address)} />}
           <button
             type="button"
             class="button secondary"

@@ -325,3 +325,20 @@ export function requestOfJobInputs(inputs: DesignMapJobParams): DesignMapRequest
   const { cells_per_chunk: _chunk, ...params } = inputs;
   return { ...params, curve_labels: [], curve_samples: CURVE_SAMPLES };
 }
+
+/**
+ * The preset with the parameters of `request` (a stored map's inputs) in place of its own, to
+ * fill the forms with what the map was computed for.
+ */
+export function presetOfRequest(request: DesignMapRequest, preset: Preset): Preset {
+  return {
+    ...preset,
+    inputs: request.base ?? preset.inputs,
+    delta_a_range: request.delta_a_range ?? preset.delta_a_range,
+    delta_c_range: request.delta_c_range ?? preset.delta_c_range,
+    n_a: request.n_a ?? preset.n_a,
+    n_c: request.n_c ?? preset.n_c,
+    metric: request.metric ?? preset.metric,
+    candidates: request.candidates ?? preset.candidates,
+  };
+}

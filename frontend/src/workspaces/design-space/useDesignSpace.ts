@@ -6,7 +6,14 @@
 
 import { useCallback, useEffect, useMemo, useRef, useState } from "preact/hooks";
 
+import { analysesApi } from "../../api/analyses-api";
 import { ApiError } from "../../api/client";
+import {
+  type DesignSpaceRoute,
+  designSpaceHash,
+  designSpaceRoute,
+  replaceHash,
+} from "../../app/routing";
 import { type Figure, parseFigure } from "../../charts/figure";
 import type { PlotPoint } from "../../charts/plot";
 import { formatSignificant } from "../../format/numbers";
@@ -34,6 +41,7 @@ import {
   errorKey,
   newRow,
   parseDesignMapRequest,
+  presetOfRequest,
   rowsFromCandidates,
 } from "./design-form";
 import { detailForField } from "../../api/field-labels";
@@ -47,6 +55,8 @@ export interface ShownMap {
   readonly figure: Figure;
   /** Identity of this computation, for chart revisions. */
   readonly revision: string;
+  /** The address of the map: a stored analysis, or the job that made it (null: not stored). */
+  readonly address: DesignSpaceRoute | null;
 }
 
 export interface ShownCurves {
@@ -119,7 +129,16 @@ export function pointOfClick(click: PlotPoint, result: DesignMapResult): CurvePo
   return null;
 }
 
-export function useDesignSpace() {
+/**
+ * The workspace's state. With `canStore` (an analyst) a map is computed as a stored analysis,
+ * so that the address names it (`#/design-space/<analysis>`); a job's map is addressed by the
+ * job (`#/design-space/job/<job>`).
+ */
+export function useDesignSpace(canStore: boolean) {
+  const storing = useRef(canStore);
+  storing.current = canStore;
+  // The job the address names, shown as the workspace's own map job is.
+  const [routeJobId, setRouteJobId] = useState<string | null>(null);
   const [preset, setPreset] = useState<Loadable<Preset>>({ state: "loading" });
   const [system, setSystem] = useState<SystemDraft | null>(null);
   const [mapDraft, setMapDraft] = useState<MapDraft | null>(null);
@@ -144,19 +163,64 @@ export function useDesignSpace() {
     setImportErrors([]);
   }, []);
 
+  /** Shows the stored map `id`, with the forms filled with its parameters. */
+  const openAnalysis = useCallback(
+    async (id: string, base: Preset, signal: AbortSignal) => {
+      const token = ++computation.current;
+      setMapStatus({ state: "loading" });
+      try {
+        const stored = await analysesApi.get(id, signal);
+        if (token !== computation.current) return;
+        if (stored.kind !== "design-map") {
+          throw new ApiError({
+            status: 0,
+            title: "Not a design map",
+            detail: `Analysis ${id} is a ${stored.kind}; it is not shown in Design space.`,
+          });
+        }
+        const request = stored.inputs as unknown as DesignMapRequest;
+        applyPreset(presetOfRequest(request, base));
+        const figure = parseFigure(stored.figures?.["map"], "figures.map");
+        const result = stored.result as unknown as DesignMapResult;
+        setMap({
+          request,
+          result,
+          figure,
+          revision: `analysis-${id}`,
+          address: { view: "analysis", analysis: id },
+        });
+        setPoints([]);
+        setMapStatus({ state: "idle" });
+      } catch (error) {
+        if (!isAbort(error) && token === computation.current)
+          setMapStatus({ state: "failed", error: asApiError(error) });
+      }
+    },
+    [applyPreset],
+  );
+
   useEffect(() => {
     const controller = new AbortController();
+    const route = designSpaceRoute(window.location.hash);
+    if (route.view === "job") setRouteJobId(route.job);
     coaxialApi.getPreset(controller.signal).then(
       (value) => {
         setPreset({ state: "ready", value });
         applyPreset(value);
+        if (route.view === "analysis") void openAnalysis(route.analysis, value, controller.signal);
       },
       (error: unknown) => {
         if (!isAbort(error)) setPreset({ state: "failed", error: asApiError(error) });
       },
     );
     return () => controller.abort();
-  }, [applyPreset]);
+  }, [applyPreset, openAnalysis]);
+
+  // The address says which stored map is on screen; a map not stored has none.
+  useEffect(() => {
+    if (map?.address) replaceHash(designSpaceHash(map.address));
+    else if (map !== null) replaceHash(designSpaceHash({ view: "form" }));
+  }, [map]);
 
   const resetToPreset = useCallback(() => {
     if (preset.state === "ready") applyPreset(preset.value);
@@ -190,10 +254,22 @@ export function useDesignSpace() {
     }
     setMapStatus({ state: "loading" });
     try {
-      const result = await coaxialApi.computeDesignMap(parsed.request);
+      let result: DesignMapResult;
+      let figures: Readonly<Record<string, unknown>> | null | undefined;
+      let address: DesignSpaceRoute | null = null;
+      if (storing.current) {
+        const name = `Design map ${request.n_a} × ${request.n_c}`;
+        const stored = await analysesApi.create("design-map", name, request);
+        result = stored.result as unknown as DesignMapResult;
+        figures = stored.figures;
+        address = { view: "analysis", analysis: stored.id };
+      } else {
+        result = await coaxialApi.computeDesignMap(parsed.request);
+        figures = result.figures;
+      }
       if (token !== computation.current) return;
-      const figure = parseFigure(result.figures?.["map"], "figures.map");
-      setMap({ request: parsed.request, result, figure, revision: `map-${token}` });
+      const figure = parseFigure(figures?.["map"], "figures.map");
+      setMap({ request: parsed.request, result, figure, revision: `map-${token}`, address });
       setPoints([]);
       setMapStatus({ state: "idle" });
     } catch (error) {
@@ -235,7 +311,13 @@ export function useDesignSpace() {
   const showJobMap = useCallback(
     (jobId: string, request: DesignMapRequest, result: DesignMapResult, figure: Figure) => {
       ++computation.current;
-      setMap({ request, result, figure, revision: `job-${jobId}` });
+      setMap({
+        request,
+        result,
+        figure,
+        revision: `job-${jobId}`,
+        address: { view: "job", job: jobId },
+      });
       setPoints([]);
       setMapStatus({ state: "idle" });
     },
@@ -243,8 +325,12 @@ export function useDesignSpace() {
   );
 
   const dismissMapJob = useCallback(() => {
+    if (routeJobId !== null) {
+      setRouteJobId(null);
+      return;
+    }
     if (mapJobId !== null) trackedJobs.forget(mapJobId);
-  }, [mapJobId]);
+  }, [mapJobId, routeJobId]);
 
   // The curves follow the set of points, for the parameters of the map on screen.
   useEffect(() => {
@@ -368,7 +454,8 @@ export function useDesignSpace() {
     points,
     curves,
     computeMap,
-    mapJobId,
+    // The job the address names comes first: it is what the link was sent to show.
+    mapJobId: routeJobId ?? mapJobId,
     runAsJob,
     showJobMap,
     dismissMapJob,

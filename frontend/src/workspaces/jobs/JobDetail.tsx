@@ -1,6 +1,8 @@
 import { useEffect, useMemo, useState } from "preact/hooks";
 
 import type { ApiError } from "../../api/client";
+import { designSpaceHash, jobHash } from "../../app/routing";
+import { CopyLink } from "../../components/CopyLink";
 import { downloadText } from "../../browser/download";
 import { type Figure, parseFigure } from "../../charts/figure";
 import { PlotlyChart } from "../../charts/PlotlyChart";
@@ -228,6 +230,17 @@ function JobCard({
           </p>
         </div>
         <div class="results-actions">
+          <CopyLink hash={jobHash(job.id)} />
+          {job.status === "succeeded" && job.kind === "design-map" && (
+            <a
+              class="button secondary"
+              data-testid="job-open-design-space"
+              title="Show this map in Design space, with cell clicks and θ(t)"
+              href={designSpaceHash({ view: "job", job: job.id })}
+            >
+              Open in Design space
+            </a>
+          )}
           {job.status === "succeeded" && <ReportButton job={job} />}
           {!isActive(job.status) && (
             <button
