@@ -139,6 +139,7 @@ export function useDesignSpace(canStore: boolean) {
   storing.current = canStore;
   // The job the address names, shown as the workspace's own map job is.
   const [routeJobId, setRouteJobId] = useState<string | null>(null);
+  const jobRequest = useRef<DesignMapRequest | null>(null);
   const [preset, setPreset] = useState<Loadable<Preset>>({ state: "loading" });
   const [system, setSystem] = useState<SystemDraft | null>(null);
   const [mapDraft, setMapDraft] = useState<MapDraft | null>(null);
@@ -206,7 +207,7 @@ export function useDesignSpace(canStore: boolean) {
     coaxialApi.getPreset(controller.signal).then(
       (value) => {
         setPreset({ state: "ready", value });
-        applyPreset(value);
+        applyPreset(jobRequest.current ? presetOfRequest(jobRequest.current, value) : value);
         if (route.view === "analysis") void openAnalysis(route.analysis, value, controller.signal);
       },
       (error: unknown) => {
@@ -311,6 +312,10 @@ export function useDesignSpace(canStore: boolean) {
   const showJobMap = useCallback(
     (jobId: string, request: DesignMapRequest, result: DesignMapResult, figure: Figure) => {
       ++computation.current;
+      // The forms show what the job computed, as they do for a stored map (or will, once the
+      // preset they are filled from has arrived).
+      jobRequest.current = request;
+      if (preset.state === "ready") applyPreset(presetOfRequest(request, preset.value));
       setMap({
         request,
         result,
@@ -321,7 +326,7 @@ export function useDesignSpace(canStore: boolean) {
       setPoints([]);
       setMapStatus({ state: "idle" });
     },
-    [],
+    [preset, applyPreset],
   );
 
   const dismissMapJob = useCallback(() => {
