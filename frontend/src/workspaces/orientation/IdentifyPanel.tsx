@@ -266,10 +266,12 @@ function IdentifyAnswer({
         between {range(answer.omega_range_deg_s, 3)} deg/s; λ {answer.lambda}, ω₀{" "}
         {answer.omega0_deg_s} deg/s{answer.refined ? "; refined against fits of (4.2)" : ""}.
       </p>
+      <p class="muted small" data-testid="identify-message">
+        {answer.message}
+      </p>
       {answer.solutions.length === 0 ? (
         <p class="warning-list" data-testid="identify-none">
-          {answer.message} No value of {label} gives it: the reachable τ is{" "}
-          {range(answer.tau_reachable_days)} days.
+          No value of {label} gives it: the reachable τ is {range(answer.tau_reachable_days)} days.
         </p>
       ) : (
         <ul class="identify-solutions">
