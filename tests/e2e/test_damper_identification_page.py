@@ -42,6 +42,9 @@ def test_a_fits_damper_is_identified_and_simulated(page: Page, artifacts_dir: Pa
     solutions.nth(1).get_by_test_id("simulate-with-damper").click()
     kappa1 = float(page.get_by_test_id("orientation-param-kappa1").input_value())
     assert kappa1 == pytest.approx(value, rel=1e-3)
+    # The run starts at the fit's highest rate and lasts one τ.
+    duration = float(page.get_by_test_id("orientation-param-duration").input_value())
+    assert duration == pytest.approx(tau, rel=0.01)
     page.get_by_test_id("orientation-run").click()
     expect(page.get_by_test_id("orientation-results")).to_have_attribute("data-kind", "simulation")
     expect(page.get_by_test_id("copy-link")).to_be_visible()

@@ -35,6 +35,7 @@ export interface Satellite {
   readonly lambda: number;
   readonly omega0_deg_s: number;
   readonly omega_initial_deg_s: number;
+  readonly duration_days: number;
 }
 
 interface IdentifyPanelProps {
@@ -257,7 +258,10 @@ function IdentifyAnswer({
   const satellite: Satellite = {
     lambda: answer.lambda,
     omega0_deg_s: answer.omega0_deg_s,
-    omega_initial_deg_s: Math.max(...answer.omega_range_deg_s),
+    omega_initial_deg_s: Number(Math.max(...answer.omega_range_deg_s).toPrecision(4)),
+    // One τ from the highest measured rate: the run stays where the fit was made (a longer
+    // one can pass below the resonances, where the averaged law no longer holds).
+    duration_days: Number(answer.tau_days.toPrecision(3)),
   };
   return (
     <div class="identify-answer" data-testid="identify-answer">

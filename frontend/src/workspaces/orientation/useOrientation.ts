@@ -312,6 +312,7 @@ export function useOrientation(canStore: boolean) {
         readonly lambda: number;
         readonly omega0_deg_s: number;
         readonly omega_initial_deg_s: number;
+        readonly duration_days: number;
       },
     ) => {
       edited.current = true;
@@ -322,6 +323,7 @@ export function useOrientation(canStore: boolean) {
         lambda: String(satellite.lambda),
         omega0: String(satellite.omega0_deg_s),
         omegaInitial: String(satellite.omega_initial_deg_s),
+        duration: String(satellite.duration_days),
       });
     },
     [setDraft],
