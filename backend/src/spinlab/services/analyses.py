@@ -138,11 +138,11 @@ JOB_DASHBOARD_VIEWS: dict[str, str] = {"design-map": "#/design-space/job/{id}"}
 
 def entry_links(entry_id: str, kind: str, *, is_job: bool) -> EntryLinks:
     if is_job:
-        view = JOB_DASHBOARD_VIEWS.get(kind.removeprefix(repo.JOB_PREFIX), "#/jobs/{id}")
+        job_view = JOB_DASHBOARD_VIEWS.get(kind.removeprefix(repo.JOB_PREFIX), "#/jobs/{id}")
         return EntryLinks(
             api=f"/api/v1/jobs/{entry_id}",
             report=f"/api/v1/jobs/{entry_id}/report.html",
-            dashboard=view.format(id=entry_id),
+            dashboard=job_view.format(id=entry_id),
         )
     view = DASHBOARD_VIEWS.get(kind)
     return EntryLinks(
