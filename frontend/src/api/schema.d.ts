@@ -4781,15 +4781,49 @@ export interface operations {
                      * @example {
                      *       "items": [
                      *         {
-                     *           "created_at": "2026-12-18T10:43:17.549390Z",
+                     *           "created_at": "2026-12-18T11:08:19.541021Z",
                      *           "created_by": "initial-admin",
-                     *           "id": "5e8112b6fa5f482e83014c26cb66996c",
+                     *           "id": "90f9554dfe7f43b0a12ebb5f3d2df1d8",
+                     *           "job_id": "90f9554dfe7f43b0a12ebb5f3d2df1d8",
+                     *           "kind": "job:design-map",
+                     *           "links": {
+                     *             "api": "/api/v1/jobs/90f9554dfe7f43b0a12ebb5f3d2df1d8",
+                     *             "dashboard": "#/design-space/job/90f9554dfe7f43b0a12ebb5f3d2df1d8",
+                     *             "report": "/api/v1/jobs/90f9554dfe7f43b0a12ebb5f3d2df1d8/report.html"
+                     *           },
+                     *           "name": "design-map job",
+                     *           "spinlab_version": null
+                     *         },
+                     *         {
+                     *           "created_at": "2026-12-18T11:07:43.583357Z",
+                     *           "created_by": "initial-admin",
+                     *           "id": "e44620f2de104aa0b6eaf291ac90ae8e",
+                     *           "job_id": null,
                      *           "kind": "decay-law",
+                     *           "links": {
+                     *             "api": "/api/v1/analyses/e44620f2de104aa0b6eaf291ac90ae8e",
+                     *             "dashboard": "#/orientation/e44620f2de104aa0b6eaf291ac90ae8e",
+                     *             "report": "/api/v1/analyses/e44620f2de104aa0b6eaf291ac90ae8e/report.html"
+                     *           },
                      *           "name": "fluid damper, 10 days",
                      *           "spinlab_version": "0.1.0"
+                     *         },
+                     *         {
+                     *           "created_at": "2026-12-18T11:07:39.444853Z",
+                     *           "created_by": "initial-admin",
+                     *           "id": "30287a5c299a4dc0bba8668964972c6d",
+                     *           "job_id": "30287a5c299a4dc0bba8668964972c6d",
+                     *           "kind": "job:design-map",
+                     *           "links": {
+                     *             "api": "/api/v1/jobs/30287a5c299a4dc0bba8668964972c6d",
+                     *             "dashboard": "#/design-space/job/30287a5c299a4dc0bba8668964972c6d",
+                     *             "report": "/api/v1/jobs/30287a5c299a4dc0bba8668964972c6d/report.html"
+                     *           },
+                     *           "name": "design-map job",
+                     *           "spinlab_version": null
                      *         }
                      *       ],
-                     *       "total": 1
+                     *       "total": 3
                      *     }
                      */
                     "application/json": components["schemas"]["AnalysisList"];
@@ -4874,9 +4908,9 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T10:43:17.549390Z",
+                     *       "created_at": "2026-12-18T11:07:43.583357Z",
                      *       "created_by": "initial-admin",
-                     *       "id": "5e8112b6fa5f482e83014c26cb66996c",
+                     *       "id": "e44620f2de104aa0b6eaf291ac90ae8e",
                      *       "inputs": {
                      *         "damper": {
                      *           "r22_plus_r33_over_a": 1.7,
@@ -5065,9 +5099,9 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T10:43:17.549390Z",
+                     *       "created_at": "2026-12-18T11:07:43.583357Z",
                      *       "created_by": "initial-admin",
-                     *       "id": "5e8112b6fa5f482e83014c26cb66996c",
+                     *       "id": "e44620f2de104aa0b6eaf291ac90ae8e",
                      *       "inputs": {
                      *         "damper": {
                      *           "r22_plus_r33_over_a": 1.7,
@@ -6759,10 +6793,10 @@ export interface operations {
                      * @example {
                      *       "items": [
                      *         {
-                     *           "created_at": "2026-12-18T10:43:11.472837Z",
+                     *           "created_at": "2026-12-18T11:07:38.474243Z",
                      *           "filename": "salyut7-kosmos1686-1986.json",
                      *           "format": "json",
-                     *           "id": "02dfdd893bf74a58a95aa4a05916fe8c",
+                     *           "id": "99acf63aa9354156aa72f8dccef4196d",
                      *           "intervals": [
                      *             {
                      *               "label": "interval 1",
@@ -6795,10 +6829,10 @@ export interface operations {
                      *           "sha256": "3ddee606fa6ee606af7b8770edc353f771182f5d361d1b9f2c46f4d38d62e947"
                      *         },
                      *         {
-                     *           "created_at": "2026-12-18T10:43:11.454283Z",
+                     *           "created_at": "2026-12-18T11:07:38.430482Z",
                      *           "filename": "log.csv",
                      *           "format": "csv",
-                     *           "id": "e8b40ca82a294c548d598d576750699e",
+                     *           "id": "f3c9f453f5dc4e7392065d3f43b35acc",
                      *           "intervals": [
                      *             {
                      *               "label": "1",
@@ -6813,10 +6847,10 @@ export interface operations {
                      *           "sha256": "3be97b345faecc07f57d4a637b1b8c853091dcf7dff636f75302cfef68755dc7"
                      *         },
                      *         {
-                     *           "created_at": "2026-12-18T10:43:11.391363Z",
+                     *           "created_at": "2026-12-18T11:07:38.390227Z",
                      *           "filename": "log.csv",
                      *           "format": "csv",
-                     *           "id": "c284f62d8b8d4808ac902d54e19059e4",
+                     *           "id": "94a506f3abd243e7892910e960b383f5",
                      *           "intervals": [
                      *             {
                      *               "label": "1",
@@ -6902,10 +6936,10 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T10:43:11.391363Z",
+                     *       "created_at": "2026-12-18T11:07:38.390227Z",
                      *       "filename": "log.csv",
                      *       "format": "csv",
-                     *       "id": "c284f62d8b8d4808ac902d54e19059e4",
+                     *       "id": "94a506f3abd243e7892910e960b383f5",
                      *       "intervals": [
                      *         {
                      *           "label": "1",
@@ -7001,10 +7035,10 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T10:43:11.391363Z",
+                     *       "created_at": "2026-12-18T11:07:38.390227Z",
                      *       "filename": "log.csv",
                      *       "format": "csv",
-                     *       "id": "c284f62d8b8d4808ac902d54e19059e4",
+                     *       "id": "94a506f3abd243e7892910e960b383f5",
                      *       "intervals": [
                      *         {
                      *           "label": "1",
@@ -7174,15 +7208,15 @@ export interface operations {
                      * @example {
                      *       "items": [
                      *         {
-                     *           "created_at": "2026-12-18T10:43:12.128879Z",
-                     *           "dataset_id": "c284f62d8b8d4808ac902d54e19059e4",
+                     *           "created_at": "2026-12-18T11:07:38.612667Z",
+                     *           "dataset_id": "94a506f3abd243e7892910e960b383f5",
                      *           "domain": {
                      *             "limited_by_max": "cos²β₀ ≥ 0.99",
                      *             "limited_by_min": "resonance l=1 (2.7)",
                      *             "omega_max_deg_s": 0.45847142857142875,
                      *             "omega_min_deg_s": 0.13323223427420655
                      *           },
-                     *           "id": "9136f7512e6344be9519f546df1d1e72",
+                     *           "id": "7614bf2dbe1544008fb4aeb9f2a91f0d",
                      *           "intervals": [
                      *             {
                      *               "aic": 8.089857388677942,
@@ -7317,15 +7351,15 @@ export interface operations {
                      *           }
                      *         },
                      *         {
-                     *           "created_at": "2026-12-18T10:43:12.205671Z",
-                     *           "dataset_id": "c284f62d8b8d4808ac902d54e19059e4",
+                     *           "created_at": "2026-12-18T11:07:38.983650Z",
+                     *           "dataset_id": "94a506f3abd243e7892910e960b383f5",
                      *           "domain": {
                      *             "limited_by_max": "cos²β₀ ≥ 0.99",
                      *             "limited_by_min": "resonance l=1 (2.7)",
                      *             "omega_max_deg_s": 0.45847142857142875,
                      *             "omega_min_deg_s": 0.13323223427420655
                      *           },
-                     *           "id": "2304b17ed7984ba4b5b719b1a56f082a",
+                     *           "id": "0d1c7484c41b49fe9d7d0d0f113f86f4",
                      *           "intervals": [
                      *             {
                      *               "aic": -34.296681543706335,
@@ -7538,15 +7572,15 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T10:43:12.128879Z",
-                     *       "dataset_id": "c284f62d8b8d4808ac902d54e19059e4",
+                     *       "created_at": "2026-12-18T11:07:38.612667Z",
+                     *       "dataset_id": "94a506f3abd243e7892910e960b383f5",
                      *       "domain": {
                      *         "limited_by_max": "cos²β₀ ≥ 0.99",
                      *         "limited_by_min": "resonance l=1 (2.7)",
                      *         "omega_max_deg_s": 0.45847142857142875,
                      *         "omega_min_deg_s": 0.13323223427420655
                      *       },
-                     *       "id": "9136f7512e6344be9519f546df1d1e72",
+                     *       "id": "7614bf2dbe1544008fb4aeb9f2a91f0d",
                      *       "intervals": [
                      *         {
                      *           "aic": 8.089857388677942,
@@ -7772,15 +7806,15 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T10:43:12.128879Z",
-                     *       "dataset_id": "c284f62d8b8d4808ac902d54e19059e4",
+                     *       "created_at": "2026-12-18T11:07:38.612667Z",
+                     *       "dataset_id": "94a506f3abd243e7892910e960b383f5",
                      *       "domain": {
                      *         "limited_by_max": "cos²β₀ ≥ 0.99",
                      *         "limited_by_min": "resonance l=1 (2.7)",
                      *         "omega_max_deg_s": 0.45847142857142875,
                      *         "omega_min_deg_s": 0.13323223427420655
                      *       },
-                     *       "id": "9136f7512e6344be9519f546df1d1e72",
+                     *       "id": "7614bf2dbe1544008fb4aeb9f2a91f0d",
                      *       "intervals": [
                      *         {
                      *           "aic": 8.089857388677942,
@@ -8154,7 +8188,7 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "dataset_id": "c284f62d8b8d4808ac902d54e19059e4",
+                     *       "dataset_id": "94a506f3abd243e7892910e960b383f5",
                      *       "extended_interval": "1",
                      *       "format": "csv",
                      *       "intervals": [
@@ -8335,7 +8369,7 @@ export interface operations {
                      * @example {
                      *       "items": [
                      *         {
-                     *           "created_at": "2026-12-18T10:43:11.391363Z",
+                     *           "created_at": "2026-12-18T11:07:38.390227Z",
                      *           "created_by": "initial-admin",
                      *           "format": "csv",
                      *           "n_intervals": 1,
@@ -8345,7 +8379,7 @@ export interface operations {
                      *           "sha256": "3be97b345faecc07f57d4a637b1b8c853091dcf7dff636f75302cfef68755dc7"
                      *         },
                      *         {
-                     *           "created_at": "2026-12-18T10:43:17.265451Z",
+                     *           "created_at": "2026-12-18T11:07:43.408436Z",
                      *           "created_by": "initial-admin",
                      *           "format": "csv",
                      *           "n_intervals": 1,
@@ -8500,11 +8534,11 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T10:43:16.895116Z",
-                     *       "dataset_id": "c284f62d8b8d4808ac902d54e19059e4",
+                     *       "created_at": "2026-12-18T11:07:43.305677Z",
+                     *       "dataset_id": "94a506f3abd243e7892910e960b383f5",
                      *       "history": [
                      *         {
-                     *           "computed_at": "2026-12-18T10:43:17.167365Z",
+                     *           "computed_at": "2026-12-18T11:07:43.368652Z",
                      *           "confidence": 0.9,
                      *           "interval_label": "1",
                      *           "last_measurement_at": "1986-10-05T00:00:00Z",
@@ -8530,7 +8564,7 @@ export interface operations {
                      *           "warnings": []
                      *         },
                      *         {
-                     *           "computed_at": "2026-12-18T10:43:17.337464Z",
+                     *           "computed_at": "2026-12-18T11:07:43.475981Z",
                      *           "confidence": 0.9,
                      *           "interval_label": "1",
                      *           "last_measurement_at": "1986-10-07T00:00:00Z",
@@ -8557,7 +8591,7 @@ export interface operations {
                      *         }
                      *       ],
                      *       "latest": {
-                     *         "computed_at": "2026-12-18T10:43:17.337464Z",
+                     *         "computed_at": "2026-12-18T11:07:43.475981Z",
                      *         "confidence": 0.9,
                      *         "interval_label": "1",
                      *         "last_measurement_at": "1986-10-07T00:00:00Z",
@@ -8673,11 +8707,11 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T10:43:16.895116Z",
-                     *       "dataset_id": "c284f62d8b8d4808ac902d54e19059e4",
+                     *       "created_at": "2026-12-18T11:07:43.305677Z",
+                     *       "dataset_id": "94a506f3abd243e7892910e960b383f5",
                      *       "history": [
                      *         {
-                     *           "computed_at": "2026-12-18T10:43:17.167365Z",
+                     *           "computed_at": "2026-12-18T11:07:43.368652Z",
                      *           "confidence": 0.9,
                      *           "interval_label": "1",
                      *           "last_measurement_at": "1986-10-05T00:00:00Z",
@@ -8704,7 +8738,7 @@ export interface operations {
                      *         }
                      *       ],
                      *       "latest": {
-                     *         "computed_at": "2026-12-18T10:43:17.167365Z",
+                     *         "computed_at": "2026-12-18T11:07:43.368652Z",
                      *         "confidence": 0.9,
                      *         "interval_label": "1",
                      *         "last_measurement_at": "1986-10-05T00:00:00Z",
@@ -8891,10 +8925,10 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T10:43:11.472837Z",
+                     *       "created_at": "2026-12-18T11:07:38.474243Z",
                      *       "filename": "salyut7-kosmos1686-1986.json",
                      *       "format": "json",
-                     *       "id": "02dfdd893bf74a58a95aa4a05916fe8c",
+                     *       "id": "99acf63aa9354156aa72f8dccef4196d",
                      *       "intervals": [
                      *         {
                      *           "label": "interval 1",
@@ -8982,11 +9016,11 @@ export interface operations {
                     /**
                      * @example id: 1
                      *     event: job-finished
-                     *     data: {"job_id":"fe0ad65d17f64ab18bfc05ac1b54ada0","status":"succeeded"}
+                     *     data: {"job_id":"30287a5c299a4dc0bba8668964972c6d","status":"succeeded"}
                      *
                      *     id: 2
                      *     event: refit
-                     *     data: {"dataset_id":"c284f62d8b8d4808ac902d54e19059e4","revision":1,"interval_label":"1","tau_days":6.039046290174009,"omega1_deg_s":0.21472770178076328,"respin_due_at":"1986-10-07T07:35:57.499957+00:00"}
+                     *     data: {"dataset_id":"94a506f3abd243e7892910e960b383f5","revision":1,"interval_label":"1","tau_days":6.039046290174009,"omega1_deg_s":0.21472770178076328,"respin_due_at":"1986-10-07T07:35:57.499957+00:00"}
                      */
                     "text/event-stream": string;
                 };
@@ -9044,8 +9078,8 @@ export interface operations {
                 /**
                  * @example {
                  *       "fit_ids": [
-                 *         "9136f7512e6344be9519f546df1d1e72",
-                 *         "2304b17ed7984ba4b5b719b1a56f082a"
+                 *         "7614bf2dbe1544008fb4aeb9f2a91f0d",
+                 *         "0d1c7484c41b49fe9d7d0d0f113f86f4"
                  *       ]
                  *     }
                  */
@@ -9063,10 +9097,10 @@ export interface operations {
                      * @example {
                      *       "fits": [
                      *         {
-                     *           "created_at": "2026-12-18T10:43:12.128879Z",
-                     *           "dataset_id": "c284f62d8b8d4808ac902d54e19059e4",
+                     *           "created_at": "2026-12-18T11:07:38.612667Z",
+                     *           "dataset_id": "94a506f3abd243e7892910e960b383f5",
                      *           "dataset_name": "first interval",
-                     *           "fit_id": "9136f7512e6344be9519f546df1d1e72",
+                     *           "fit_id": "7614bf2dbe1544008fb4aeb9f2a91f0d",
                      *           "n_intervals": 1,
                      *           "options_text": "weighted, σ = 0.005 deg/s, λ = 0.056, ω₀ = 0.067 deg/s, no point excluded",
                      *           "tau_mean_days": 6.039046290174009,
@@ -9075,10 +9109,10 @@ export interface operations {
                      *           "tau_weighted_stderr_days": 0.20089568641718167
                      *         },
                      *         {
-                     *           "created_at": "2026-12-18T10:43:12.205671Z",
-                     *           "dataset_id": "c284f62d8b8d4808ac902d54e19059e4",
+                     *           "created_at": "2026-12-18T11:07:38.983650Z",
+                     *           "dataset_id": "94a506f3abd243e7892910e960b383f5",
                      *           "dataset_name": "first interval",
-                     *           "fit_id": "2304b17ed7984ba4b5b719b1a56f082a",
+                     *           "fit_id": "0d1c7484c41b49fe9d7d0d0f113f86f4",
                      *           "n_intervals": 1,
                      *           "options_text": "unweighted, λ = 0.056, ω₀ = 0.067 deg/s, no point excluded",
                      *           "tau_mean_days": 6.039046290174009,
@@ -9097,14 +9131,14 @@ export interface operations {
                      *               ],
                      *               "delta_tau_days": 0,
                      *               "delta_tau_stderr_days": 0.5145469417333445,
-                     *               "fit_id": "2304b17ed7984ba4b5b719b1a56f082a",
+                     *               "fit_id": "0d1c7484c41b49fe9d7d0d0f113f86f4",
                      *               "p_value": 1,
                      *               "z": 0
                      *             }
                      *           ],
                      *           "fits": [
                      *             {
-                     *               "fit_id": "9136f7512e6344be9519f546df1d1e72",
+                     *               "fit_id": "7614bf2dbe1544008fb4aeb9f2a91f0d",
                      *               "n_fitted": 4,
                      *               "present": true,
                      *               "tau_ci95_days": [
@@ -9115,7 +9149,7 @@ export interface operations {
                      *               "tau_stderr_days": 0.20089568641718167
                      *             },
                      *             {
-                     *               "fit_id": "2304b17ed7984ba4b5b719b1a56f082a",
+                     *               "fit_id": "0d1c7484c41b49fe9d7d0d0f113f86f4",
                      *               "n_fitted": 4,
                      *               "present": true,
                      *               "tau_ci95_days": [
@@ -9129,14 +9163,14 @@ export interface operations {
                      *           "label": "1"
                      *         }
                      *       ],
-                     *       "reference_fit_id": "9136f7512e6344be9519f546df1d1e72",
+                     *       "reference_fit_id": "7614bf2dbe1544008fb4aeb9f2a91f0d",
                      *       "summary_differences": [
                      *         {
                      *           "delta_tau_mean_days": 0,
                      *           "delta_tau_mean_stderr_days": null,
                      *           "delta_tau_weighted_days": 0,
                      *           "delta_tau_weighted_stderr_days": 0.5145469417333445,
-                     *           "fit_id": "2304b17ed7984ba4b5b719b1a56f082a"
+                     *           "fit_id": "0d1c7484c41b49fe9d7d0d0f113f86f4"
                      *         }
                      *       ],
                      *       "warnings": [
@@ -9460,12 +9494,12 @@ export interface operations {
                      *         {
                      *           "attempts": 1,
                      *           "cancel_requested": false,
-                     *           "created_at": "2026-12-18T10:43:17.603870Z",
+                     *           "created_at": "2026-12-18T11:07:43.615405Z",
                      *           "created_by": "initial-admin",
                      *           "error": null,
-                     *           "eta_s": 94.207404,
+                     *           "eta_s": 51.951806399999995,
                      *           "finished_at": null,
-                     *           "id": "a30552c9f34b4fcdbca0d28876b0a1d6",
+                     *           "id": "d6c82697f97f4764a0a00bd9f4b9a59e",
                      *           "kind": "design-map",
                      *           "name": null,
                      *           "params": {
@@ -9505,22 +9539,22 @@ export interface operations {
                      *             "n_c": 256
                      *           },
                      *           "progress": {
-                     *             "done": 6,
+                     *             "done": 5,
                      *             "total": 18
                      *           },
                      *           "result": null,
-                     *           "started_at": "2026-12-18T10:43:17.759658Z",
+                     *           "started_at": "2026-12-18T11:07:43.821768Z",
                      *           "status": "running"
                      *         },
                      *         {
                      *           "attempts": 1,
                      *           "cancel_requested": false,
-                     *           "created_at": "2026-12-18T10:43:12.465700Z",
+                     *           "created_at": "2026-12-18T11:07:39.090484Z",
                      *           "created_by": "initial-admin",
                      *           "error": null,
                      *           "eta_s": null,
-                     *           "finished_at": "2026-12-18T10:43:12.847552Z",
-                     *           "id": "fe0ad65d17f64ab18bfc05ac1b54ada0",
+                     *           "finished_at": "2026-12-18T11:07:39.444853Z",
+                     *           "id": "30287a5c299a4dc0bba8668964972c6d",
                      *           "kind": "design-map",
                      *           "name": null,
                      *           "params": {
@@ -9564,7 +9598,7 @@ export interface operations {
                      *             "total": 2
                      *           },
                      *           "result": null,
-                     *           "started_at": "2026-12-18T10:43:12.650116Z",
+                     *           "started_at": "2026-12-18T11:07:39.226974Z",
                      *           "status": "succeeded"
                      *         }
                      *       ],
@@ -9642,7 +9676,7 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "id": "fe0ad65d17f64ab18bfc05ac1b54ada0",
+                     *       "id": "30287a5c299a4dc0bba8668964972c6d",
                      *       "kind": "design-map",
                      *       "name": null,
                      *       "status": "queued"
@@ -9731,12 +9765,12 @@ export interface operations {
                      * @example {
                      *       "attempts": 1,
                      *       "cancel_requested": false,
-                     *       "created_at": "2026-12-18T10:43:12.465700Z",
+                     *       "created_at": "2026-12-18T11:07:39.090484Z",
                      *       "created_by": "initial-admin",
                      *       "error": null,
                      *       "eta_s": null,
-                     *       "finished_at": "2026-12-18T10:43:12.847552Z",
-                     *       "id": "fe0ad65d17f64ab18bfc05ac1b54ada0",
+                     *       "finished_at": "2026-12-18T11:07:39.444853Z",
+                     *       "id": "30287a5c299a4dc0bba8668964972c6d",
                      *       "kind": "design-map",
                      *       "name": null,
                      *       "params": {
@@ -9940,7 +9974,7 @@ export interface operations {
                      *         "n_failed_cells": 0,
                      *         "success": true
                      *       },
-                     *       "started_at": "2026-12-18T10:43:12.650116Z",
+                     *       "started_at": "2026-12-18T11:07:39.226974Z",
                      *       "status": "succeeded"
                      *     }
                      */
@@ -10015,12 +10049,12 @@ export interface operations {
                      * @example {
                      *       "attempts": 1,
                      *       "cancel_requested": true,
-                     *       "created_at": "2026-12-18T10:43:17.603870Z",
+                     *       "created_at": "2026-12-18T11:07:43.615405Z",
                      *       "created_by": "initial-admin",
                      *       "error": null,
-                     *       "eta_s": 81.10377,
+                     *       "eta_s": 47.25450714285714,
                      *       "finished_at": null,
-                     *       "id": "a30552c9f34b4fcdbca0d28876b0a1d6",
+                     *       "id": "d6c82697f97f4764a0a00bd9f4b9a59e",
                      *       "kind": "design-map",
                      *       "name": null,
                      *       "params": {
@@ -10060,11 +10094,11 @@ export interface operations {
                      *         "n_c": 256
                      *       },
                      *       "progress": {
-                     *         "done": 8,
+                     *         "done": 7,
                      *         "total": 18
                      *       },
                      *       "result": null,
-                     *       "started_at": "2026-12-18T10:43:17.759658Z",
+                     *       "started_at": "2026-12-18T11:07:43.821768Z",
                      *       "status": "running"
                      *     }
                      */
@@ -10298,7 +10332,7 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "id": "293739596fb042b2916197e3f241ae68",
+                     *       "id": "90f9554dfe7f43b0a12ebb5f3d2df1d8",
                      *       "kind": "design-map",
                      *       "name": null,
                      *       "status": "queued"
@@ -12226,17 +12260,17 @@ export interface operations {
                      *       "items": [
                      *         {
                      *           "active": true,
-                     *           "created_at": "2026-12-18T10:40:24.300312Z",
-                     *           "id": "bedc646ce03445d4865378b40d77eeab",
-                     *           "last_used_at": "2026-12-18T10:44:13.676093Z",
+                     *           "created_at": "2026-12-18T11:07:18.537715Z",
+                     *           "id": "7eddd2160ed34f8fa5cbcea7b6b541c6",
+                     *           "last_used_at": "2026-12-18T11:07:35.875357Z",
                      *           "name": "initial-admin",
                      *           "revoked_at": null,
                      *           "role": "admin"
                      *         },
                      *         {
                      *           "active": true,
-                     *           "created_at": "2026-12-18T10:43:17.400923Z",
-                     *           "id": "0f3864689f794b7da6e7a4327598cfc7",
+                     *           "created_at": "2026-12-18T11:07:43.485271Z",
+                     *           "id": "026a6b4b51944c0ea87d20aef2ac873a",
                      *           "last_used_at": null,
                      *           "name": "spare",
                      *           "revoked_at": null,
@@ -12314,8 +12348,8 @@ export interface operations {
                     /**
                      * @example {
                      *       "active": true,
-                     *       "created_at": "2026-12-18T10:44:39.373382Z",
-                     *       "id": "9120fa87cd794d61a1406f75840ff160",
+                     *       "created_at": "2026-12-18T11:08:23.514082Z",
+                     *       "id": "e6160d170e0d498b87f54af532bf0428",
                      *       "last_used_at": null,
                      *       "name": "pipeline",
                      *       "revoked_at": null,
@@ -12402,11 +12436,11 @@ export interface operations {
                     /**
                      * @example {
                      *       "active": false,
-                     *       "created_at": "2026-12-18T10:43:17.400923Z",
-                     *       "id": "0f3864689f794b7da6e7a4327598cfc7",
+                     *       "created_at": "2026-12-18T11:07:43.485271Z",
+                     *       "id": "026a6b4b51944c0ea87d20aef2ac873a",
                      *       "last_used_at": null,
                      *       "name": "spare",
-                     *       "revoked_at": "2026-12-18T10:44:39.428020Z",
+                     *       "revoked_at": "2026-12-18T11:08:23.540817Z",
                      *       "role": "viewer"
                      *     }
                      */
@@ -12479,7 +12513,7 @@ export interface operations {
                      * @example {
                      *       "name": "initial-admin",
                      *       "role": "admin",
-                     *       "token_id": "bedc646ce03445d4865378b40d77eeab"
+                     *       "token_id": "7eddd2160ed34f8fa5cbcea7b6b541c6"
                      *     }
                      */
                     "application/json": components["schemas"]["Identity"];
