@@ -42,7 +42,7 @@ CHROMIUM_ARGS = [
     "--disable-sync",
     "--no-first-run",
 ]
-SERVER_START_TIMEOUT_S = 60.0
+SERVER_START_TIMEOUT_S = 180.0
 # Generous waits: the machine that runs the suite may be busy with other work; an answer that
 # never comes still fails.
 TIMEOUT_MS = 20_000
