@@ -232,7 +232,17 @@ export function parseRefit(draft: RefitDraft): Parsed<JobCreate> {
     ok: true,
     value: {
       kind: "refit",
-      params: { dataset_ids: [...draft.datasetIds], options: options.options },
+      // Point exclusions name one dataset's intervals; a refit of several datasets fits
+      // every point of each.
+      params: {
+        dataset_ids: [...draft.datasetIds],
+        options: {
+          sigma_deg_s: options.options.sigma_deg_s,
+          lambda: options.options.lambda,
+          omega0_deg_s: options.options.omega0_deg_s,
+          threshold_deg_s: options.options.threshold_deg_s,
+        },
+      },
     },
   };
 }
