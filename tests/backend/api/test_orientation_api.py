@@ -327,7 +327,23 @@ BAD_INPUTS = [
         {"type": "fluid", "r22_plus_r33_over_a": -2.0},
         "damper.r22_plus_r33_over_a",
     ),
-    ("simulate", "damper", {"type": "fluid", "r22_plus_r33_over_a": 2.0}, "damper.type"),
+    ("simulate", "damper", {"type": "fluid", "r22_plus_r33_over_a": 2.0}, "damper.r_over_a_s"),
+    ("decay-law", "damper", {"type": "fluid"}, "damper.r22_plus_r33_over_a"),
+    (
+        "simulate",
+        "damper",
+        {"type": "fluid", "r_over_a_s": [0.0, 1.0, 1.0, 2.0, 0.0, 0.0]},
+        "damper.r_over_a_s",
+    ),
+    (
+        "decay-law",
+        "damper",
+        {"type": "fluid", "r22_plus_r33_over_a": 2.0, "r_over_a_s": [0.0, 1.0, 0.5, 0, 0, 0]},
+        "damper.r22_plus_r33_over_a",
+    ),
+    ("simulate", "damper", {"type": "fluid", "r_over_a_s": [1.0] * 5}, "damper.r_over_a_s"),
+    ("simulate", "external_moment", {"linear_per_day": 0.1}, "external_moment"),
+    ("simulate", "external_moment", {"linear_per_day": -0.1}, "external_moment.linear_per_day"),
     ("simulate", "damper", {"type": "magnet"}, "damper"),
     ("simulate", "omega_initial_deg_s", 5.0, "omega_initial_deg_s"),
     ("decay-law", "omega_initial_deg_s", -4.6, "omega_initial_deg_s"),
@@ -383,14 +399,13 @@ def test_synchronous_limit_is_named_in_days(client: TestClient) -> None:
     assert " s " not in r.json()["detail"] and "890739" not in r.json()["detail"]
 
 
-def test_fluid_damper_on_the_full_equations_points_to_the_averaged_laws(
+def test_fluid_damper_on_the_full_equations_asks_for_the_whole_tensor(
     client: TestClient,
 ) -> None:
     fluid = {"type": "fluid", "r22_plus_r33_over_a": 2.0}
     problem = client.post(f"{API}/simulate", json={**RUN, "damper": fluid}).json()
-    assert problem["field"] == "damper.type"
-    assert "flywheel damper only" in problem["detail"]
-    assert "/api/v1/orientation/decay-law" in problem["detail"]
+    assert problem["field"] == "damper.r_over_a_s"
+    assert "[R₁₁, R₂₂, R₃₃, R₁₂, R₁₃, R₂₃]/A in seconds" in problem["detail"]
 
 
 @pytest.mark.parametrize(

@@ -245,7 +245,10 @@ def test_bad_job_name_is_422_naming_the_field(idle: TestClient, name: str) -> No
         ({"kind": "satellite-simulation", "params": {**SATELLITE, "duration_days": 0.1,
           "omega_initial_deg_s": 50.0}}, "params.omega_initial_deg_s"),
         ({"kind": "satellite-simulation", "params": {**SATELLITE, "duration_days": 0.1,
-          "damper": {"type": "fluid", "r22_plus_r33_over_a": 1e5}}}, "params.damper.type"),
+          "damper": {"type": "fluid", "r22_plus_r33_over_a": 1e5}}}, "params.damper.r_over_a_s"),
+        ({"kind": "satellite-simulation", "params": {**SATELLITE, "duration_days": 0.1,
+          "damper": {"type": "fluid", "r_over_a_s": [0, 1, 1, 0, 0, -2]}}},
+         "params.damper.r_over_a_s"),
         ({"kind": "monte-carlo", "params": {"model": "coaxial", "dispersions": []}},
          "params.dispersions"),
         ({"kind": "monte-carlo", "params": {"model": "coaxial", "dispersions": [

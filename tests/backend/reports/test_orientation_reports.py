@@ -113,7 +113,7 @@ def test_report_of_a_bad_body_is_the_same_422_as_the_route(client: TestClient) -
     fluid = {**RUN, "damper": {"type": "fluid", "r22_plus_r33_over_a": 2.0}}
     r = client.post(f"{API}/simulate/report.html", json=fluid)
     assert r.status_code == 422
-    assert r.json()["field"] == "damper.type"
+    assert r.json()["field"] == "damper.r_over_a_s"
 
 
 def test_replay_names_the_bad_input(client: TestClient) -> None:

@@ -161,9 +161,15 @@ def _line(
     return trace
 
 
+def _closed_form_name(result: dict[str, Any]) -> str:
+    """(3.4) of the flywheel, (3.1) of the fluid damper (with the external moment if any)."""
+    return "(3.1)" if result.get("damper_type") == "fluid" else "(3.4)"
+
+
 def omega_figure(result: dict[str, Any]) -> dict[str, Any]:
     """ω₁ of the full solution and its trend over the averaged law (2.8) and the closed form."""
     t = result["t_days"]
+    closed_name = _closed_form_name(result)
     hover = "t = %{x:.3f} d<br>%{fullData.name}: %{y:.5f} deg/s"
     fig = go.Figure()
     fig.add_trace(
@@ -203,7 +209,7 @@ def omega_figure(result: dict[str, Any]) -> dict[str, Any]:
         _line(
             t,
             result["closed_form_deg_s"],
-            "closed form (3.4), cos²β₀ ≈ 1",
+            f"closed form {closed_name}, cos²β₀ ≈ 1",
             CLOSED_FORM_COLOUR,
             dash="dot",
             hover=hover,
@@ -269,6 +275,7 @@ def residuals_figure(result: dict[str, Any]) -> dict[str, Any]:
     t = result["t_days"]
     averaged = result["averaged_deg_s"]
     closed = [c - a for c, a in zip(result["closed_form_deg_s"], averaged, strict=True)]
+    closed_name = _closed_form_name(result)
     raw = [w - a for w, a in zip(result["omega1_deg_s"], averaged, strict=True)]
     hover = "t = %{x:.3f} d<br>%{fullData.name}: %{y:.2e} deg/s"
     fig = go.Figure()
@@ -297,7 +304,7 @@ def residuals_figure(result: dict[str, Any]) -> dict[str, Any]:
         _line(
             t,
             closed,
-            "closed form (3.4) − averaged law",
+            f"closed form {closed_name} − averaged law",
             CLOSED_FORM_COLOUR,
             dash="dot",
             hover=hover,

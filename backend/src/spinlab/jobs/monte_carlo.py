@@ -1,12 +1,13 @@
 """The ``monte-carlo`` job: dispersions of inertia, damper and initial-condition parameters.
 
 Either model: the coaxial bodies (the distribution of a nutation-angle metric of the full
-equations (2.14)–(2.15) over the burn) or the satellite with the flywheel damper (the
-distribution of the decay time τ fitted by (4.2) to ω₁(t) of the full equations (1.1)–(1.2), or of
-the averaged law (2.8)). All samples are drawn once, from the job's seed, before the chunks are
-cut, so a resumed job recomputes exactly the samples it lost. A sample that leaves the
-physical range (a negative inertia, a precession that does not exist) is reported as invalid
-with its reason, not silently clipped.
+equations (2.14)–(2.15) over the burn) or the satellite with the flywheel or the viscous-fluid
+damper and an external moment (the distribution of the decay time τ fitted by (4.2) to ω₁(t) of
+the full equations (1.1)–(1.2), or of the averaged law (2.8)/(2.9)). All samples are drawn once,
+from the job's seed, before the chunks are cut, so a resumed job recomputes exactly the samples
+it lost. A sample that leaves the physical range (a negative inertia, a precession that does not
+exist, a cavity tensor that is not positive semi-definite) is reported as invalid with its
+reason, not silently clipped.
 """
 
 from __future__ import annotations
@@ -23,7 +24,7 @@ from sqlalchemy.orm import Session
 
 from spinlab import units
 from spinlab.api.schemas.coaxial import METRIC_UNITS, CoaxialInputs
-from spinlab.api.schemas.orientation import FluidDamperIn, SimulationRequest
+from spinlab.api.schemas.orientation import SimulationRequest
 from spinlab.errors import ParameterError, SpinlabError
 from spinlab.fitting.spin_decay import fit_interval
 from spinlab.jobs.design_map import KERNEL_LOCK, centre_of_mass, parameters
@@ -32,11 +33,13 @@ from spinlab.jobs.satellite_simulation import si_inputs
 from spinlab.jobs.validation import field_path, parse_params
 from spinlab.json_numbers import finite_or_none
 from spinlab.physics.averaged_decay import decay_law
+from spinlab.physics.averaged_evolution import averaged_evolution
 from spinlab.physics.coaxial_ensemble import integrate_ensemble
-from spinlab.physics.dampers import Damper, fluid_damper, flywheel_damper
 from spinlab.physics.orientation_comparison import validate_orientation_inputs
-from spinlab.physics.satellite_motion import simulate
 from spinlab.services.orientation import api_fields
+from spinlab.services.orientation_evolution import moment_from
+from spinlab.services.orientation_inputs import damper_from
+from spinlab.services.orientation_simulation import integrate
 
 Model = Literal["coaxial", "satellite"]
 CoaxialMetric = Literal["final_theta", "max_theta", "mean_theta2"]
@@ -48,7 +51,8 @@ COAXIAL_DISPERSIBLE = (
 SATELLITE_DISPERSIBLE = (
     "lambda", "omega0_deg_s", "omega_initial_deg_s", "gamma0_deg", "epsilon_b_over_c",
     "damper.j_over_a", "damper.kappa1_per_s", "damper.kappa2_per_s2",
-    "damper.r22_plus_r33_over_a",
+    "damper.r22_plus_r33_over_a", *(f"damper.r_over_a_s.{i}" for i in range(6)),
+    "external_moment.constant_deg_s_per_day", "external_moment.linear_per_day",
 )  # fmt: skip
 #: Invalid samples listed with their reason in the result (the count is always complete).
 MAX_REASONS = 20
@@ -112,19 +116,29 @@ class MonteCarloParams(BaseModel):
         return seed
 
 
+def _step(value: Any, part: str) -> Any:
+    """One part of a dotted path: a key of a mapping or the index of a list (``r_over_a_s.1``)."""
+    return value[int(part)] if isinstance(value, list) else value[part]
+
+
 def _nested_get(base: dict[str, Any], path: str) -> Any:
     value: Any = base
     for part in path.split("."):
-        value = value[part]
+        if value is None:
+            return None  # an optional part of the base not given (no external moment)
+        value = _step(value, part)
     return value
 
 
 def _nested_set(base: dict[str, Any], path: str, value: float) -> None:
     *head, last = path.split(".")
-    target = base
+    target: Any = base
     for part in head:
-        target = target[part]
-    target[last] = value
+        target = _step(target, part)
+    if isinstance(target, list):
+        target[int(last)] = value
+    else:
+        target[last] = value
 
 
 def coaxial_samples(samples: list[dict[str, Any]], metric: CoaxialMetric) -> ChunkResult:
@@ -173,8 +187,8 @@ def _satellite_tau_days(inputs: dict[str, Any], method: Literal["full", "average
     t = np.linspace(0.0, duration, request.n_points)
     if method == "full":
         si = si_inputs(request, "base.")
-        sim = simulate(
-            si.lam, si.omega0_rad_s, si.flywheel(), si.duration_s,
+        sim = integrate(
+            si.lam, si.omega0_rad_s, si.full_damper(), si.moment(), si.duration_s,
             omega_initial_rad_s=si.omega_initial_rad_s, gamma0_rad=si.gamma0_rad,
             epsilon_b_over_c=si.epsilon_b_over_c, n_samples=request.n_points, rtol=si.rtol,
         )  # fmt: skip
@@ -186,25 +200,24 @@ def _satellite_tau_days(inputs: dict[str, Any], method: Literal["full", "average
         omega0 = units.deg_s_to_rad_s(request.omega0_deg_s)
         omega_initial = units.deg_s_to_rad_s(request.omega_initial_deg_s)
         with api_fields("base."):
-            damper = _any_damper(request)
+            damper = damper_from(request.damper)
+            moment = moment_from(request.external_moment)
             validate_orientation_inputs(
                 lam, omega0, damper=damper, omega_initial_rad_s=omega_initial, duration_s=duration
             )
-            law = decay_law(lam, omega0, damper, omega_initial, t)
-        if not law.success:
-            raise RuntimeError(law.message)
-        omega = law.omega_rad_s
+            if moment.is_zero:
+                law = decay_law(lam, omega0, damper, omega_initial, t)
+                if not law.success:
+                    raise RuntimeError(law.message)
+                omega = law.omega_rad_s
+            else:
+                # (2.9) with ⟨m₁⟩: the same law as the decay-law route integrates with a moment
+                evolution = averaged_evolution(lam, omega0, damper, omega_initial, t, moment=moment)
+                omega = evolution.omega_rad_s
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")  # a weak fit still gives a usable τ
         fit = fit_interval(t, omega)
     return fit.tau_s / units.DAY
-
-
-def _any_damper(request: SimulationRequest) -> Damper:
-    d = request.damper
-    if isinstance(d, FluidDamperIn):
-        return fluid_damper(d.r22_plus_r33_over_a)
-    return flywheel_damper(d.j_over_a, d.kappa1_per_s, d.kappa2_per_s2, d.axis)
 
 
 def _reason(exc: Exception) -> str:

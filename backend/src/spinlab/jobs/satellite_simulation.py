@@ -1,16 +1,18 @@
 """The ``satellite-simulation`` job: the full equations (1.1)–(1.2) over a long duration.
 
 The parameters are those of the synchronous ``POST /api/v1/orientation/simulate`` (deg/s, days,
-a flywheel damper) and so is the result: the job is that endpoint without its size limits.
+the flywheel or the viscous-fluid damper, an external moment) and so is the result: the job is
+that endpoint without its size limits.
 
 The run is cut into segments of whole orbital revolutions, integrated one after the other, each
 from the state the previous one ended in (:class:`~spinlab.jobs.plan.ChainedChunks`): the
 progress bar moves segment by segment and a job resumed after a crash restarts from the last
 stored segment, not from t = 0. Because segments hold whole revolutions, the per-revolution means
 of ω₁ of each segment are those of the whole run. The dissipated energy restarts at zero in each
-segment; the assembly adds the earlier segments' totals, so the conserved combination h + E_d is
-checked over the whole run. The one-revolution running mean of ω₁ (the slow trend) is that of
-each segment: within half a revolution of a joint its window is shifted into the segment.
+segment, and so does the work W of the external moment; the assembly adds the earlier segments'
+totals, so the conserved combination h + E_d − W is checked over the whole run. The
+one-revolution running mean of ω₁ (the slow trend) is that of each segment: within half a
+revolution of a joint its window is shifted into the segment.
 """
 
 from __future__ import annotations
@@ -24,29 +26,44 @@ from pydantic import BaseModel, Field
 from sqlalchemy.orm import Session
 
 from spinlab import units
-from spinlab.api.schemas.orientation import FlywheelDamperIn, SimulationRequest
+from spinlab.api.schemas.orientation import SimulationRequest
 from spinlab.errors import ParameterError
 from spinlab.jobs.plan import ChainedChunks, ChunkResult, ChunkTask, JobKind
 from spinlab.json_numbers import json_floats
 from spinlab.physics.applicability import applicability_domain
-from spinlab.physics.dampers import FlywheelDamper, flywheel_damper
+from spinlab.physics.dampers import (
+    FluidCavityDamper,
+    FlywheelDamper,
+    fluid_cavity_damper,
+    flywheel_damper,
+)
+from spinlab.physics.external_moments import ExternalMoment, external_moment
+from spinlab.physics.fluid_damper_motion import FluidSimulationResult
 from spinlab.physics.orientation_comparison import validate_orientation_inputs
 from spinlab.physics.satellite_motion import (
     SimulationResult,
     initial_state_on_precession,
     jacobi_integral,
     pack_parameters,
-    simulate,
+    rigid_jacobi_integral,
 )
 from spinlab.services.orientation import MIN_RUN_SAMPLES, api_fields, simulation_json
+from spinlab.services.orientation_inputs import averaged_damper_of
+from spinlab.services.orientation_simulation import FullResult, full_inputs, integrate
 
 #: Default number of segments of a run (each of whole revolutions).
 DEFAULT_SEGMENTS = 50
 #: Largest number of output points of one job.
 MAX_POINTS = 200_001
-STATE = ("gamma_rad", "delta_rad", "beta_rad", "omega1_rad_s", "omega2_rad_s", "omega3_rad_s",
-         "q_rad", "qdot_rad_s")  # fmt: skip
-SERIES = (*STATE, "orientation_error_rad", "omega1_trend_rad_s", "dissipated")
+BODY_STATE = ("gamma_rad", "delta_rad", "beta_rad", "omega1_rad_s", "omega2_rad_s",
+              "omega3_rad_s")  # fmt: skip
+#: The state of each damper's equations: the flywheel adds its angle and rate.
+STATE = {"flywheel": (*BODY_STATE, "q_rad", "qdot_rad_s"), "fluid": BODY_STATE}
+#: The series a segment returns besides the state (energies restart at 0 in each segment).
+EXTRA = {
+    "flywheel": ("orientation_error_rad", "omega1_trend_rad_s", "dissipated"),
+    "fluid": ("orientation_error_rad", "omega1_trend_rad_s", "dissipated", "external_work"),
+}
 
 
 class SatelliteSimulationParams(SimulationRequest):
@@ -59,38 +76,53 @@ class SatelliteSimulationParams(SimulationRequest):
 
 
 class SiInputs(BaseModel):
-    """The run in SI units, as the chunks receive it."""
+    """The run in SI units, as the chunks receive it (one of the two dampers)."""
 
     lam: float
     omega0_rad_s: float
-    damper: tuple[float, float, float, tuple[float, float, float]]
+    damper: tuple[float, float, float, tuple[float, float, float]] | None = None
+    fluid_r_over_a_s: tuple[tuple[float, float, float], ...] | None = None
+    moment_over_a: tuple[float, float] = (0.0, 0.0)
     omega_initial_rad_s: float
     gamma0_rad: float
     epsilon_b_over_c: float
     duration_s: float
     rtol: float
 
-    def flywheel(self) -> FlywheelDamper:
+    @property
+    def kind(self) -> str:
+        return "flywheel" if self.damper is not None else "fluid"
+
+    def full_damper(self) -> FlywheelDamper | FluidCavityDamper:
+        if self.damper is None:
+            assert self.fluid_r_over_a_s is not None
+            return fluid_cavity_damper(self.fluid_r_over_a_s)
         j, k1, k2, axis = self.damper
         return flywheel_damper(j, k1, k2, axis)
+
+    def moment(self) -> ExternalMoment:
+        return external_moment(*self.moment_over_a)
 
 
 def si_inputs(params: SimulationRequest, prefix: str = "params.") -> SiInputs:
     """SI inputs after every physical check; a ParameterError names the request field."""
-    if not isinstance(params.damper, FlywheelDamperIn):
-        field = f"{prefix}damper.type"
-        raise ParameterError(
-            f"{field}: the full equations (1.1)–(1.2) are implemented for the flywheel damper only",
-            field=field,
-        )
-    d = params.damper
-    if len(d.axis) != 3:
-        field = f"{prefix}damper.axis"
-        raise ParameterError(f"{field}: must have three components", field=field)
+    try:
+        full, moment = full_inputs(params)
+    except ParameterError as exc:
+        field = prefix + str(exc.extra.get("field", ""))
+        raise ParameterError(f"{prefix}{exc.detail}", field=field) from exc
+    flywheel = None
+    fluid = None
+    if isinstance(full, FlywheelDamper):
+        flywheel = (full.j_over_a, full.kappa1_per_s, full.kappa2_per_s2, full.axis)
+    else:
+        fluid = full.r_over_a_s
     si = SiInputs(
         lam=params.lam,
         omega0_rad_s=units.deg_s_to_rad_s(params.omega0_deg_s),
-        damper=(d.j_over_a, d.kappa1_per_s, d.kappa2_per_s2, (d.axis[0], d.axis[1], d.axis[2])),
+        damper=flywheel,
+        fluid_r_over_a_s=fluid,
+        moment_over_a=(moment.constant_over_a_rad_s2, moment.linear_over_a_per_s),
         omega_initial_rad_s=units.deg_s_to_rad_s(params.omega_initial_deg_s),
         gamma0_rad=math.radians(params.gamma0_deg),
         epsilon_b_over_c=params.epsilon_b_over_c,
@@ -98,20 +130,21 @@ def si_inputs(params: SimulationRequest, prefix: str = "params.") -> SiInputs:
         rtol=params.rtol,
     )
     with api_fields(prefix):
-        damper = si.flywheel()
+        damper = si.full_damper()
         validate_orientation_inputs(
-            si.lam, si.omega0_rad_s, damper=damper, omega_initial_rad_s=si.omega_initial_rad_s,
-            duration_s=si.duration_s,
+            si.lam, si.omega0_rad_s, damper=averaged_damper_of(damper),
+            omega_initial_rad_s=si.omega_initial_rad_s, duration_s=si.duration_s,
         )  # fmt: skip
-        try:
-            initial_state_on_precession(
-                si.lam, si.omega0_rad_s, damper, si.omega_initial_rad_s, si.gamma0_rad
-            )
-        except ValueError as exc:
-            if hasattr(exc, "field"):
-                raise
-            field = f"{prefix}damper"
-            raise ParameterError(f"{field}: {exc}", field=field) from exc
+        if isinstance(damper, FlywheelDamper):
+            try:
+                initial_state_on_precession(
+                    si.lam, si.omega0_rad_s, damper, si.omega_initial_rad_s, si.gamma0_rad
+                )
+            except ValueError as exc:
+                if hasattr(exc, "field"):
+                    raise
+                field = f"{prefix}damper"
+                raise ParameterError(f"{field}: {exc}", field=field) from exc
     return si
 
 
@@ -152,28 +185,22 @@ def satellite_segment(
 ) -> ChunkResult:
     """One segment of the run, on a worker; ``state0`` None starts on the precession (2.3)."""
     si = SiInputs.model_validate(inputs)
-    common: dict[str, Any] = {
-        "gamma0_rad": si.gamma0_rad,
-        "epsilon_b_over_c": si.epsilon_b_over_c,
-        "n_samples": max(2, n_samples),
-        "rtol": si.rtol,
-    }
-    damper = si.flywheel()
-    if state0 is None:
-        omega = si.omega_initial_rad_s
-        sim = simulate(si.lam, si.omega0_rad_s, damper, duration_s, omega_initial_rad_s=omega,
-                       **common)  # fmt: skip
-    else:
-        sim = simulate(si.lam, si.omega0_rad_s, damper, duration_s, state0=state0, **common)
+    state = STATE[si.kind]
+    sim = integrate(
+        si.lam, si.omega0_rad_s, si.full_damper(), si.moment(), duration_s,
+        omega_initial_rad_s=si.omega_initial_rad_s if state0 is None else None, state0=state0,
+        gamma0_rad=si.gamma0_rad, epsilon_b_over_c=si.epsilon_b_over_c,
+        n_samples=max(2, n_samples), rtol=si.rtol,
+    )  # fmt: skip
     if not sim.success:
         raise RuntimeError(f"the integration stopped in the segment from t = {t_start:.6g} s: "
                            f"{sim.message}")  # fmt: skip
     return {
         "t_s": (t_start + sim.t_s).tolist(),
-        **{name: json_floats(getattr(sim, name)) for name in SERIES},
+        **{name: json_floats(getattr(sim, name)) for name in (*state, *EXTRA[si.kind])},
         "revolution_mid_s": (t_start + sim.revolution_mid_s).tolist(),
         "revolution_mean_omega1_rad_s": json_floats(sim.revolution_mean_omega1_rad_s),
-        "final_state": [float(getattr(sim, name)[-1]) for name in STATE],
+        "final_state": [float(getattr(sim, name)[-1]) for name in state],
         "nfev": sim.nfev,
         "nsteps": sim.nsteps,
         "nrejected": sim.nrejected,
@@ -186,42 +213,64 @@ def _concat(done: Mapping[int, ChunkResult], name: str, n: int) -> np.ndarray:
     return np.concatenate([parts[0], *(p[1:] for p in parts[1:])])
 
 
-def assemble_run(si: SiInputs, done: Mapping[int, ChunkResult], n: int) -> SimulationResult:
-    """The whole run as one :class:`SimulationResult`, from its segments."""
-    series = {name: _concat(done, name, n) for name in (*SERIES, "t_s")}
+def _running_total(done: Mapping[int, ChunkResult], name: str, n: int) -> np.ndarray:
+    """An energy that restarts at 0 in each segment, added up over the segments before."""
     offset = 0.0
-    dissipated = []
+    parts = []
     for k in range(n):
-        e = np.array(done[k]["dissipated"], dtype=np.float64) + offset
-        dissipated.append(e if k == 0 else e[1:])
+        e = np.array(done[k][name], dtype=np.float64) + offset
+        parts.append(e if k == 0 else e[1:])
         offset = float(e[-1])
-    e_d = np.concatenate(dissipated)
-    damper = si.flywheel()
-    p = pack_parameters(si.lam, si.omega0_rad_s, damper, si.epsilon_b_over_c)
-    h = jacobi_integral(np.array([series[name] for name in STATE]), p)
-    scale = max(abs(float(h[0])), si.omega0_rad_s**2)
-    return SimulationResult(
-        t_s=series["t_s"],
-        **{name: series[name] for name in (*STATE, "orientation_error_rad")},
-        omega1_trend_rad_s=series["omega1_trend_rad_s"],
-        revolution_mid_s=np.array([x for k in range(n) for x in done[k]["revolution_mid_s"]]),
-        revolution_mean_omega1_rad_s=np.array(
+    return np.concatenate(parts)
+
+
+def assemble_run(si: SiInputs, done: Mapping[int, ChunkResult], n: int) -> FullResult:
+    """The whole run as one result of the damper's simulation, from its segments."""
+    state = STATE[si.kind]
+    series = {name: _concat(done, name, n) for name in (*state, *EXTRA[si.kind], "t_s")}
+    e_d = _running_total(done, "dissipated", n)
+    damper = si.full_damper()
+    states = np.array([series[name] for name in state])
+    common: dict[str, Any] = {
+        "t_s": series["t_s"],
+        **{name: series[name] for name in (*state, "orientation_error_rad")},
+        "omega1_trend_rad_s": series["omega1_trend_rad_s"],
+        "revolution_mid_s": np.array([x for k in range(n) for x in done[k]["revolution_mid_s"]]),
+        "revolution_mean_omega1_rad_s": np.array(
             [x for k in range(n) for x in done[k]["revolution_mean_omega1_rad_s"]],
             dtype=np.float64,
         ),
+        "dissipated": e_d,
+        "lam": si.lam,
+        "omega0_rad_s": si.omega0_rad_s,
+        "epsilon_b_over_c": si.epsilon_b_over_c,
+        "rtol": si.rtol,
+        "success": True,
+        "message": "ok",
+        "nfev": sum(int(done[k]["nfev"]) for k in range(n)),
+        "nsteps": sum(int(done[k]["nsteps"]) for k in range(n)),
+        "nrejected": sum(int(done[k]["nrejected"]) for k in range(n)),
+    }
+    if isinstance(damper, FluidCavityDamper):
+        h = rigid_jacobi_integral(states, si.lam, si.omega0_rad_s, si.epsilon_b_over_c)
+        w_ext = _running_total(done, "external_work", n)
+        scale = max(abs(float(h[0])), si.omega0_rad_s**2)
+        return FluidSimulationResult(
+            **common,
+            jacobi=h,
+            external_work=w_ext,
+            invariant_drift=float(np.max(np.abs(h + e_d - w_ext - h[0]))) / scale,
+            damper=damper,
+            moment=si.moment(),
+        )
+    p = pack_parameters(si.lam, si.omega0_rad_s, damper, si.epsilon_b_over_c)
+    h = jacobi_integral(states, p)
+    scale = max(abs(float(h[0])), si.omega0_rad_s**2)
+    return SimulationResult(
+        **common,
         jacobi=h,
-        dissipated=e_d,
         invariant_drift=float(np.max(np.abs(h + e_d - h[0]))) / scale,
-        lam=si.lam,
-        omega0_rad_s=si.omega0_rad_s,
-        epsilon_b_over_c=si.epsilon_b_over_c,
         damper=damper,
-        rtol=si.rtol,
-        success=True,
-        message="ok",
-        nfev=sum(int(done[k]["nfev"]) for k in range(n)),
-        nsteps=sum(int(done[k]["nsteps"]) for k in range(n)),
-        nrejected=sum(int(done[k]["nrejected"]) for k in range(n)),
     )
 
 
@@ -251,8 +300,8 @@ def plan_satellite_simulation(raw: BaseModel, _session: Session) -> ChainedChunk
 
 KIND = JobKind(
     name="satellite-simulation",
-    summary="Full equations (1.1)-(1.2) of the satellite with the flywheel damper, long runs "
-    "(the body and answer of POST /orientation/simulate)",
+    summary="Full equations (1.1)-(1.2) of the satellite with the flywheel or the viscous-fluid "
+    "damper, long runs (the body and answer of POST /orientation/simulate)",
     params_model=SatelliteSimulationParams,
     plan=plan_satellite_simulation,
 )

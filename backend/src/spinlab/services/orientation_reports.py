@@ -47,10 +47,13 @@ def replay_decay_law(payload: dict[str, Any]) -> dict[str, Any]:
 
 def _damper_rows(damper: FlywheelDamperIn | FluidDamperIn) -> list[tuple[str, str]]:
     if isinstance(damper, FluidDamperIn):
-        return [
-            ("damper", "viscous fluid in a cavity (example 1, §3)"),
-            ("(R₂₂ + R₃₃)/A (s)", f"{damper.r22_plus_r33_over_a:g}"),
-        ]
+        rows = [("damper", "viscous fluid in a cavity (example 1, §3)")]
+        if damper.r22_plus_r33_over_a is not None:
+            rows.append(("(R₂₂ + R₃₃)/A (s)", f"{damper.r22_plus_r33_over_a:g}"))
+        if damper.r_over_a_s is not None:
+            r = ", ".join(f"{c:g}" for c in damper.r_over_a_s)
+            rows.append(("[R₁₁, R₂₂, R₃₃, R₁₂, R₁₃, R₂₃]/A (s)", f"[{r}]"))
+        return rows
     n = ", ".join(f"{c:g}" for c in damper.axis)
     return [
         ("damper", "elastic flywheel (example 2, §3)"),

@@ -20,20 +20,28 @@ from spinlab.figures import orientation as orientation_figures
 from spinlab.json_numbers import finite_or_none, series_json
 from spinlab.physics.applicability import ApplicabilityDomain
 from spinlab.physics.averaged_decay import decay_law
+from spinlab.physics.averaged_evolution import averaged_evolution
 from spinlab.physics.conical_precession import beta0_rad, p0_rad_s
-from spinlab.physics.dampers import Damper, FluidDamper, FlywheelDamper
+from spinlab.physics.dampers import FluidCavityDamper, FlywheelDamper
+from spinlab.physics.external_moments import (
+    ExternalMoment,
+    fluid_with_moment_closed_form,
+)
+from spinlab.physics.fluid_damper_motion import FluidSimulationResult, simulate_fluid
 from spinlab.physics.orientation_comparison import AveragedComparison, compare_with_averaged
 from spinlab.physics.satellite_motion import SimulationResult, simulate
+from spinlab.services.orientation_evolution import moment_from
 from spinlab.services.orientation_inputs import (
     api_fields,
     applicability_json,
+    averaged_damper_of,
     checked_inputs,
-    damper_from,
     days,
     deg,
     domain_of,
     domain_warnings,
     finite_series_json,
+    full_damper_from,
     guarded,
     synchronous_limit_days,
 )
@@ -61,15 +69,66 @@ STABILITY_LIMIT = 6.0
 EVALUATIONS_PER_STEP = 12
 
 
-def _flywheel_only(request: SimulationRequest, damper: Damper) -> FlywheelDamper:
-    if isinstance(damper, FluidDamper):
+FullDamper = FlywheelDamper | FluidCavityDamper
+FullResult = SimulationResult | FluidSimulationResult
+
+
+def full_inputs(request: SimulationRequest) -> tuple[FullDamper, ExternalMoment]:
+    """The damper and the external moment of the full equations, after their checks."""
+    damper = full_damper_from(request.damper)
+    moment = moment_from(request.external_moment)
+    if isinstance(damper, FlywheelDamper) and not moment.is_zero:
         raise ParameterError(
-            "damper.type: the full equations (1.1)–(1.2) are implemented for the flywheel "
-            "damper only; the viscous-fluid damper has the averaged laws "
-            "(POST /api/v1/orientation/decay-law).",
-            field="damper.type",
+            "external_moment: the full equations with the flywheel damper take no external "
+            "moment; use the viscous-fluid damper (damper.r_over_a_s all 0 for none at all) or "
+            "the averaged law (POST /api/v1/orientation/decay-law)",
+            field="external_moment",
         )
-    return damper
+    return damper, moment
+
+
+def integrate(
+    lam: float,
+    omega0: float,
+    damper: FullDamper,
+    moment: ExternalMoment,
+    duration: float,
+    *,
+    omega_initial_rad_s: float | None = None,
+    state0: list[float] | None = None,
+    gamma0_rad: float,
+    epsilon_b_over_c: float,
+    n_samples: int,
+    rtol: float,
+) -> FullResult:
+    """(1.1)–(1.2) with either damper: :func:`simulate` or :func:`simulate_fluid`."""
+    if isinstance(damper, FluidCavityDamper):
+        return simulate_fluid(
+            lam,
+            omega0,
+            damper,
+            duration,
+            omega_initial_rad_s=omega_initial_rad_s,
+            state0=state0,
+            gamma0_rad=gamma0_rad,
+            epsilon_b_over_c=epsilon_b_over_c,
+            moment=moment,
+            n_samples=n_samples,
+            rtol=rtol,
+        )
+    assert moment.is_zero
+    return simulate(
+        lam,
+        omega0,
+        damper,
+        duration,
+        omega_initial_rad_s=omega_initial_rad_s,
+        state0=state0,
+        gamma0_rad=gamma0_rad,
+        epsilon_b_over_c=epsilon_b_over_c,
+        n_samples=n_samples,
+        rtol=rtol,
+    )
 
 
 def price_simulation(request: SimulationRequest, *, runs: int = 1, field_prefix: str = "") -> None:
@@ -77,9 +136,9 @@ def price_simulation(request: SimulationRequest, *, runs: int = 1, field_prefix:
     runs one after the other, without the run itself: the replay of a job prices its
     simulations with it. A refusal names the request's field under ``field_prefix``."""
     try:
-        damper = _flywheel_only(request, damper_from(request.damper))
-        lam, omega0, omega_initial, duration = checked_inputs(request, damper)
-        _check_work(request, lam, omega0, damper, omega_initial, duration, runs=runs)
+        damper, moment = full_inputs(request)
+        lam, omega0, omega_initial, duration = checked_inputs(request, averaged_damper_of(damper))
+        _check_work(request, lam, omega0, damper, moment, omega_initial, duration, runs=runs)
     except (LimitExceeded, ParameterError) as exc:
         field = exc.extra.get("field")
         if field:
@@ -91,7 +150,8 @@ def _check_work(
     request: SimulationRequest,
     lam: float,
     omega0: float,
-    damper: FlywheelDamper,
+    damper: FullDamper,
+    moment: ExternalMoment,
     omega_initial: float,
     duration: float,
     *,
@@ -104,23 +164,30 @@ def _check_work(
     accurate solution spans more than a turn of the body, 2π/|Ω|) — then the evaluations of a
     trial run over the first revolutions (or the first 1/TRIAL_PARTS of a shorter run), scaled
     to the whole duration (Ω only decays, so later revolutions take no more steps than the
-    first). Every run is priced, however short.
+    first). Every run is priced, however short. The fluid damper's equations are reduced to
+    first order in R (:mod:`~spinlab.physics.fluid_damper_motion`): they have no fast mode, so
+    only the spin and the trial run price them.
     """
     remaining = time_budget_remaining()
     if not math.isfinite(remaining):
         return
     budget_evaluations = max(remaining, 0.0) * EVALUATIONS_PER_SECOND / runs
-    fastest = max(damper.kappa1_per_s, math.sqrt(damper.kappa2_per_s2))
+    fastest = (
+        max(damper.kappa1_per_s, math.sqrt(damper.kappa2_per_s2))
+        if isinstance(damper, FlywheelDamper)
+        else 0.0
+    )
     bound = duration * fastest / STABILITY_LIMIT * EVALUATIONS_PER_STEP
     _require_evaluations(bound, budget_evaluations)
     turns = duration * max(abs(omega_initial), omega0) / (2.0 * math.pi)
     _require_evaluations(turns * EVALUATIONS_PER_STEP, budget_evaluations)
     trial = min(TRIAL_REVOLUTIONS * 2.0 * math.pi / omega0, duration / TRIAL_PARTS)
     with api_fields():
-        run = simulate(
+        run = integrate(
             lam,
             omega0,
             damper,
+            moment,
             trial,
             omega_initial_rad_s=omega_initial,
             gamma0_rad=math.radians(request.gamma0_deg),
@@ -149,7 +216,7 @@ def _run_samples(n_points: int) -> tuple[int, int]:
     return (n_points - 1) * step + 1, step
 
 
-def run_simulation(request: SimulationRequest, settings: Settings) -> SimulationResult:
+def run_simulation(request: SimulationRequest, settings: Settings) -> FullResult:
     """Check the request against the physics and the synchronous bounds, then integrate."""
     require_at_most(
         "max_sync_samples",
@@ -167,8 +234,8 @@ def run_simulation(request: SimulationRequest, settings: Settings) -> Simulation
         job_kind=SIMULATION_JOB,
         field="rtol",
     )
-    damper = _flywheel_only(request, damper_from(request.damper))
-    lam, omega0, omega_initial, duration = checked_inputs(request, damper)
+    damper, moment = full_inputs(request)
+    lam, omega0, omega_initial, duration = checked_inputs(request, averaged_damper_of(damper))
     require_at_most(
         "max_sync_duration_s",
         duration,
@@ -179,14 +246,15 @@ def run_simulation(request: SimulationRequest, settings: Settings) -> Simulation
         unit="days",
         per_unit=units.DAY,
     )
-    _check_work(request, lam, omega0, damper, omega_initial, duration)
+    _check_work(request, lam, omega0, damper, moment, omega_initial, duration)
     n_run, _ = _run_samples(request.n_points)
     try:
         with api_fields():
-            sim = simulate(
+            sim = integrate(
                 lam,
                 omega0,
                 damper,
+                moment,
                 duration,
                 omega_initial_rad_s=omega_initial,
                 gamma0_rad=math.radians(request.gamma0_deg),
@@ -207,7 +275,7 @@ def run_simulation(request: SimulationRequest, settings: Settings) -> Simulation
     return sim
 
 
-def _warnings(sim: SimulationResult, domain: ApplicabilityDomain) -> list[str]:
+def _warnings(sim: FullResult, domain: ApplicabilityDomain) -> list[str]:
     out: list[str] = []
     if sim.revolution_mid_s.size == 0:
         out.append(
@@ -218,28 +286,38 @@ def _warnings(sim: SimulationResult, domain: ApplicabilityDomain) -> list[str]:
     return out
 
 
-def _comparison_without_fit(sim: SimulationResult) -> AveragedComparison:
+def _comparison_without_fit(sim: FullResult) -> AveragedComparison:
     """The comparison of :func:`compare_with_averaged` without the two fits of (4.2)."""
     start = float(sim.omega1_rad_s[0])
     with api_fields():
-        exact = decay_law(sim.lam, sim.omega0_rad_s, sim.damper, start, sim.t_s)
-        closed = decay_law(sim.lam, sim.omega0_rad_s, sim.damper, start, sim.t_s, "closed-form")
+        if isinstance(sim, FluidSimulationResult):
+            damper = sim.damper.averaged()
+            lam, omega0, moment = sim.lam, sim.omega0_rad_s, sim.moment
+            exact = averaged_evolution(lam, omega0, damper, start, sim.t_s, moment=moment)
+            averaged = exact.omega_rad_s
+            closed = fluid_with_moment_closed_form(lam, omega0, damper, moment, start, sim.t_s)
+            tau_local = np.full(sim.t_s.shape, math.nan)
+        else:
+            law = decay_law(sim.lam, sim.omega0_rad_s, sim.damper, start, sim.t_s)
+            averaged = law.omega_rad_s
+            cf = decay_law(sim.lam, sim.omega0_rad_s, sim.damper, start, sim.t_s, "closed-form")
+            closed, tau_local = cf.omega_rad_s, cf.tau_local_s
     return AveragedComparison(
         t_s=sim.t_s,
         trend_rad_s=sim.omega1_trend_rad_s,
-        averaged_rad_s=exact.omega_rad_s,
-        closed_form_rad_s=closed.omega_rad_s,
-        residual_rad_s=sim.omega1_trend_rad_s - exact.omega_rad_s,
+        averaged_rad_s=averaged,
+        closed_form_rad_s=closed,
+        residual_rad_s=sim.omega1_trend_rad_s - averaged,
         max_relative_deviation=math.nan,
         tau_fit_s=math.nan,
         tau_fit_averaged_s=math.nan,
-        tau_local_s=closed.tau_local_s,
+        tau_local_s=tau_local,
         tau_exponential_s=None,
     )
 
 
 def simulation_json(
-    request: SimulationRequest, sim: SimulationResult, domain: ApplicabilityDomain
+    request: SimulationRequest, sim: FullResult, domain: ApplicabilityDomain
 ) -> dict[str, Any]:
     """The simulation against the averaged theory, decimated to ``n_points``, in API units."""
     warnings = _warnings(sim, domain)
@@ -284,7 +362,10 @@ def simulation_json(
         "invariant_drift": finite_or_none(sim.invariant_drift),
         "beta0_initial_deg": deg(beta0_rad(lam, omega0, omega_start)),
         "p0_initial_deg_s": deg(p0_rad_s(lam, omega_start)),
-        "synchronous_limit_days": synchronous_limit_days(lam, omega0, sim.damper, omega_start),
+        "synchronous_limit_days": synchronous_limit_days(
+            lam, omega0, averaged_damper_of(sim.damper), omega_start
+        ),
+        "damper_type": "fluid" if isinstance(sim, FluidSimulationResult) else "flywheel",
         "applicability": applicability_json(domain, omega0),
         "n_samples_run": int(sim.t_s.size),
         "nfev": sim.nfev,

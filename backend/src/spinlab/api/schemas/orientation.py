@@ -64,17 +64,36 @@ class FlywheelDamperIn(BaseModel):
 
 
 class FluidDamperIn(BaseModel):
-    """The cavity with viscous fluid of example 1, §3 (averaged laws only)."""
+    """The cavity with viscous fluid of example 1, §3: m = Rω̈ + ω×(Rω̇) on the body.
+
+    The averaged laws need only (R₂₂ + R₃₃)/A; the full equations (1.1)–(1.2) need the whole
+    symmetric tensor R, given per unit axial moment A (R/A in seconds, the analysts' form of
+    R in kg·m²·s: divide each entry by A in kg·m²). Give either or both; with the tensor, the
+    averaged laws use its R₂₂ + R₃₃ and a ``r22_plus_r33_over_a`` given beside it must agree.
+    """
 
     model_config = ConfigDict(extra="forbid")
 
     type: Literal["fluid"]
-    r22_plus_r33_over_a: float = Field(
+    r22_plus_r33_over_a: float | None = Field(
+        None,
         ge=0,
         le=MAX_R22_PLUS_R33_OVER_A_S,
         description="(R₂₂ + R₃₃)/A of Chernousko's matrix R, in seconds (0 to "
         f"{MAX_R22_PLUS_R33_OVER_A_S:g} s; the small parameter ε absorbed); "
-        "εα = 2ω₀²((R₂₂ + R₃₃)/A)(1 − λ)/(4 − 3λ) of (3.1)",
+        "εα = 2ω₀²((R₂₂ + R₃₃)/A)(1 − λ)/(4 − 3λ) of (3.1). Optional when r_over_a_s is given",
+    )
+    r_over_a_s: (
+        list[Annotated[float, Field(ge=-MAX_R22_PLUS_R33_OVER_A_S, le=MAX_R22_PLUS_R33_OVER_A_S)]]
+        | None
+    ) = Field(
+        None,
+        min_length=6,
+        max_length=6,
+        description="The whole tensor R/A in the body axes Ox₁x₂x₃, seconds, as six entries "
+        "[R₁₁, R₂₂, R₃₃, R₁₂, R₁₃, R₂₃]/A (R in kg·m²·s divided by A in kg·m²); symmetric "
+        "positive semi-definite (R = 0 is the rigid body). Needed by the full equations "
+        "(POST /api/v1/orientation/simulate)",
     )
 
 
@@ -260,7 +279,13 @@ class DecayLawRequest(DecayRequest):
 
 class SimulationRequest(DecayRequest):
     damper: DamperIn = Field(
-        description="The full equations are implemented for the flywheel damper only"
+        description="The flywheel (3.2) or the viscous-fluid cavity; the cavity's full equations "
+        "need its whole tensor, damper.r_over_a_s"
+    )
+    external_moment: ExternalMomentIn | None = Field(
+        None,
+        description="An external moment about Ox₁ beside the damper (the m₁ of (1.1), the "
+        "⟨m₁⟩ of (2.9))",
     )
     rtol: float = Field(1e-10, ge=1e-13, le=1e-3, description="Relative tolerance of DOP853")
     n_points: int = Field(
@@ -359,12 +384,15 @@ class DecayLawOut(BaseModel):
 
 
 class OrientationSimulationOut(BaseModel):
-    """The full equations (1.1)–(1.2) with the flywheel damper against the averaged theory.
+    """The full equations (1.1)–(1.2) with either damper against the averaged theory.
 
     Every series has one value per entry of ``t_days``; values that do not exist (the trend of
     a run shorter than one orbital revolution) are null.
     """
 
+    damper_type: Literal["flywheel", "fluid"] = Field(
+        description="Flywheel: the damper's own equation; fluid: the moment m = Rω̈ + ω×(Rω̇)"
+    )
     t_days: list[float]
     omega1_deg_s: list[float] = Field(description="ω₁ of the full solution")
     omega1_trend_deg_s: list[float | None] = Field(
@@ -372,8 +400,14 @@ class OrientationSimulationOut(BaseModel):
         "interpolated to the samples between the first and the last mid-revolution time "
         "(null within half a revolution of either end)"
     )
-    averaged_deg_s: list[float] = Field(description="Ω(t) of the exact averaged law (2.8)")
-    closed_form_deg_s: list[float] = Field(description="Ω(t) of the closed form (3.4)")
+    averaged_deg_s: list[float] = Field(
+        description="Ω(t) of the exact averaged law (2.8)/(2.9), the external moment's ⟨m₁⟩ "
+        "included"
+    )
+    closed_form_deg_s: list[float] = Field(
+        description="Ω(t) of the closed form: (3.4) for the flywheel, (3.1) with the moment "
+        "for the fluid damper"
+    )
     residual_deg_s: list[float | None] = Field(description="trend − averaged")
     orientation_error_deg: list[float] = Field(
         description="Angle between the symmetry axis Ox₁ and the local vertical −OX₃"
@@ -397,8 +431,9 @@ class OrientationSimulationOut(BaseModel):
         "times ~1/ε by the averaging theorem)"
     )
     invariant_drift: float | None = Field(
-        description="max |h + E_d − h(0)| / max(|h(0)|, ω₀²): drift of the Jacobi integral "
-        "plus the dissipated energy, a check of the integration"
+        description="max |h + E_d − W − h(0)| / max(|h(0)|, ω₀²): drift of the Jacobi integral "
+        "plus the energy the damper dissipated minus the work W of the external moment, a "
+        "check of the integration"
     )
     beta0_initial_deg: float
     p0_initial_deg_s: float
