@@ -22,6 +22,18 @@ KINDS: list[tuple[str, dict[str, Any], str]] = [
         "/api/v1/orientation/simulate",
     ),
     (
+        "orientation-simulation",
+        SATELLITE
+        | {
+            "omega_initial_deg_s": 0.45,
+            "duration_days": 0.5,
+            "n_points": 51,
+            "damper": {"type": "fluid", "r_over_a_s": [3.0, 4.0, 5.0, 0.5, -0.2, 0.3]},
+            "external_moment": {"linear_per_day": 0.05},
+        },
+        "/api/v1/orientation/simulate",
+    ),
+    (
         "decay-law",
         SATELLITE
         | {
@@ -37,7 +49,10 @@ KINDS: list[tuple[str, dict[str, Any], str]] = [
 ]
 
 
-@pytest.mark.parametrize(("kind", "inputs", "route"), KINDS, ids=[k[0] for k in KINDS])
+IDS = [k[0] + ("-fluid" if k[1].get("damper", {}).get("type") == "fluid" else "") for k in KINDS]
+
+
+@pytest.mark.parametrize(("kind", "inputs", "route"), KINDS, ids=IDS)
 def test_an_analysis_is_the_synchronous_answer_stored_with_its_inputs(
     storage_client: TestClient, kind: str, inputs: dict[str, Any], route: str
 ) -> None:
@@ -69,7 +84,7 @@ def test_analyses_are_listed_newest_first_by_kind_and_page(storage_client: TestC
     for index in range(3):
         body = {"kind": "coaxial-simulation", "name": f"c{index}", "inputs": {"n_samples": 21}}
         ids.append(storage_client.post(ROUTE, json=body).json()["id"])
-    decay = KINDS[1][1]
+    decay = KINDS[2][1]
     other = storage_client.post(ROUTE, json={"kind": "decay-law", "name": "d", "inputs": decay})
     listed = storage_client.get(ROUTE).json()
     assert listed["total"] == 4

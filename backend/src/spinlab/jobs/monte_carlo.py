@@ -250,7 +250,16 @@ def draw_samples(params: MonteCarloParams, nominal: dict[str, Any]) -> list[dict
 
 
 def _deep_copy(d: dict[str, Any]) -> dict[str, Any]:
-    return {k: _deep_copy(v) if isinstance(v, dict) else v for k, v in d.items()}
+    # Lists too: a dispersed entry of the cavity tensor must not be shared between samples.
+    return {k: _copy_value(v) for k, v in d.items()}
+
+
+def _copy_value(v: Any) -> Any:
+    if isinstance(v, dict):
+        return _deep_copy(v)
+    if isinstance(v, list):
+        return [_copy_value(x) for x in v]
+    return v
 
 
 def _nominal(params: MonteCarloParams) -> dict[str, Any]:

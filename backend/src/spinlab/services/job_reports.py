@@ -25,9 +25,9 @@ from spinlab.physics.coaxial_analytic import REGIONS_EXPLAINED
 from spinlab.reports.html_report import Report, Table
 from spinlab.reports.number_text import significant
 from spinlab.services import coaxial, orientation
-from spinlab.services.coaxial_reports import input_rows as coaxial_input_rows
-from spinlab.services.orientation_reports import common_inputs as orientation_inputs
-from spinlab.services.orientation_reports import domain_table, first_last
+from spinlab.services.coaxial_reports import _input_rows as coaxial_input_rows
+from spinlab.services.orientation_reports import _common_inputs as orientation_inputs
+from spinlab.services.orientation_reports import _domain_table, _first_last, damper_name
 from spinlab.services.report_sources import JobSource
 from spinlab.settings import Settings
 from spinlab.storage.models import Job
@@ -197,6 +197,7 @@ def _satellite_report(job: Job) -> Report:
     request = _satellite_request(job)
     omega = result["omega1_deg_s"]
     error = result["orientation_error_deg"]
+    closed = "(3.1)" if result.get("damper_type") == "fluid" else "(3.4)"
     decay = Table(
         "Decay time τ",
         ["quantity", "value (days)"],
@@ -215,28 +216,25 @@ def _satellite_report(job: Job) -> Report:
         "Full equations (1.1)–(1.2) against the averaged theory",
         ["quantity", "value"],
         [
-            ["ω₁ at start → end (deg/s)", f"{significant(omega[0], 5)} → "
-                f"{significant(omega[-1], 5)}"],
-            ["averaged law at the end (deg/s)", significant(result["averaged_deg_s"][-1], 5)],
-            ["closed form (3.4) at the end (deg/s)",
-             significant(result["closed_form_deg_s"][-1], 5)],
-            ["max |trend − averaged| / |averaged|",
-             significant(result["max_relative_deviation"], 3)],
-            ["drift of h + E_d over the whole run (relative)",
-             significant(result["invariant_drift"], 3)],
-            ["β₀ at Ω(0) (deg)", significant(result["beta0_initial_deg"], 4)],
-            ["P₀ at Ω(0) (deg/s)", significant(result["p0_initial_deg_s"], 4)],
-            ["orientation error, start → end (deg)", f"{significant(error[0], 4)} → "
-                f"{significant(error[-1], 4)}"],
+            ["ω₁ at start → end (deg/s)", f"{_num(omega[0])} → {_num(omega[-1])}"],
+            ["averaged law at the end (deg/s)", _num(result["averaged_deg_s"][-1])],
+            [f"closed form {closed} at the end (deg/s)", _num(result["closed_form_deg_s"][-1])],
+            ["max |trend − averaged| / |averaged|", _num(result["max_relative_deviation"], 3)],
+            ["drift of h + E_d − W over the whole run (relative)",
+             _num(result["invariant_drift"], 3)],
+            ["β₀ at Ω(0) (deg)", _num(result["beta0_initial_deg"], 4)],
+            ["P₀ at Ω(0) (deg/s)", _num(result["p0_initial_deg_s"], 4)],
+            ["orientation error, start → end (deg)", f"{_num(error[0], 4)} → {_num(error[-1], 4)}"],
             ["DOP853 steps / evaluations", f"{result['nsteps']} / {result['nfev']}"],
             ["segments (chained chunks of whole revolutions)", str(result["segments"])],
         ],
     )  # fmt: skip
     return Report(
         title="Orientation regime: full equations against the averaged decay law, long run",
-        subtitle="Satellite in gravity-gradient orientation with a flywheel damper: equations "
-        "(1.1)–(1.2) from the conical precession (2.3), integrated segment by segment as a "
-        "satellite-simulation job, beside the averaged law (2.8) and the closed form (3.4)",
+        subtitle=f"Satellite in gravity-gradient orientation with {damper_name(request)}: "
+        "equations (1.1)–(1.2) from the conical precession (2.3), integrated segment by segment "
+        f"as a satellite-simulation job, beside the averaged law (2.8) and the closed form "
+        f"{closed}",
         inputs=[
             *orientation_inputs(request),
             ("γ₀ (deg)", f"{request.gamma0_deg:g}"),

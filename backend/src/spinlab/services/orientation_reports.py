@@ -64,11 +64,30 @@ def _damper_rows(damper: FlywheelDamperIn | FluidDamperIn) -> list[tuple[str, st
     ]
 
 
-def common_inputs(request: DecayLawRequest | SimulationRequest) -> list[tuple[str, str]]:
+def damper_name(request: DecayLawRequest | SimulationRequest) -> str:
+    """How the subtitles name the damper (and the external moment, if any)."""
+    name = "a viscous-fluid damper" if request.damper.type == "fluid" else "a flywheel damper"
+    if request.external_moment is not None:
+        name += " and an external moment about Ox₁"
+    return name
+
+
+def _moment_rows(request: DecayLawRequest | SimulationRequest) -> list[tuple[str, str]]:
+    moment = request.external_moment
+    if moment is None:
+        return []
+    return [
+        ("M_c/A of a constant moment (deg/s per day)", f"{moment.constant_deg_s_per_day:g}"),
+        ("k/A of −kω₁ (1/day)", f"{moment.linear_per_day:g}"),
+    ]
+
+
+def _common_inputs(request: DecayLawRequest | SimulationRequest) -> list[tuple[str, str]]:
     return [
         ("λ = A/C", f"{request.lam:g}"),
         ("ω₀, orbital rate (deg/s)", f"{request.omega0_deg_s:g}"),
         *_damper_rows(request.damper),
+        *_moment_rows(request),
         ("Ω(0) (deg/s)", f"{request.omega_initial_deg_s:g}"),
         ("duration (days)", f"{request.duration_days:g}"),
     ]
@@ -126,26 +145,18 @@ def simulation_report(request: SimulationRequest, settings: Settings) -> Report:
         ],
     )
     omega = result["omega1_deg_s"]
+    closed = "(3.1)" if result["damper_type"] == "fluid" else "(3.4)"
     agreement = Table(
         "Full equations (1.1)–(1.2) against the averaged theory",
         ["quantity", "value"],
         [
-            [
-                "ω₁ at start → end (deg/s)",
-                f"{significant(omega[0], 5)} → {significant(omega[-1], 5)}",
-            ],
-            ["averaged law at the end (deg/s)", significant(result["averaged_deg_s"][-1], 5)],
-            [
-                "closed form (3.4) at the end (deg/s)",
-                significant(result["closed_form_deg_s"][-1], 5),
-            ],
-            [
-                "max |trend − averaged| / |averaged|",
-                significant(result["max_relative_deviation"], 3),
-            ],
-            ["drift of h + E_d (relative)", significant(result["invariant_drift"], 3)],
-            ["β₀ at Ω(0) (deg)", significant(result["beta0_initial_deg"], 4)],
-            ["P₀ at Ω(0) (deg/s)", significant(result["p0_initial_deg_s"], 4)],
+            ["ω₁ at start → end (deg/s)", f"{_num(omega[0], 5)} → {_num(omega[-1], 5)}"],
+            ["averaged law at the end (deg/s)", _num(result["averaged_deg_s"][-1], 5)],
+            [f"closed form {closed} at the end (deg/s)", _num(result["closed_form_deg_s"][-1], 5)],
+            ["max |trend − averaged| / |averaged|", _num(result["max_relative_deviation"], 3)],
+            ["drift of h + E_d − W (relative)", _num(result["invariant_drift"], 3)],
+            ["β₀ at Ω(0) (deg)", _num(result["beta0_initial_deg"], 4)],
+            ["P₀ at Ω(0) (deg/s)", _num(result["p0_initial_deg_s"], 4)],
             [
                 "orientation error, start → end (deg)",
                 f"{significant(result['orientation_error_deg'][0], 4)} → "
@@ -163,9 +174,9 @@ def simulation_report(request: SimulationRequest, settings: Settings) -> Report:
     ]
     return Report(
         title="Orientation regime: full equations against the averaged decay law",
-        subtitle="Satellite in gravity-gradient orientation with a flywheel damper on a circular "
-        "orbit: equations (1.1)–(1.2) from the conical precession (2.3), beside the averaged "
-        "law (2.8) and the closed form (3.4)",
+        subtitle=f"Satellite in gravity-gradient orientation with {damper_name(request)} on a "
+        "circular orbit: equations (1.1)–(1.2) from the conical precession (2.3), beside the "
+        f"averaged law (2.8) and the closed form {closed}",
         inputs=inputs,
         tables=[decay, agreement, domain_table(result["applicability"])],
         figures=orientation.simulation_figures(request, result),
