@@ -347,9 +347,8 @@ BAD_INPUTS = [
     ("simulate", "damper", {"type": "magnet"}, "damper"),
     ("simulate", "omega_initial_deg_s", 5.0, "omega_initial_deg_s"),
     ("decay-law", "omega_initial_deg_s", -4.6, "omega_initial_deg_s"),
-    ("simulate", "omega_initial_deg_s", 0.1, "omega_initial_deg_s"),
     ("decay-law", "omega_initial_deg_s", 0.0, "omega_initial_deg_s"),
-    ("simulate", "duration_days", 11.0, "duration_days"),
+    ("simulate", "omega_initial_deg_s", 0.0, "omega_initial_deg_s"),
     ("simulate", "duration_days", 0.0, "duration_days"),
     ("simulate", "rtol", 1e-2, "rtol"),
     ("simulate", "rtol", 0.0, "rtol"),
@@ -392,11 +391,15 @@ def test_no_precession_names_the_bound_in_deg_s(client: TestClient) -> None:
 
 
 def test_synchronous_limit_is_named_in_days(client: TestClient) -> None:
-    r = client.post(f"{API}/simulate", json=_with(RUN, "duration_days", 11.0))
-    assert "synchronous limit" in r.json()["detail"]
-    assert "10.31 days" in r.json()["detail"]
+    r = client.post(f"{API}/decay-law", json=_with(RUN, "duration_days", 11.0))
+    assert r.status_code == 200, r.text
+    assert r.json()["synchronous_limit_days"] == pytest.approx(10.31, abs=0.01)
+    # The closed form does not cross the resonance: it names the limit in days.
+    body = _with(RUN, "duration_days", 11.0) | {"law": "closed-form"}
+    problem = client.post(f"{API}/decay-law", json=body).json()
+    assert "10.31 days" in problem["detail"], problem
     # Days only: "after 890739 s (10.31 days)" spoke the internal unit first.
-    assert " s " not in r.json()["detail"] and "890739" not in r.json()["detail"]
+    assert " s " not in problem["detail"] and "890739" not in problem["detail"]
 
 
 def test_fluid_damper_on_the_full_equations_asks_for_the_whole_tensor(

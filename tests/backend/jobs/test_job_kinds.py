@@ -147,13 +147,15 @@ def test_satellite_segments_reproduce_one_long_run() -> None:
     assert result["omega1_deg_s"][-1] == pytest.approx(sync["omega1_deg_s"][-1], rel=1e-6)
 
 
-def test_satellite_simulation_beyond_the_synchronous_limit_names_duration() -> None:
+def test_satellite_simulation_may_run_past_the_synchronous_limit() -> None:
+    # As the synchronous route: beyond the limit the run passes the largest resonance, and the
+    # answer lays it beside (2.8) through the resonances. Planning runs nothing.
     params = satellite_simulation.SatelliteSimulationParams.model_validate(
         {**SATELLITE, "duration_days": 60.0}
     )
-    with pytest.raises(ParameterError) as info:
-        satellite_simulation.plan_satellite_simulation(params, None)  # type: ignore[arg-type]
-    assert info.value.extra["field"] == "params.duration_days"
+    plan = satellite_simulation.plan_satellite_simulation(params, None)  # type: ignore[arg-type]
+    # 964.8 orbits in segments of ⌈964.8/50⌉ = 20: 48 whole segments and a shorter last one
+    assert plan.total == 49
 
 
 def _mc(**kw: Any) -> monte_carlo.MonteCarloParams:

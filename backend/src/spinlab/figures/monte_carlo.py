@@ -52,6 +52,12 @@ PARAMETER_LABELS: dict[str, str] = {
     "damper.kappa1_per_s": "κ₁ (1/s)",
     "damper.kappa2_per_s2": "κ₂ (1/s²)",
     "damper.r22_plus_r33_over_a": "(R₂₂ + R₃₃)/A (s)",
+    **{
+        f"damper.r_over_a_s.{i}": f"R{ij}/A (s)"
+        for i, ij in enumerate(("₁₁", "₂₂", "₃₃", "₁₂", "₁₃", "₂₃"))
+    },
+    "external_moment.constant_deg_s_per_day": "M_c/A (deg/s per day)",
+    "external_moment.linear_per_day": "k/A (1/day)",
 }
 MEAN_COLOUR = "#000000"
 BAR_COLOUR = "rgba(86, 180, 233, 0.55)"

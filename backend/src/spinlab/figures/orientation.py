@@ -217,6 +217,9 @@ def omega_figure(result: dict[str, Any]) -> dict[str, Any]:
         )
     )
     _add_band(fig, result["applicability"])
+    if result.get("evolution") is not None:
+        # the resonances the run meets and where (2.8) passed them
+        _add_resonances(fig, {**result, "omega_deg_s": result["omega1_deg_s"]})
     _layout(
         fig,
         "Spin rate: full equations (1.1)–(1.2) against the averaged theory",
@@ -234,7 +237,8 @@ def orientation_error_figure(
     t = result["t_days"]
     factor = _sin_beta0_factor(lam, omega0_deg_s)
     quasi_static = [
-        math.degrees(math.asin(min(1.0, abs(w) * factor))) for w in result["averaged_deg_s"]
+        None if w is None else math.degrees(math.asin(min(1.0, abs(w) * factor)))
+        for w in result["averaged_deg_s"]
     ]
     hover = "t = %{x:.3f} d<br>%{fullData.name}: %{y:.3f}°"
     fig = go.Figure()
@@ -274,9 +278,14 @@ def residuals_figure(result: dict[str, Any]) -> dict[str, Any]:
     """Full minus averaged: the trend's deviation, O(ε) by the averaging theorem, and (3.4)'s."""
     t = result["t_days"]
     averaged = result["averaged_deg_s"]
-    closed = [c - a for c, a in zip(result["closed_form_deg_s"], averaged, strict=True)]
+    closed = [
+        None if a is None else c - a
+        for c, a in zip(result["closed_form_deg_s"], averaged, strict=True)
+    ]
     closed_name = _closed_form_name(result)
-    raw = [w - a for w, a in zip(result["omega1_deg_s"], averaged, strict=True)]
+    raw = [
+        None if a is None else w - a for w, a in zip(result["omega1_deg_s"], averaged, strict=True)
+    ]
     hover = "t = %{x:.3f} d<br>%{fullData.name}: %{y:.2e} deg/s"
     fig = go.Figure()
     fig.add_trace(
@@ -329,7 +338,7 @@ def simulation_figures(
     result: dict[str, Any], *, lam: float, omega0_deg_s: float
 ) -> dict[str, dict[str, Any]]:
     """Every figure of a simulation, by name."""
-    return {
+    figures = {
         "omega": omega_figure(result),
         "orientation_error": orientation_error_figure(result, lam=lam, omega0_deg_s=omega0_deg_s),
         "residuals": residuals_figure(result),
@@ -340,6 +349,80 @@ def simulation_figures(
             omega_mark_deg_s=result["omega1_deg_s"][0],
         ),
     }
+    if result.get("across_resonance") is not None:
+        figures["across_resonance"] = across_resonance_figure(result)
+    return figures
+
+
+def across_resonance_figure(result: dict[str, Any]) -> dict[str, Any]:
+    """The full equations beside (2.8) across resonances: per-revolution means, and their ratio.
+
+    Upper panel: the mean of ω₁ of the full equations and of Ω of (2.8) over each orbital
+    revolution, with the resonant rates of (2.7) the run meets and the passages of (2.8) marked.
+    Lower panel: full / averaged − 1, O(ε) between resonances (§2, after (2.8)); a passage
+    through a resonance that the motion excites shows as a step in it.
+    """
+    across = result["across_resonance"]
+    mid = across["revolution_mid_days"]
+    hover = "t = %{x:.3f} d<br>%{fullData.name}: %{y:.5f} deg/s"
+    fig = go.Figure()
+    fig.add_trace(
+        _line(
+            mid,
+            across["full_mean_deg_s"],
+            "ω₁ per revolution, full equations",
+            TREND_COLOUR,
+            width=2.5,
+            hover=hover,
+            role="full-mean",
+        )
+    )
+    fig.add_trace(
+        _line(
+            mid,
+            across["averaged_mean_deg_s"],
+            "Ω per revolution, (2.8) through the resonances",
+            AVERAGED_COLOUR,
+            dash="dash",
+            hover=hover,
+            role="averaged-mean",
+        )
+    )
+    resonance_marks = {
+        "omega_deg_s": [w for w in across["full_mean_deg_s"] if w is not None],
+        "t_days": mid,
+        "applicability": {"resonances": (result.get("evolution") or {}).get("resonances", [])},
+        "evolution": result.get("evolution"),
+    }
+    _add_resonances(fig, resonance_marks)
+    fig.add_trace(
+        _line(
+            mid,
+            across["relative_deviation"],
+            "full / averaged − 1",
+            RAW_COLOUR,
+            width=1.5,
+            hover="t = %{x:.3f} d<br>deviation %{y:.2e}",
+            role="deviation",
+            yaxis="y2",
+        )
+    )
+    for p in (result.get("evolution") or {}).get("passages", []):
+        fig.add_vline(x=p["t_days"], line={"color": RESONANCE_COLOUR, "width": 1, "dash": "dot"})
+    _layout(
+        fig,
+        "Full equations beside the averaged law (2.8) across resonances",
+        xaxis_title="t (days)",
+        yaxis={"title": {"text": "mean per revolution (deg/s)"}, "domain": [0.38, 1.0]},
+        yaxis2={
+            "title": {"text": "relative deviation"},
+            "domain": [0.0, 0.28],
+            "anchor": "x",
+            "exponentformat": "power",
+        },
+        meta={"kind": "orientation", "figure": "across_resonance"},
+    )
+    return figure_json(fig)
 
 
 def _add_resonances(fig: go.Figure, result: dict[str, Any]) -> None:

@@ -186,7 +186,7 @@ def _satellite_tau_days(inputs: dict[str, Any], method: Literal["full", "average
     duration = units.days_to_s(request.duration_days)
     t = np.linspace(0.0, duration, request.n_points)
     if method == "full":
-        si = si_inputs(request, "base.")
+        si = si_inputs(request, "base.", through_resonances=False)
         sim = integrate(
             si.lam, si.omega0_rad_s, si.full_damper(), si.moment(), si.duration_s,
             omega_initial_rad_s=si.omega_initial_rad_s, gamma0_rad=si.gamma0_rad,
@@ -272,7 +272,7 @@ def _nominal(params: MonteCarloParams) -> dict[str, Any]:
     else:
         satellite = parse_params(SimulationRequest, params.base, "params.base")
         if params.tau_method == "full":
-            si_inputs(satellite, "params.base.")
+            si_inputs(satellite, "params.base.", through_resonances=False)
         else:
             _satellite_tau_days(satellite.model_dump(by_alias=True), "averaged")
         nominal = satellite.model_dump(by_alias=True)

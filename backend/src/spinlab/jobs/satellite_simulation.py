@@ -104,8 +104,15 @@ class SiInputs(BaseModel):
         return external_moment(*self.moment_over_a)
 
 
-def si_inputs(params: SimulationRequest, prefix: str = "params.") -> SiInputs:
-    """SI inputs after every physical check; a ParameterError names the request field."""
+def si_inputs(
+    params: SimulationRequest, prefix: str = "params.", *, through_resonances: bool = True
+) -> SiInputs:
+    """SI inputs after every physical check; a ParameterError names the request field.
+
+    ``through_resonances`` (the job, as the synchronous route) lets the run start below the
+    largest resonance or pass it; without it (the τ of a Monte Carlo sample, which (4.2)
+    describes only above them) the run must stay within the synchronous limit.
+    """
     try:
         full, moment = full_inputs(params)
     except ParameterError as exc:
@@ -133,7 +140,8 @@ def si_inputs(params: SimulationRequest, prefix: str = "params.") -> SiInputs:
         damper = si.full_damper()
         validate_orientation_inputs(
             si.lam, si.omega0_rad_s, damper=averaged_damper_of(damper),
-            omega_initial_rad_s=si.omega_initial_rad_s, duration_s=si.duration_s,
+            omega_initial_rad_s=si.omega_initial_rad_s,
+            duration_s=None if through_resonances else si.duration_s,
         )  # fmt: skip
         if isinstance(damper, FlywheelDamper):
             try:

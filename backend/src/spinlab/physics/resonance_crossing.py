@@ -37,6 +37,7 @@ from spinlab.physics.satellite_motion import SimulationResult, simulate
 __all__ = [
     "DeviationSegment",
     "ResonanceCrossingComparison",
+    "compare_across_resonance",
     "full_equations_across_resonance",
 ]
 
@@ -202,6 +203,26 @@ def full_equations_across_resonance(
         averaged_damper = damper
     if not sim.success:
         raise RuntimeError(f"the full equations stopped early: {sim.message}")
+    return compare_across_resonance(
+        sim, averaged_damper, omega_initial_rad_s, moment=moment, l_max=l_max, m_max=m_max
+    )
+
+
+def compare_across_resonance(
+    sim: SimulationResult | FluidSimulationResult,
+    averaged_damper: Damper,
+    omega_initial_rad_s: float,
+    *,
+    moment: ExternalMoment = NO_MOMENT,
+    l_max: int = 8,
+    m_max: int | None = None,
+) -> ResonanceCrossingComparison:
+    """Compare a finished run of the full equations with (2.8) from the same Ω₀, per revolution.
+
+    ``averaged_damper`` is the damper of (2.8) (the fluid cavity's (R₂₂ + R₃₃)/A); the other
+    arguments as in :func:`full_equations_across_resonance`, which runs the simulation first.
+    """
+    lam, omega0_rad_s = sim.lam, sim.omega0_rad_s
 
     def evolve(times: NDArray[np.float64]) -> AveragedEvolution:
         return averaged_evolution(

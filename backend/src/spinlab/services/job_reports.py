@@ -27,7 +27,12 @@ from spinlab.reports.number_text import significant
 from spinlab.services import coaxial, orientation
 from spinlab.services.coaxial_reports import _input_rows as coaxial_input_rows
 from spinlab.services.orientation_reports import _common_inputs as orientation_inputs
-from spinlab.services.orientation_reports import _domain_table, _first_last, damper_name
+from spinlab.services.orientation_reports import (
+    _domain_table,
+    _first_last,
+    crossing_table,
+    damper_name,
+)
 from spinlab.services.report_sources import JobSource
 from spinlab.settings import Settings
 from spinlab.storage.models import Job
@@ -243,7 +248,17 @@ def _satellite_report(job: Job) -> Report:
             ("samples (of the run)", f"{request.n_points} ({result['n_samples_run']})"),
             ("revolutions per segment", str(request.segment_revolutions or "automatic")),
         ],
-        tables=[_job_table(job), decay, agreement, domain_table(result["applicability"])],
+        tables=[
+            _job_table(job),
+            decay,
+            agreement,
+            *(
+                []
+                if result.get("across_resonance") is None
+                else [crossing_table(result["across_resonance"])]
+            ),
+            _domain_table(result["applicability"]),
+        ],
         figures=orientation.simulation_figures(request, result),
         replay={},
         warnings=list(result["warnings"]),
@@ -252,6 +267,7 @@ def _satellite_report(job: Job) -> Report:
 
 # -- Monte Carlo -----------------------------------------------------------------------------
 _UNIT_SUFFIXES = (
+    ("_deg_s_per_day", "deg/s per day"), ("_per_day", "1/day"),
     ("_rad_s", "rad/s"), ("_deg_s", "deg/s"), ("_per_s2", "1/s²"), ("_per_s", "1/s"),
     ("_n_m", "N·m"), ("_rad", "rad"), ("_deg", "deg"), ("_s", "s"), ("_over_a", "s"),
 )  # fmt: skip
@@ -260,7 +276,9 @@ _INERTIAS = ("a1", "a2", "c1", "c2", "delta_a", "delta_c")
 
 def parameter_unit(name: str) -> str:
     """The unit of a dispersible parameter, read from its name (``damper.kappa1_per_s``: 1/s)."""
-    leaf = name.rsplit(".", 1)[-1]
+    parts = name.split(".")
+    # An entry of a list (``damper.r_over_a_s.1``) has the list's unit.
+    leaf = parts[-2] if parts[-1].isdigit() and len(parts) > 1 else parts[-1]
     if leaf in _INERTIAS:
         return "kg·m²"
     if leaf == "j_over_a":

@@ -122,6 +122,17 @@ def tau_local(
     return out
 
 
+def evolution_json(evo: AveragedEvolution) -> dict[str, Any]:
+    """The ``evolution`` field of an answer: resonances, intervals, passages, stop, approach."""
+    return {
+        "resonances": [resonance_json(r) for r in evo.resonances],
+        "intervals_deg_s": [[deg(a), deg(b)] for a, b in evo.intervals_rad_s],
+        "passages": [_passage_json(p) for p in evo.passages],
+        "stop": _singular_json(evo.stop),
+        "approach": _singular_json(evo.approach),
+    }
+
+
 def evolution_series(
     lam: float,
     omega0: float,
@@ -139,13 +150,7 @@ def evolution_series(
         evo = averaged_evolution(lam, omega0, damper, omega_initial, t, moment=moment)
     keep = np.isfinite(evo.omega_rad_s)
     omega = evo.omega_rad_s[keep]
-    evolution = {
-        "resonances": [resonance_json(r) for r in evo.resonances],
-        "intervals_deg_s": [[deg(a), deg(b)] for a, b in evo.intervals_rad_s],
-        "passages": [_passage_json(p) for p in evo.passages],
-        "stop": _singular_json(evo.stop),
-        "approach": _singular_json(evo.approach),
-    }
+    evolution = evolution_json(evo)
     fields = {
         "t_days": (t[keep] / units.DAY).tolist(),
         "omega_deg_s": (omega / units.DEG).tolist(),

@@ -114,7 +114,34 @@ def domain_table(applicability: dict[str, Any]) -> Table:
     )
 
 
-def first_last(values: list[float | None]) -> str:
+def crossing_table(across: dict[str, Any]) -> Table:
+    """The deviation of the full equations from (2.8) on each stretch between passages."""
+    rows = []
+    for seg in across["segments"]:
+        r = seg["resonance_at_start"]
+        passed = (
+            "—"
+            if r is None
+            else f"l = {r['l']} of {r['condition']}, Ω = {_num(r['omega_deg_s'], 4)}"
+        )
+        rows.append(
+            [
+                f"{_num(seg['t_start_days'], 4)} → {_num(seg['t_end_days'], 4)}",
+                passed,
+                str(seg["n_revolutions"]),
+                _num(seg["max_abs_deviation"], 3),
+                _num(seg["mean_deviation"], 3),
+            ]
+        )
+    return Table(
+        "Full equations beside the averaged law (2.8) across the resonances, per revolution",
+        ["stretch (days)", "resonance passed at its start (deg/s)", "revolutions",
+         "max |full / (2.8) − 1|", "mean of full / (2.8) − 1"],
+        rows,
+    )  # fmt: skip
+
+
+def _first_last(values: list[float | None]) -> str:
     present = [v for v in values if v is not None]
     if not present:
         return "—"
@@ -165,6 +192,9 @@ def simulation_report(request: SimulationRequest, settings: Settings) -> Report:
             ["DOP853 steps / evaluations", f"{result['nsteps']} / {result['nfev']}"],
         ],
     )
+    tables = [decay, agreement]
+    if result["across_resonance"] is not None:
+        tables.append(crossing_table(result["across_resonance"]))
     inputs = [
         *common_inputs(request),
         ("γ₀ (deg)", f"{request.gamma0_deg:g}"),
@@ -178,7 +208,7 @@ def simulation_report(request: SimulationRequest, settings: Settings) -> Report:
         "circular orbit: equations (1.1)–(1.2) from the conical precession (2.3), beside the "
         f"averaged law (2.8) and the closed form {closed}",
         inputs=inputs,
-        tables=[decay, agreement, domain_table(result["applicability"])],
+        tables=[*tables, _domain_table(result["applicability"])],
         figures=orientation.simulation_figures(request, result),
         replay=_replay(SIMULATION_KIND, request),
         warnings=list(result["warnings"]),

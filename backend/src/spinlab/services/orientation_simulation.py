@@ -2,11 +2,15 @@
 
 A request is checked against the physics and the synchronous bounds (samples, tolerance,
 duration, the time budget priced by a trial run) before the run; the run is compared with the
-averaged law and decimated to the requested points, in API units.
+averaged law and decimated to the requested points, in API units. A run that starts below the
+largest resonance of (2.7), or reaches it, is compared with (2.8) integrated between and
+through the resonances (§2, after (2.8)), per revolution and stretch by stretch between the
+passages: what the full equations actually do there.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from typing import Any
 
@@ -17,20 +21,31 @@ from spinlab.api.limits import require_at_least, require_at_most, time_budget_re
 from spinlab.api.schemas.orientation import OrientationSimulationOut, SimulationRequest
 from spinlab.errors import ComputationFailed, LimitExceeded, ParameterError, rename_field
 from spinlab.figures import orientation as orientation_figures
-from spinlab.json_numbers import finite_or_none, series_json
+from spinlab.fitting.spin_decay import fit_interval
 from spinlab.physics.applicability import ApplicabilityDomain
 from spinlab.physics.averaged_decay import decay_law
 from spinlab.physics.averaged_evolution import averaged_evolution
 from spinlab.physics.conical_precession import beta0_rad, p0_rad_s
 from spinlab.physics.dampers import FluidCavityDamper, FlywheelDamper
 from spinlab.physics.external_moments import (
+    NO_MOMENT,
     ExternalMoment,
     fluid_with_moment_closed_form,
 )
 from spinlab.physics.fluid_damper_motion import FluidSimulationResult, simulate_fluid
 from spinlab.physics.orientation_comparison import AveragedComparison, compare_with_averaged
+from spinlab.physics.resonance_crossing import (
+    DeviationSegment,
+    ResonanceCrossingComparison,
+    compare_across_resonance,
+)
 from spinlab.physics.satellite_motion import SimulationResult, simulate
-from spinlab.services.orientation_evolution import moment_from
+from spinlab.services.orientation_evolution import (
+    evolution_json,
+    evolution_warnings,
+    moment_from,
+    needs_evolution,
+)
 from spinlab.services.orientation_inputs import (
     api_fields,
     applicability_json,
@@ -43,6 +58,8 @@ from spinlab.services.orientation_inputs import (
     finite_series_json,
     full_damper_from,
     guarded,
+    resonance_json,
+    series_json,
     synchronous_limit_days,
 )
 from spinlab.settings import Settings
@@ -137,7 +154,9 @@ def price_simulation(request: SimulationRequest, *, runs: int = 1, field_prefix:
     simulations with it. A refusal names the request's field under ``field_prefix``."""
     try:
         damper, moment = full_inputs(request)
-        lam, omega0, omega_initial, duration = checked_inputs(request, averaged_damper_of(damper))
+        lam, omega0, omega_initial, duration = checked_inputs(
+            request, averaged_damper_of(damper), through_resonances=True
+        )
         _check_work(request, lam, omega0, damper, moment, omega_initial, duration, runs=runs)
     except (LimitExceeded, ParameterError) as exc:
         field = exc.extra.get("field")
@@ -235,7 +254,10 @@ def run_simulation(request: SimulationRequest, settings: Settings) -> FullResult
         field="rtol",
     )
     damper, moment = full_inputs(request)
-    lam, omega0, omega_initial, duration = checked_inputs(request, averaged_damper_of(damper))
+    # Below the largest resonance too: the answer then lays the run beside (2.8) across them.
+    lam, omega0, omega_initial, duration = checked_inputs(
+        request, averaged_damper_of(damper), through_resonances=True
+    )
     require_at_most(
         "max_sync_duration_s",
         duration,
@@ -316,17 +338,84 @@ def _comparison_without_fit(sim: FullResult) -> AveragedComparison:
     )
 
 
+def _crossing(sim: FullResult) -> ResonanceCrossingComparison | None:
+    """The run beside (2.8) across the resonances, when it starts below the largest or meets it."""
+    damper = averaged_damper_of(sim.damper)
+    start = float(sim.omega1_rad_s[0])
+    if not needs_evolution(sim.lam, sim.omega0_rad_s, damper, start, float(sim.t_s[-1])):
+        return None
+    moment = sim.moment if isinstance(sim, FluidSimulationResult) else NO_MOMENT
+    with api_fields():
+        return compare_across_resonance(sim, damper, start, moment=moment)
+
+
+def _comparison_across(
+    sim: FullResult, crossing: ResonanceCrossingComparison
+) -> tuple[AveragedComparison, list[str]]:
+    """The comparison with (2.8) integrated through the resonances (NaN after a stop)."""
+    base = _comparison_without_fit(sim)
+    averaged = crossing.evolution.omega_rad_s
+    notes = []
+    try:
+        with np.errstate(all="ignore"):
+            tau_fit = fit_interval(sim.t_s, sim.omega1_rad_s).tau_s
+    except (ValueError, RuntimeError) as exc:
+        tau_fit = math.nan
+        notes.append(f"The spin-decay fit (4.2) of the simulated ω₁ failed ({exc}): no τ.")
+    comparison = dataclasses.replace(
+        base,
+        averaged_rad_s=averaged,
+        residual_rad_s=sim.omega1_trend_rad_s - averaged,
+        tau_fit_s=tau_fit,
+    )
+    return comparison, notes
+
+
+def _segment_json(s: DeviationSegment) -> dict[str, Any]:
+    return {
+        "t_start_days": s.t_start_s / units.DAY,
+        "t_end_days": s.t_end_s / units.DAY,
+        "resonance_at_start": None
+        if s.resonance_at_start is None
+        else resonance_json(s.resonance_at_start),
+        "n_revolutions": s.n_revolutions,
+        "max_abs_deviation": finite_or_none(s.max_abs_deviation),
+        "mean_deviation": finite_or_none(s.mean_deviation),
+    }
+
+
+def crossing_json(crossing: ResonanceCrossingComparison) -> dict[str, Any]:
+    """The ``across_resonance`` field: per-revolution means of both, their deviation, stretches."""
+    return {
+        "revolution_mid_days": finite_series_json(crossing.revolution_mid_s, units.DAY),
+        "full_mean_deg_s": series_json(crossing.full_mean_rad_s, units.DEG),
+        "averaged_mean_deg_s": series_json(crossing.averaged_mean_rad_s, units.DEG),
+        "relative_deviation": series_json(crossing.relative_deviation),
+        "segments": [_segment_json(s) for s in crossing.segments],
+        "max_deviation_before": finite_or_none(crossing.max_deviation_before),
+        "max_deviation_after": finite_or_none(crossing.max_deviation_after),
+    }
+
+
 def simulation_json(
     request: SimulationRequest, sim: FullResult, domain: ApplicabilityDomain
 ) -> dict[str, Any]:
     """The simulation against the averaged theory, decimated to ``n_points``, in API units."""
     warnings = _warnings(sim, domain)
-    try:
-        comparison = compare_with_averaged(sim)
-    except (ValueError, RuntimeError) as exc:
-        # The fit (4.2) of a ω₁ that does not decay (ε = 0) can fail; the rest still stands.
-        comparison = _comparison_without_fit(sim)
-        warnings.append(f"The spin-decay fit (4.2) of the simulated ω₁ failed ({exc}): no τ.")
+    crossing = _crossing(sim)
+    evolution = None if crossing is None else evolution_json(crossing.evolution)
+    if crossing is not None:
+        comparison, notes = _comparison_across(sim, crossing)
+        warnings.extend(notes)
+    else:
+        try:
+            comparison = compare_with_averaged(sim)
+        except (ValueError, RuntimeError) as exc:
+            # The fit (4.2) of a ω₁ that does not decay (ε = 0) can fail; the rest still stands.
+            comparison = _comparison_without_fit(sim)
+            warnings.append(f"The spin-decay fit (4.2) of the simulated ω₁ failed ({exc}): no τ.")
+    if evolution is not None:
+        warnings.extend(evolution_warnings(evolution))
     _, step = _run_samples(request.n_points)
     pick = slice(None, None, step)
     lam, omega0 = sim.lam, sim.omega0_rad_s
@@ -338,17 +427,19 @@ def simulation_json(
         (sim.t_s >= mids[0]) & (sim.t_s <= mids[-1]) if mids.size else np.zeros(sim.t_s.shape, bool)
     )
     trend = np.where(interior, comparison.trend_rad_s, np.nan)
-    residual = np.where(interior, comparison.residual_rad_s, np.nan)
+    # (2.8) has no value after a singular point it stops at: neither has the residual.
+    compared = interior & np.isfinite(comparison.averaged_rad_s)
+    residual = np.where(compared, comparison.residual_rad_s, np.nan)
     deviation = (
-        float(np.max(np.abs(residual[interior]) / np.abs(comparison.averaged_rad_s[interior])))
-        if interior.any()
+        float(np.max(np.abs(residual[compared]) / np.abs(comparison.averaged_rad_s[compared])))
+        if compared.any()
         else None
     )
     return {
         "t_days": finite_series_json(sim.t_s[pick], units.DAY),
         "omega1_deg_s": finite_series_json(sim.omega1_rad_s[pick], units.DEG),
         "omega1_trend_deg_s": series_json(trend[pick], units.DEG),
-        "averaged_deg_s": finite_series_json(comparison.averaged_rad_s[pick], units.DEG),
+        "averaged_deg_s": series_json(comparison.averaged_rad_s[pick], units.DEG),
         "closed_form_deg_s": finite_series_json(comparison.closed_form_rad_s[pick], units.DEG),
         "residual_deg_s": series_json(residual[pick], units.DEG),
         "orientation_error_deg": finite_series_json(sim.orientation_error_rad[pick], units.DEG),
@@ -372,6 +463,8 @@ def simulation_json(
         "nsteps": sim.nsteps,
         "success": sim.success,
         "message": sim.message,
+        "evolution": evolution,
+        "across_resonance": None if crossing is None else crossing_json(crossing),
         "warnings": warnings,
     }
 

@@ -278,6 +278,12 @@ class DecayLawRequest(DecayRequest):
 
 
 class SimulationRequest(DecayRequest):
+    """The full equations from the conical precession (2.3) at Ω(0).
+
+    Unlike the averaged routes, Ω(0) may lie below the largest resonance and the run may pass
+    it: the answer then lays the full equations beside (2.8) across the resonances.
+    """
+
     damper: DamperIn = Field(
         description="The flywheel (3.2) or the viscous-fluid cavity; the cavity's full equations "
         "need its whole tensor, damper.r_over_a_s"
@@ -383,6 +389,39 @@ class DecayLawOut(BaseModel):
     figures: dict[str, FigureJSON] | None = None
 
 
+class DeviationSegmentOut(BaseModel):
+    """The deviation of the full equations from (2.8) between two consecutive passages."""
+
+    t_start_days: float = Field(description="From the start or a passage, days")
+    t_end_days: float = Field(description="To the next passage or the end, days")
+    resonance_at_start: ResonanceOut | None = Field(
+        description="The resonance passed at t_start_days (null for the first stretch)"
+    )
+    n_revolutions: int = Field(description="Complete orbital revolutions inside the stretch")
+    max_abs_deviation: float | None = Field(
+        description="max |full mean / (2.8) mean − 1| over them (null without a revolution)"
+    )
+    mean_deviation: float | None = Field(description="Mean of full mean / (2.8) mean − 1")
+
+
+class AcrossResonanceOut(BaseModel):
+    """The full equations beside (2.8) across resonances (§2, after (2.8)), per revolution."""
+
+    revolution_mid_days: list[float] = Field(description="Mid-times of the revolutions, days")
+    full_mean_deg_s: list[float | None] = Field(description="Mean ω₁ of the full equations")
+    averaged_mean_deg_s: list[float | None] = Field(
+        description="Mean Ω of (2.8) over the same revolutions (null after a stop)"
+    )
+    relative_deviation: list[float | None] = Field(description="full / averaged − 1")
+    segments: list[DeviationSegmentOut] = Field(description="One per stretch between passages")
+    max_deviation_before: float | None = Field(
+        description="max |deviation| before the first passage"
+    )
+    max_deviation_after: float | None = Field(
+        description="max |deviation| after it (null without a passage)"
+    )
+
+
 class OrientationSimulationOut(BaseModel):
     """The full equations (1.1)–(1.2) with either damper against the averaged theory.
 
@@ -400,9 +439,10 @@ class OrientationSimulationOut(BaseModel):
         "interpolated to the samples between the first and the last mid-revolution time "
         "(null within half a revolution of either end)"
     )
-    averaged_deg_s: list[float] = Field(
+    averaged_deg_s: list[float | None] = Field(
         description="Ω(t) of the exact averaged law (2.8)/(2.9), the external moment's ⟨m₁⟩ "
-        "included"
+        "included; across resonances integrated through them (null after a singular point "
+        "where it stops)"
     )
     closed_form_deg_s: list[float] = Field(
         description="Ω(t) of the closed form: (3.4) for the flywheel, (3.1) with the moment "
@@ -444,8 +484,22 @@ class OrientationSimulationOut(BaseModel):
     nsteps: int
     success: bool
     message: str
+    evolution: AveragedEvolutionOut | None = Field(
+        None,
+        description="When the run starts below the largest resonance or reaches it: (2.8) "
+        "between and through the resonances (null: the run stays above them)",
+    )
+    across_resonance: AcrossResonanceOut | None = Field(
+        None,
+        description="With evolution: the full equations beside (2.8) per orbital revolution, "
+        "and their deviation on each stretch between passages",
+    )
     warnings: list[str]
-    figures: dict[str, FigureJSON] | None = None
+    figures: dict[str, FigureJSON] | None = Field(
+        None,
+        description="With ?figures=true: omega, orientation_error, residuals, beta0, and "
+        "across_resonance when the run meets a resonance",
+    )
 
 
 class OrientationPresetOut(BaseModel):
