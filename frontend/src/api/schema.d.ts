@@ -1212,6 +1212,47 @@ export type webhooks = Record<string, never>;
 export interface components {
     schemas: {
         /**
+         * AcrossResonanceOut
+         * @description The full equations beside (2.8) across resonances (§2, after (2.8)), per revolution.
+         */
+        AcrossResonanceOut: {
+            /**
+             * Averaged Mean Deg S
+             * @description Mean Ω of (2.8) over the same revolutions (null after a stop)
+             */
+            averaged_mean_deg_s: (number | null)[];
+            /**
+             * Full Mean Deg S
+             * @description Mean ω₁ of the full equations
+             */
+            full_mean_deg_s: (number | null)[];
+            /**
+             * Max Deviation After
+             * @description max |deviation| after it (null without a passage)
+             */
+            max_deviation_after: number | null;
+            /**
+             * Max Deviation Before
+             * @description max |deviation| before the first passage
+             */
+            max_deviation_before: number | null;
+            /**
+             * Relative Deviation
+             * @description full / averaged − 1
+             */
+            relative_deviation: (number | null)[];
+            /**
+             * Revolution Mid Days
+             * @description Mid-times of the revolutions, days
+             */
+            revolution_mid_days: number[];
+            /**
+             * Segments
+             * @description One per stretch between passages
+             */
+            segments: components["schemas"]["DeviationSegmentOut"][];
+        };
+        /**
          * AnalysisCreate
          * @description A computation to run and store: its kind and the body of its synchronous route.
          *
@@ -2313,6 +2354,39 @@ export interface components {
              */
             n_c: number;
         };
+        /**
+         * DeviationSegmentOut
+         * @description The deviation of the full equations from (2.8) between two consecutive passages.
+         */
+        DeviationSegmentOut: {
+            /**
+             * Max Abs Deviation
+             * @description max |full mean / (2.8) mean − 1| over them (null without a revolution)
+             */
+            max_abs_deviation: number | null;
+            /**
+             * Mean Deviation
+             * @description Mean of full mean / (2.8) mean − 1
+             */
+            mean_deviation: number | null;
+            /**
+             * N Revolutions
+             * @description Complete orbital revolutions inside the stretch
+             */
+            n_revolutions: number;
+            /** @description The resonance passed at t_start_days (null for the first stretch) */
+            resonance_at_start: components["schemas"]["ResonanceOut"] | null;
+            /**
+             * T End Days
+             * @description To the next passage or the end, days
+             */
+            t_end_days: number;
+            /**
+             * T Start Days
+             * @description From the start or a passage, days
+             */
+            t_start_days: number;
+        };
         /** DomainOut */
         DomainOut: {
             /** Limited By Max */
@@ -2557,14 +2631,24 @@ export interface components {
         };
         /**
          * FluidDamperIn
-         * @description The cavity with viscous fluid of example 1, §3 (averaged laws only).
+         * @description The cavity with viscous fluid of example 1, §3: m = Rω̈ + ω×(Rω̇) on the body.
+         *
+         *     The averaged laws need only (R₂₂ + R₃₃)/A; the full equations (1.1)–(1.2) need the whole
+         *     symmetric tensor R, given per unit axial moment A (R/A in seconds, the analysts' form of
+         *     R in kg·m²·s: divide each entry by A in kg·m²). Give either or both; with the tensor, the
+         *     averaged laws use its R₂₂ + R₃₃ and a ``r22_plus_r33_over_a`` given beside it must agree.
          */
         FluidDamperIn: {
             /**
-             * R22 Plus R33 Over A
-             * @description (R₂₂ + R₃₃)/A of Chernousko's matrix R, in seconds (0 to 1e+09 s; the small parameter ε absorbed); εα = 2ω₀²((R₂₂ + R₃₃)/A)(1 − λ)/(4 − 3λ) of (3.1)
+             * R Over A S
+             * @description The whole tensor R/A in the body axes Ox₁x₂x₃, seconds, as six entries [R₁₁, R₂₂, R₃₃, R₁₂, R₁₃, R₂₃]/A (R in kg·m²·s divided by A in kg·m²); symmetric positive semi-definite (R = 0 is the rigid body). Needed by the full equations (POST /api/v1/orientation/simulate)
              */
-            r22_plus_r33_over_a: number;
+            r_over_a_s?: number[] | null;
+            /**
+             * R22 Plus R33 Over A
+             * @description (R₂₂ + R₃₃)/A of Chernousko's matrix R, in seconds (0 to 1e+09 s; the small parameter ε absorbed); εα = 2ω₀²((R₂₂ + R₃₃)/A)(1 − λ)/(4 − 3λ) of (3.1). Optional when r_over_a_s is given
+             */
+            r22_plus_r33_over_a?: number | null;
             /**
              * @description discriminator enum property added by openapi-typescript
              * @enum {string}
@@ -3346,30 +3430,43 @@ export interface components {
         };
         /**
          * OrientationSimulationOut
-         * @description The full equations (1.1)–(1.2) with the flywheel damper against the averaged theory.
+         * @description The full equations (1.1)–(1.2) with either damper against the averaged theory.
          *
          *     Every series has one value per entry of ``t_days``; values that do not exist (the trend of
          *     a run shorter than one orbital revolution) are null.
          */
         OrientationSimulationOut: {
+            /** @description With evolution: the full equations beside (2.8) per orbital revolution, and their deviation on each stretch between passages */
+            across_resonance?: components["schemas"]["AcrossResonanceOut"] | null;
             applicability: components["schemas"]["ApplicabilityOut"];
             /**
              * Averaged Deg S
-             * @description Ω(t) of the exact averaged law (2.8)
+             * @description Ω(t) of the exact averaged law (2.8)/(2.9), the external moment's ⟨m₁⟩ included; across resonances integrated through them (null after a singular point where it stops)
              */
-            averaged_deg_s: number[];
+            averaged_deg_s: (number | null)[];
             /** Beta Deg */
             beta_deg: number[];
             /** Beta0 Initial Deg */
             beta0_initial_deg: number;
             /**
              * Closed Form Deg S
-             * @description Ω(t) of the closed form (3.4)
+             * @description Ω(t) of the closed form: (3.4) for the flywheel, (3.1) with the moment for the fluid damper
              */
             closed_form_deg_s: number[];
+            /**
+             * Damper Type
+             * @description Flywheel: the damper's own equation; fluid: the moment m = Rω̈ + ω×(Rω̇)
+             * @enum {string}
+             */
+            damper_type: "flywheel" | "fluid";
             /** Delta Deg */
             delta_deg: number[];
-            /** Figures */
+            /** @description When the run starts below the largest resonance or reaches it: (2.8) between and through the resonances (null: the run stays above them) */
+            evolution?: components["schemas"]["AveragedEvolutionOut"] | null;
+            /**
+             * Figures
+             * @description With ?figures=true: omega, orientation_error, residuals, beta0, and across_resonance when the run meets a resonance
+             */
             figures?: {
                 [key: string]: {
                     [key: string]: unknown;
@@ -3387,7 +3484,7 @@ export interface components {
             fitted_tau_days: number | null;
             /**
              * Invariant Drift
-             * @description max |h + E_d − h(0)| / max(|h(0)|, ω₀²): drift of the Jacobi integral plus the dissipated energy, a check of the integration
+             * @description max |h + E_d − W − h(0)| / max(|h(0)|, ω₀²): drift of the Jacobi integral plus the energy the damper dissipated minus the work W of the external moment, a check of the integration
              */
             invariant_drift: number | null;
             /**
@@ -4462,11 +4559,17 @@ export interface components {
              */
             warnings: string[];
         };
-        /** SimulationRequest */
+        /**
+         * SimulationRequest
+         * @description The full equations from the conical precession (2.3) at Ω(0).
+         *
+         *     Unlike the averaged routes, Ω(0) may lie below the largest resonance and the run may pass
+         *     it: the answer then lays the full equations beside (2.8) across the resonances.
+         */
         SimulationRequest: {
             /**
              * Damper
-             * @description The full equations are implemented for the flywheel damper only
+             * @description The flywheel (3.2) or the viscous-fluid cavity; the cavity's full equations need its whole tensor, damper.r_over_a_s
              */
             damper: components["schemas"]["FlywheelDamperIn"] | components["schemas"]["FluidDamperIn"];
             /**
@@ -4480,6 +4583,8 @@ export interface components {
              * @default 0
              */
             epsilon_b_over_c: number;
+            /** @description An external moment about Ox₁ beside the damper (the m₁ of (1.1), the ⟨m₁⟩ of (2.9)) */
+            external_moment?: components["schemas"]["ExternalMomentIn"] | null;
             /**
              * Gamma0 Deg
              * @description Initial spin angle γ, deg (±360)

@@ -17,11 +17,17 @@ export const QUANTITY_HELP: Readonly<Record<string, string>> = {
     "Decay time of the exponential (4.2) fitted to the averaged law (2.8)",
   "τ = b²/(εa), κ₂ = 0 limit":
     "Decay time of the closed form (3.4) of the flywheel damper without a spring",
+  "τ = 1/(εα + k/A) of (3.1)":
+    "Decay time of the closed form (3.1) of the fluid damper with the dissipative moment −kω₁",
+  "deviation from (2.8) before → after a resonance":
+    "Largest |full / averaged − 1| of the per-revolution means before the first passage of a resonance and after it",
   "ω₁ start → end": "Spin rate about the symmetry axis at the first and the last output time",
   "max |trend − averaged| / averaged":
     "Largest relative gap between the per-revolution mean of ω₁ and the averaged law: O(ε) by averaging",
   "drift of h + E_d":
     "Relative change of the conserved energy-like integral: how well the integrator kept it",
+  "drift of h + E_d − W":
+    "Relative change of the energy-like integral plus the damper's losses minus the work of the external moment",
   "β₀ at Ω(0)":
     "Tilt of the precession axis from the local vertical at the initial spin rate (2.3)",
   "synchronous limit":

@@ -61,6 +61,8 @@ function Stat({
 }
 
 function SimulationSummary({ result }: { readonly result: Simulation }) {
+  const fluid = result.damper_type === "fluid";
+  const across = result.across_resonance;
   const first = result.omega1_deg_s[0];
   const last = result.omega1_deg_s.at(-1);
   return (
@@ -77,7 +79,7 @@ function SimulationSummary({ result }: { readonly result: Simulation }) {
         unit="days"
       />
       <Stat
-        label="τ = b²/(εa), κ₂ = 0 limit"
+        label={fluid ? "τ = 1/(εα + k/A) of (3.1)" : "τ = b²/(εa), κ₂ = 0 limit"}
         value={formatFixed(result.tau_exponential_days, 2)}
         unit="days"
       />
@@ -91,7 +93,20 @@ function SimulationSummary({ result }: { readonly result: Simulation }) {
         value={formatSignificant(result.max_relative_deviation, 2)}
         testId="orientation-deviation"
       />
-      <Stat label="drift of h + E_d" value={formatSignificant(result.invariant_drift, 2)} />
+      <Stat
+        label={fluid ? "drift of h + E_d − W" : "drift of h + E_d"}
+        value={formatSignificant(result.invariant_drift, 2)}
+      />
+      {across && (
+        <Stat
+          label="deviation from (2.8) before → after a resonance"
+          value={`${formatSignificant(across.max_deviation_before, 2)} → ${formatSignificant(
+            across.max_deviation_after,
+            2,
+          )}`}
+          testId="orientation-crossing-deviation"
+        />
+      )}
       <Stat label="β₀ at Ω(0)" value={formatFixed(result.beta0_initial_deg, 3)} unit="deg" />
       <Stat
         label="synchronous limit"
@@ -221,8 +236,8 @@ export function OrientationResults({ state, shown }: ResultsProps) {
         )}
         {shown.kind === "decay-law" && (
           <p class="muted small">
-            The full equations are implemented for the flywheel damper; the fluid damper has the
-            averaged laws of §3.
+            The averaged law alone: the full equations of the fluid damper need its whole tensor R
+            (Model: full equations).
           </p>
         )}
         {warnings.length > 0 && (
@@ -263,6 +278,17 @@ export function OrientationResults({ state, shown }: ResultsProps) {
             xRange={state.xRange}
             events={linked}
           />
+          {shown.figures.acrossResonance && (
+            <ChartCard
+              title="Across the resonances"
+              figure={shown.figures.acrossResonance}
+              testId="across-resonance-chart"
+              label="Per-revolution means of the full equations beside the averaged law (2.8) through the resonances, and their relative deviation"
+              revision={revision}
+              xRange={state.xRange}
+              events={linked}
+            />
+          )}
         </div>
       ) : (
         <div class="chart-grid orientation-charts">

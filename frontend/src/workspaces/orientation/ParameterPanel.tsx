@@ -1,5 +1,15 @@
 import type { Busy } from "./useOrientation";
-import type { DamperType, Law, ParamErrors, ParamField, ParamsDraft } from "./orientation-params";
+import {
+  simulates,
+  TENSOR_FIELDS,
+  type DamperType,
+  type FluidModel,
+  type Law,
+  type ParamErrors,
+  type ParamField,
+  type ParamsDraft,
+  type TensorField,
+} from "./orientation-params";
 import { useWriteAccess } from "../../app/identity";
 
 interface ParamInputProps {
@@ -44,6 +54,66 @@ function ParamInput({ field, label, unit, value, error, hint, onInput }: ParamIn
 
 type AxisField = "axis1" | "axis2" | "axis3";
 
+/** The labels of the six tensor entries, in the order of TENSOR_FIELDS. */
+const TENSOR_LABELS: Readonly<Record<TensorField, string>> = {
+  r11: "R₁₁",
+  r22: "R₂₂",
+  r33: "R₃₃",
+  r12: "R₁₂",
+  r13: "R₁₃",
+  r23: "R₂₃",
+};
+
+function tensorPatch(field: TensorField, value: string): Partial<ParamsDraft> {
+  const patch: Partial<Record<TensorField, string>> = {};
+  patch[field] = value;
+  return patch;
+}
+
+interface TensorFieldsProps {
+  readonly draft: ParamsDraft;
+  readonly error: string | undefined;
+  readonly onChange: (patch: Partial<ParamsDraft>) => void;
+}
+
+/** The six entries of the symmetric cavity tensor R/A: the diagonal, then the off-diagonal. */
+function TensorFields({ draft, error, onChange }: TensorFieldsProps) {
+  return (
+    <fieldset class="axis-fields tensor-fields" aria-invalid={error !== undefined}>
+      <legend>
+        Cavity tensor R/A <span class="unit">s, body frame</span>
+      </legend>
+      <div class="tensor-grid">
+        {TENSOR_FIELDS.map((field) => (
+          <label key={field} class="tensor-entry">
+            <span>{TENSOR_LABELS[field]}</span>
+            <input
+              type="text"
+              inputMode="decimal"
+              autoComplete="off"
+              aria-label={`${TENSOR_LABELS[field]}/A`}
+              value={draft[field]}
+              aria-invalid={error !== undefined}
+              data-testid={`orientation-param-${field}`}
+              onInput={(event) => onChange(tensorPatch(field, event.currentTarget.value))}
+            />
+          </label>
+        ))}
+      </div>
+      {error ? (
+        <p class="field-error" data-testid="orientation-error-tensor">
+          {error}
+        </p>
+      ) : (
+        <p class="hint">
+          Chernousko's R in kg·m²·s divided by A in kg·m²: symmetric, positive semi-definite; the
+          averaged law (3.1) sees only R₂₂ + R₃₃
+        </p>
+      )}
+    </fieldset>
+  );
+}
+
 function axisPatch(field: AxisField, value: string): Partial<ParamsDraft> {
   if (field === "axis1") return { axis1: value };
   return field === "axis2" ? { axis2: value } : { axis3: value };
@@ -63,7 +133,10 @@ interface ParameterPanelProps {
 export function ParameterPanel(props: ParameterPanelProps) {
   const { draft, errors, busy, presetNotes, onChange, onRun, onPreset } = props;
   const flywheel = draft.damperType === "flywheel";
+  const full = simulates(draft);
   const axisError = errors.axis ?? errors.axis1 ?? errors.axis2 ?? errors.axis3;
+  const tensorError =
+    errors.tensor ?? TENSOR_FIELDS.map((field) => errors[field]).find((e) => e !== undefined);
   const write = useWriteAccess();
   return (
     <section class="card" aria-labelledby="orientation-params-heading">
@@ -102,8 +175,8 @@ export function ParameterPanel(props: ParameterPanelProps) {
             aria-invalid={errors.damperType !== undefined}
             onChange={(event) => onChange({ damperType: event.currentTarget.value as DamperType })}
           >
-            <option value="flywheel">Flywheel (full equations)</option>
-            <option value="fluid">Viscous fluid (averaged laws)</option>
+            <option value="flywheel">Flywheel</option>
+            <option value="fluid">Viscous fluid in a cavity</option>
           </select>
           {errors.damperType && (
             <p class="field-error" data-testid="orientation-error-damperType">
@@ -166,29 +239,70 @@ export function ParameterPanel(props: ParameterPanelProps) {
           </>
         ) : (
           <>
-            <ParamInput
-              field="r22r33"
-              label="(R₂₂ + R₃₃)/A"
-              unit="s"
-              value={draft.r22r33}
-              error={errors.r22r33}
-              hint="Chernousko's damping matrix over A"
-              onInput={(r22r33) => onChange({ r22r33 })}
-            />
             <div class="field">
-              <label for="orientation-law">Averaged law</label>
+              <label for="orientation-fluid-model">Model</label>
               <select
-                id="orientation-law"
-                value={draft.law}
-                data-testid="orientation-param-law"
-                onChange={(event) => onChange({ law: event.currentTarget.value as Law })}
+                id="orientation-fluid-model"
+                value={draft.fluidModel}
+                data-testid="orientation-param-fluidModel"
+                onChange={(event) =>
+                  onChange({ fluidModel: event.currentTarget.value as FluidModel })
+                }
               >
-                <option value="exact-average">Exact average (2.8), cos²β₀ kept</option>
-                <option value="closed-form">Exponential (3.1), cos²β₀ ≈ 1</option>
+                <option value="full">Full equations (1.1)–(1.2), whole tensor R</option>
+                <option value="averaged">Averaged law, (R₂₂ + R₃₃)/A only</option>
               </select>
             </div>
+            {draft.fluidModel === "full" ? (
+              <TensorFields draft={draft} error={tensorError} onChange={onChange} />
+            ) : (
+              <>
+                <ParamInput
+                  field="r22r33"
+                  label="(R₂₂ + R₃₃)/A"
+                  unit="s"
+                  value={draft.r22r33}
+                  error={errors.r22r33}
+                  hint="Chernousko's damping matrix over A"
+                  onInput={(r22r33) => onChange({ r22r33 })}
+                />
+                <div class="field">
+                  <label for="orientation-law">Averaged law</label>
+                  <select
+                    id="orientation-law"
+                    value={draft.law}
+                    data-testid="orientation-param-law"
+                    onChange={(event) => onChange({ law: event.currentTarget.value as Law })}
+                  >
+                    <option value="exact-average">Exact average (2.8), cos²β₀ kept</option>
+                    <option value="closed-form">Exponential (3.1), cos²β₀ ≈ 1</option>
+                  </select>
+                </div>
+              </>
+            )}
           </>
         )}
+        <details class="advanced" open={draft.momentConstant !== "0" || draft.momentLinear !== "0"}>
+          <summary>External moment about Ox₁</summary>
+          <ParamInput
+            field="momentConstant"
+            label="Constant moment M_c/A"
+            unit="deg/s per day"
+            value={draft.momentConstant}
+            error={errors.momentConstant ?? errors.moment}
+            hint="The change of Ω it alone makes; 0 for none"
+            onInput={(momentConstant) => onChange({ momentConstant })}
+          />
+          <ParamInput
+            field="momentLinear"
+            label="Dissipative moment −kω₁, k/A"
+            unit="1/day"
+            value={draft.momentLinear}
+            error={errors.momentLinear}
+            hint="Alone it gives τ = 1/(k/A); 0 for none"
+            onInput={(momentLinear) => onChange({ momentLinear })}
+          />
+        </details>
         <ParamInput
           field="omegaInitial"
           label="Initial spin rate Ω(0)"
@@ -207,7 +321,7 @@ export function ParameterPanel(props: ParameterPanelProps) {
         />
         <details class="advanced">
           <summary>Integration</summary>
-          {flywheel && (
+          {full && (
             <ParamInput
               field="rtol"
               label="Relative tolerance"
@@ -234,7 +348,7 @@ export function ParameterPanel(props: ParameterPanelProps) {
             title={write.title}
             data-testid="orientation-run"
           >
-            {busy === "run" ? "Running…" : flywheel ? "Simulate" : "Compute law"}
+            {busy === "run" ? "Running…" : full ? "Simulate" : "Compute law"}
           </button>
           <button
             type="button"

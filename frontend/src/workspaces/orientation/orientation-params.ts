@@ -13,6 +13,12 @@ import type {
 
 export type DamperType = "flywheel" | "fluid";
 export type Law = "exact-average" | "closed-form";
+/** The fluid damper in the full equations (its whole tensor R) or in an averaged law. */
+export type FluidModel = "full" | "averaged";
+
+/** The six entries of the cavity tensor R/A, in the order of the request. */
+export const TENSOR_FIELDS = ["r11", "r22", "r33", "r12", "r13", "r23"] as const;
+export type TensorField = (typeof TENSOR_FIELDS)[number];
 
 export interface ParamsDraft {
   readonly lambda: string;
@@ -25,18 +31,42 @@ export interface ParamsDraft {
   readonly axis2: string;
   readonly axis3: string;
   readonly r22r33: string;
+  readonly fluidModel: FluidModel;
+  readonly r11: string;
+  readonly r22: string;
+  readonly r33: string;
+  readonly r12: string;
+  readonly r13: string;
+  readonly r23: string;
+  /** M_c/A of a constant moment about Ox₁, deg/s per day (empty or 0: none). */
+  readonly momentConstant: string;
+  /** k/A of the dissipative moment −kω₁, 1/day (empty or 0: none). */
+  readonly momentLinear: string;
   readonly omegaInitial: string;
   readonly duration: string;
-  /** The averaged law drawn for the fluid damper (the full equations need the flywheel). */
+  /** The averaged law drawn for the fluid damper when it is not simulated. */
   readonly law: Law;
   readonly rtol: string;
   readonly nPoints: string;
 }
 
-export type ParamField = Exclude<keyof ParamsDraft, "damperType" | "law">;
+export type ParamField = Exclude<keyof ParamsDraft, "damperType" | "law" | "fluidModel">;
 
-/** Form messages by field; `axis` covers the three components of the damper axis. */
-export type ParamErrors = Partial<Record<ParamField | "axis" | "damperType", string>>;
+/** Form messages by field; `axis` covers the three components of the damper axis, `tensor`
+ * the six entries of R/A, `moment` the external moment as a whole. */
+export type ParamErrors = Partial<
+  Record<ParamField | "axis" | "tensor" | "moment" | "damperType", string>
+>;
+
+/** The paper's cavity as a tensor: R₂₂ = R₃₃ = half the preset's (R₂₂ + R₃₃)/A, the rest 0. */
+function presetTensor(r22r33: number) {
+  const half = text(Number((r22r33 / 2).toPrecision(6)));
+  return { r11: "0", r22: half, r33: half, r12: "0", r13: "0", r23: "0" };
+}
+
+function text(value: number): string {
+  return String(value);
+}
 
 /** The paper's values (§4) before the server's preset has arrived. */
 export const FALLBACK_DRAFT: ParamsDraft = {
@@ -50,6 +80,10 @@ export const FALLBACK_DRAFT: ParamsDraft = {
   axis2: "1",
   axis3: "0",
   r22r33: "2.0211",
+  fluidModel: "full",
+  ...presetTensor(2.0211),
+  momentConstant: "0",
+  momentLinear: "0",
   omegaInitial: "0.45",
   duration: "10",
   law: "exact-average",
@@ -57,13 +91,10 @@ export const FALLBACK_DRAFT: ParamsDraft = {
   nPoints: "2001",
 };
 
-function text(value: number): string {
-  return String(value);
-}
-
 /** The form filled with the server's preset (`GET /api/v1/orientation/preset`). */
 export function draftFromPreset(preset: Preset): ParamsDraft {
   const [n1, n2, n3] = preset.damper.axis;
+  const r22r33 = preset.fluid_damper.r22_plus_r33_over_a ?? 0;
   return {
     lambda: text(preset.lambda),
     omega0: text(preset.omega0_deg_s),
@@ -74,7 +105,11 @@ export function draftFromPreset(preset: Preset): ParamsDraft {
     axis1: text(n1 ?? 0),
     axis2: text(n2 ?? 0),
     axis3: text(n3 ?? 0),
-    r22r33: text(Number(preset.fluid_damper.r22_plus_r33_over_a.toPrecision(6))),
+    r22r33: text(Number(r22r33.toPrecision(6))),
+    fluidModel: "full",
+    ...presetTensor(r22r33),
+    momentConstant: "0",
+    momentLinear: "0",
     omegaInitial: text(preset.omega_initial_deg_s),
     duration: text(preset.duration_days),
     law: "exact-average",
@@ -84,7 +119,9 @@ export function draftFromPreset(preset: Preset): ParamsDraft {
 }
 
 /** The request field of each form field, to place the server's `field` errors. */
-const REQUEST_FIELD: Readonly<Record<string, ParamField | "axis" | "damperType">> = {
+type FormField = ParamField | "axis" | "tensor" | "moment" | "damperType";
+
+const REQUEST_FIELD: Readonly<Record<string, FormField>> = {
   lambda: "lambda",
   omega0_deg_s: "omega0",
   "damper.j_over_a": "jOverA",
@@ -92,6 +129,10 @@ const REQUEST_FIELD: Readonly<Record<string, ParamField | "axis" | "damperType">
   "damper.kappa2_per_s2": "kappa2",
   "damper.axis": "axis",
   "damper.r22_plus_r33_over_a": "r22r33",
+  "damper.r_over_a_s": "tensor",
+  external_moment: "moment",
+  "external_moment.constant_deg_s_per_day": "momentConstant",
+  "external_moment.linear_per_day": "momentLinear",
   "damper.type": "damperType",
   damper: "damperType",
   omega_initial_deg_s: "omegaInitial",
@@ -104,9 +145,7 @@ const REQUEST_FIELD: Readonly<Record<string, ParamField | "axis" | "damperType">
  * The form field a server `field` member refers to, if any. Validation errors inside the damper
  * name its type as well (`damper.flywheel.kappa1_per_s`); that tag is not a field of the form.
  */
-export function paramFieldOf(
-  requestField: string | null,
-): ParamField | "axis" | "damperType" | null {
+export function paramFieldOf(requestField: string | null): FormField | null {
   if (requestField === null) return null;
   const name = requestField
     .replace(/^body\./, "")
@@ -171,8 +210,19 @@ function satellite(c: Collector, draft: ParamsDraft) {
   };
 }
 
+/** Whether the form runs the full equations (the flywheel, or the fluid cavity's tensor). */
+export function simulates(draft: ParamsDraft): boolean {
+  return draft.damperType === "flywheel" || draft.fluidModel === "full";
+}
+
 function damper(c: Collector, draft: ParamsDraft): Damper {
   if (draft.damperType === "fluid") {
+    if (draft.fluidModel === "full") {
+      const entries = TENSOR_FIELDS.map((field, i) =>
+        c.number(field, draft[field], `R/A entry ${i + 1}`),
+      );
+      return { type: "fluid", r_over_a_s: entries };
+    }
     return {
       type: "fluid",
       r22_plus_r33_over_a: c.number("r22r33", draft.r22r33, "(R₂₂ + R₃₃)/A", { min: 0 }),
@@ -191,10 +241,25 @@ function damper(c: Collector, draft: ParamsDraft): Damper {
   };
 }
 
+/** The external moment of the form, or nothing when both parts are empty or 0. */
+function externalMoment(c: Collector, draft: ParamsDraft) {
+  const blank = (raw: string) => raw.trim() === "" || parseNumber(raw) === 0;
+  if (blank(draft.momentConstant) && blank(draft.momentLinear)) return {};
+  const constant = draft.momentConstant.trim() === "" ? "0" : draft.momentConstant;
+  const linear = draft.momentLinear.trim() === "" ? "0" : draft.momentLinear;
+  return {
+    external_moment: {
+      constant_deg_s_per_day: c.number("momentConstant", constant, "M_c/A"),
+      linear_per_day: c.number("momentLinear", linear, "k/A", { min: 0 }),
+    },
+  };
+}
+
 function run(c: Collector, draft: ParamsDraft) {
   return {
     ...satellite(c, draft),
     damper: damper(c, draft),
+    ...externalMoment(c, draft),
     omega_initial_deg_s: c.number("omegaInitial", draft.omegaInitial, "Ω(0)"),
     duration_days: c.number("duration", draft.duration, "Duration", {
       min: 0,
@@ -204,7 +269,7 @@ function run(c: Collector, draft: ParamsDraft) {
   };
 }
 
-/** The body of `POST /orientation/simulate` (flywheel damper), or the message of every field. */
+/** The body of `POST /orientation/simulate` (either damper), or the message of every field. */
 export function simulationRequest(draft: ParamsDraft): Parsed<SimulationRequest> {
   const c = new Collector();
   const body = run(c, draft);

@@ -28,6 +28,7 @@ import {
   draftFromPreset,
   draftFromRequest,
   paramFieldOf,
+  simulates,
   simulationRequest,
 } from "./orientation-params";
 import {
@@ -44,6 +45,8 @@ export interface SimulationFigures {
   readonly orientationError: Figure;
   readonly residuals: Figure;
   readonly beta0: Figure;
+  /** The full equations beside (2.8) across the resonances (null: the run stays above them). */
+  readonly acrossResonance: Figure | null;
 }
 
 export type Shown = (
@@ -73,11 +76,16 @@ function simulationShown(
   analysisId: string | null,
 ): Shown {
   const f = figureSet(raw, ["omega", "orientation_error", "residuals", "beta0"]);
+  // Only a run that starts below the largest resonance, or reaches it, has this one.
+  const across = result.across_resonance
+    ? figureSet(raw, ["across_resonance"]).across_resonance
+    : null;
   const figures: SimulationFigures = {
     omega: f.omega,
     orientationError: f.orientation_error,
     residuals: f.residuals,
     beta0: f.beta0,
+    acrossResonance: across,
   };
   return { kind: "simulation", request, result, figures, analysisId };
 }
@@ -194,7 +202,7 @@ export function useOrientation(canStore: boolean) {
   const run = useCallback(
     async (formDraft: ParamsDraft) => {
       const token = ++generation.current;
-      if (formDraft.damperType === "flywheel") {
+      if (simulates(formDraft)) {
         const parsed = simulationRequest(formDraft);
         if (!parsed.ok) {
           setFieldErrors(parsed.errors);

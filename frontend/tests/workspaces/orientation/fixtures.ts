@@ -39,6 +39,7 @@ const applicability = {
 
 export function simulation(overrides: Partial<Simulation> = {}): Simulation {
   return {
+    damper_type: "flywheel",
     t_days: [0, 0.5, 1],
     omega1_deg_s: [0.45, 0.4474, 0.1 + 0.2],
     omega1_trend_deg_s: [null, 0.4473, null],

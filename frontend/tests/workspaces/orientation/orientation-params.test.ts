@@ -6,6 +6,7 @@ import {
   decayLawRequest,
   draftFromPreset,
   paramFieldOf,
+  simulates,
   simulationRequest,
 } from "../../../src/workspaces/orientation/orientation-params";
 import { preset } from "./fixtures";
@@ -42,8 +43,45 @@ describe("the parameter form", () => {
     expect(simulationRequest(FALLBACK_DRAFT)).toEqual(simulationRequest(draftFromPreset(preset())));
   });
 
+  it("simulates the fluid damper with its whole tensor R/A", () => {
+    const draft = { ...draftFromPreset(preset()), damperType: "fluid" as const, r12: "0.1" };
+    expect(simulates(draft)).toBe(true);
+    const parsed = simulationRequest(draft);
+    // the preset's (R₂₂ + R₃₃)/A split evenly between R₂₂ and R₃₃, R₁₁ = 0
+    expect(parsed.ok && parsed.request.damper).toEqual({
+      type: "fluid",
+      r_over_a_s: [0, 1.01055, 1.01055, 0.1, 0, 0],
+    });
+    expect(parsed.ok && "external_moment" in parsed.request).toBe(false);
+  });
+
+  it("sends the external moment only when one of its parts is not 0", () => {
+    const draft = { ...FALLBACK_DRAFT, damperType: "fluid" as const, momentLinear: "0.05" };
+    const parsed = simulationRequest(draft);
+    expect(parsed.ok && parsed.request.external_moment).toEqual({
+      constant_deg_s_per_day: 0,
+      linear_per_day: 0.05,
+    });
+    const none = simulationRequest({ ...draft, momentLinear: "", momentConstant: "0" });
+    expect(none.ok && none.request.external_moment).toBeUndefined();
+    const bad = simulationRequest({ ...draft, momentLinear: "-1" });
+    expect(bad.ok).toBe(false);
+    expect(!bad.ok && bad.errors.momentLinear).toMatch(/at least 0/);
+  });
+
+  it("names the tensor entry that is not a number", () => {
+    const parsed = simulationRequest({ ...FALLBACK_DRAFT, damperType: "fluid", r23: "x" });
+    expect(!parsed.ok && parsed.errors.r23).toBe("R/A entry 6 must be a number");
+  });
+
   it("builds the fluid damper's averaged-law body with the chosen law", () => {
-    const draft = { ...FALLBACK_DRAFT, damperType: "fluid" as const, law: "closed-form" as const };
+    const draft = {
+      ...FALLBACK_DRAFT,
+      damperType: "fluid" as const,
+      fluidModel: "averaged" as const,
+      law: "closed-form" as const,
+    };
+    expect(simulates(draft)).toBe(false);
     const parsed = decayLawRequest(draft);
     expect(parsed.ok && parsed.request.damper).toEqual({
       type: "fluid",
@@ -92,6 +130,10 @@ describe("server fields on the form", () => {
     ["duration_days", "duration"],
     ["body.n_points", "nPoints"],
     ["rtol", "rtol"],
+    ["damper.r_over_a_s", "tensor"],
+    ["damper.fluid.r_over_a_s[4]", "tensor"],
+    ["external_moment", "moment"],
+    ["body.external_moment.linear_per_day", "momentLinear"],
   ])("puts %s on %s", (requestField, formField) => {
     expect(paramFieldOf(requestField)).toBe(formField);
   });
