@@ -139,16 +139,81 @@ def test_a_non_unit_axis_is_marked_on_its_field(page: Page) -> None:
     expect(page.get_by_test_id("orientation-results")).to_have_count(0)
 
 
-def test_a_run_past_the_synchronous_limit_is_refused_on_the_duration(page: Page) -> None:
+def test_a_run_past_the_synchronous_limit_is_laid_beside_2_8_across_the_resonance(
+    page: Page, artifacts_dir: Path
+) -> None:
+    # 12 days take Ω below the largest resonance at 10.31 days: the full equations run on, and
+    # the page draws them beside (2.8) through the resonance.
     _open(page)
     _fill(page, "duration", "12")
     page.get_by_test_id("orientation-run").click()
-    expect(page.get_by_test_id("orientation-error-duration")).to_contain_text("synchronous limit")
+    expect(page.get_by_test_id("orientation-results")).to_have_attribute("data-kind", "simulation")
+    across = _drawn_chart(page, "across-resonance-chart")
+    assert _traces(across) >= 4, "full and averaged means, their deviation, the resonances"
+    expect(page.get_by_test_id("orientation-warnings")).to_contain_text("passed 1 resonance")
+    expect(page.get_by_test_id("orientation-crossing-deviation")).to_contain_text("→")
+    page.screenshot(path=str(artifacts_dir / "orientation-across-resonance.png"), full_page=True)
+
+
+def _averaged_fluid(page: Page) -> None:
+    page.get_by_test_id("orientation-param-damperType").select_option("fluid")
+    page.get_by_test_id("orientation-param-fluidModel").select_option("averaged")
+
+
+def test_fluid_damper_in_the_full_equations_with_its_tensor(
+    page: Page, artifacts_dir: Path
+) -> None:
+    _open(page)
+    page.get_by_test_id("orientation-param-damperType").select_option("fluid")
+    # The preset's cavity: R₂₂ = R₃₃ = half of (R₂₂ + R₃₃)/A, the rest 0; an off-diagonal entry
+    # changes the full equations only.
+    expect(page.get_by_test_id("orientation-param-r22")).to_have_value("1.01055")
+    expect(page.get_by_test_id("orientation-param-r11")).to_have_value("0")
+    _fill(page, "r12", "0.2")
+    _fill(page, "duration", "4")
+    page.get_by_test_id("orientation-run").click()
+    results = page.get_by_test_id("orientation-results")
+    expect(results).to_have_attribute("data-kind", "simulation")
+    expect(results).to_contain_text("fluid damper")
+    assert _traces(_drawn_chart(page, "omega-chart")) == 4
+    tau = _number(page.get_by_test_id("orientation-fitted-tau").inner_text())
+    assert tau == pytest.approx(8.5, abs=0.3)
+    assert _number(page.get_by_test_id("orientation-deviation").inner_text()) < 0.016  # O(ε)
+    expect(page.get_by_test_id("across-resonance-chart")).to_have_count(0)
+    for width, height in ((1440, 900), (390, 844)):
+        page.set_viewport_size({"width": width, "height": height})
+        page.screenshot(path=str(artifacts_dir / f"orientation-fluid-{width}.png"), full_page=True)
+
+
+def test_a_tensor_that_is_not_positive_is_marked_on_the_tensor(page: Page) -> None:
+    _open(page)
+    page.get_by_test_id("orientation-param-damperType").select_option("fluid")
+    _fill(page, "r12", "5")
+    page.get_by_test_id("orientation-run").click()
+    expect(page.get_by_test_id("orientation-error-tensor")).to_contain_text(
+        "positive semi-definite"
+    )
+    expect(page.get_by_test_id("orientation-results")).to_have_count(0)
+
+
+def test_an_external_moment_alone_gives_its_tau(page: Page) -> None:
+    # No damper (R = 0) and −kω₁ with k/A = 0.1/day: the full equations decay with τ = 10 days.
+    _open(page)
+    page.get_by_test_id("orientation-param-damperType").select_option("fluid")
+    for field in ("r11", "r22", "r33", "r12", "r13", "r23"):
+        _fill(page, field, "0")
+    page.locator("summary", has_text="External moment about Ox₁").click()
+    _fill(page, "momentLinear", "0.1")
+    _fill(page, "duration", "2")
+    page.get_by_test_id("orientation-run").click()
+    expect(page.get_by_test_id("orientation-results")).to_have_attribute("data-kind", "simulation")
+    tau = _number(page.get_by_test_id("orientation-fitted-tau").inner_text())
+    assert tau == pytest.approx(10.0, abs=0.01)
 
 
 def test_fluid_damper_shows_the_averaged_law(page: Page) -> None:
     _open(page)
-    page.get_by_test_id("orientation-param-damperType").select_option("fluid")
+    _averaged_fluid(page)
     page.get_by_test_id("orientation-param-law").select_option("closed-form")
     page.get_by_test_id("orientation-run").click()
     expect(page.get_by_test_id("orientation-results")).to_have_attribute("data-kind", "decay-law")
@@ -185,7 +250,7 @@ def test_an_empty_applicability_domain_is_shown_as_a_warning(page: Page) -> None
     # page shows it, instead of only a flag in the JSON.
     _open(page)
     _fill(page, "lambda", "0.2")
-    page.get_by_test_id("orientation-param-damperType").select_option("fluid")
+    _averaged_fluid(page)
     page.get_by_test_id("orientation-run").click()
     expect(page.get_by_test_id("orientation-results")).to_have_attribute("data-kind", "decay-law")
     warnings = page.get_by_test_id("orientation-warnings")
@@ -197,7 +262,7 @@ def test_a_decay_law_past_the_largest_resonance_shows_its_passages(
     page: Page, artifacts_dir: Path
 ) -> None:
     _open(page)
-    page.get_by_test_id("orientation-param-damperType").select_option("fluid")
+    _averaged_fluid(page)
     page.get_by_test_id("orientation-param-law").select_option("exact-average")
     _fill(page, "duration", "60")
     page.get_by_test_id("orientation-run").click()
