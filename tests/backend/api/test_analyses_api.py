@@ -66,7 +66,11 @@ def test_an_analysis_is_the_synchronous_answer_stored_with_its_inputs(
     assert analysis["result"] == direct
     assert analysis["kind"] == kind and analysis["created_by"] == "initial-admin"
     for key, value in inputs.items():
-        assert analysis["inputs"][key] == value
+        stored = analysis["inputs"][key]
+        if isinstance(value, dict):
+            # the stored request is the validated one: its optional members are filled in
+            stored = {k: stored[k] for k in value}
+        assert stored == value
     url = f"{ROUTE}/{analysis['id']}"
     assert storage_client.get(url).json() == analysis
     with_figures = storage_client.get(f"{url}?figures=true").json()
