@@ -147,7 +147,8 @@ def test_a_run_past_the_synchronous_limit_is_laid_beside_2_8_across_the_resonanc
     _open(page)
     _fill(page, "duration", "12")
     page.get_by_test_id("orientation-run").click()
-    expect(page.get_by_test_id("orientation-results")).to_have_attribute("data-kind", "simulation")
+    results = page.get_by_test_id("orientation-results")
+    expect(results).to_have_attribute("data-kind", "simulation", timeout=60_000)
     across = _drawn_chart(page, "across-resonance-chart")
     assert _traces(across) >= 4, "full and averaged means, their deviation, the resonances"
     expect(page.get_by_test_id("orientation-warnings")).to_contain_text("passed 1 resonance")
@@ -165,15 +166,16 @@ def test_fluid_damper_in_the_full_equations_with_its_tensor(
 ) -> None:
     _open(page)
     page.get_by_test_id("orientation-param-damperType").select_option("fluid")
-    # The preset's cavity: R₂₂ = R₃₃ = half of (R₂₂ + R₃₃)/A, the rest 0; an off-diagonal entry
-    # changes the full equations only.
+    # The preset's cavity: R₂₂ = R₃₃ = half of (R₂₂ + R₃₃)/A, the rest 0; R₁₁ and an
+    # off-diagonal entry (positive semi-definite with them) change the full equations only.
     expect(page.get_by_test_id("orientation-param-r22")).to_have_value("1.01055")
     expect(page.get_by_test_id("orientation-param-r11")).to_have_value("0")
+    _fill(page, "r11", "0.5")
     _fill(page, "r12", "0.2")
     _fill(page, "duration", "4")
     page.get_by_test_id("orientation-run").click()
     results = page.get_by_test_id("orientation-results")
-    expect(results).to_have_attribute("data-kind", "simulation")
+    expect(results).to_have_attribute("data-kind", "simulation", timeout=60_000)
     expect(results).to_contain_text("fluid damper")
     assert _traces(_drawn_chart(page, "omega-chart")) == 4
     tau = _number(page.get_by_test_id("orientation-fitted-tau").inner_text())

@@ -19,8 +19,9 @@ function Introduction() {
       <p>
         A spin-stabilised satellite in gravity-gradient orientation: its symmetry axis precesses on
         a cone of half-angle β₀(Ω) about the local vertical (2.3), and a damper brakes the spin.
-        Simulate the full equations with a flywheel damper to see how closely the averaged decay law
-        follows them, or compute the averaged laws of either damper.
+        Simulate the full equations with the flywheel or the viscous-fluid damper (and an external
+        moment about the symmetry axis) to see how closely the averaged decay law follows them, also
+        across the resonances, or compute the averaged laws alone.
       </p>
       <p class="muted">
         The band in the chart below is where the exponential law (4.1) applies: above the largest
