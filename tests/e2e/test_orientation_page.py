@@ -143,7 +143,7 @@ def test_a_run_past_the_synchronous_limit_is_laid_beside_2_8_across_the_resonanc
     page: Page, artifacts_dir: Path
 ) -> None:
     # 12 days take Ω below the largest resonance at 10.31 days: the full equations run on, and
-    # the page draws them beside (2.8) through the resonance.
+    # the page draws them beside (2.8) through the resonances.
     _open(page)
     _fill(page, "duration", "12")
     page.get_by_test_id("orientation-run").click()
@@ -151,7 +151,10 @@ def test_a_run_past_the_synchronous_limit_is_laid_beside_2_8_across_the_resonanc
     expect(results).to_have_attribute("data-kind", "simulation", timeout=60_000)
     across = _drawn_chart(page, "across-resonance-chart")
     assert _traces(across) >= 4, "full and averaged means, their deviation, the resonances"
-    expect(page.get_by_test_id("orientation-warnings")).to_contain_text("passed 1 resonance")
+    # the largest resonance at 10.31 days, the next l = 1 one (0.1143 deg/s) at 11.55 days
+    warnings = page.get_by_test_id("orientation-warnings")
+    expect(warnings).to_contain_text("passed 2 resonances")
+    expect(warnings).to_contain_text("at t = 10.31 days")
     expect(page.get_by_test_id("orientation-crossing-deviation")).to_contain_text("→")
     page.screenshot(path=str(artifacts_dir / "orientation-across-resonance.png"), full_page=True)
 
