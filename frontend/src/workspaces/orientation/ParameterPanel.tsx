@@ -249,8 +249,8 @@ export function ParameterPanel(props: ParameterPanelProps) {
                   onChange({ fluidModel: event.currentTarget.value as FluidModel })
                 }
               >
-                <option value="full">Full equations (1.1)–(1.2), whole tensor R</option>
-                <option value="averaged">Averaged law, (R₂₂ + R₃₃)/A only</option>
+                <option value="full">Full equations, tensor R</option>
+                <option value="averaged">Averaged law, R₂₂ + R₃₃</option>
               </select>
             </div>
             {draft.fluidModel === "full" ? (
