@@ -25,13 +25,13 @@ from spinlab.physics.coaxial_analytic import REGIONS_EXPLAINED
 from spinlab.reports.html_report import Report, Table
 from spinlab.reports.number_text import significant
 from spinlab.services import coaxial, orientation
-from spinlab.services.coaxial_reports import _input_rows as coaxial_input_rows
-from spinlab.services.orientation_reports import _common_inputs as orientation_inputs
+from spinlab.services.coaxial_reports import input_rows as coaxial_input_rows
+from spinlab.services.orientation_reports import common_inputs as orientation_inputs
 from spinlab.services.orientation_reports import (
-    _domain_table,
-    _first_last,
     crossing_table,
     damper_name,
+    domain_table,
+    first_last,
 )
 from spinlab.services.report_sources import JobSource
 from spinlab.settings import Settings
@@ -221,15 +221,18 @@ def _satellite_report(job: Job) -> Report:
         "Full equations (1.1)–(1.2) against the averaged theory",
         ["quantity", "value"],
         [
-            ["ω₁ at start → end (deg/s)", f"{_num(omega[0])} → {_num(omega[-1])}"],
-            ["averaged law at the end (deg/s)", _num(result["averaged_deg_s"][-1])],
-            [f"closed form {closed} at the end (deg/s)", _num(result["closed_form_deg_s"][-1])],
-            ["max |trend − averaged| / |averaged|", _num(result["max_relative_deviation"], 3)],
+            ["ω₁ at start → end (deg/s)", f"{significant(omega[0], 5)} → {significant(omega[-1], 5)}"],
+            ["averaged law at the end (deg/s)", significant(result["averaged_deg_s"][-1], 5)],
+            [f"closed form {closed} at the end (deg/s)",
+             significant(result["closed_form_deg_s"][-1], 5)],
+            ["max |trend − averaged| / |averaged|",
+             significant(result["max_relative_deviation"], 3)],
             ["drift of h + E_d − W over the whole run (relative)",
-             _num(result["invariant_drift"], 3)],
-            ["β₀ at Ω(0) (deg)", _num(result["beta0_initial_deg"], 4)],
-            ["P₀ at Ω(0) (deg/s)", _num(result["p0_initial_deg_s"], 4)],
-            ["orientation error, start → end (deg)", f"{_num(error[0], 4)} → {_num(error[-1], 4)}"],
+             significant(result["invariant_drift"], 3)],
+            ["β₀ at Ω(0) (deg)", significant(result["beta0_initial_deg"], 4)],
+            ["P₀ at Ω(0) (deg/s)", significant(result["p0_initial_deg_s"], 4)],
+            ["orientation error, start → end (deg)",
+             f"{significant(error[0], 4)} → {significant(error[-1], 4)}"],
             ["DOP853 steps / evaluations", f"{result['nsteps']} / {result['nfev']}"],
             ["segments (chained chunks of whole revolutions)", str(result["segments"])],
         ],
@@ -257,7 +260,7 @@ def _satellite_report(job: Job) -> Report:
                 if result.get("across_resonance") is None
                 else [crossing_table(result["across_resonance"])]
             ),
-            _domain_table(result["applicability"]),
+            domain_table(result["applicability"]),
         ],
         figures=orientation.simulation_figures(request, result),
         replay={},

@@ -82,7 +82,7 @@ def _moment_rows(request: DecayLawRequest | SimulationRequest) -> list[tuple[str
     ]
 
 
-def _common_inputs(request: DecayLawRequest | SimulationRequest) -> list[tuple[str, str]]:
+def common_inputs(request: DecayLawRequest | SimulationRequest) -> list[tuple[str, str]]:
     return [
         ("λ = A/C", f"{request.lam:g}"),
         ("ω₀, orbital rate (deg/s)", f"{request.omega0_deg_s:g}"),
@@ -122,15 +122,15 @@ def crossing_table(across: dict[str, Any]) -> Table:
         passed = (
             "—"
             if r is None
-            else f"l = {r['l']} of {r['condition']}, Ω = {_num(r['omega_deg_s'], 4)}"
+            else f"l = {r['l']} of {r['condition']}, Ω = {significant(r['omega_deg_s'], 4)}"
         )
         rows.append(
             [
-                f"{_num(seg['t_start_days'], 4)} → {_num(seg['t_end_days'], 4)}",
+                f"{significant(seg['t_start_days'], 4)} → {significant(seg['t_end_days'], 4)}",
                 passed,
                 str(seg["n_revolutions"]),
-                _num(seg["max_abs_deviation"], 3),
-                _num(seg["mean_deviation"], 3),
+                significant(seg["max_abs_deviation"], 3),
+                significant(seg["mean_deviation"], 3),
             ]
         )
     return Table(
@@ -141,7 +141,7 @@ def crossing_table(across: dict[str, Any]) -> Table:
     )  # fmt: skip
 
 
-def _first_last(values: list[float | None]) -> str:
+def first_last(values: list[float | None]) -> str:
     present = [v for v in values if v is not None]
     if not present:
         return "—"
@@ -177,13 +177,22 @@ def simulation_report(request: SimulationRequest, settings: Settings) -> Report:
         "Full equations (1.1)–(1.2) against the averaged theory",
         ["quantity", "value"],
         [
-            ["ω₁ at start → end (deg/s)", f"{_num(omega[0], 5)} → {_num(omega[-1], 5)}"],
-            ["averaged law at the end (deg/s)", _num(result["averaged_deg_s"][-1], 5)],
-            [f"closed form {closed} at the end (deg/s)", _num(result["closed_form_deg_s"][-1], 5)],
-            ["max |trend − averaged| / |averaged|", _num(result["max_relative_deviation"], 3)],
-            ["drift of h + E_d − W (relative)", _num(result["invariant_drift"], 3)],
-            ["β₀ at Ω(0) (deg)", _num(result["beta0_initial_deg"], 4)],
-            ["P₀ at Ω(0) (deg/s)", _num(result["p0_initial_deg_s"], 4)],
+            [
+                "ω₁ at start → end (deg/s)",
+                f"{significant(omega[0], 5)} → {significant(omega[-1], 5)}",
+            ],
+            ["averaged law at the end (deg/s)", significant(result["averaged_deg_s"][-1], 5)],
+            [
+                f"closed form {closed} at the end (deg/s)",
+                significant(result["closed_form_deg_s"][-1], 5),
+            ],
+            [
+                "max |trend − averaged| / |averaged|",
+                significant(result["max_relative_deviation"], 3),
+            ],
+            ["drift of h + E_d − W (relative)", significant(result["invariant_drift"], 3)],
+            ["β₀ at Ω(0) (deg)", significant(result["beta0_initial_deg"], 4)],
+            ["P₀ at Ω(0) (deg/s)", significant(result["p0_initial_deg_s"], 4)],
             [
                 "orientation error, start → end (deg)",
                 f"{significant(result['orientation_error_deg'][0], 4)} → "
@@ -208,7 +217,7 @@ def simulation_report(request: SimulationRequest, settings: Settings) -> Report:
         "circular orbit: equations (1.1)–(1.2) from the conical precession (2.3), beside the "
         f"averaged law (2.8) and the closed form {closed}",
         inputs=inputs,
-        tables=[*tables, _domain_table(result["applicability"])],
+        tables=[*tables, domain_table(result["applicability"])],
         figures=orientation.simulation_figures(request, result),
         replay=_replay(SIMULATION_KIND, request),
         warnings=list(result["warnings"]),

@@ -22,6 +22,7 @@ from spinlab.api.schemas.orientation import OrientationSimulationOut, Simulation
 from spinlab.errors import ComputationFailed, LimitExceeded, ParameterError, rename_field
 from spinlab.figures import orientation as orientation_figures
 from spinlab.fitting.spin_decay import fit_interval
+from spinlab.json_numbers import finite_or_none, series_json
 from spinlab.physics.applicability import ApplicabilityDomain
 from spinlab.physics.averaged_decay import decay_law
 from spinlab.physics.averaged_evolution import averaged_evolution
@@ -59,7 +60,6 @@ from spinlab.services.orientation_inputs import (
     full_damper_from,
     guarded,
     resonance_json,
-    series_json,
     synchronous_limit_days,
 )
 from spinlab.settings import Settings
