@@ -221,7 +221,8 @@ def _satellite_report(job: Job) -> Report:
         "Full equations (1.1)–(1.2) against the averaged theory",
         ["quantity", "value"],
         [
-            ["ω₁ at start → end (deg/s)", f"{significant(omega[0], 5)} → {significant(omega[-1], 5)}"],
+            ["ω₁ at start → end (deg/s)",
+             f"{significant(omega[0], 5)} → {significant(omega[-1], 5)}"],
             ["averaged law at the end (deg/s)", significant(result["averaged_deg_s"][-1], 5)],
             [f"closed form {closed} at the end (deg/s)",
              significant(result["closed_form_deg_s"][-1], 5)],
