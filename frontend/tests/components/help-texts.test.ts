@@ -5,40 +5,38 @@ import jobResults from "../../src/workspaces/jobs/ResultSummary.tsx?raw";
 import orientationResults from "../../src/workspaces/orientation/OrientationResults.tsx?raw";
 import spinDecaySummary from "../../src/workspaces/spin-decay/SummaryCard.tsx?raw";
 
-// Every label of a derived quantity on the summary cards (the spin-decay summary, the orientation
-// results, the job results); the e2e layout test checks the drawn cards carry the tooltips.
-const CARD_LABELS = [
-  "Applicability domain",
-  "Cells that failed",
-  "Constant inertia (Δ_A = Δ_C = 0)",
-  "Drift of h + E_d (relative)",
-  "Duration",
-  "Final ω₁",
-  "Mean ± standard deviation",
-  "Mean τ ± sd",
-  "Metric over the map (full equations)",
-  "Range",
-  "Segments · samples · evaluations",
-  "Slope k = A/C₁ of (4.10)",
-  "Valid samples",
-  "Weighted mean τ",
-  "drift of h + E_d",
-  "drift of h + E_d − W",
-  "deviation from (2.8) before → after a resonance",
-  "τ = 1/(εα + k/A) of (3.1)",
-  "local τ start → end",
-  "max |trend − averaged| / averaged",
-  "synchronous limit",
-  "Ω start → end",
-  "β₀ at Ω(0)",
-  "τ = 1/(εα) of (3.1)",
-  "τ = b²/(εa), κ₂ = 0 limit",
-  "τ fitted to the averaged law",
-  "τ fitted to ω₁ (4.2)",
-  "τ fitted to ω₁(t), full equations",
-  "χ² / dof (one τ)",
-  "ω₁ start → end",
-];
+// The summary cards of derived quantities: the spin-decay summary, the orientation results and
+// the job results. Their stats are read from the components' source, so a stat added to a card
+// without a line of help fails here (the e2e layout test checks the drawn cards' tooltips).
+const SOURCES: Readonly<Record<string, string>> = {
+  "spin-decay/SummaryCard.tsx": spinDecaySummary,
+  "orientation/OrientationResults.tsx": orientationResults,
+  "jobs/ResultSummary.tsx": jobResults,
+};
+const CARDS = Object.keys(SOURCES);
+
+function source(card: string): string {
+  return SOURCES[card] ?? "";
+}
+
+/** Every stat of a card: `<Stat label="…"` and `<dt title={quantityHelp("…")}`. */
+function statsOf(text: string): { labels: string[]; unlabelled: string[] } {
+  const labels: string[] = [];
+  const unlabelled: string[] = [];
+  for (const match of text.matchAll(/<Stat\b([^>]*?)\/>/gs)) {
+    const label = /\blabel="([^"]+)"/.exec(match[1] ?? "");
+    if (label?.[1] === undefined) unlabelled.push(match[0]);
+    else labels.push(label[1]);
+  }
+  for (const match of text.matchAll(/<dt\b[^>]*>/gs)) {
+    const help = /title=\{quantityHelp\((?:"([^"]+)"|label)\)\}/.exec(match[0]);
+    if (help === null) unlabelled.push(match[0]);
+    else if (help[1] !== undefined) labels.push(help[1]);
+  }
+  return { labels, unlabelled };
+}
+
+const STATS = CARDS.flatMap((card) => statsOf(source(card)).labels.map((l) => [card, l]));
 
 describe("help text of the derived quantities on the cards", () => {
   it("finds the stats of every card", () => {

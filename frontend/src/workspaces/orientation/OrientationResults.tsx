@@ -78,11 +78,19 @@ function SimulationSummary({ result }: { readonly result: Simulation }) {
         value={formatFixed(result.fitted_tau_averaged_days, 2)}
         unit="days"
       />
-      <Stat
-        label={fluid ? "τ = 1/(εα + k/A) of (3.1)" : "τ = b²/(εa), κ₂ = 0 limit"}
-        value={formatFixed(result.tau_exponential_days, 2)}
-        unit="days"
-      />
+      {fluid ? (
+        <Stat
+          label="τ = 1/(εα + k/A) of (3.1)"
+          value={formatFixed(result.tau_exponential_days, 2)}
+          unit="days"
+        />
+      ) : (
+        <Stat
+          label="τ = b²/(εa), κ₂ = 0 limit"
+          value={formatFixed(result.tau_exponential_days, 2)}
+          unit="days"
+        />
+      )}
       <Stat
         label="ω₁ start → end"
         value={`${formatFixed(first, 4)} → ${formatFixed(last, 4)}`}
@@ -93,10 +101,11 @@ function SimulationSummary({ result }: { readonly result: Simulation }) {
         value={formatSignificant(result.max_relative_deviation, 2)}
         testId="orientation-deviation"
       />
-      <Stat
-        label={fluid ? "drift of h + E_d − W" : "drift of h + E_d"}
-        value={formatSignificant(result.invariant_drift, 2)}
-      />
+      {fluid ? (
+        <Stat label="drift of h + E_d − W" value={formatSignificant(result.invariant_drift, 2)} />
+      ) : (
+        <Stat label="drift of h + E_d" value={formatSignificant(result.invariant_drift, 2)} />
+      )}
       {across && (
         <Stat
           label="deviation from (2.8) before → after a resonance"
