@@ -13,8 +13,7 @@ export interface paths {
         };
         /**
          * List Analyses
-         * @description Stored analyses and succeeded jobs, newest first, without their results, each with
-         *     the links to read it, its report and its view in the dashboard.
+         * @description Stored analyses, newest first, without their results.
          */
         get: operations["list_analyses"];
         put?: never;
@@ -674,27 +673,6 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
-    "/api/v1/fits/compare": {
-        parameters: {
-            query?: never;
-            header?: never;
-            path?: never;
-            cookie?: never;
-        };
-        get?: never;
-        put?: never;
-        /**
-         * Compare Fits
-         * @description Two or more stored fits side by side: τ with its 95 % interval per interval (matched by
-         *     label), and every fit's difference from the first with the uncertainty of the difference.
-         */
-        post: operations["compare_fits"];
-        delete?: never;
-        options?: never;
-        head?: never;
-        patch?: never;
-        trace?: never;
-    };
     "/api/v1/fits/spin-decay": {
         parameters: {
             query?: never;
@@ -1282,43 +1260,9 @@ export interface components {
              * Items
              * @description Newest first, without results
              */
-            items: components["schemas"]["AnalysisListItem"][];
+            items: components["schemas"]["AnalysisSummary"][];
             /** Total */
             total: number;
-        };
-        /**
-         * AnalysisListItem
-         * @description A stored analysis, or a succeeded job (kind ``job:<job kind>``, with ``job_id``).
-         */
-        AnalysisListItem: {
-            /**
-             * Created At
-             * Format: date-time
-             * @description When the result was stored (a job: finished)
-             */
-            created_at: string;
-            /**
-             * Created By
-             * @description Name of the token that stored or submitted it
-             */
-            created_by: string | null;
-            /** Id */
-            id: string;
-            /**
-             * Job Id
-             * @description The job's id, for a job entry
-             */
-            job_id?: string | null;
-            /** Kind */
-            kind: ("orientation-simulation" | "decay-law" | "coaxial-simulation" | "design-map") | ("job:design-map" | "job:satellite-simulation" | "job:monte-carlo" | "job:refit");
-            links: components["schemas"]["EntryLinks"];
-            /** Name */
-            name: string;
-            /**
-             * Spinlab Version
-             * @description None for a job
-             */
-            spinlab_version: string | null;
         };
         /** AnalysisOut */
         AnalysisOut: {
@@ -1361,6 +1305,30 @@ export interface components {
             result: {
                 [key: string]: unknown;
             };
+            /** Spinlab Version */
+            spinlab_version: string;
+        };
+        /** AnalysisSummary */
+        AnalysisSummary: {
+            /**
+             * Created At
+             * Format: date-time
+             */
+            created_at: string;
+            /**
+             * Created By
+             * @description Name of the token that stored it
+             */
+            created_by: string | null;
+            /** Id */
+            id: string;
+            /**
+             * Kind
+             * @enum {string}
+             */
+            kind: "orientation-simulation" | "decay-law" | "coaxial-simulation" | "design-map";
+            /** Name */
+            name: string;
             /** Spinlab Version */
             spinlab_version: string;
         };
@@ -1919,35 +1887,6 @@ export interface components {
              */
             transverse_rate_sign: 1 | -1;
         };
-        /** ComparedFitOut */
-        ComparedFitOut: {
-            /**
-             * Created At
-             * Format: date-time
-             */
-            created_at: string;
-            /** Dataset Id */
-            dataset_id: string;
-            /** Dataset Name */
-            dataset_name: string;
-            /** Fit Id */
-            fit_id: string;
-            /** N Intervals */
-            n_intervals: number;
-            /**
-             * Options Text
-             * @description The fit's options in one line (method, λ, ω₀, excluded)
-             */
-            options_text: string;
-            /** Tau Mean Days */
-            tau_mean_days: number | null;
-            /** Tau Std Days */
-            tau_std_days: number | null;
-            /** Tau Weighted Days */
-            tau_weighted_days: number | null;
-            /** Tau Weighted Stderr Days */
-            tau_weighted_stderr_days: number | null;
-        };
         /**
          * CurveOut
          * @description θ(t) of one design point: full equations and the approximations (Fig. 4).
@@ -2399,27 +2338,6 @@ export interface components {
             omega_min_deg_s: number;
         };
         /**
-         * EntryLinks
-         * @description Where an entry of the list is read, reported and shown.
-         */
-        EntryLinks: {
-            /**
-             * Api
-             * @description The stored analysis or job, in this API
-             */
-            api: string;
-            /**
-             * Dashboard
-             * @description The dashboard's address of the view showing it (a hash of `/`), if any
-             */
-            dashboard: string | null;
-            /**
-             * Report
-             * @description Its self-contained HTML report
-             */
-            report: string;
-        };
-        /**
          * ExcludedPoint
          * @description One point left out of the fit (an outlier): the interval's label and the point's index.
          */
@@ -2467,40 +2385,6 @@ export interface components {
                     [key: string]: unknown;
                 };
             };
-        };
-        /** FitComparisonOut */
-        FitComparisonOut: {
-            /** Figures */
-            figures?: {
-                [key: string]: {
-                    [key: string]: unknown;
-                };
-            } | null;
-            /** Fits */
-            fits: components["schemas"]["ComparedFitOut"][];
-            /**
-             * Intervals
-             * @description Intervals matched by label, in the order they first appear
-             */
-            intervals: components["schemas"]["IntervalComparisonOut"][];
-            /** Reference Fit Id */
-            reference_fit_id: string;
-            /** Summary Differences */
-            summary_differences: components["schemas"]["SummaryDifferenceOut"][];
-            /** Warnings */
-            warnings: string[];
-        };
-        /**
-         * FitComparisonRequest
-         * @description Two or more stored fits (of one dataset with other options, or of different datasets);
-         *     the first is the reference every difference is taken from.
-         */
-        FitComparisonRequest: {
-            /**
-             * Fit Ids
-             * @description Ids of the stored fits; the first is the reference
-             */
-            fit_ids: string[];
         };
         /** FitList */
         FitList: {
@@ -2974,21 +2858,6 @@ export interface components {
             /** Token Id */
             token_id: string;
         };
-        /** IntervalComparisonOut */
-        IntervalComparisonOut: {
-            /**
-             * Differences
-             * @description Every fit after the reference, minus the reference
-             */
-            differences: components["schemas"]["TauDifferenceOut"][];
-            /**
-             * Fits
-             * @description In the order of fit_ids
-             */
-            fits: components["schemas"]["IntervalTauOut"][];
-            /** Label */
-            label: string;
-        };
         /** IntervalFitOut */
         IntervalFitOut: {
             /**
@@ -3178,27 +3047,6 @@ export interface components {
              * @description Days since the interval's first sample
              */
             t_days: number[];
-        };
-        /**
-         * IntervalTauOut
-         * @description One fit's τ of the interval; null fields where that fit has no such interval.
-         */
-        IntervalTauOut: {
-            /** Fit Id */
-            fit_id: string;
-            /** N Fitted */
-            n_fitted?: number | null;
-            /** Present */
-            present: boolean;
-            /**
-             * Tau Ci95 Days
-             * @description Profile [lo, hi]
-             */
-            tau_ci95_days?: (number | null)[] | null;
-            /** Tau Days */
-            tau_days?: number | null;
-            /** Tau Stderr Days */
-            tau_stderr_days?: number | null;
         };
         /** IntervalWithPoints */
         IntervalWithPoints: {
@@ -4680,49 +4528,6 @@ export interface components {
              */
             threshold_deg_s?: number | null;
         };
-        /** SummaryDifferenceOut */
-        SummaryDifferenceOut: {
-            /** Delta Tau Mean Days */
-            delta_tau_mean_days: number | null;
-            /**
-             * Delta Tau Mean Stderr Days
-             * @description √(sd₁²/n₁ + sd₂²/n₂): the standard error of a difference of means
-             */
-            delta_tau_mean_stderr_days: number | null;
-            /** Delta Tau Weighted Days */
-            delta_tau_weighted_days: number | null;
-            /** Delta Tau Weighted Stderr Days */
-            delta_tau_weighted_stderr_days: number | null;
-            /** Fit Id */
-            fit_id: string;
-        };
-        /**
-         * TauDifferenceOut
-         * @description τ of a fit minus τ of the reference, with the uncertainty of the difference.
-         */
-        TauDifferenceOut: {
-            /**
-             * Delta Tau Ci95 Days
-             * @description Δτ ± 1.960·stderr
-             */
-            delta_tau_ci95_days: number[] | null;
-            /** Delta Tau Days */
-            delta_tau_days: number | null;
-            /**
-             * Delta Tau Stderr Days
-             * @description √(s₁² + s₂²), the two fits' standard errors taken as independent
-             */
-            delta_tau_stderr_days: number | null;
-            /** Fit Id */
-            fit_id: string;
-            /**
-             * P Value
-             * @description Two-sided, normal: 2(1 − Φ(|z|))
-             */
-            p_value: number | null;
-            /** Z */
-            z: number | null;
-        };
         /** TokenCreate */
         TokenCreate: {
             /**
@@ -4864,9 +4669,7 @@ export interface operations {
     list_analyses: {
         parameters: {
             query?: {
-                /** @description List the succeeded jobs too (kind `job:<job kind>`) */
-                jobs?: boolean;
-                kind?: ("orientation-simulation" | "decay-law" | "coaxial-simulation" | "design-map") | ("job:design-map" | "job:satellite-simulation" | "job:monte-carlo" | "job:refit") | null;
+                kind?: ("orientation-simulation" | "decay-law" | "coaxial-simulation" | "design-map") | null;
                 limit?: number;
                 offset?: number;
             };
@@ -4886,49 +4689,15 @@ export interface operations {
                      * @example {
                      *       "items": [
                      *         {
-                     *           "created_at": "2026-12-18T11:08:19.541021Z",
+                     *           "created_at": "2026-12-18T10:31:31.208019Z",
                      *           "created_by": "initial-admin",
-                     *           "id": "90f9554dfe7f43b0a12ebb5f3d2df1d8",
-                     *           "job_id": "90f9554dfe7f43b0a12ebb5f3d2df1d8",
-                     *           "kind": "job:design-map",
-                     *           "links": {
-                     *             "api": "/api/v1/jobs/90f9554dfe7f43b0a12ebb5f3d2df1d8",
-                     *             "dashboard": "#/design-space/job/90f9554dfe7f43b0a12ebb5f3d2df1d8",
-                     *             "report": "/api/v1/jobs/90f9554dfe7f43b0a12ebb5f3d2df1d8/report.html"
-                     *           },
-                     *           "name": "design-map job",
-                     *           "spinlab_version": null
-                     *         },
-                     *         {
-                     *           "created_at": "2026-12-18T11:07:43.583357Z",
-                     *           "created_by": "initial-admin",
-                     *           "id": "e44620f2de104aa0b6eaf291ac90ae8e",
-                     *           "job_id": null,
+                     *           "id": "3f0adcd4aeed4dffb3be0ab8a15bbba7",
                      *           "kind": "decay-law",
-                     *           "links": {
-                     *             "api": "/api/v1/analyses/e44620f2de104aa0b6eaf291ac90ae8e",
-                     *             "dashboard": "#/orientation/e44620f2de104aa0b6eaf291ac90ae8e",
-                     *             "report": "/api/v1/analyses/e44620f2de104aa0b6eaf291ac90ae8e/report.html"
-                     *           },
                      *           "name": "fluid damper, 10 days",
                      *           "spinlab_version": "0.1.0"
-                     *         },
-                     *         {
-                     *           "created_at": "2026-12-18T11:07:39.444853Z",
-                     *           "created_by": "initial-admin",
-                     *           "id": "30287a5c299a4dc0bba8668964972c6d",
-                     *           "job_id": "30287a5c299a4dc0bba8668964972c6d",
-                     *           "kind": "job:design-map",
-                     *           "links": {
-                     *             "api": "/api/v1/jobs/30287a5c299a4dc0bba8668964972c6d",
-                     *             "dashboard": "#/design-space/job/30287a5c299a4dc0bba8668964972c6d",
-                     *             "report": "/api/v1/jobs/30287a5c299a4dc0bba8668964972c6d/report.html"
-                     *           },
-                     *           "name": "design-map job",
-                     *           "spinlab_version": null
                      *         }
                      *       ],
-                     *       "total": 3
+                     *       "total": 1
                      *     }
                      */
                     "application/json": components["schemas"]["AnalysisList"];
@@ -4974,10 +4743,7 @@ export interface operations {
     };
     create_analysis: {
         parameters: {
-            query?: {
-                /** @description Answer with the plotly figures too (they are not stored) */
-                figures?: boolean;
-            };
+            query?: never;
             header?: never;
             path?: never;
             cookie?: never;
@@ -5013,12 +4779,13 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T11:07:43.583357Z",
+                     *       "created_at": "2026-12-18T10:31:31.208019Z",
                      *       "created_by": "initial-admin",
-                     *       "id": "e44620f2de104aa0b6eaf291ac90ae8e",
+                     *       "id": "3f0adcd4aeed4dffb3be0ab8a15bbba7",
                      *       "inputs": {
                      *         "damper": {
                      *           "r22_plus_r33_over_a": 1.7,
+                     *           "r_over_a_s": null,
                      *           "type": "fluid"
                      *         },
                      *         "duration_days": 10,
@@ -5204,12 +4971,13 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T11:07:43.583357Z",
+                     *       "created_at": "2026-12-18T10:31:31.208019Z",
                      *       "created_by": "initial-admin",
-                     *       "id": "e44620f2de104aa0b6eaf291ac90ae8e",
+                     *       "id": "3f0adcd4aeed4dffb3be0ab8a15bbba7",
                      *       "inputs": {
                      *         "damper": {
                      *           "r22_plus_r33_over_a": 1.7,
+                     *           "r_over_a_s": null,
                      *           "type": "fluid"
                      *         },
                      *         "duration_days": 10,
@@ -6898,10 +6666,10 @@ export interface operations {
                      * @example {
                      *       "items": [
                      *         {
-                     *           "created_at": "2026-12-18T11:07:38.474243Z",
+                     *           "created_at": "2026-12-18T10:31:09.500109Z",
                      *           "filename": "salyut7-kosmos1686-1986.json",
                      *           "format": "json",
-                     *           "id": "99acf63aa9354156aa72f8dccef4196d",
+                     *           "id": "19e778b9e3e243168682c46831a8098d",
                      *           "intervals": [
                      *             {
                      *               "label": "interval 1",
@@ -6934,10 +6702,10 @@ export interface operations {
                      *           "sha256": "3ddee606fa6ee606af7b8770edc353f771182f5d361d1b9f2c46f4d38d62e947"
                      *         },
                      *         {
-                     *           "created_at": "2026-12-18T11:07:38.430482Z",
+                     *           "created_at": "2026-12-18T10:31:09.394479Z",
                      *           "filename": "log.csv",
                      *           "format": "csv",
-                     *           "id": "f3c9f453f5dc4e7392065d3f43b35acc",
+                     *           "id": "06900de166f14e0697a7bce352bcebb1",
                      *           "intervals": [
                      *             {
                      *               "label": "1",
@@ -6952,10 +6720,10 @@ export interface operations {
                      *           "sha256": "3be97b345faecc07f57d4a637b1b8c853091dcf7dff636f75302cfef68755dc7"
                      *         },
                      *         {
-                     *           "created_at": "2026-12-18T11:07:38.390227Z",
+                     *           "created_at": "2026-12-18T10:31:09.285471Z",
                      *           "filename": "log.csv",
                      *           "format": "csv",
-                     *           "id": "94a506f3abd243e7892910e960b383f5",
+                     *           "id": "3f2c2f0b2b194ce3afbcae47dbc4be48",
                      *           "intervals": [
                      *             {
                      *               "label": "1",
@@ -7041,10 +6809,10 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T11:07:38.390227Z",
+                     *       "created_at": "2026-12-18T10:31:09.285471Z",
                      *       "filename": "log.csv",
                      *       "format": "csv",
-                     *       "id": "94a506f3abd243e7892910e960b383f5",
+                     *       "id": "3f2c2f0b2b194ce3afbcae47dbc4be48",
                      *       "intervals": [
                      *         {
                      *           "label": "1",
@@ -7140,10 +6908,10 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T11:07:38.390227Z",
+                     *       "created_at": "2026-12-18T10:31:09.285471Z",
                      *       "filename": "log.csv",
                      *       "format": "csv",
-                     *       "id": "94a506f3abd243e7892910e960b383f5",
+                     *       "id": "3f2c2f0b2b194ce3afbcae47dbc4be48",
                      *       "intervals": [
                      *         {
                      *           "label": "1",
@@ -7313,15 +7081,15 @@ export interface operations {
                      * @example {
                      *       "items": [
                      *         {
-                     *           "created_at": "2026-12-18T11:07:38.612667Z",
-                     *           "dataset_id": "94a506f3abd243e7892910e960b383f5",
+                     *           "created_at": "2026-12-18T10:31:10.126951Z",
+                     *           "dataset_id": "3f2c2f0b2b194ce3afbcae47dbc4be48",
                      *           "domain": {
                      *             "limited_by_max": "cos²β₀ ≥ 0.99",
                      *             "limited_by_min": "resonance l=1 (2.7)",
                      *             "omega_max_deg_s": 0.45847142857142875,
                      *             "omega_min_deg_s": 0.13323223427420655
                      *           },
-                     *           "id": "7614bf2dbe1544008fb4aeb9f2a91f0d",
+                     *           "id": "c06e8e4c46b0475da52d96cd40eea45f",
                      *           "intervals": [
                      *             {
                      *               "aic": 8.089857388677942,
@@ -7454,144 +7222,6 @@ export interface operations {
                      *               "only one interval has a standard error: no χ² test of a common τ"
                      *             ]
                      *           }
-                     *         },
-                     *         {
-                     *           "created_at": "2026-12-18T11:07:38.983650Z",
-                     *           "dataset_id": "94a506f3abd243e7892910e960b383f5",
-                     *           "domain": {
-                     *             "limited_by_max": "cos²β₀ ≥ 0.99",
-                     *             "limited_by_min": "resonance l=1 (2.7)",
-                     *             "omega_max_deg_s": 0.45847142857142875,
-                     *             "omega_min_deg_s": 0.13323223427420655
-                     *           },
-                     *           "id": "0d1c7484c41b49fe9d7d0d0f113f86f4",
-                     *           "intervals": [
-                     *             {
-                     *               "aic": -34.296681543706335,
-                     *               "bic": -35.52409282146656,
-                     *               "chi2_p_value": null,
-                     *               "chi2_reduced": null,
-                     *               "ci_method": "profile-likelihood-F",
-                     *               "covariance_deg_s_days": [
-                     *                 [
-                     *                   0.00010320670939579338,
-                     *                   -0.003148042097201284
-                     *                 ],
-                     *                 [
-                     *                   -0.003148042097201284,
-                     *                   0.22439947842610725
-                     *                 ]
-                     *               ],
-                     *               "durbin_watson": 2.2590186239767194,
-                     *               "excluded": [
-                     *                 false,
-                     *                 false,
-                     *                 false,
-                     *                 false
-                     *               ],
-                     *               "fitted_deg_s": [
-                     *                 0.4164335741659893,
-                     *                 0.35288347484214394,
-                     *                 0.25339759637373854,
-                     *                 0.21472770178076328
-                     *               ],
-                     *               "label": "1",
-                     *               "leverage": [
-                     *                 0.7424843483889308,
-                     *                 0.3129150525387232,
-                     *                 0.40182703704714673,
-                     *                 0.542773562025199
-                     *               ],
-                     *               "message": "`ftol` termination condition is satisfied.",
-                     *               "n_fitted": 4,
-                     *               "n_points": 4,
-                     *               "omega0_deg_s": 0.4164335741659893,
-                     *               "omega0_stderr_deg_s": 0.010159070301744809,
-                     *               "omega0_stderr_scaled_deg_s": null,
-                     *               "omega0_tau_correlation": -0.6541474368903757,
-                     *               "omega0_wald_ci95_deg_s": [
-                     *                 0.3727226226004703,
-                     *                 0.4601445257315083
-                     *               ],
-                     *               "omega1_deg_s": [
-                     *                 0.42,
-                     *                 0.35,
-                     *                 0.242,
-                     *                 0.22599999999999998
-                     *               ],
-                     *               "outside_domain": [
-                     *                 false,
-                     *                 false,
-                     *                 false,
-                     *                 false
-                     *               ],
-                     *               "paper_sigma_deg_s": null,
-                     *               "paper_tau_days": null,
-                     *               "residuals_deg_s": [
-                     *                 0.0035664258340107054,
-                     *                 -0.0028834748421439674,
-                     *                 -0.011397596373738552,
-                     *                 0.011272298219236709
-                     *               ],
-                     *               "respin_after_days": 6.88229786123521,
-                     *               "respin_date": "1986-10-07T21:10:30.535211Z",
-                     *               "runs_test_n_runs": 3,
-                     *               "runs_test_p_value": 1,
-                     *               "sigma_deg_s": 0.008336721937261093,
-                     *               "standardized_residuals": [
-                     *                 0.5961026709439831,
-                     *                 -0.2950534080590934,
-                     *                 -1.249941159785168,
-                     *                 1.4139579320871183
-                     *               ],
-                     *               "success": true,
-                     *               "t0": "1986-10-01T00:00:00Z",
-                     *               "t_days": [
-                     *                 0,
-                     *                 1,
-                     *                 3,
-                     *                 4
-                     *               ],
-                     *               "tau_ci95_days": [
-                     *                 4.460277632445207,
-                     *                 9.013799288895472
-                     *               ],
-                     *               "tau_ci95_scaled_days": null,
-                     *               "tau_days": 6.039046290174009,
-                     *               "tau_stderr_days": 0.47370822077108526,
-                     *               "tau_stderr_scaled_days": null,
-                     *               "tau_wald_ci95_days": [
-                     *                 4.000844320968539,
-                     *                 8.077248259379479
-                     *               ],
-                     *               "wald_method": "student-t",
-                     *               "warnings": []
-                     *             }
-                     *           ],
-                     *           "options": {
-                     *             "excluded_points": [],
-                     *             "lambda": 0.056,
-                     *             "omega0_deg_s": 0.067,
-                     *             "sigma_deg_s": null,
-                     *             "threshold_deg_s": null
-                     *           },
-                     *           "revision": 1,
-                     *           "spinlab_version": "0.1.0",
-                     *           "summary": {
-                     *             "chi2": null,
-                     *             "dof": null,
-                     *             "n_intervals": 1,
-                     *             "p_value": null,
-                     *             "paper_tau_mean_days": null,
-                     *             "paper_tau_std_days": null,
-                     *             "tau_mean_days": 6.039046290174009,
-                     *             "tau_std_days": null,
-                     *             "tau_weighted_days": 6.039046290174009,
-                     *             "tau_weighted_stderr_days": 0.47370822077108526,
-                     *             "warnings": [
-                     *               "only one interval has a standard error: no χ² test of a common τ"
-                     *             ]
-                     *           }
                      *         }
                      *       ]
                      *     }
@@ -7677,15 +7307,15 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T11:07:38.612667Z",
-                     *       "dataset_id": "94a506f3abd243e7892910e960b383f5",
+                     *       "created_at": "2026-12-18T10:31:10.126951Z",
+                     *       "dataset_id": "3f2c2f0b2b194ce3afbcae47dbc4be48",
                      *       "domain": {
                      *         "limited_by_max": "cos²β₀ ≥ 0.99",
                      *         "limited_by_min": "resonance l=1 (2.7)",
                      *         "omega_max_deg_s": 0.45847142857142875,
                      *         "omega_min_deg_s": 0.13323223427420655
                      *       },
-                     *       "id": "7614bf2dbe1544008fb4aeb9f2a91f0d",
+                     *       "id": "c06e8e4c46b0475da52d96cd40eea45f",
                      *       "intervals": [
                      *         {
                      *           "aic": 8.089857388677942,
@@ -7911,15 +7541,15 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T11:07:38.612667Z",
-                     *       "dataset_id": "94a506f3abd243e7892910e960b383f5",
+                     *       "created_at": "2026-12-18T10:31:10.126951Z",
+                     *       "dataset_id": "3f2c2f0b2b194ce3afbcae47dbc4be48",
                      *       "domain": {
                      *         "limited_by_max": "cos²β₀ ≥ 0.99",
                      *         "limited_by_min": "resonance l=1 (2.7)",
                      *         "omega_max_deg_s": 0.45847142857142875,
                      *         "omega_min_deg_s": 0.13323223427420655
                      *       },
-                     *       "id": "7614bf2dbe1544008fb4aeb9f2a91f0d",
+                     *       "id": "c06e8e4c46b0475da52d96cd40eea45f",
                      *       "intervals": [
                      *         {
                      *           "aic": 8.089857388677942,
@@ -8182,8 +7812,6 @@ export interface operations {
                 download?: boolean;
                 /** @description Plan's horizon */
                 horizon_days?: number;
-                /** @description |Ω| a spin-up restores, deg/s; omitted: Ω_max */
-                omega_restored_deg_s?: number | null;
                 /** @description Include a re-spin plan from this fit (POST /planning/respin) */
                 respin?: boolean;
             };
@@ -8293,7 +7921,7 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "dataset_id": "94a506f3abd243e7892910e960b383f5",
+                     *       "dataset_id": "3f2c2f0b2b194ce3afbcae47dbc4be48",
                      *       "extended_interval": "1",
                      *       "format": "csv",
                      *       "intervals": [
@@ -8474,7 +8102,7 @@ export interface operations {
                      * @example {
                      *       "items": [
                      *         {
-                     *           "created_at": "2026-12-18T11:07:38.390227Z",
+                     *           "created_at": "2026-12-18T10:31:09.285471Z",
                      *           "created_by": "initial-admin",
                      *           "format": "csv",
                      *           "n_intervals": 1,
@@ -8484,7 +8112,7 @@ export interface operations {
                      *           "sha256": "3be97b345faecc07f57d4a637b1b8c853091dcf7dff636f75302cfef68755dc7"
                      *         },
                      *         {
-                     *           "created_at": "2026-12-18T11:07:43.408436Z",
+                     *           "created_at": "2026-12-18T10:31:30.806621Z",
                      *           "created_by": "initial-admin",
                      *           "format": "csv",
                      *           "n_intervals": 1,
@@ -8639,11 +8267,11 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T11:07:43.305677Z",
-                     *       "dataset_id": "94a506f3abd243e7892910e960b383f5",
+                     *       "created_at": "2026-12-18T10:31:30.325369Z",
+                     *       "dataset_id": "3f2c2f0b2b194ce3afbcae47dbc4be48",
                      *       "history": [
                      *         {
-                     *           "computed_at": "2026-12-18T11:07:43.368652Z",
+                     *           "computed_at": "2026-12-18T10:31:30.625691Z",
                      *           "confidence": 0.9,
                      *           "interval_label": "1",
                      *           "last_measurement_at": "1986-10-05T00:00:00Z",
@@ -8669,7 +8297,7 @@ export interface operations {
                      *           "warnings": []
                      *         },
                      *         {
-                     *           "computed_at": "2026-12-18T11:07:43.475981Z",
+                     *           "computed_at": "2026-12-18T10:31:30.899236Z",
                      *           "confidence": 0.9,
                      *           "interval_label": "1",
                      *           "last_measurement_at": "1986-10-07T00:00:00Z",
@@ -8696,7 +8324,7 @@ export interface operations {
                      *         }
                      *       ],
                      *       "latest": {
-                     *         "computed_at": "2026-12-18T11:07:43.475981Z",
+                     *         "computed_at": "2026-12-18T10:31:30.899236Z",
                      *         "confidence": 0.9,
                      *         "interval_label": "1",
                      *         "last_measurement_at": "1986-10-07T00:00:00Z",
@@ -8812,11 +8440,11 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T11:07:43.305677Z",
-                     *       "dataset_id": "94a506f3abd243e7892910e960b383f5",
+                     *       "created_at": "2026-12-18T10:31:30.325369Z",
+                     *       "dataset_id": "3f2c2f0b2b194ce3afbcae47dbc4be48",
                      *       "history": [
                      *         {
-                     *           "computed_at": "2026-12-18T11:07:43.368652Z",
+                     *           "computed_at": "2026-12-18T10:31:30.625691Z",
                      *           "confidence": 0.9,
                      *           "interval_label": "1",
                      *           "last_measurement_at": "1986-10-05T00:00:00Z",
@@ -8843,7 +8471,7 @@ export interface operations {
                      *         }
                      *       ],
                      *       "latest": {
-                     *         "computed_at": "2026-12-18T11:07:43.368652Z",
+                     *         "computed_at": "2026-12-18T10:31:30.625691Z",
                      *         "confidence": 0.9,
                      *         "interval_label": "1",
                      *         "last_measurement_at": "1986-10-05T00:00:00Z",
@@ -9030,10 +8658,10 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T11:07:38.474243Z",
+                     *       "created_at": "2026-12-18T10:31:09.500109Z",
                      *       "filename": "salyut7-kosmos1686-1986.json",
                      *       "format": "json",
-                     *       "id": "99acf63aa9354156aa72f8dccef4196d",
+                     *       "id": "19e778b9e3e243168682c46831a8098d",
                      *       "intervals": [
                      *         {
                      *           "label": "interval 1",
@@ -9121,11 +8749,11 @@ export interface operations {
                     /**
                      * @example id: 1
                      *     event: job-finished
-                     *     data: {"job_id":"30287a5c299a4dc0bba8668964972c6d","status":"succeeded"}
+                     *     data: {"job_id":"7c39f88c4fba4f7ba08fc67faff88e85","status":"succeeded"}
                      *
                      *     id: 2
                      *     event: refit
-                     *     data: {"dataset_id":"94a506f3abd243e7892910e960b383f5","revision":1,"interval_label":"1","tau_days":6.039046290174009,"omega1_deg_s":0.21472770178076328,"respin_due_at":"1986-10-07T07:35:57.499957+00:00"}
+                     *     data: {"dataset_id":"3f2c2f0b2b194ce3afbcae47dbc4be48","revision":1,"interval_label":"1","tau_days":6.039046290174009,"omega1_deg_s":0.21472770178076328,"respin_due_at":"1986-10-07T07:35:57.499957+00:00"}
                      */
                     "text/event-stream": string;
                 };
@@ -9141,180 +8769,6 @@ export interface operations {
             };
             /** @description The token's role may not do this */
             403: {
-                headers: {
-                    [name: string]: unknown;
-                };
-                content: {
-                    "application/problem+json": components["schemas"]["Problem"];
-                };
-            };
-            /** @description Invalid input (problem+json naming the field, line, column or limit) */
-            422: {
-                headers: {
-                    [name: string]: unknown;
-                };
-                content: {
-                    "application/problem+json": components["schemas"]["Problem"];
-                };
-            };
-            /** @description Retry after the Retry-After seconds: too many changes or computations at once, or the database is unavailable */
-            503: {
-                headers: {
-                    [name: string]: unknown;
-                };
-                content: {
-                    "application/problem+json": components["schemas"]["Problem"];
-                };
-            };
-        };
-    };
-    compare_fits: {
-        parameters: {
-            query?: {
-                /** @description Include plotly figure JSON */
-                figures?: boolean;
-            };
-            header?: never;
-            path?: never;
-            cookie?: never;
-        };
-        requestBody: {
-            content: {
-                /**
-                 * @example {
-                 *       "fit_ids": [
-                 *         "7614bf2dbe1544008fb4aeb9f2a91f0d",
-                 *         "0d1c7484c41b49fe9d7d0d0f113f86f4"
-                 *       ]
-                 *     }
-                 */
-                "application/json": components["schemas"]["FitComparisonRequest"];
-            };
-        };
-        responses: {
-            /** @description Successful Response */
-            200: {
-                headers: {
-                    [name: string]: unknown;
-                };
-                content: {
-                    /**
-                     * @example {
-                     *       "fits": [
-                     *         {
-                     *           "created_at": "2026-12-18T11:07:38.612667Z",
-                     *           "dataset_id": "94a506f3abd243e7892910e960b383f5",
-                     *           "dataset_name": "first interval",
-                     *           "fit_id": "7614bf2dbe1544008fb4aeb9f2a91f0d",
-                     *           "n_intervals": 1,
-                     *           "options_text": "weighted, σ = 0.005 deg/s, λ = 0.056, ω₀ = 0.067 deg/s, no point excluded",
-                     *           "tau_mean_days": 6.039046290174009,
-                     *           "tau_std_days": null,
-                     *           "tau_weighted_days": 6.039046290174009,
-                     *           "tau_weighted_stderr_days": 0.20089568641718167
-                     *         },
-                     *         {
-                     *           "created_at": "2026-12-18T11:07:38.983650Z",
-                     *           "dataset_id": "94a506f3abd243e7892910e960b383f5",
-                     *           "dataset_name": "first interval",
-                     *           "fit_id": "0d1c7484c41b49fe9d7d0d0f113f86f4",
-                     *           "n_intervals": 1,
-                     *           "options_text": "unweighted, λ = 0.056, ω₀ = 0.067 deg/s, no point excluded",
-                     *           "tau_mean_days": 6.039046290174009,
-                     *           "tau_std_days": null,
-                     *           "tau_weighted_days": 6.039046290174009,
-                     *           "tau_weighted_stderr_days": 0.47370822077108526
-                     *         }
-                     *       ],
-                     *       "intervals": [
-                     *         {
-                     *           "differences": [
-                     *             {
-                     *               "delta_tau_ci95_days": [
-                     *                 -1.0084934741525848,
-                     *                 1.0084934741525848
-                     *               ],
-                     *               "delta_tau_days": 0,
-                     *               "delta_tau_stderr_days": 0.5145469417333445,
-                     *               "fit_id": "0d1c7484c41b49fe9d7d0d0f113f86f4",
-                     *               "p_value": 1,
-                     *               "z": 0
-                     *             }
-                     *           ],
-                     *           "fits": [
-                     *             {
-                     *               "fit_id": "7614bf2dbe1544008fb4aeb9f2a91f0d",
-                     *               "n_fitted": 4,
-                     *               "present": true,
-                     *               "tau_ci95_days": [
-                     *                 5.664479620852626,
-                     *                 6.460545383699506
-                     *               ],
-                     *               "tau_days": 6.039046290174009,
-                     *               "tau_stderr_days": 0.20089568641718167
-                     *             },
-                     *             {
-                     *               "fit_id": "0d1c7484c41b49fe9d7d0d0f113f86f4",
-                     *               "n_fitted": 4,
-                     *               "present": true,
-                     *               "tau_ci95_days": [
-                     *                 4.460277632445207,
-                     *                 9.013799288895472
-                     *               ],
-                     *               "tau_days": 6.039046290174009,
-                     *               "tau_stderr_days": 0.47370822077108526
-                     *             }
-                     *           ],
-                     *           "label": "1"
-                     *         }
-                     *       ],
-                     *       "reference_fit_id": "7614bf2dbe1544008fb4aeb9f2a91f0d",
-                     *       "summary_differences": [
-                     *         {
-                     *           "delta_tau_mean_days": 0,
-                     *           "delta_tau_mean_stderr_days": null,
-                     *           "delta_tau_weighted_days": 0,
-                     *           "delta_tau_weighted_stderr_days": 0.5145469417333445,
-                     *           "fit_id": "0d1c7484c41b49fe9d7d0d0f113f86f4"
-                     *         }
-                     *       ],
-                     *       "warnings": [
-                     *         "Some compared fits are of the same dataset: their errors are positively correlated, so the standard error of a difference, taken as for independent fits, is larger than the true one (the differences' p-values are conservative)."
-                     *       ]
-                     *     }
-                     */
-                    "application/json": components["schemas"]["FitComparisonOut"];
-                };
-            };
-            /** @description The request body cannot be read as its declared content type */
-            400: {
-                headers: {
-                    [name: string]: unknown;
-                };
-                content: {
-                    "application/problem+json": components["schemas"]["Problem"];
-                };
-            };
-            /** @description Missing, unknown or revoked API token */
-            401: {
-                headers: {
-                    [name: string]: unknown;
-                };
-                content: {
-                    "application/problem+json": components["schemas"]["Problem"];
-                };
-            };
-            /** @description The token's role may not do this */
-            403: {
-                headers: {
-                    [name: string]: unknown;
-                };
-                content: {
-                    "application/problem+json": components["schemas"]["Problem"];
-                };
-            };
-            /** @description The request body is over its size limit (the limit is named) */
-            413: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -9599,12 +9053,12 @@ export interface operations {
                      *         {
                      *           "attempts": 1,
                      *           "cancel_requested": false,
-                     *           "created_at": "2026-12-18T11:07:43.615405Z",
+                     *           "created_at": "2026-12-18T10:31:31.222102Z",
                      *           "created_by": "initial-admin",
                      *           "error": null,
-                     *           "eta_s": 51.951806399999995,
+                     *           "eta_s": 150.1558975,
                      *           "finished_at": null,
-                     *           "id": "d6c82697f97f4764a0a00bd9f4b9a59e",
+                     *           "id": "f8e0ae8badd941eea459bb06e754d911",
                      *           "kind": "design-map",
                      *           "name": null,
                      *           "params": {
@@ -9644,22 +9098,22 @@ export interface operations {
                      *             "n_c": 256
                      *           },
                      *           "progress": {
-                     *             "done": 5,
+                     *             "done": 4,
                      *             "total": 18
                      *           },
                      *           "result": null,
-                     *           "started_at": "2026-12-18T11:07:43.821768Z",
+                     *           "started_at": "2026-12-18T10:31:31.354723Z",
                      *           "status": "running"
                      *         },
                      *         {
                      *           "attempts": 1,
                      *           "cancel_requested": false,
-                     *           "created_at": "2026-12-18T11:07:39.090484Z",
+                     *           "created_at": "2026-12-18T10:31:11.434667Z",
                      *           "created_by": "initial-admin",
                      *           "error": null,
                      *           "eta_s": null,
-                     *           "finished_at": "2026-12-18T11:07:39.444853Z",
-                     *           "id": "30287a5c299a4dc0bba8668964972c6d",
+                     *           "finished_at": "2026-12-18T10:31:12.013326Z",
+                     *           "id": "7c39f88c4fba4f7ba08fc67faff88e85",
                      *           "kind": "design-map",
                      *           "name": null,
                      *           "params": {
@@ -9703,7 +9157,7 @@ export interface operations {
                      *             "total": 2
                      *           },
                      *           "result": null,
-                     *           "started_at": "2026-12-18T11:07:39.226974Z",
+                     *           "started_at": "2026-12-18T10:31:11.522472Z",
                      *           "status": "succeeded"
                      *         }
                      *       ],
@@ -9781,7 +9235,7 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "id": "30287a5c299a4dc0bba8668964972c6d",
+                     *       "id": "7c39f88c4fba4f7ba08fc67faff88e85",
                      *       "kind": "design-map",
                      *       "name": null,
                      *       "status": "queued"
@@ -9870,12 +9324,12 @@ export interface operations {
                      * @example {
                      *       "attempts": 1,
                      *       "cancel_requested": false,
-                     *       "created_at": "2026-12-18T11:07:39.090484Z",
+                     *       "created_at": "2026-12-18T10:31:11.434667Z",
                      *       "created_by": "initial-admin",
                      *       "error": null,
                      *       "eta_s": null,
-                     *       "finished_at": "2026-12-18T11:07:39.444853Z",
-                     *       "id": "30287a5c299a4dc0bba8668964972c6d",
+                     *       "finished_at": "2026-12-18T10:31:12.013326Z",
+                     *       "id": "7c39f88c4fba4f7ba08fc67faff88e85",
                      *       "kind": "design-map",
                      *       "name": null,
                      *       "params": {
@@ -10079,7 +9533,7 @@ export interface operations {
                      *         "n_failed_cells": 0,
                      *         "success": true
                      *       },
-                     *       "started_at": "2026-12-18T11:07:39.226974Z",
+                     *       "started_at": "2026-12-18T10:31:11.522472Z",
                      *       "status": "succeeded"
                      *     }
                      */
@@ -10154,12 +9608,12 @@ export interface operations {
                      * @example {
                      *       "attempts": 1,
                      *       "cancel_requested": true,
-                     *       "created_at": "2026-12-18T11:07:43.615405Z",
+                     *       "created_at": "2026-12-18T10:31:31.222102Z",
                      *       "created_by": "initial-admin",
                      *       "error": null,
-                     *       "eta_s": 47.25450714285714,
+                     *       "eta_s": 142.246344,
                      *       "finished_at": null,
-                     *       "id": "d6c82697f97f4764a0a00bd9f4b9a59e",
+                     *       "id": "f8e0ae8badd941eea459bb06e754d911",
                      *       "kind": "design-map",
                      *       "name": null,
                      *       "params": {
@@ -10199,11 +9653,11 @@ export interface operations {
                      *         "n_c": 256
                      *       },
                      *       "progress": {
-                     *         "done": 7,
+                     *         "done": 6,
                      *         "total": 18
                      *       },
                      *       "result": null,
-                     *       "started_at": "2026-12-18T11:07:43.821768Z",
+                     *       "started_at": "2026-12-18T10:31:31.354723Z",
                      *       "status": "running"
                      *     }
                      */
@@ -10437,7 +9891,7 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "id": "90f9554dfe7f43b0a12ebb5f3d2df1d8",
+                     *       "id": "d6f9bdec95f74395a49c86ba4964d9b1",
                      *       "kind": "design-map",
                      *       "name": null,
                      *       "status": "queued"
@@ -10525,7 +9979,7 @@ export interface operations {
                      *             "description": "JSON Schema of the params",
                      *             "type": "object"
                      *           },
-                     *           "summary": "Full equations (1.1)-(1.2) of the satellite with the flywheel damper, long runs (the body and answer of POST /orientation/simulate)"
+                     *           "summary": "Full equations (1.1)-(1.2) of the satellite with the flywheel or the viscous-fluid damper, long runs (the body and answer of POST /orientation/simulate)"
                      *         },
                      *         {
                      *           "kind": "monte-carlo",
@@ -11288,6 +10742,7 @@ export interface operations {
                      *       "duration_days": 10,
                      *       "fluid_damper": {
                      *         "r22_plus_r33_over_a": 2.0210939482460306,
+                     *         "r_over_a_s": null,
                      *         "type": "fluid"
                      *       },
                      *       "lambda": 0.056,
@@ -11601,6 +11056,7 @@ export interface operations {
                 content: {
                     /**
                      * @example {
+                     *       "across_resonance": null,
                      *       "applicability": {
                      *         "cos2_min": 0.99,
                      *         "existence_limit_deg_s": 4.584714285714285,
@@ -11677,12 +11133,14 @@ export interface operations {
                      *         0.44951036582346593,
                      *         0.44926569661803273
                      *       ],
+                     *       "damper_type": "flywheel",
                      *       "delta_deg": [
                      *         0,
                      *         -0.002650723516980993,
                      *         -0.0012448102775229689,
                      *         0.002479044219668842
                      *       ],
+                     *       "evolution": null,
                      *       "fitted_tau_averaged_days": 9.14546574773664,
                      *       "fitted_tau_days": 9.142364221087544,
                      *       "invariant_drift": 8.843896656059846e-11,
@@ -12365,17 +11823,17 @@ export interface operations {
                      *       "items": [
                      *         {
                      *           "active": true,
-                     *           "created_at": "2026-12-18T11:07:18.537715Z",
-                     *           "id": "7eddd2160ed34f8fa5cbcea7b6b541c6",
-                     *           "last_used_at": "2026-12-18T11:07:35.875357Z",
+                     *           "created_at": "2026-12-18T10:30:12.004857Z",
+                     *           "id": "cf1eff2da8f44dbcae7bf82a14ed8846",
+                     *           "last_used_at": "2026-12-18T10:32:14.158176Z",
                      *           "name": "initial-admin",
                      *           "revoked_at": null,
                      *           "role": "admin"
                      *         },
                      *         {
                      *           "active": true,
-                     *           "created_at": "2026-12-18T11:07:43.485271Z",
-                     *           "id": "026a6b4b51944c0ea87d20aef2ac873a",
+                     *           "created_at": "2026-12-18T10:31:30.962262Z",
+                     *           "id": "4926284deca345ec92fc98ad02601eab",
                      *           "last_used_at": null,
                      *           "name": "spare",
                      *           "revoked_at": null,
@@ -12453,8 +11911,8 @@ export interface operations {
                     /**
                      * @example {
                      *       "active": true,
-                     *       "created_at": "2026-12-18T11:08:23.514082Z",
-                     *       "id": "e6160d170e0d498b87f54af532bf0428",
+                     *       "created_at": "2026-12-18T10:33:09.114327Z",
+                     *       "id": "1cea47e733ee433c8fb5e9b802f8ffd7",
                      *       "last_used_at": null,
                      *       "name": "pipeline",
                      *       "revoked_at": null,
@@ -12541,11 +11999,11 @@ export interface operations {
                     /**
                      * @example {
                      *       "active": false,
-                     *       "created_at": "2026-12-18T11:07:43.485271Z",
-                     *       "id": "026a6b4b51944c0ea87d20aef2ac873a",
+                     *       "created_at": "2026-12-18T10:31:30.962262Z",
+                     *       "id": "4926284deca345ec92fc98ad02601eab",
                      *       "last_used_at": null,
                      *       "name": "spare",
-                     *       "revoked_at": "2026-12-18T11:08:23.540817Z",
+                     *       "revoked_at": "2026-12-18T10:33:09.174139Z",
                      *       "role": "viewer"
                      *     }
                      */
@@ -12618,7 +12076,7 @@ export interface operations {
                      * @example {
                      *       "name": "initial-admin",
                      *       "role": "admin",
-                     *       "token_id": "7eddd2160ed34f8fa5cbcea7b6b541c6"
+                     *       "token_id": "cf1eff2da8f44dbcae7bf82a14ed8846"
                      *     }
                      */
                     "application/json": components["schemas"]["Identity"];
