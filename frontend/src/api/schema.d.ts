@@ -13,7 +13,8 @@ export interface paths {
         };
         /**
          * List Analyses
-         * @description Stored analyses, newest first, without their results.
+         * @description Stored analyses and succeeded jobs, newest first, without their results, each with
+         *     the links to read it, its report and its view in the dashboard.
          */
         get: operations["list_analyses"];
         put?: never;
@@ -673,6 +674,27 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/v1/fits/compare": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Compare Fits
+         * @description Two or more stored fits side by side: τ with its 95 % interval per interval (matched by
+         *     label), and every fit's difference from the first with the uncertainty of the difference.
+         */
+        post: operations["compare_fits"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/v1/fits/spin-decay": {
         parameters: {
             query?: never;
@@ -1260,9 +1282,43 @@ export interface components {
              * Items
              * @description Newest first, without results
              */
-            items: components["schemas"]["AnalysisSummary"][];
+            items: components["schemas"]["AnalysisListItem"][];
             /** Total */
             total: number;
+        };
+        /**
+         * AnalysisListItem
+         * @description A stored analysis, or a succeeded job (kind ``job:<job kind>``, with ``job_id``).
+         */
+        AnalysisListItem: {
+            /**
+             * Created At
+             * Format: date-time
+             * @description When the result was stored (a job: finished)
+             */
+            created_at: string;
+            /**
+             * Created By
+             * @description Name of the token that stored or submitted it
+             */
+            created_by: string | null;
+            /** Id */
+            id: string;
+            /**
+             * Job Id
+             * @description The job's id, for a job entry
+             */
+            job_id?: string | null;
+            /** Kind */
+            kind: ("orientation-simulation" | "decay-law" | "coaxial-simulation" | "design-map") | ("job:design-map" | "job:satellite-simulation" | "job:monte-carlo" | "job:refit");
+            links: components["schemas"]["EntryLinks"];
+            /** Name */
+            name: string;
+            /**
+             * Spinlab Version
+             * @description None for a job
+             */
+            spinlab_version: string | null;
         };
         /** AnalysisOut */
         AnalysisOut: {
@@ -1305,30 +1361,6 @@ export interface components {
             result: {
                 [key: string]: unknown;
             };
-            /** Spinlab Version */
-            spinlab_version: string;
-        };
-        /** AnalysisSummary */
-        AnalysisSummary: {
-            /**
-             * Created At
-             * Format: date-time
-             */
-            created_at: string;
-            /**
-             * Created By
-             * @description Name of the token that stored it
-             */
-            created_by: string | null;
-            /** Id */
-            id: string;
-            /**
-             * Kind
-             * @enum {string}
-             */
-            kind: "orientation-simulation" | "decay-law" | "coaxial-simulation" | "design-map";
-            /** Name */
-            name: string;
             /** Spinlab Version */
             spinlab_version: string;
         };
@@ -1887,6 +1919,35 @@ export interface components {
              */
             transverse_rate_sign: 1 | -1;
         };
+        /** ComparedFitOut */
+        ComparedFitOut: {
+            /**
+             * Created At
+             * Format: date-time
+             */
+            created_at: string;
+            /** Dataset Id */
+            dataset_id: string;
+            /** Dataset Name */
+            dataset_name: string;
+            /** Fit Id */
+            fit_id: string;
+            /** N Intervals */
+            n_intervals: number;
+            /**
+             * Options Text
+             * @description The fit's options in one line (method, λ, ω₀, excluded)
+             */
+            options_text: string;
+            /** Tau Mean Days */
+            tau_mean_days: number | null;
+            /** Tau Std Days */
+            tau_std_days: number | null;
+            /** Tau Weighted Days */
+            tau_weighted_days: number | null;
+            /** Tau Weighted Stderr Days */
+            tau_weighted_stderr_days: number | null;
+        };
         /**
          * CurveOut
          * @description θ(t) of one design point: full equations and the approximations (Fig. 4).
@@ -2338,6 +2399,27 @@ export interface components {
             omega_min_deg_s: number;
         };
         /**
+         * EntryLinks
+         * @description Where an entry of the list is read, reported and shown.
+         */
+        EntryLinks: {
+            /**
+             * Api
+             * @description The stored analysis or job, in this API
+             */
+            api: string;
+            /**
+             * Dashboard
+             * @description The dashboard's address of the view showing it (a hash of `/`), if any
+             */
+            dashboard: string | null;
+            /**
+             * Report
+             * @description Its self-contained HTML report
+             */
+            report: string;
+        };
+        /**
          * ExcludedPoint
          * @description One point left out of the fit (an outlier): the interval's label and the point's index.
          */
@@ -2385,6 +2467,40 @@ export interface components {
                     [key: string]: unknown;
                 };
             };
+        };
+        /** FitComparisonOut */
+        FitComparisonOut: {
+            /** Figures */
+            figures?: {
+                [key: string]: {
+                    [key: string]: unknown;
+                };
+            } | null;
+            /** Fits */
+            fits: components["schemas"]["ComparedFitOut"][];
+            /**
+             * Intervals
+             * @description Intervals matched by label, in the order they first appear
+             */
+            intervals: components["schemas"]["IntervalComparisonOut"][];
+            /** Reference Fit Id */
+            reference_fit_id: string;
+            /** Summary Differences */
+            summary_differences: components["schemas"]["SummaryDifferenceOut"][];
+            /** Warnings */
+            warnings: string[];
+        };
+        /**
+         * FitComparisonRequest
+         * @description Two or more stored fits (of one dataset with other options, or of different datasets);
+         *     the first is the reference every difference is taken from.
+         */
+        FitComparisonRequest: {
+            /**
+             * Fit Ids
+             * @description Ids of the stored fits; the first is the reference
+             */
+            fit_ids: string[];
         };
         /** FitList */
         FitList: {
@@ -2858,6 +2974,21 @@ export interface components {
             /** Token Id */
             token_id: string;
         };
+        /** IntervalComparisonOut */
+        IntervalComparisonOut: {
+            /**
+             * Differences
+             * @description Every fit after the reference, minus the reference
+             */
+            differences: components["schemas"]["TauDifferenceOut"][];
+            /**
+             * Fits
+             * @description In the order of fit_ids
+             */
+            fits: components["schemas"]["IntervalTauOut"][];
+            /** Label */
+            label: string;
+        };
         /** IntervalFitOut */
         IntervalFitOut: {
             /**
@@ -3047,6 +3178,27 @@ export interface components {
              * @description Days since the interval's first sample
              */
             t_days: number[];
+        };
+        /**
+         * IntervalTauOut
+         * @description One fit's τ of the interval; null fields where that fit has no such interval.
+         */
+        IntervalTauOut: {
+            /** Fit Id */
+            fit_id: string;
+            /** N Fitted */
+            n_fitted?: number | null;
+            /** Present */
+            present: boolean;
+            /**
+             * Tau Ci95 Days
+             * @description Profile [lo, hi]
+             */
+            tau_ci95_days?: (number | null)[] | null;
+            /** Tau Days */
+            tau_days?: number | null;
+            /** Tau Stderr Days */
+            tau_stderr_days?: number | null;
         };
         /** IntervalWithPoints */
         IntervalWithPoints: {
@@ -4528,6 +4680,49 @@ export interface components {
              */
             threshold_deg_s?: number | null;
         };
+        /** SummaryDifferenceOut */
+        SummaryDifferenceOut: {
+            /** Delta Tau Mean Days */
+            delta_tau_mean_days: number | null;
+            /**
+             * Delta Tau Mean Stderr Days
+             * @description √(sd₁²/n₁ + sd₂²/n₂): the standard error of a difference of means
+             */
+            delta_tau_mean_stderr_days: number | null;
+            /** Delta Tau Weighted Days */
+            delta_tau_weighted_days: number | null;
+            /** Delta Tau Weighted Stderr Days */
+            delta_tau_weighted_stderr_days: number | null;
+            /** Fit Id */
+            fit_id: string;
+        };
+        /**
+         * TauDifferenceOut
+         * @description τ of a fit minus τ of the reference, with the uncertainty of the difference.
+         */
+        TauDifferenceOut: {
+            /**
+             * Delta Tau Ci95 Days
+             * @description Δτ ± 1.960·stderr
+             */
+            delta_tau_ci95_days: number[] | null;
+            /** Delta Tau Days */
+            delta_tau_days: number | null;
+            /**
+             * Delta Tau Stderr Days
+             * @description √(s₁² + s₂²), the two fits' standard errors taken as independent
+             */
+            delta_tau_stderr_days: number | null;
+            /** Fit Id */
+            fit_id: string;
+            /**
+             * P Value
+             * @description Two-sided, normal: 2(1 − Φ(|z|))
+             */
+            p_value: number | null;
+            /** Z */
+            z: number | null;
+        };
         /** TokenCreate */
         TokenCreate: {
             /**
@@ -4669,7 +4864,9 @@ export interface operations {
     list_analyses: {
         parameters: {
             query?: {
-                kind?: ("orientation-simulation" | "decay-law" | "coaxial-simulation" | "design-map") | null;
+                /** @description List the succeeded jobs too (kind `job:<job kind>`) */
+                jobs?: boolean;
+                kind?: ("orientation-simulation" | "decay-law" | "coaxial-simulation" | "design-map") | ("job:design-map" | "job:satellite-simulation" | "job:monte-carlo" | "job:refit") | null;
                 limit?: number;
                 offset?: number;
             };
@@ -4743,7 +4940,10 @@ export interface operations {
     };
     create_analysis: {
         parameters: {
-            query?: never;
+            query?: {
+                /** @description Answer with the plotly figures too (they are not stored) */
+                figures?: boolean;
+            };
             header?: never;
             path?: never;
             cookie?: never;
@@ -7812,6 +8012,8 @@ export interface operations {
                 download?: boolean;
                 /** @description Plan's horizon */
                 horizon_days?: number;
+                /** @description |Ω| a spin-up restores, deg/s; omitted: Ω_max */
+                omega_restored_deg_s?: number | null;
                 /** @description Include a re-spin plan from this fit (POST /planning/respin) */
                 respin?: boolean;
             };
@@ -8769,6 +8971,87 @@ export interface operations {
             };
             /** @description The token's role may not do this */
             403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Invalid input (problem+json naming the field, line, column or limit) */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Retry after the Retry-After seconds: too many changes or computations at once, or the database is unavailable */
+            503: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    compare_fits: {
+        parameters: {
+            query?: {
+                /** @description Include plotly figure JSON */
+                figures?: boolean;
+            };
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["FitComparisonRequest"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["FitComparisonOut"];
+                };
+            };
+            /** @description The request body cannot be read as its declared content type */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Missing, unknown or revoked API token */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description The token's role may not do this */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description The request body is over its size limit (the limit is named) */
+            413: {
                 headers: {
                     [name: string]: unknown;
                 };

@@ -315,13 +315,39 @@ export function draftFromRequest(
     law: "law" in request && request.law !== undefined ? request.law : base.law,
     rtol: "rtol" in request && request.rtol !== undefined ? text(request.rtol) : base.rtol,
   };
-  return { ...common, ...damperDraft(request.damper) };
+  const moment = "external_moment" in request ? request.external_moment : undefined;
+  return {
+    ...common,
+    momentConstant: moment ? text(moment.constant_deg_s_per_day ?? 0) : base.momentConstant,
+    momentLinear: moment ? text(moment.linear_per_day ?? 0) : base.momentLinear,
+    ...damperDraft(request.damper),
+  };
 }
 
 /** The damper fields of the form that give `damper`. */
 export function damperDraft(damper: Damper): Partial<ParamsDraft> {
   if (damper.type === "fluid") {
-    return { damperType: "fluid", r22r33: text(damper.r22_plus_r33_over_a) };
+    const entries = damper.r_over_a_s;
+    if (entries) {
+      // A request with the tensor ran the full equations; its trace is the averaged law's.
+      const [r11, r22, r33, r12, r13, r23] = entries.map((entry) => text(entry));
+      return {
+        damperType: "fluid",
+        fluidModel: "full",
+        r22r33: text((entries[1] ?? 0) + (entries[2] ?? 0)),
+        r11: r11 ?? "0",
+        r22: r22 ?? "0",
+        r33: r33 ?? "0",
+        r12: r12 ?? "0",
+        r13: r13 ?? "0",
+        r23: r23 ?? "0",
+      };
+    }
+    return {
+      damperType: "fluid",
+      fluidModel: "averaged",
+      r22r33: text(damper.r22_plus_r33_over_a ?? 0),
+    };
   }
   const [n1, n2, n3] = damper.axis ?? [0, 1, 0];
   return {
