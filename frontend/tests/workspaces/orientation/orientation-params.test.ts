@@ -5,6 +5,7 @@ import {
   applicabilityRequest,
   decayLawRequest,
   draftFromPreset,
+  draftFromRequest,
   paramFieldOf,
   simulates,
   simulationRequest,
@@ -141,5 +142,50 @@ describe("server fields on the form", () => {
   it("has no place for fields it does not show", () => {
     expect(paramFieldOf("gamma0_deg")).toBeNull();
     expect(paramFieldOf(null)).toBeNull();
+  });
+});
+
+describe("a stored analysis's inputs", () => {
+  it("restore the form of a fluid tensor with an external moment, which gives the same request", () => {
+    const draft = {
+      ...draftFromPreset(preset()),
+      damperType: "fluid" as const,
+      fluidModel: "full" as const,
+      r11: "0.1",
+      r22: "1.2",
+      r33: "0.8",
+      r12: "0.05",
+      r13: "0",
+      r23: "0.02",
+      momentConstant: "-0.03",
+      momentLinear: "0.1",
+    };
+    const parsed = simulationRequest(draft);
+    if (!parsed.ok) throw new Error("the draft is valid");
+    const restored = draftFromRequest(parsed.request, FALLBACK_DRAFT);
+    expect(restored.fluidModel).toBe("full");
+    expect(restored.r22r33).toBe("2");
+    expect(restored.momentConstant).toBe("-0.03");
+    expect(simulationRequest(restored)).toEqual(parsed);
+  });
+
+  it("restore the averaged law's trace of a fluid damper without a tensor", () => {
+    const restored = draftFromRequest(
+      {
+        lambda: 0.056,
+        omega0_deg_s: 0.067,
+        omega_initial_deg_s: 0.45,
+        duration_days: 10,
+        n_points: 201,
+        rtol: 1e-10,
+        gamma0_deg: 0,
+        epsilon_b_over_c: 0,
+        damper: { type: "fluid", r22_plus_r33_over_a: 2.5 },
+      },
+      FALLBACK_DRAFT,
+    );
+    expect(restored.damperType).toBe("fluid");
+    expect(restored.fluidModel).toBe("averaged");
+    expect(restored.r22r33).toBe("2.5");
   });
 });
