@@ -1,5 +1,6 @@
 """Appending measurements to a dataset, on SQLite and PostgreSQL: placement by the dataset's
-split rules, validation, revisions (bit for bit), the idempotency key and concurrent appends."""
+split rules, validation, revisions (bit for bit), the idempotency key, concurrent appends, and
+no event for an append that is rolled back."""
 
 from __future__ import annotations
 
@@ -13,11 +14,16 @@ import httpx
 import pytest
 from fastapi.testclient import TestClient
 from pydantic import SecretStr
+from sqlalchemy.orm import Session
 
 from live_servers import ADMIN_TOKEN
 from spinlab.api.app import create_app
+from spinlab.errors import InputError
 from spinlab.execution.engines import Engine
+from spinlab.services import appends
 from spinlab.settings import Settings
+from spinlab.storage.database import transaction
+from spinlab.storage.events import add_event, events_after, publish_committed
 
 AUTH = {"Authorization": f"Bearer {ADMIN_TOKEN}"}
 CSV = {"content-type": "text/csv"}
@@ -277,3 +283,35 @@ def test_stored_fits_name_the_revision_they_used(api: TestClient) -> None:
     assert second["intervals"][0]["n_points"] == 5
     listed = api.get(f"/api/v1/datasets/{dataset_id}/fits").json()["items"]
     assert [f["revision"] for f in listed] == [1, 2]
+
+
+def _published(client: TestClient) -> list[tuple[int, str, dict[str, object]]]:
+    """The events ``GET /api/v1/events?last_event_id=0`` would send now, as its poll reads them."""
+    factory = client.app.state.session_factory  # type: ignore[attr-defined]
+    publish_committed(factory)
+    with transaction(factory) as session:
+        return [(e.seq, e.kind, dict(e.data)) for e in events_after(session, 0)]
+
+
+def test_an_append_rolled_back_after_its_event_was_written_publishes_nothing(
+    api: TestClient, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    dataset_id = _upload(api)
+
+    def event_then_failure(session: Session, kind: str, data: dict[str, object], *a: str) -> None:
+        add_event(session, kind, data, *a)
+        session.flush()  # the event row is written in the append's transaction...
+        raise InputError("a late check refuses the append", field="body")  # ...then rolled back
+
+    monkeypatch.setattr(appends, "add_event", event_then_failure)
+    refused = _append(api, dataset_id, b"t_days,omega1_deg_s\n5,0.200\n")
+    assert refused.status_code == 422, refused.text
+    assert _published(api) == []
+    assert api.get(f"/api/v1/datasets/{dataset_id}").json()["revision"] == 1
+
+    monkeypatch.undo()
+    r = _append(api, dataset_id, b"t_days,omega1_deg_s\n5,0.200\n")
+    assert r.status_code == 201, r.text
+    assert [(seq, kind, data["revision"]) for seq, kind, data in _published(api)] == [
+        (1, "append", 2)
+    ]

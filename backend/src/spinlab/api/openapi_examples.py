@@ -178,10 +178,11 @@ def _body_example(kwargs: dict[str, Any]) -> Any:
 def _event_frames(app: Any) -> str:
     """The first stored events as ``GET /api/v1/events`` frames them."""
     from spinlab.storage.database import transaction
-    from spinlab.storage.events import events_after
+    from spinlab.storage.events import events_after, publish_committed
 
+    publish_committed(app.state.session_factory)
     with transaction(app.state.session_factory) as session:
-        stored = [(e.id, e.kind, dict(e.data)) for e in events_after(session, 0)][:2]
+        stored = [(e.seq, e.kind, dict(e.data)) for e in events_after(session, 0)][:2]
     return "".join(
         f"id: {i}\nevent: {kind}\ndata: {json.dumps(_cut(data), separators=(',', ':'))}\n\n"
         for i, kind, data in stored

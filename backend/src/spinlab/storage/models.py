@@ -165,11 +165,14 @@ class DatasetRevision(Base):
 
 class Event(Base):
     """Something other tools may follow (``GET /api/v1/events``), written in the transaction
-    of what it reports, so that an event exists exactly when its change does."""
+    of what it reports, so that an event exists exactly when its change does; ``seq``, its
+    place in the stream (the SSE ``id``), is given after that transaction has committed
+    (:mod:`spinlab.storage.events`)."""
 
     __tablename__ = "events"
 
     id: Mapped[int] = mapped_column(Integer, primary_key=True, autoincrement=True)
+    seq: Mapped[int | None] = mapped_column(Integer, index=True, unique=True)
     kind: Mapped[str] = mapped_column(String(40))
     # not a foreign key: the events of a deleted dataset stay in the stream
     dataset_id: Mapped[str | None] = mapped_column(String(32))

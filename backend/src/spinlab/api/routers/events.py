@@ -15,7 +15,7 @@ from starlette.concurrency import run_in_threadpool
 
 from spinlab.errors import InputError
 from spinlab.storage.database import transaction
-from spinlab.storage.events import events_after
+from spinlab.storage.events import events_after, publish_committed
 from spinlab.storage.events import last_event_id as newest_event_id
 
 router = APIRouter(tags=["events"])
@@ -35,7 +35,10 @@ Each event has an `id` (increasing), an `event` kind and JSON `data`:
 - `respin-due-soon`: the same, when a refit first puts the re-spin within 48 h;
 - `job-finished`: `{job_id, status}`.
 
-Events are stored with what they report, so a client that reconnects with the `Last-Event-ID`
+An event is written in the transaction of the change it reports and gets its `id` only once
+that transaction has committed, after every event already in the stream: a change that is
+rolled back sends nothing, and a client that has seen id N misses no event by asking for the
+ids above N. Events are stored with what they report, so a client that reconnects with the `Last-Event-ID`
 header (browsers' `EventSource` sends it by itself) or `?last_event_id=` gets every event after
 that id, also across a restart of the server; without either the stream starts with the next
 event.
@@ -82,12 +85,20 @@ async def events(
     start = _start(last_event_id_header, last_event_id)
 
     def newest() -> int:
+        publish_committed(factory)
         with transaction(factory) as session:
             return newest_event_id(session)
 
     def after(seen: int) -> list[tuple[int, str, dict[str, object]]]:
+        # events committed since the last look get their place first, after every event
+        # already delivered (an event is never sent before its transaction has committed)
+        publish_committed(factory)
         with transaction(factory) as session:
-            return [(e.id, e.kind, dict(e.data)) for e in events_after(session, seen)]
+            return [
+                (e.seq, e.kind, dict(e.data))
+                for e in events_after(session, seen)
+                if e.seq is not None
+            ]
 
     seen = start if start is not None else await run_in_threadpool(newest)
 
