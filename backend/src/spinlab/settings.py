@@ -45,6 +45,14 @@ class Settings(BaseSettings):
     )
     job_max_attempts: int = Field(default=3, ge=1, description="Runner crashes a job survives")
     job_chunk_retries: int = Field(default=3, ge=0, description="Resubmissions of a lost chunk")
+    watch_refit_job_min_points: int = Field(
+        default=50_000,
+        ge=1,
+        description="Points of a watched dataset's current interval from which its refit after "
+        "an append (or PUT …/watch) is queued as a watch-refit job instead of run before the "
+        "answer. A daily log never gets near it; a refit of 50 000 points takes ~0.3 s of a "
+        "worker plus shipping the series, 200 000 points ~0.7 s",
+    )
     log_format: Literal["json", "text"] = Field(default="json")
     log_level: str = Field(default="INFO")
 

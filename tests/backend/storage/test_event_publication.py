@@ -44,11 +44,10 @@ def test_uncommitted_and_rolled_back_events_are_not_published(database_url: str)
     open_tx.close()
     assert _follow(factory, 1) == []  # rolled back: nothing, ever
 
-    with pytest.raises(RuntimeError):
-        with transaction(factory) as session:
-            add_event(session, "append", {"n": 3}, "d1")
-            session.flush()
-            raise RuntimeError("a check after the event failed")
+    with pytest.raises(RuntimeError), transaction(factory) as session:
+        add_event(session, "append", {"n": 3}, "d1")
+        session.flush()
+        raise RuntimeError("a check after the event failed")
     assert _follow(factory, 1) == []
 
     with transaction(factory) as session:

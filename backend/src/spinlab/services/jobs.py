@@ -22,11 +22,12 @@ from spinlab.api.schemas.jobs import (
     JobOut,
     JobProgress,
     JobStatus,
+    SubmittedKindName,
 )
 from spinlab.auth.tokens import Principal
 from spinlab.errors import Conflict, LimitExceeded, NotFound
 from spinlab.jobs.design_map import DesignMapParams
-from spinlab.jobs.kinds import KINDS
+from spinlab.jobs.kinds import INTERNAL_KINDS, KINDS
 from spinlab.jobs.validation import parse_params
 from spinlab.settings import Settings
 from spinlab.storage import jobs_repository as repo
@@ -214,15 +215,25 @@ def resubmit_job(
     job = require_job(session, job_id)
     if job.status in (repo.QUEUED, repo.RUNNING):
         raise Conflict(f"Job {job_id!r} is still {job.status}.", field="job_id")
-    body = JobCreate(kind=cast(JobKindName, job.kind), name=job.name, params=dict(job.params))
+    if job.kind in INTERNAL_KINDS:
+        raise Conflict(
+            f"Job {job_id!r} is a {job.kind} job, queued by an append to a watched dataset: "
+            "the next append refits again (PUT …/watch refits now).",
+            field="job_id",
+        )
+    body = JobCreate(kind=cast(SubmittedKindName, job.kind), name=job.name, params=dict(job.params))
     return submit_job(session, body, submitter=submitter, settings=settings)
 
 
 def list_kinds() -> JobKindList:
     items: list[JobKindOut] = []
     for name, kind in KINDS.items():
+        if name in INTERNAL_KINDS:
+            continue
         schema: dict[str, Any] = kind.params_model.model_json_schema()
         items.append(
-            JobKindOut(kind=cast(JobKindName, name), summary=kind.summary, params_schema=schema)
+            JobKindOut(
+                kind=cast(SubmittedKindName, name), summary=kind.summary, params_schema=schema
+            )
         )
     return JobKindList(items=items)

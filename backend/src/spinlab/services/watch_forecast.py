@@ -25,7 +25,7 @@ from spinlab.fitting.decay_forecast import decay_parameter_samples
 from spinlab.fitting.respin_plan import TAU_COMMON, plan_respins
 from spinlab.fitting.spin_decay import fit_interval
 from spinlab.json_numbers import finite_or_none
-from spinlab.physics.applicability import applicability_domain
+from spinlab.physics.applicability import ApplicabilityDomain, applicability_domain
 from spinlab.services.fit_series import SeriesInput
 
 #: Monte Carlo samples of (Ω₀, τ): the 2.5 % quantile then rests on 500 of them.
@@ -34,24 +34,31 @@ N_SAMPLES = 20_000
 SEED = 15
 
 
-def refit_current_interval(
-    series: SeriesInput, options: FitOptions, confidence: float, horizon_days: float
-) -> dict[str, Any]:
-    """Fit the interval and forecast when |Ω| reaches the threshold; times in s after the
-    interval's first sample unless a field says otherwise, rates in deg/s, τ in days."""
+def respin_threshold(options: FitOptions) -> tuple[ApplicabilityDomain, float]:
+    """The applicability domain (4.1) of the options and the re-spin threshold, rad/s: the
+    options' own, or the domain's lower bound; :class:`InputError` if neither exists."""
     omega0 = units.deg_s_to_rad_s(options.omega0_deg_s)
     domain = applicability_domain(options.lam, omega0)
-    threshold = (
-        units.deg_s_to_rad_s(options.threshold_deg_s)
-        if options.threshold_deg_s is not None
-        else domain.omega_min_rad_s
-    )
     if domain.is_empty and options.threshold_deg_s is None:
         raise InputError(
             "The applicability domain of the exponential law is empty for these λ and ω₀: "
             "give the re-spin threshold (deg/s).",
             field="lambda",
         )
+    threshold = (
+        units.deg_s_to_rad_s(options.threshold_deg_s)
+        if options.threshold_deg_s is not None
+        else domain.omega_min_rad_s
+    )
+    return domain, threshold
+
+
+def refit_current_interval(
+    series: SeriesInput, options: FitOptions, confidence: float, horizon_days: float
+) -> dict[str, Any]:
+    """Fit the interval and forecast when |Ω| reaches the threshold; times in s after the
+    interval's first sample unless a field says otherwise, rates in deg/s, τ in days."""
+    domain, threshold = respin_threshold(options)
     sigma = units.deg_s_to_rad_s(options.sigma_deg_s) if options.sigma_deg_s else None
     t_last = float(series.t_s[-1])
     out: dict[str, Any] = {

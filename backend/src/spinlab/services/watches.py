@@ -3,7 +3,9 @@
 A watch names the options of the refits. After ``PUT …/watch`` and after every append the
 current interval is read here (:func:`prepare_refit`), refitted and forecast by
 :func:`spinlab.tasks.watches.refit_current_interval`, and the forecast stored here
-(:func:`store_forecast`) as one more row of the watch's history.
+(:func:`store_forecast`) as one more row of the watch's history. The refit runs before the
+answer while the interval is small, and as a ``watch-refit`` job
+(:mod:`spinlab.jobs.watch_refit`) from ``watch_refit_job_min_points`` points on.
 """
 
 from __future__ import annotations
@@ -88,30 +90,56 @@ def prepare_refit(session: Session, dataset_id: str) -> PreparedRefit | None:
     dataset = session.get(Dataset, dataset_id)
     if dataset is None:
         return None
-    last = session.scalars(
-        select(Interval)
-        .where(Interval.dataset_id == dataset_id)
-        .order_by(Interval.position.desc())
-        .limit(1)
-    ).one()
-    t_s = repository.unpack_series(last.t_s)
-    series = SeriesInput(
-        label=last.label,
-        t0=last.t0,
-        t_s=t_s,
-        omega_rad_s=repository.unpack_series(last.omega_rad_s),
+    position = session.scalar(
+        select(func.max(Interval.position)).where(Interval.dataset_id == dataset_id)
     )
-    if last.t0 is not None:
-        measured = last.t0 + timedelta(seconds=float(t_s[-1]))
+    if position is None:
+        return None
+    return prepare_interval(
+        session,
+        dataset_id,
+        revision=dataset.revision,
+        position=int(position),
+        n_points=None,
+        options=WatchRequest.model_validate(watch.options),
+    )
+
+
+def prepare_interval(
+    session: Session,
+    dataset_id: str,
+    *,
+    revision: int,
+    position: int,
+    n_points: int | None,
+    options: WatchRequest,
+) -> PreparedRefit | None:
+    """The first ``n_points`` points (``None``: all) of one stored interval, as they were at
+    ``revision``: a prefix of the stored series, which appends only ever extend."""
+    dataset = session.get(Dataset, dataset_id)
+    interval = session.scalars(
+        select(Interval).where(Interval.dataset_id == dataset_id, Interval.position == position)
+    ).first()
+    if dataset is None or interval is None:
+        return None
+    if n_points is not None and n_points > interval.n_points:
+        return None
+    t_s = repository.unpack_series(interval.t_s)
+    omega = repository.unpack_series(interval.omega_rad_s)
+    if n_points is not None:
+        t_s, omega = t_s[:n_points], omega[:n_points]
+    series = SeriesInput(label=interval.label, t0=interval.t0, t_s=t_s, omega_rad_s=omega)
+    if interval.t0 is not None:
+        measured = interval.t0 + timedelta(seconds=float(t_s[-1]))
     else:
-        revision = session.get(DatasetRevision, (dataset_id, dataset.revision))
-        measured = revision.created_at if revision is not None else dataset.created_at
+        state = session.get(DatasetRevision, (dataset_id, revision))
+        measured = state.created_at if state is not None else dataset.created_at
     return PreparedRefit(
         dataset_id=dataset_id,
-        revision=dataset.revision,
-        position=last.position,
+        revision=revision,
+        position=position,
         series=series,
-        options=WatchRequest.model_validate(watch.options),
+        options=options,
         last_measurement_at=measured,
     )
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from typing import Any
 
+from spinlab import units
 from spinlab.api.schemas.fits import FitOptions
 from spinlab.services import watch_forecast
 from spinlab.services.fit_series import SeriesInput
@@ -13,3 +14,9 @@ def refit_current_interval(
     series: SeriesInput, options: FitOptions, confidence: float, horizon_days: float
 ) -> dict[str, Any]:
     return watch_forecast.refit_current_interval(series, options, confidence, horizon_days)
+
+
+def check_threshold(options: FitOptions) -> float:
+    """The re-spin threshold of the options, deg/s (:class:`InputError` if there is none):
+    the check a watch's options pass before its refits are queued as jobs."""
+    return watch_forecast.respin_threshold(options)[1] / units.DEG

@@ -38,10 +38,10 @@ Each event has an `id` (increasing), an `event` kind and JSON `data`:
 An event is written in the transaction of the change it reports and gets its `id` only once
 that transaction has committed, after every event already in the stream: a change that is
 rolled back sends nothing, and a client that has seen id N misses no event by asking for the
-ids above N. Events are stored with what they report, so a client that reconnects with the `Last-Event-ID`
-header (browsers' `EventSource` sends it by itself) or `?last_event_id=` gets every event after
-that id, also across a restart of the server; without either the stream starts with the next
-event.
+ids above N. Events are stored with what they report, so a client that reconnects with the
+`Last-Event-ID` header (browsers' `EventSource` sends it by itself) or `?last_event_id=` gets
+every event after that id, also across a restart of the server; without either the stream
+starts with the next event.
 """
 
 

@@ -15,6 +15,7 @@ from spinlab.api.schemas.appends import AppendOut, RevisionList
 from spinlab.api.schemas.watches import WatchOut, WatchRequest
 from spinlab.auth.guard import PrincipalDep
 from spinlab.errors import InputError, LimitExceeded, SpinlabError
+from spinlab.jobs import watch_refit
 from spinlab.services import appends, watches
 from spinlab.services.appends import MAX_REVISION
 from spinlab.settings import Settings
@@ -43,7 +44,9 @@ Each append is one transaction and one revision (with its bytes and sha256, see
 `…/revisions`); appends to one dataset are serialised, each placed after the one before. With
 an `Idempotency-Key` header a retry answers the first append's result without adding rows;
 the same key with another body is refused (422). A watched dataset is refitted and its
-forecast updated before the answer (`GET …/watch`).
+forecast updated before the answer (`GET …/watch`), unless its current interval holds
+`watch_refit_job_min_points` points or more (a setting, 50 000 by default): then the refit is
+a `watch-refit` job named by `refit_job_id`, and the forecast is stored when it finishes.
 """
 
 _MEDIA = {
@@ -68,8 +71,11 @@ def _filename(content_type: str | None) -> str:
     return _MEDIA.get(media, "rows")
 
 
-async def refresh_watch(http: Request, settings: Settings, dataset_id: str) -> None:
-    """Refit the current interval of a watched dataset and store its forecast."""
+async def refresh_watch(
+    http: Request, settings: Settings, dataset_id: str, created_by: str | None
+) -> str | None:
+    """Refit the current interval of a watched dataset and store its forecast, before the
+    answer; from ``watch_refit_job_min_points`` points on, queue that as a job: its id."""
     factory = http.app.state.session_factory
 
     def prepare() -> watches.PreparedRefit | None:
@@ -78,8 +84,17 @@ async def refresh_watch(http: Request, settings: Settings, dataset_id: str) -> N
 
     prepared = await run_in_threadpool(prepare)
     if prepared is None:
-        return
+        return None
     options = prepared.options
+    if prepared.series.t_s.size >= settings.watch_refit_job_min_points:
+        # options without a threshold are refused now, not by a job that fails later
+        await run_task(http, settings, "spinlab.tasks.watches:check_threshold", options)
+
+        def queue() -> str:
+            with transaction(factory) as session:
+                return watch_refit.queue(session, prepared, created_by)
+
+        return await run_in_threadpool(queue)
     result = await run_task(
         http, settings, "spinlab.tasks.watches:refit_current_interval",
         prepared.series, options, options.confidence, options.horizon_days,
@@ -90,6 +105,7 @@ async def refresh_watch(http: Request, settings: Settings, dataset_id: str) -> N
             watches.store_forecast(session, prepared, result)
 
     await run_in_threadpool(store)
+    return None
 
 
 @router.post(
@@ -150,7 +166,10 @@ async def append_measurements(
     answer, replayed = await run_in_threadpool(store)
     if not replayed:
         try:
-            await refresh_watch(http, settings, dataset_id)
+            answer = {
+                **answer,
+                "refit_job_id": await refresh_watch(http, settings, dataset_id, principal.name),
+            }
         except SpinlabError as exc:
             # the append is stored and is answered so; a refit that fails (no worker free in
             # time) is logged, and the next append refits again
@@ -193,7 +212,11 @@ async def put_watch(
     request: Annotated[WatchRequest | None, Body()] = None,
 ) -> Response:
     """Watch a dataset: refit its current interval after every append and forecast when |Ω|
-    reaches the re-spin threshold (null: the applicability domain's lower bound)."""
+    reaches the re-spin threshold (null: the applicability domain's lower bound).
+
+    The first refit is done before the answer, or, for a current interval of
+    `watch_refit_job_min_points` points or more, queued as a `watch-refit` job (`latest` then
+    stays as it was until the job finishes)."""
     options = request or WatchRequest()
     factory = http.app.state.session_factory
 
@@ -203,7 +226,7 @@ async def put_watch(
 
     previous = await run_in_threadpool(put)
     try:
-        await refresh_watch(http, settings, dataset_id)
+        await refresh_watch(http, settings, dataset_id, principal.name)
     except SpinlabError:
         # options the refit refuses (an empty domain without a threshold) are not kept
 

@@ -22,6 +22,13 @@ class AppendOut(BaseModel):
     )
     new_intervals: list[str] = Field(description="Labels of the intervals the rows started")
     intervals: list[IntervalOut]
+    refit_job_id: str | None = Field(
+        None,
+        description="A watched dataset whose current interval holds watch_refit_job_min_points "
+        "points or more is refitted by this watch-refit job (GET /api/v1/jobs/{id}), which "
+        "stores the forecast when it finishes; null when the refit was done before the answer, "
+        "the dataset is not watched, or the answer is a replay",
+    )
 
 
 class RevisionOut(BaseModel):

@@ -8,7 +8,11 @@ from typing import Any, Literal
 from pydantic import BaseModel, ConfigDict, Field, field_validator
 
 JobStatus = Literal["queued", "running", "succeeded", "failed", "cancelled"]
-JobKindName = Literal["design-map", "satellite-simulation", "monte-carlo", "refit"]
+SubmittedKindName = Literal["design-map", "satellite-simulation", "monte-carlo", "refit"]
+"""The kinds a client may submit."""
+JobKindName = Literal["design-map", "satellite-simulation", "monte-carlo", "refit", "watch-refit"]
+"""Every kind a job may have: ``watch-refit`` jobs are queued by appends to a watched dataset
+whose current interval is large."""
 JOB_NAME_MAX = 100
 
 
@@ -17,7 +21,7 @@ class JobCreate(BaseModel):
 
     model_config = ConfigDict(extra="forbid")
 
-    kind: JobKindName
+    kind: SubmittedKindName
     name: str | None = Field(
         None,
         min_length=1,
@@ -83,7 +87,7 @@ class JobList(BaseModel):
 
 
 class JobKindOut(BaseModel):
-    kind: JobKindName
+    kind: SubmittedKindName
     summary: str
     params_schema: dict[str, Any] = Field(description="JSON Schema of the kind's params")
 
