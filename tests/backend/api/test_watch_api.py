@@ -1,5 +1,6 @@
 """Watched datasets on SQLite and PostgreSQL: the refit and forecast after every append, the
-history of the refits, and the ``/metrics`` gauges read back with prometheus_client's parser.
+history of the refits, the refit of a large current interval as a job, and the ``/metrics``
+gauges read back with prometheus_client's parser.
 
 The log is synthetic with a known answer: Ω(t) = 0.44·exp(−t/8.5 d) deg/s sampled daily with
 noise of 0.003 deg/s, dated so that its samples end in the recent past. The default threshold
@@ -10,6 +11,7 @@ is the applicability domain's lower bound for λ = 0.056, ω₀ = 0.067 deg/s (0
 from __future__ import annotations
 
 import math
+import time
 from collections.abc import Iterator
 from datetime import UTC, datetime, timedelta
 from pathlib import Path
@@ -190,3 +192,103 @@ def test_watch_options_validation_unknown_dataset_and_delete(api: TestClient) ->
     assert api.delete(f"/api/v1/datasets/{dataset_id}/watch").status_code == 204
     assert api.delete(f"/api/v1/datasets/{dataset_id}/watch").status_code == 404
     assert _gauges(api, dataset_id) == {}
+
+
+def _app_on(database_url: str, tmp_path: Path, engine: Engine, *, runner: bool) -> TestClient:
+    """An app whose refits go to a job from 5 points on; two of them may share a database."""
+    settings = Settings(
+        database_url=database_url,
+        frontend_dist=tmp_path / "no-dist",
+        admin_token=SecretStr(ADMIN_TOKEN),
+        job_runner=runner,
+        job_poll_interval_s=0.05,
+        watch_refit_job_min_points=5,
+    )
+    return TestClient(create_app(settings, engine=engine), raise_server_exceptions=False,
+                      headers=AUTH)  # fmt: skip
+
+
+def _finished(client: TestClient, job_id: str, timeout_s: float = 60.0) -> dict[str, object]:
+    deadline = time.monotonic() + timeout_s
+    while time.monotonic() < deadline:
+        job: dict[str, object] = client.get(f"/api/v1/jobs/{job_id}").json()
+        if job["status"] in ("succeeded", "failed", "cancelled"):
+            return job
+        time.sleep(0.05)
+    raise TimeoutError(job_id)
+
+
+def test_a_large_current_interval_is_refitted_by_a_job_that_stores_the_forecast(
+    database_url: str, tmp_path: Path, compute_engine: Engine
+) -> None:
+    idle = _app_on(database_url, tmp_path, compute_engine, runner=False)
+    running = _app_on(database_url, tmp_path, compute_engine, runner=True)
+    with idle as api:
+        r = api.post(
+            "/api/v1/datasets",
+            files={"file": ("log.csv", _rows(range(4)), "text/csv")},
+            data={"name": NAME},
+        )
+        dataset_id = r.json()["id"]
+        # 4 points, below the job size: refitted before the answer
+        watch = api.put(f"/api/v1/datasets/{dataset_id}/watch", json={})
+        assert watch.status_code == 200, watch.text
+        assert watch.json()["latest"]["revision"] == 1
+
+        # 6 points: the refit is a job, queued (no runner in this app) and named in the answer
+        r = api.post(f"/api/v1/datasets/{dataset_id}/measurements", content=_rows(range(4, 6)),
+                     headers={"content-type": "text/csv"})  # fmt: skip
+        assert r.status_code == 201, r.text
+        stale_job = r.json()["refit_job_id"]
+        assert stale_job is not None
+        job = api.get(f"/api/v1/jobs/{stale_job}").json()
+        assert (job["kind"], job["status"]) == ("watch-refit", "queued")
+        assert job["params"]["revision"] == 2 and job["params"]["n_points"] == 6
+        assert api.get(f"/api/v1/datasets/{dataset_id}/watch").json()["latest"]["revision"] == 1
+
+        # a spin-up and 4 points of a new interval: small again, refitted before the answer
+        r = api.post(f"/api/v1/datasets/{dataset_id}/measurements",
+                     content=_rows(range(6, 10), spinup_day=6),
+                     headers={"content-type": "text/csv"})  # fmt: skip
+        assert r.status_code == 201, r.text
+        assert r.json()["new_intervals"] == ["2"] and r.json()["refit_job_id"] is None
+        latest = api.get(f"/api/v1/datasets/{dataset_id}/watch").json()["latest"]
+        assert (latest["revision"], latest["interval_label"]) == (3, "2")
+
+        # the kind is the system's own: clients neither submit nor resubmit it
+        refused = api.post("/api/v1/jobs", json={"kind": "watch-refit", "params": {}})
+        assert refused.status_code == 422 and refused.json()["field"] == "kind"
+        kinds = {k["kind"] for k in api.get("/api/v1/jobs/kinds").json()["items"]}
+        assert "watch-refit" not in kinds and "refit" in kinds
+
+    with running as api:
+        # the queued job runs now, and does not put the older revision's forecast over the
+        # newer one
+        job = _finished(api, stale_job)
+        assert job["status"] == "succeeded", job["error"]
+        result = job["result"]
+        assert isinstance(result, dict) and result["stored"] is False
+        assert "later revision 3" in result["reason"]
+        got = api.get(f"/api/v1/datasets/{dataset_id}/watch").json()
+        assert [h["revision"] for h in got["history"]] == [1, 3]
+        assert api.post(f"/api/v1/jobs/{stale_job}/resubmit").status_code == 409
+
+        # two more days of interval 2 (6 points): a job again, which this app's runner runs
+        r = api.post(f"/api/v1/datasets/{dataset_id}/measurements", content=_rows(range(10, 12), spinup_day=6),
+                     headers={"content-type": "text/csv"})  # fmt: skip
+        assert r.status_code == 201, r.text
+        job = _finished(api, r.json()["refit_job_id"])
+        assert job["status"] == "succeeded", job["error"]
+        result = job["result"]
+        assert isinstance(result, dict) and result["stored"] is True
+        got = api.get(f"/api/v1/datasets/{dataset_id}/watch").json()
+        latest = got["latest"]
+        assert [h["revision"] for h in got["history"]] == [1, 3, 4]
+        assert (latest["interval_label"], latest["n_points"]) == ("2", 6)
+        assert latest["tau_days"] == pytest.approx(result["tau_days"], rel=1e-12)
+        assert latest["tau_days"] == pytest.approx(TAU_DAYS, rel=0.15)
+        assert latest["omega1_deg_s"] == pytest.approx(OMEGA_S * math.exp(-5 / TAU_DAYS), abs=0.01)
+        # |Ω| reaches the threshold ~10.2 days after the spin-up on day 6 (12 days ago)
+        ahead = (6 + CROSSING_DAYS - 12) * 86_400
+        due = _gauges(api, dataset_id)["spinlab_respin_due_seconds"]
+        assert 0 < due <= ahead + 0.3 * 86_400
