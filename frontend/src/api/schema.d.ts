@@ -523,7 +523,9 @@ export interface paths {
          *     `…/revisions`); appends to one dataset are serialised, each placed after the one before. With
          *     an `Idempotency-Key` header a retry answers the first append's result without adding rows;
          *     the same key with another body is refused (422). A watched dataset is refitted and its
-         *     forecast updated before the answer (`GET …/watch`).
+         *     forecast updated before the answer (`GET …/watch`), unless its current interval holds
+         *     `watch_refit_job_min_points` points or more (a setting, 50 000 by default): then the refit is
+         *     a `watch-refit` job named by `refit_job_id`, and the forecast is stored when it finishes.
          */
         post: operations["append_measurements"];
         delete?: never;
@@ -608,6 +610,10 @@ export interface paths {
          * Put Watch
          * @description Watch a dataset: refit its current interval after every append and forecast when |Ω|
          *     reaches the re-spin threshold (null: the applicability domain's lower bound).
+         *
+         *     The first refit is done before the answer, or, for a current interval of
+         *     `watch_refit_job_min_points` points or more, queued as a `watch-refit` job (`latest` then
+         *     stays as it was until the job finishes).
          */
         put: operations["put_watch"];
         post?: never;
@@ -660,10 +666,13 @@ export interface paths {
          *     - `respin-due-soon`: the same, when a refit first puts the re-spin within 48 h;
          *     - `job-finished`: `{job_id, status}`.
          *
-         *     Events are stored with what they report, so a client that reconnects with the `Last-Event-ID`
-         *     header (browsers' `EventSource` sends it by itself) or `?last_event_id=` gets every event after
-         *     that id, also across a restart of the server; without either the stream starts with the next
-         *     event.
+         *     An event is written in the transaction of the change it reports and gets its `id` only once
+         *     that transaction has committed, after every event already in the stream: a change that is
+         *     rolled back sends nothing, and a client that has seen id N misses no event by asking for the
+         *     ids above N. Events are stored with what they report, so a client that reconnects with the
+         *     `Last-Event-ID` header (browsers' `EventSource` sends it by itself) or `?last_event_id=` gets
+         *     every event after that id, also across a restart of the server; without either the stream
+         *     starts with the next event.
          */
         get: operations["events"];
         put?: never;
@@ -1389,6 +1398,11 @@ export interface components {
              * @description Labels of the intervals the rows started
              */
             new_intervals: string[];
+            /**
+             * Refit Job Id
+             * @description A watched dataset whose current interval holds watch_refit_job_min_points points or more is refitted by this watch-refit job (GET /api/v1/jobs/{id}), which stores the forecast when it finishes; null when the refit was done before the answer, the dataset is not watched, or the answer is a replay
+             */
+            refit_job_id?: string | null;
             /**
              * Revision
              * @description The revision this append created
@@ -3230,7 +3244,7 @@ export interface components {
              * Kind
              * @enum {string}
              */
-            kind: "design-map" | "satellite-simulation" | "monte-carlo" | "refit";
+            kind: "design-map" | "satellite-simulation" | "monte-carlo" | "refit" | "watch-refit";
             /**
              * Name
              * @description The analyst's name for the job, or null
@@ -3331,7 +3345,7 @@ export interface components {
              * Kind
              * @enum {string}
              */
-            kind: "design-map" | "satellite-simulation" | "monte-carlo" | "refit";
+            kind: "design-map" | "satellite-simulation" | "monte-carlo" | "refit" | "watch-refit";
             /**
              * Name
              * @description The analyst's name for the job, or null
@@ -9311,7 +9325,7 @@ export interface operations {
     list_jobs: {
         parameters: {
             query?: {
-                kind?: ("design-map" | "satellite-simulation" | "monte-carlo" | "refit") | null;
+                kind?: ("design-map" | "satellite-simulation" | "monte-carlo" | "refit" | "watch-refit") | null;
                 /** @description Items per page (1 to 500) */
                 limit?: number;
                 /** @description Items to skip (0 to 1,000,000,000) */

@@ -31,6 +31,7 @@ export const KIND_TITLES: Readonly<Record<JobKindName, string>> = {
   "satellite-simulation": "Satellite simulation",
   "monte-carlo": "Monte Carlo",
   refit: "Refit",
+  "watch-refit": "Watch refit",
 };
 
 export interface JobListQuery {

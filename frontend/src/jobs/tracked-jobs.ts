@@ -28,6 +28,7 @@ const KINDS: ReadonlySet<string> = new Set<JobKindName>([
   "satellite-simulation",
   "monte-carlo",
   "refit",
+  "watch-refit",
 ]);
 
 function isTrackedJob(value: unknown): value is TrackedJob {

@@ -5,6 +5,7 @@ import type {
   RefitSummary,
   ResultSummary as Summary,
   SatelliteSummary,
+  WatchRefitSummary,
 } from "./result-summary";
 import { quantityHelp } from "../../components/help-texts";
 
@@ -282,6 +283,37 @@ function Satellite({ summary }: { readonly summary: SatelliteSummary }) {
   );
 }
 
+function WatchRefit({ summary }: { readonly summary: WatchRefitSummary }) {
+  return (
+    <div data-testid="watch-refit-summary">
+      <dl class="stats">
+        <Stat label="Revision refitted" value={String(summary.revision)} />
+        <Stat
+          label="Points of the current interval"
+          value={summary.nPoints.toLocaleString("en-US")}
+        />
+        <Stat label="τ" value={withUnit(formatFixed(summary.tauDays, 2), "days")} />
+        <Stat
+          label="Re-spin due after the last measurement"
+          value={withUnit(formatFixed(summary.respinDueAfterLastDays, 2), "days")}
+        />
+      </dl>
+      <p class="table-note">
+        {summary.stored
+          ? "The forecast is stored with the dataset's watch (the Watch workspace shows it)."
+          : `The forecast was not stored: ${summary.reason ?? "no reason given"}.`}
+      </p>
+      {summary.warnings.length > 0 && (
+        <ul class="warning-list">
+          {summary.warnings.map((w) => (
+            <li key={w}>{w}</li>
+          ))}
+        </ul>
+      )}
+    </div>
+  );
+}
+
 /** The headline numbers of a succeeded job's result. */
 export function ResultSummary({ summary }: { readonly summary: Summary }) {
   switch (summary.kind) {
@@ -293,5 +325,7 @@ export function ResultSummary({ summary }: { readonly summary: Summary }) {
       return <Refit summary={summary} />;
     case "satellite-simulation":
       return <Satellite summary={summary} />;
+    case "watch-refit":
+      return <WatchRefit summary={summary} />;
   }
 }

@@ -121,7 +121,22 @@ export interface SatelliteSummary {
   readonly warnings: readonly string[];
 }
 
-export type ResultSummary = MonteCarloSummary | DesignMapSummary | RefitSummary | SatelliteSummary;
+/** A watch-refit job (queued by an append): the refit of one dataset's current interval. */
+export interface WatchRefitSummary {
+  readonly kind: "watch-refit";
+  readonly datasetId: string;
+  readonly revision: number;
+  readonly nPoints: number;
+  readonly tauDays: number | null;
+  readonly respinDueAfterLastDays: number | null;
+  /** Whether the forecast was stored; `reason` says why not. */
+  readonly stored: boolean;
+  readonly reason: string | null;
+  readonly warnings: readonly string[];
+}
+
+export type ResultSummary =
+  MonteCarloSummary | DesignMapSummary | RefitSummary | SatelliteSummary | WatchRefitSummary;
 
 function range(values: unknown): readonly [number | null, number | null] {
   const items = list(values);
@@ -235,6 +250,20 @@ function refit(result: Json): RefitSummary {
   };
 }
 
+function watchRefit(result: Json): WatchRefitSummary {
+  return {
+    kind: "watch-refit",
+    datasetId: text(result["dataset_id"]) ?? "",
+    revision: int(result["revision"]),
+    nPoints: int(result["n_points"]),
+    tauDays: num(result["tau_days"]),
+    respinDueAfterLastDays: num(result["respin_due_after_last_days"]),
+    stored: result["stored"] === true,
+    reason: text(result["reason"]),
+    warnings: list(result["warnings"]).flatMap((w) => (typeof w === "string" ? [w] : [])),
+  };
+}
+
 /** A satellite-simulation job's result has the shape of `POST /orientation/simulate`. */
 function satellite(result: Json): SatelliteSummary {
   const t = list(result["t_days"]);
@@ -265,6 +294,8 @@ export function summarizeResult(kind: JobKindName, result: JobResult): ResultSum
       return refit(result);
     case "satellite-simulation":
       return satellite(result);
+    case "watch-refit":
+      return watchRefit(result);
   }
 }
 
