@@ -274,7 +274,8 @@ def test_a_large_current_interval_is_refitted_by_a_job_that_stores_the_forecast(
         assert api.post(f"/api/v1/jobs/{stale_job}/resubmit").status_code == 409
 
         # two more days of interval 2 (6 points): a job again, which this app's runner runs
-        r = api.post(f"/api/v1/datasets/{dataset_id}/measurements", content=_rows(range(10, 12), spinup_day=6),
+        r = api.post(f"/api/v1/datasets/{dataset_id}/measurements",
+                     content=_rows(range(10, 12), spinup_day=6),
                      headers={"content-type": "text/csv"})  # fmt: skip
         assert r.status_code == 201, r.text
         job = _finished(api, r.json()["refit_job_id"])
