@@ -167,7 +167,12 @@ def _install_security_middleware(app: FastAPI, settings: Settings) -> None:
         api_prefix=API_PREFIX,
         computations=COMPUTATION_PATHS,
     )
-    app.add_middleware(AuthGateMiddleware, api_prefix=API_PREFIX, public_paths={OPENAPI_URL})
+    app.add_middleware(
+        AuthGateMiddleware,
+        api_prefix=API_PREFIX,
+        public_paths={OPENAPI_URL},
+        query_token_paths={f"{API_PREFIX}/events"},  # EventSource cannot send headers
+    )
     app.add_middleware(
         RequestLimitsMiddleware,
         max_request_bytes=settings.max_request_bytes,

@@ -10,6 +10,7 @@ principal it stored and add the finer checks (admin-only routes).
 from __future__ import annotations
 
 from collections.abc import Collection
+from urllib.parse import parse_qs
 
 import anyio.to_thread
 from starlette.datastructures import Headers
@@ -25,14 +26,33 @@ from spinlab.auth.guard import (
 )
 from spinlab.auth.principal_cache import PrincipalCache
 
+#: The query parameter that carries the token where a header cannot (RFC 6750 §2.3).
+QUERY_TOKEN = "access_token"
+
 
 class AuthGateMiddleware:
     def __init__(
-        self, app: ASGIApp, *, api_prefix: str, public_paths: Collection[str] = ()
+        self,
+        app: ASGIApp,
+        *,
+        api_prefix: str,
+        public_paths: Collection[str] = (),
+        query_token_paths: Collection[str] = (),
     ) -> None:
         self.app = app
         self.api_prefix = api_prefix.rstrip("/")
         self.public_paths = frozenset(public_paths)
+        self.query_token_paths = frozenset(query_token_paths)
+
+    def _token(self, scope: Scope) -> str | None:
+        token = bearer_token(Headers(scope=scope).get("authorization"))
+        if token is not None or scope["path"] not in self.query_token_paths:
+            return token
+        if scope["method"] != "GET":
+            return None
+        query = parse_qs(scope.get("query_string", b"").decode("latin-1"))
+        values = query.get(QUERY_TOKEN, [])
+        return values[0].strip() or None if values else None
 
     def _guarded(self, path: str) -> bool:
         if path in self.public_paths:
@@ -43,7 +63,7 @@ class AuthGateMiddleware:
         if scope["type"] != "http" or not self._guarded(scope["path"]):
             await self.app(scope, receive, send)
             return
-        token = bearer_token(Headers(scope=scope).get("authorization"))
+        token = self._token(scope)
         state = scope["app"].state
         cache: PrincipalCache | None = getattr(state, "principals", None)
         try:

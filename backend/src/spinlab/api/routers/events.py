@@ -27,6 +27,9 @@ KEEPALIVE_S = 15.0
 
 _DOC = """A stream of `text/event-stream` events, for any token (viewers included).
 
+The token goes in the `Authorization: Bearer` header, or, for a browser's `EventSource` (which
+cannot send headers), in the `access_token` query parameter: this route alone accepts it there.
+
 Each event has an `id` (increasing), an `event` kind and JSON `data`:
 
 - `append`: `{dataset_id, revision, n_points_added, n_points, extended_interval, new_intervals}`;
@@ -79,6 +82,13 @@ async def events(
     last_event_id_header: Annotated[str | None, Header(alias="Last-Event-ID")] = None,
     last_event_id: Annotated[
         int | None, Query(ge=0, description="Resume after this event id (as Last-Event-ID)")
+    ] = None,
+    access_token: Annotated[
+        str | None,
+        Query(
+            description="The API token, for clients that cannot send the Authorization header "
+            "(a browser's EventSource); read by the authentication in front of the route"
+        ),
     ] = None,
 ) -> StreamingResponse:
     factory: sessionmaker[Session] = request.app.state.session_factory
