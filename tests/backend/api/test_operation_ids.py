@@ -27,6 +27,7 @@ PUBLISHED = {
     "GET /api/v1/datasets/{dataset_id}/watch": "get_watch",
     "DELETE /api/v1/datasets/{dataset_id}/watch": "delete_watch",
     "GET /api/v1/events": "events",
+    "GET /api/v1/watches": "list_watches",
     "GET /api/v1/datasets/{dataset_id}/fits": "list_fits",
     "POST /api/v1/datasets/{dataset_id}/fits": "create_fit",
     "GET /api/v1/datasets/{dataset_id}/fits/{fit_id}": "get_fit",

@@ -131,6 +131,8 @@ def test_appends_refit_the_current_interval_and_the_gauges_follow_the_physics(
     # |Ω| crossed the threshold ~1.8 days ago by the physics: the re-spin is overdue
     overdue = (CROSSING_DAYS - 12) * 86_400
     assert second["spinlab_respin_due_seconds"] < 0
+    (overdue_item,) = api.get("/api/v1/watches").json()["items"]
+    assert overdue_item["status"] == "overdue" and overdue_item["respin_due_in_days"] < 0
     assert second["spinlab_respin_due_seconds"] <= overdue + 0.3 * 86_400
     got = api.get(f"/api/v1/datasets/{dataset_id}/watch").json()
     low, high = got["latest"]["respin_interval"]
@@ -164,6 +166,28 @@ def test_appends_refit_the_current_interval_and_the_gauges_follow_the_physics(
         (3, "2", 4),
     ]
     assert all(h["tau_days"] is not None for h in history)
+
+    # the Watch view's listing: the status now, and τ of each interval by its latest refit
+    listing = api.get("/api/v1/watches", params={"figures": "true"}).json()
+    assert listing["alert_horizon_days"] == 2.0
+    (item,) = [i for i in listing["items"] if i["dataset_id"] == dataset_id]
+    assert item["name"] == NAME and item["n_refits"] == 3
+    assert item["status"] == "ok"
+    assert item["respin_due_in_days"] == pytest.approx(third["spinlab_respin_due_seconds"] / 86_400,
+                                                       abs=0.01)  # fmt: skip
+    low, high = item["respin_interval_in_days"]
+    assert low <= (7 + CROSSING_DAYS - 12) <= high
+    trend = item["tau_trend"]
+    assert [(p["interval_label"], p["n_points"], p["current"]) for p in trend] == [
+        ("1", 7, False),
+        ("2", 4, True),
+    ]
+    assert trend[0]["tau_days"] == pytest.approx(TAU_DAYS, rel=0.1)
+    figure = item["tau_trend_figure"]
+    assert [t["name"] for t in figure["data"]] == ["earlier intervals", "current interval"]
+    assert figure["data"][0]["y"] == [trend[0]["tau_days"]]
+    assert figure["config"]["displaylogo"] is False
+    assert api.get("/api/v1/watches").json()["items"][0]["tau_trend_figure"] is None
 
 
 def test_watch_options_validation_unknown_dataset_and_delete(api: TestClient) -> None:

@@ -36,6 +36,7 @@ from spinlab.api.routers import (
     planning,
     reports,
     tokens,
+    watches,
 )
 from spinlab.api.security_headers import SecurityHeadersMiddleware, install_cors
 from spinlab.auth.bootstrap import ensure_configured_admin
@@ -130,6 +131,7 @@ def create_app(settings: Settings | None = None, *, engine: Engine | None = None
     for router in (
         datasets.router,
         measurements.router,
+        watches.router,
         events.router,
         fits.router,
         reports.router,

@@ -155,6 +155,7 @@ def _requests(ids: dict[str, str]) -> list[tuple[str, str, str, dict[str, Any]]]
         ("list_revisions", "GET", f"/api/v1/datasets/{d}/revisions", {}),
         ("get_revision_original", "GET", f"/api/v1/datasets/{d}/revisions/2/original", {}),
         ("get_watch", "GET", f"/api/v1/datasets/{d}/watch", {}),
+        ("list_watches", "GET", "/api/v1/watches", {}),
         ("delete_watch", "DELETE", f"/api/v1/datasets/{d}/watch", {}),
         ("list_analyses", "GET", "/api/v1/analyses", {}),
         ("get_analysis", "GET", f"/api/v1/analyses/{ids['analysis']}", {}),

@@ -20,6 +20,7 @@ OPERATION_IDS: dict[tuple[str, str], str] = {
     ("GET", "/api/v1/datasets/{dataset_id}/watch"): "get_watch",
     ("DELETE", "/api/v1/datasets/{dataset_id}/watch"): "delete_watch",
     ("GET", "/api/v1/events"): "events",
+    ("GET", "/api/v1/watches"): "list_watches",
     ("GET", "/healthz"): "healthz",
     ("GET", "/readyz"): "readyz",
     ("GET", "/api/v1/datasets"): "list_datasets",

@@ -11,14 +11,22 @@ answer while the interval is small, and as a ``watch-refit`` job
 from __future__ import annotations
 
 from dataclasses import dataclass
-from datetime import datetime, timedelta
+from datetime import UTC, datetime, timedelta
 from typing import Any
 
 from sqlalchemy import func, select
 from sqlalchemy.orm import Session, sessionmaker
 
 from spinlab import units
-from spinlab.api.schemas.watches import ForecastOut, WatchOut, WatchRequest
+from spinlab.api.schemas.watches import (
+    ForecastOut,
+    TauTrendPoint,
+    WatchList,
+    WatchOut,
+    WatchRequest,
+    WatchStatus,
+    WatchSummary,
+)
 from spinlab.errors import NotFound
 from spinlab.services.datasets import require_dataset
 from spinlab.services.fit_series import SeriesInput
@@ -243,6 +251,85 @@ def get_watch(session: Session, dataset_id: str) -> WatchOut:
         created_at=watch.created_at,
         latest=history[-1] if history else None,
         history=history,
+    )
+
+
+def _days_from(now: datetime, when: datetime | None) -> float | None:
+    if when is None:
+        return None
+    aware = when if when.tzinfo is not None else when.replace(tzinfo=UTC)
+    return (aware - now).total_seconds() / units.DAY
+
+
+def _status(due_in_days: float | None) -> WatchStatus:
+    if due_in_days is None:
+        return "no-forecast"
+    if due_in_days < 0:
+        return "overdue"
+    if due_in_days * units.DAY < ALERT_HORIZON.total_seconds():
+        return "due-soon"
+    return "ok"
+
+
+def tau_trend(history: list[ForecastOut]) -> list[TauTrendPoint]:
+    """τ of each refitted interval by its latest refit, in the order the intervals came."""
+    latest: dict[str, ForecastOut] = {}
+    for row in history:
+        latest.pop(row.interval_label, None)  # re-inserted: the dict keeps the order of last use
+        latest[row.interval_label] = row
+    points = list(latest.values())
+    return [
+        TauTrendPoint(
+            interval_label=p.interval_label,
+            last_measurement_at=p.last_measurement_at,
+            tau_days=p.tau_days,
+            tau_ci95_days=p.tau_ci95_days,
+            n_points=p.n_points,
+            current=i == len(points) - 1,
+        )
+        for i, p in enumerate(points)
+    ]
+
+
+def list_watches(session: Session) -> WatchList:
+    """Every watched dataset with its latest forecast, its status now and its τ trend."""
+    now = utcnow()
+    watched = session.execute(
+        select(DatasetWatch.dataset_id, Dataset.name)
+        .join(Dataset, Dataset.id == DatasetWatch.dataset_id)
+        .order_by(Dataset.name, DatasetWatch.dataset_id)
+    ).all()
+    histories: dict[str, list[ForecastOut]] = {w.dataset_id: [] for w in watched}
+    if histories:
+        rows = session.scalars(
+            select(WatchForecast)
+            .where(WatchForecast.dataset_id.in_(list(histories)))
+            .order_by(WatchForecast.id)
+        )
+        for row in rows:
+            histories[row.dataset_id].append(forecast_out(row))
+    items = []
+    for dataset_id, name in watched:
+        history = histories[dataset_id]
+        latest = history[-1] if history else None
+        due = _days_from(now, latest.respin_due_at) if latest is not None else None
+        band = latest.respin_interval if latest is not None else [None, None]
+        items.append(
+            WatchSummary(
+                dataset_id=dataset_id,
+                name=name,
+                status=_status(due),
+                respin_due_in_days=due,
+                respin_interval_in_days=[_days_from(now, b) for b in band],
+                latest=latest,
+                n_refits=len(history),
+                tau_trend=tau_trend(history),
+            )
+        )
+    return WatchList(
+        items=items,
+        computed_at=now,
+        alert_horizon_days=ALERT_HORIZON.total_seconds() / units.DAY,
     )
 
 

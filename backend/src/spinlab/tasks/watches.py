@@ -20,3 +20,10 @@ def check_threshold(options: FitOptions) -> float:
     """The re-spin threshold of the options, deg/s (:class:`InputError` if there is none):
     the check a watch's options pass before its refits are queued as jobs."""
     return watch_forecast.respin_threshold(options)[1] / units.DEG
+
+
+def tau_trend_figures(trends: list[list[dict[str, Any]]]) -> list[dict[str, Any]]:
+    """The τ trend chart of each watched dataset (:mod:`spinlab.figures.watch`)."""
+    from spinlab.figures.watch import tau_trend_figure
+
+    return [tau_trend_figure(points) for points in trends]

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from datetime import datetime
+from typing import Any, Literal
 
 from pydantic import BaseModel, Field
 
@@ -62,3 +63,48 @@ class WatchOut(BaseModel):
     history: list[ForecastOut] = Field(
         description="Every refit, oldest first: τ of successive intervals over time"
     )
+
+
+WatchStatus = Literal["ok", "due-soon", "overdue", "no-forecast"]
+
+
+class TauTrendPoint(BaseModel):
+    """τ of one free-motion interval, as its latest refit gave it."""
+
+    interval_label: str
+    last_measurement_at: datetime = Field(description="The interval's last sample then")
+    tau_days: float | None
+    tau_ci95_days: list[float | None]
+    n_points: int
+    current: bool = Field(description="Whether this is the current (last) interval")
+
+
+class WatchSummary(BaseModel):
+    """A watched dataset as the Watch view shows it, at the time of the answer."""
+
+    dataset_id: str
+    name: str
+    status: WatchStatus = Field(
+        description="overdue: the re-spin is due already; due-soon: within 48 h (the shipped "
+        "alert's horizon); ok: later; no-forecast: no refit gave a due time"
+    )
+    respin_due_in_days: float | None = Field(
+        description="Days from now to the due time at the watch's confidence (negative: overdue)"
+    )
+    respin_interval_in_days: list[float | None] = Field(
+        description="Days from now to the ends of the prediction interval of the crossing"
+    )
+    latest: ForecastOut | None
+    n_refits: int
+    tau_trend: list[TauTrendPoint] = Field(
+        description="τ of each interval the watch refitted, oldest first (its latest refit)"
+    )
+    tau_trend_figure: dict[str, Any] | None = Field(
+        None, description="Plotly figure JSON of tau_trend (a small chart), with ?figures=true"
+    )
+
+
+class WatchList(BaseModel):
+    items: list[WatchSummary] = Field(description="Every watched dataset, by name")
+    computed_at: datetime = Field(description="The time the days to the re-spin count from")
+    alert_horizon_days: float = Field(description="The horizon of the due-soon status, days")
