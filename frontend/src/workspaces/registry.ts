@@ -23,6 +23,12 @@ export const WORKSPACES: readonly WorkspaceDefinition[] = [
     load: () => import("./orientation/OrientationWorkspace"),
   },
   {
+    id: "watch",
+    title: "Watch",
+    summary: "Watched datasets: latest rate, τ trend and the next spin-up, updated as they grow",
+    load: () => import("./watch/WatchWorkspace"),
+  },
+  {
     id: "jobs",
     title: "Jobs",
     summary: "Long computations: progress, time left, cancel, results",
