@@ -8,6 +8,7 @@ is drawn in the second colour. Over weeks and months this shows whether the damp
 from __future__ import annotations
 
 from collections.abc import Sequence
+from datetime import datetime, timedelta
 from typing import Any
 
 import plotly.graph_objects as go
@@ -24,6 +25,19 @@ def _bars(points: Sequence[dict[str, Any]], upper: bool) -> list[float | None]:
         bound = hi if upper else lo
         out.append(None if tau is None or bound is None else abs(bound - tau))
     return out
+
+
+#: The least time the x axis spans: a single refit's point would get an axis of milliseconds.
+MIN_SPAN = timedelta(days=2)
+
+
+def _date_range(points: Sequence[dict[str, Any]]) -> list[str] | None:
+    dates = [datetime.fromisoformat(str(p["last_measurement_at"])) for p in points]
+    if not dates:
+        return None
+    low, high = min(dates), max(dates)
+    pad = max((MIN_SPAN - (high - low)) / 2, (high - low) * 0.08, timedelta(hours=6))
+    return [(low - pad).isoformat(), (high + pad).isoformat()]
 
 
 def tau_trend_figure(points: Sequence[dict[str, Any]]) -> dict[str, Any]:
@@ -58,7 +72,8 @@ def tau_trend_figure(points: Sequence[dict[str, Any]]) -> dict[str, Any]:
         "height": 120,
         "margin": {"l": 40, "r": 8, "t": 6, "b": 24},
         "showlegend": False,
-        "xaxis": {"type": "date", "nticks": 4, "tickfont": {"size": 10}},
+        "xaxis": {"type": "date", "nticks": 4, "tickfont": {"size": 10}, "tickformat": "%d %b",
+                  "hoverformat": "%Y-%m-%d %H:%M", "range": _date_range(points)},
         "yaxis": {"title": {"text": "τ, days", "font": {"size": 10}}, "tickfont": {"size": 10},
                   "nticks": 4},
     }  # fmt: skip
