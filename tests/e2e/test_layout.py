@@ -42,6 +42,9 @@ def _fill_in(page: Page, workspace: str) -> None:
         page.get_by_test_id("field-n_c").fill("8")
         page.get_by_test_id("compute-map").click()
         expect(page.locator('[data-testid="map-chart"][data-state="drawn"]')).to_be_visible()
+    elif workspace == "watch":
+        # its cards when another test watched a dataset, else the empty state: both measured
+        expect(page.get_by_test_id("watch-stream")).to_have_attribute("data-state", "live")
     else:
         # A finished study: its result tables and charts are measured too.
         form = page.get_by_test_id("monte-carlo-form")
@@ -52,7 +55,7 @@ def _fill_in(page: Page, workspace: str) -> None:
         expect(page.get_by_test_id("percentile-table")).to_be_visible()
 
 
-WORKSPACES = ("spin-decay", "orientation", "design-space", "jobs")
+WORKSPACES = ("spin-decay", "orientation", "design-space", "watch", "jobs")
 # Every drawn chart's title (and subtitle) box against the chart's own box.
 TITLES_PAST_CHART = """() => [...document.querySelectorAll('.js-plotly-plot')].flatMap(chart => {
   const box = chart.getBoundingClientRect();
