@@ -317,3 +317,13 @@ def test_a_large_current_interval_is_refitted_by_a_job_that_stores_the_forecast(
         ahead = (6 + CROSSING_DAYS - 12) * 86_400
         due = _gauges(api, dataset_id)["spinlab_respin_due_seconds"]
         assert 0 < due <= ahead + 0.3 * 86_400
+
+        # options without a threshold are refused before a job is queued for them (λ = 0.5:
+        # the domain is empty), and the watch keeps the options it had
+        jobs_before = api.get("/api/v1/jobs").json()["total"]
+        empty = api.put(f"/api/v1/datasets/{dataset_id}/watch", json={"lambda": 0.5})
+        assert empty.status_code == 422, empty.text
+        assert empty.json()["field"] == "lambda"
+        assert api.get("/api/v1/jobs").json()["total"] == jobs_before
+        kept = api.get(f"/api/v1/datasets/{dataset_id}/watch").json()["options"]
+        assert kept["lambda"] == pytest.approx(0.056)
