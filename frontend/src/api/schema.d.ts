@@ -658,6 +658,9 @@ export interface paths {
          * Server-sent events
          * @description A stream of `text/event-stream` events, for any token (viewers included).
          *
+         *     The token goes in the `Authorization: Bearer` header, or, for a browser's `EventSource` (which
+         *     cannot send headers), in the `access_token` query parameter: this route alone accepts it there.
+         *
          *     Each event has an `id` (increasing), an `event` kind and JSON `data`:
          *
          *     - `append`: `{dataset_id, revision, n_points_added, n_points, extended_interval, new_intervals}`;
@@ -1151,6 +1154,26 @@ export interface paths {
          * @description Revoke a token: from now on it is refused with 401. Revoking twice is harmless.
          */
         delete: operations["revoke_token"];
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/v1/watches": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * List Watches
+         * @description Every watched dataset: its latest forecast, the re-spin status now and its τ trend.
+         */
+        get: operations["list_watches"];
+        put?: never;
+        post?: never;
+        delete?: never;
         options?: never;
         head?: never;
         patch?: never;
@@ -4737,6 +4760,31 @@ export interface components {
             /** Z */
             z: number | null;
         };
+        /**
+         * TauTrendPoint
+         * @description τ of one free-motion interval, as its latest refit gave it.
+         */
+        TauTrendPoint: {
+            /**
+             * Current
+             * @description Whether this is the current (last) interval
+             */
+            current: boolean;
+            /** Interval Label */
+            interval_label: string;
+            /**
+             * Last Measurement At
+             * Format: date-time
+             * @description The interval's last sample then
+             */
+            last_measurement_at: string;
+            /** N Points */
+            n_points: number;
+            /** Tau Ci95 Days */
+            tau_ci95_days: (number | null)[];
+            /** Tau Days */
+            tau_days: number | null;
+        };
         /** TokenCreate */
         TokenCreate: {
             /**
@@ -4800,6 +4848,25 @@ export interface components {
             /** Revoked At */
             revoked_at: string | null;
             role: components["schemas"]["Role"];
+        };
+        /** WatchList */
+        WatchList: {
+            /**
+             * Alert Horizon Days
+             * @description The horizon of the due-soon status, days
+             */
+            alert_horizon_days: number;
+            /**
+             * Computed At
+             * Format: date-time
+             * @description The time the days to the re-spin count from
+             */
+            computed_at: string;
+            /**
+             * Items
+             * @description Every watched dataset, by name
+             */
+            items: components["schemas"]["WatchSummary"][];
         };
         /** WatchOut */
         WatchOut: {
@@ -4865,6 +4932,47 @@ export interface components {
              * @description Rate below which a re-spin is due; null: the domain's lower bound
              */
             threshold_deg_s?: number | null;
+        };
+        /**
+         * WatchSummary
+         * @description A watched dataset as the Watch view shows it, at the time of the answer.
+         */
+        WatchSummary: {
+            /** Dataset Id */
+            dataset_id: string;
+            latest: components["schemas"]["ForecastOut"] | null;
+            /** N Refits */
+            n_refits: number;
+            /** Name */
+            name: string;
+            /**
+             * Respin Due In Days
+             * @description Days from now to the due time at the watch's confidence (negative: overdue)
+             */
+            respin_due_in_days: number | null;
+            /**
+             * Respin Interval In Days
+             * @description Days from now to the ends of the prediction interval of the crossing
+             */
+            respin_interval_in_days: (number | null)[];
+            /**
+             * Status
+             * @description overdue: the re-spin is due already; due-soon: within 48 h (the shipped alert's horizon); ok: later; no-forecast: no refit gave a due time
+             * @enum {string}
+             */
+            status: "ok" | "due-soon" | "overdue" | "no-forecast";
+            /**
+             * Tau Trend
+             * @description τ of each interval the watch refitted, oldest first (its latest refit)
+             */
+            tau_trend: components["schemas"]["TauTrendPoint"][];
+            /**
+             * Tau Trend Figure
+             * @description Plotly figure JSON of tau_trend (a small chart), with ?figures=true
+             */
+            tau_trend_figure?: {
+                [key: string]: unknown;
+            } | null;
         };
     };
     responses: never;
@@ -8945,6 +9053,8 @@ export interface operations {
     events: {
         parameters: {
             query?: {
+                /** @description The API token, for clients that cannot send the Authorization header (a browser's EventSource); read by the authentication in front of the route */
+                access_token?: string | null;
                 /** @description Resume after this event id (as Last-Event-ID) */
                 last_event_id?: number | null;
             };
@@ -12327,6 +12437,65 @@ export interface operations {
             };
             /** @description No such object */
             404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Invalid input (problem+json naming the field, line, column or limit) */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Retry after the Retry-After seconds: too many changes or computations at once, or the database is unavailable */
+            503: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    list_watches: {
+        parameters: {
+            query?: {
+                /** @description Include the τ trend as plotly figure JSON */
+                figures?: boolean;
+            };
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["WatchList"];
+                };
+            };
+            /** @description Missing, unknown or revoked API token */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description The token's role may not do this */
+            403: {
                 headers: {
                     [name: string]: unknown;
                 };
