@@ -5008,15 +5008,49 @@ export interface operations {
                      * @example {
                      *       "items": [
                      *         {
-                     *           "created_at": "2026-12-18T10:31:31.208019Z",
+                     *           "created_at": "2026-12-18T11:17:35.698947Z",
                      *           "created_by": "initial-admin",
-                     *           "id": "3f0adcd4aeed4dffb3be0ab8a15bbba7",
+                     *           "id": "e99e6c3cba79478690d08d5633238dd1",
+                     *           "job_id": "e99e6c3cba79478690d08d5633238dd1",
+                     *           "kind": "job:design-map",
+                     *           "links": {
+                     *             "api": "/api/v1/jobs/e99e6c3cba79478690d08d5633238dd1",
+                     *             "dashboard": "#/design-space/job/e99e6c3cba79478690d08d5633238dd1",
+                     *             "report": "/api/v1/jobs/e99e6c3cba79478690d08d5633238dd1/report.html"
+                     *           },
+                     *           "name": "design-map job",
+                     *           "spinlab_version": null
+                     *         },
+                     *         {
+                     *           "created_at": "2026-12-18T11:17:10.189312Z",
+                     *           "created_by": "initial-admin",
+                     *           "id": "cc47c28643f04cedb79a810e961f79c9",
+                     *           "job_id": null,
                      *           "kind": "decay-law",
+                     *           "links": {
+                     *             "api": "/api/v1/analyses/cc47c28643f04cedb79a810e961f79c9",
+                     *             "dashboard": "#/orientation/cc47c28643f04cedb79a810e961f79c9",
+                     *             "report": "/api/v1/analyses/cc47c28643f04cedb79a810e961f79c9/report.html"
+                     *           },
                      *           "name": "fluid damper, 10 days",
                      *           "spinlab_version": "0.1.0"
+                     *         },
+                     *         {
+                     *           "created_at": "2026-12-18T11:17:08.181850Z",
+                     *           "created_by": "initial-admin",
+                     *           "id": "9a7d7d0ddfcc46f7ba7bc96152b6ae74",
+                     *           "job_id": "9a7d7d0ddfcc46f7ba7bc96152b6ae74",
+                     *           "kind": "job:design-map",
+                     *           "links": {
+                     *             "api": "/api/v1/jobs/9a7d7d0ddfcc46f7ba7bc96152b6ae74",
+                     *             "dashboard": "#/design-space/job/9a7d7d0ddfcc46f7ba7bc96152b6ae74",
+                     *             "report": "/api/v1/jobs/9a7d7d0ddfcc46f7ba7bc96152b6ae74/report.html"
+                     *           },
+                     *           "name": "design-map job",
+                     *           "spinlab_version": null
                      *         }
                      *       ],
-                     *       "total": 1
+                     *       "total": 3
                      *     }
                      */
                     "application/json": components["schemas"]["AnalysisList"];
@@ -5101,9 +5135,9 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T10:31:31.208019Z",
+                     *       "created_at": "2026-12-18T11:17:10.189312Z",
                      *       "created_by": "initial-admin",
-                     *       "id": "3f0adcd4aeed4dffb3be0ab8a15bbba7",
+                     *       "id": "cc47c28643f04cedb79a810e961f79c9",
                      *       "inputs": {
                      *         "damper": {
                      *           "r22_plus_r33_over_a": 1.7,
@@ -5293,9 +5327,9 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T10:31:31.208019Z",
+                     *       "created_at": "2026-12-18T11:17:10.189312Z",
                      *       "created_by": "initial-admin",
-                     *       "id": "3f0adcd4aeed4dffb3be0ab8a15bbba7",
+                     *       "id": "cc47c28643f04cedb79a810e961f79c9",
                      *       "inputs": {
                      *         "damper": {
                      *           "r22_plus_r33_over_a": 1.7,
@@ -6988,10 +7022,10 @@ export interface operations {
                      * @example {
                      *       "items": [
                      *         {
-                     *           "created_at": "2026-12-18T10:31:09.500109Z",
+                     *           "created_at": "2026-12-18T11:17:07.842756Z",
                      *           "filename": "salyut7-kosmos1686-1986.json",
                      *           "format": "json",
-                     *           "id": "19e778b9e3e243168682c46831a8098d",
+                     *           "id": "6836fb98af3d4ba796e9a3f2db7994a3",
                      *           "intervals": [
                      *             {
                      *               "label": "interval 1",
@@ -7024,10 +7058,10 @@ export interface operations {
                      *           "sha256": "3ddee606fa6ee606af7b8770edc353f771182f5d361d1b9f2c46f4d38d62e947"
                      *         },
                      *         {
-                     *           "created_at": "2026-12-18T10:31:09.394479Z",
+                     *           "created_at": "2026-12-18T11:17:07.678051Z",
                      *           "filename": "log.csv",
                      *           "format": "csv",
-                     *           "id": "06900de166f14e0697a7bce352bcebb1",
+                     *           "id": "0e10d2159b854fc9af419e7c3fa34793",
                      *           "intervals": [
                      *             {
                      *               "label": "1",
@@ -7042,10 +7076,10 @@ export interface operations {
                      *           "sha256": "3be97b345faecc07f57d4a637b1b8c853091dcf7dff636f75302cfef68755dc7"
                      *         },
                      *         {
-                     *           "created_at": "2026-12-18T10:31:09.285471Z",
+                     *           "created_at": "2026-12-18T11:17:07.640760Z",
                      *           "filename": "log.csv",
                      *           "format": "csv",
-                     *           "id": "3f2c2f0b2b194ce3afbcae47dbc4be48",
+                     *           "id": "e2166a0720e74db49b785ae0852c964e",
                      *           "intervals": [
                      *             {
                      *               "label": "1",
@@ -7131,10 +7165,10 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T10:31:09.285471Z",
+                     *       "created_at": "2026-12-18T11:17:07.640760Z",
                      *       "filename": "log.csv",
                      *       "format": "csv",
-                     *       "id": "3f2c2f0b2b194ce3afbcae47dbc4be48",
+                     *       "id": "e2166a0720e74db49b785ae0852c964e",
                      *       "intervals": [
                      *         {
                      *           "label": "1",
@@ -7230,10 +7264,10 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T10:31:09.285471Z",
+                     *       "created_at": "2026-12-18T11:17:07.640760Z",
                      *       "filename": "log.csv",
                      *       "format": "csv",
-                     *       "id": "3f2c2f0b2b194ce3afbcae47dbc4be48",
+                     *       "id": "e2166a0720e74db49b785ae0852c964e",
                      *       "intervals": [
                      *         {
                      *           "label": "1",
@@ -7403,15 +7437,15 @@ export interface operations {
                      * @example {
                      *       "items": [
                      *         {
-                     *           "created_at": "2026-12-18T10:31:10.126951Z",
-                     *           "dataset_id": "3f2c2f0b2b194ce3afbcae47dbc4be48",
+                     *           "created_at": "2026-12-18T11:17:07.911073Z",
+                     *           "dataset_id": "e2166a0720e74db49b785ae0852c964e",
                      *           "domain": {
                      *             "limited_by_max": "cos²β₀ ≥ 0.99",
                      *             "limited_by_min": "resonance l=1 (2.7)",
                      *             "omega_max_deg_s": 0.45847142857142875,
                      *             "omega_min_deg_s": 0.13323223427420655
                      *           },
-                     *           "id": "c06e8e4c46b0475da52d96cd40eea45f",
+                     *           "id": "a34ac8ed7a8947cb9a23131efffc4586",
                      *           "intervals": [
                      *             {
                      *               "aic": 8.089857388677942,
@@ -7544,6 +7578,144 @@ export interface operations {
                      *               "only one interval has a standard error: no χ² test of a common τ"
                      *             ]
                      *           }
+                     *         },
+                     *         {
+                     *           "created_at": "2026-12-18T11:17:07.934373Z",
+                     *           "dataset_id": "e2166a0720e74db49b785ae0852c964e",
+                     *           "domain": {
+                     *             "limited_by_max": "cos²β₀ ≥ 0.99",
+                     *             "limited_by_min": "resonance l=1 (2.7)",
+                     *             "omega_max_deg_s": 0.45847142857142875,
+                     *             "omega_min_deg_s": 0.13323223427420655
+                     *           },
+                     *           "id": "96cb7bf00aa2479ca6ea3fdeaca50f7f",
+                     *           "intervals": [
+                     *             {
+                     *               "aic": -34.296681543706335,
+                     *               "bic": -35.52409282146656,
+                     *               "chi2_p_value": null,
+                     *               "chi2_reduced": null,
+                     *               "ci_method": "profile-likelihood-F",
+                     *               "covariance_deg_s_days": [
+                     *                 [
+                     *                   0.00010320670939579338,
+                     *                   -0.003148042097201284
+                     *                 ],
+                     *                 [
+                     *                   -0.003148042097201284,
+                     *                   0.22439947842610725
+                     *                 ]
+                     *               ],
+                     *               "durbin_watson": 2.2590186239767194,
+                     *               "excluded": [
+                     *                 false,
+                     *                 false,
+                     *                 false,
+                     *                 false
+                     *               ],
+                     *               "fitted_deg_s": [
+                     *                 0.4164335741659893,
+                     *                 0.35288347484214394,
+                     *                 0.25339759637373854,
+                     *                 0.21472770178076328
+                     *               ],
+                     *               "label": "1",
+                     *               "leverage": [
+                     *                 0.7424843483889308,
+                     *                 0.3129150525387232,
+                     *                 0.40182703704714673,
+                     *                 0.542773562025199
+                     *               ],
+                     *               "message": "`ftol` termination condition is satisfied.",
+                     *               "n_fitted": 4,
+                     *               "n_points": 4,
+                     *               "omega0_deg_s": 0.4164335741659893,
+                     *               "omega0_stderr_deg_s": 0.010159070301744809,
+                     *               "omega0_stderr_scaled_deg_s": null,
+                     *               "omega0_tau_correlation": -0.6541474368903757,
+                     *               "omega0_wald_ci95_deg_s": [
+                     *                 0.3727226226004703,
+                     *                 0.4601445257315083
+                     *               ],
+                     *               "omega1_deg_s": [
+                     *                 0.42,
+                     *                 0.35,
+                     *                 0.242,
+                     *                 0.22599999999999998
+                     *               ],
+                     *               "outside_domain": [
+                     *                 false,
+                     *                 false,
+                     *                 false,
+                     *                 false
+                     *               ],
+                     *               "paper_sigma_deg_s": null,
+                     *               "paper_tau_days": null,
+                     *               "residuals_deg_s": [
+                     *                 0.0035664258340107054,
+                     *                 -0.0028834748421439674,
+                     *                 -0.011397596373738552,
+                     *                 0.011272298219236709
+                     *               ],
+                     *               "respin_after_days": 6.88229786123521,
+                     *               "respin_date": "1986-10-07T21:10:30.535211Z",
+                     *               "runs_test_n_runs": 3,
+                     *               "runs_test_p_value": 1,
+                     *               "sigma_deg_s": 0.008336721937261093,
+                     *               "standardized_residuals": [
+                     *                 0.5961026709439831,
+                     *                 -0.2950534080590934,
+                     *                 -1.249941159785168,
+                     *                 1.4139579320871183
+                     *               ],
+                     *               "success": true,
+                     *               "t0": "1986-10-01T00:00:00Z",
+                     *               "t_days": [
+                     *                 0,
+                     *                 1,
+                     *                 3,
+                     *                 4
+                     *               ],
+                     *               "tau_ci95_days": [
+                     *                 4.460277632445207,
+                     *                 9.013799288895472
+                     *               ],
+                     *               "tau_ci95_scaled_days": null,
+                     *               "tau_days": 6.039046290174009,
+                     *               "tau_stderr_days": 0.47370822077108526,
+                     *               "tau_stderr_scaled_days": null,
+                     *               "tau_wald_ci95_days": [
+                     *                 4.000844320968539,
+                     *                 8.077248259379479
+                     *               ],
+                     *               "wald_method": "student-t",
+                     *               "warnings": []
+                     *             }
+                     *           ],
+                     *           "options": {
+                     *             "excluded_points": [],
+                     *             "lambda": 0.056,
+                     *             "omega0_deg_s": 0.067,
+                     *             "sigma_deg_s": null,
+                     *             "threshold_deg_s": null
+                     *           },
+                     *           "revision": 1,
+                     *           "spinlab_version": "0.1.0",
+                     *           "summary": {
+                     *             "chi2": null,
+                     *             "dof": null,
+                     *             "n_intervals": 1,
+                     *             "p_value": null,
+                     *             "paper_tau_mean_days": null,
+                     *             "paper_tau_std_days": null,
+                     *             "tau_mean_days": 6.039046290174009,
+                     *             "tau_std_days": null,
+                     *             "tau_weighted_days": 6.039046290174009,
+                     *             "tau_weighted_stderr_days": 0.47370822077108526,
+                     *             "warnings": [
+                     *               "only one interval has a standard error: no χ² test of a common τ"
+                     *             ]
+                     *           }
                      *         }
                      *       ]
                      *     }
@@ -7629,15 +7801,15 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T10:31:10.126951Z",
-                     *       "dataset_id": "3f2c2f0b2b194ce3afbcae47dbc4be48",
+                     *       "created_at": "2026-12-18T11:17:07.911073Z",
+                     *       "dataset_id": "e2166a0720e74db49b785ae0852c964e",
                      *       "domain": {
                      *         "limited_by_max": "cos²β₀ ≥ 0.99",
                      *         "limited_by_min": "resonance l=1 (2.7)",
                      *         "omega_max_deg_s": 0.45847142857142875,
                      *         "omega_min_deg_s": 0.13323223427420655
                      *       },
-                     *       "id": "c06e8e4c46b0475da52d96cd40eea45f",
+                     *       "id": "a34ac8ed7a8947cb9a23131efffc4586",
                      *       "intervals": [
                      *         {
                      *           "aic": 8.089857388677942,
@@ -7863,15 +8035,15 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T10:31:10.126951Z",
-                     *       "dataset_id": "3f2c2f0b2b194ce3afbcae47dbc4be48",
+                     *       "created_at": "2026-12-18T11:17:07.911073Z",
+                     *       "dataset_id": "e2166a0720e74db49b785ae0852c964e",
                      *       "domain": {
                      *         "limited_by_max": "cos²β₀ ≥ 0.99",
                      *         "limited_by_min": "resonance l=1 (2.7)",
                      *         "omega_max_deg_s": 0.45847142857142875,
                      *         "omega_min_deg_s": 0.13323223427420655
                      *       },
-                     *       "id": "c06e8e4c46b0475da52d96cd40eea45f",
+                     *       "id": "a34ac8ed7a8947cb9a23131efffc4586",
                      *       "intervals": [
                      *         {
                      *           "aic": 8.089857388677942,
@@ -8245,7 +8417,7 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "dataset_id": "3f2c2f0b2b194ce3afbcae47dbc4be48",
+                     *       "dataset_id": "e2166a0720e74db49b785ae0852c964e",
                      *       "extended_interval": "1",
                      *       "format": "csv",
                      *       "intervals": [
@@ -8259,6 +8431,7 @@ export interface operations {
                      *       "n_points": 6,
                      *       "n_points_added": 2,
                      *       "new_intervals": [],
+                     *       "refit_job_id": null,
                      *       "revision": 2,
                      *       "sha256": "2e88b659ecd61f215bc71825f2e675c2529fc9ba3e35bc0c51414ec91522c26d"
                      *     }
@@ -8426,7 +8599,7 @@ export interface operations {
                      * @example {
                      *       "items": [
                      *         {
-                     *           "created_at": "2026-12-18T10:31:09.285471Z",
+                     *           "created_at": "2026-12-18T11:17:07.640760Z",
                      *           "created_by": "initial-admin",
                      *           "format": "csv",
                      *           "n_intervals": 1,
@@ -8436,7 +8609,7 @@ export interface operations {
                      *           "sha256": "3be97b345faecc07f57d4a637b1b8c853091dcf7dff636f75302cfef68755dc7"
                      *         },
                      *         {
-                     *           "created_at": "2026-12-18T10:31:30.806621Z",
+                     *           "created_at": "2026-12-18T11:17:10.094239Z",
                      *           "created_by": "initial-admin",
                      *           "format": "csv",
                      *           "n_intervals": 1,
@@ -8591,11 +8764,11 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T10:31:30.325369Z",
-                     *       "dataset_id": "3f2c2f0b2b194ce3afbcae47dbc4be48",
+                     *       "created_at": "2026-12-18T11:17:09.964407Z",
+                     *       "dataset_id": "e2166a0720e74db49b785ae0852c964e",
                      *       "history": [
                      *         {
-                     *           "computed_at": "2026-12-18T10:31:30.625691Z",
+                     *           "computed_at": "2026-12-18T11:17:10.059990Z",
                      *           "confidence": 0.9,
                      *           "interval_label": "1",
                      *           "last_measurement_at": "1986-10-05T00:00:00Z",
@@ -8621,7 +8794,7 @@ export interface operations {
                      *           "warnings": []
                      *         },
                      *         {
-                     *           "computed_at": "2026-12-18T10:31:30.899236Z",
+                     *           "computed_at": "2026-12-18T11:17:10.124789Z",
                      *           "confidence": 0.9,
                      *           "interval_label": "1",
                      *           "last_measurement_at": "1986-10-07T00:00:00Z",
@@ -8648,7 +8821,7 @@ export interface operations {
                      *         }
                      *       ],
                      *       "latest": {
-                     *         "computed_at": "2026-12-18T10:31:30.899236Z",
+                     *         "computed_at": "2026-12-18T11:17:10.124789Z",
                      *         "confidence": 0.9,
                      *         "interval_label": "1",
                      *         "last_measurement_at": "1986-10-07T00:00:00Z",
@@ -8764,11 +8937,11 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T10:31:30.325369Z",
-                     *       "dataset_id": "3f2c2f0b2b194ce3afbcae47dbc4be48",
+                     *       "created_at": "2026-12-18T11:17:09.964407Z",
+                     *       "dataset_id": "e2166a0720e74db49b785ae0852c964e",
                      *       "history": [
                      *         {
-                     *           "computed_at": "2026-12-18T10:31:30.625691Z",
+                     *           "computed_at": "2026-12-18T11:17:10.059990Z",
                      *           "confidence": 0.9,
                      *           "interval_label": "1",
                      *           "last_measurement_at": "1986-10-05T00:00:00Z",
@@ -8795,7 +8968,7 @@ export interface operations {
                      *         }
                      *       ],
                      *       "latest": {
-                     *         "computed_at": "2026-12-18T10:31:30.625691Z",
+                     *         "computed_at": "2026-12-18T11:17:10.059990Z",
                      *         "confidence": 0.9,
                      *         "interval_label": "1",
                      *         "last_measurement_at": "1986-10-05T00:00:00Z",
@@ -8982,10 +9155,10 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T10:31:09.500109Z",
+                     *       "created_at": "2026-12-18T11:17:07.842756Z",
                      *       "filename": "salyut7-kosmos1686-1986.json",
                      *       "format": "json",
-                     *       "id": "19e778b9e3e243168682c46831a8098d",
+                     *       "id": "6836fb98af3d4ba796e9a3f2db7994a3",
                      *       "intervals": [
                      *         {
                      *           "label": "interval 1",
@@ -9075,11 +9248,11 @@ export interface operations {
                     /**
                      * @example id: 1
                      *     event: job-finished
-                     *     data: {"job_id":"7c39f88c4fba4f7ba08fc67faff88e85","status":"succeeded"}
+                     *     data: {"job_id":"9a7d7d0ddfcc46f7ba7bc96152b6ae74","status":"succeeded"}
                      *
                      *     id: 2
                      *     event: refit
-                     *     data: {"dataset_id":"3f2c2f0b2b194ce3afbcae47dbc4be48","revision":1,"interval_label":"1","tau_days":6.039046290174009,"omega1_deg_s":0.21472770178076328,"respin_due_at":"1986-10-07T07:35:57.499957+00:00"}
+                     *     data: {"dataset_id":"e2166a0720e74db49b785ae0852c964e","revision":1,"interval_label":"1","tau_days":6.039046290174009,"omega1_deg_s":0.21472770178076328,"respin_due_at":"1986-10-07T07:35:57.499957+00:00"}
                      */
                     "text/event-stream": string;
                 };
@@ -9134,6 +9307,14 @@ export interface operations {
         };
         requestBody: {
             content: {
+                /**
+                 * @example {
+                 *       "fit_ids": [
+                 *         "a34ac8ed7a8947cb9a23131efffc4586",
+                 *         "96cb7bf00aa2479ca6ea3fdeaca50f7f"
+                 *       ]
+                 *     }
+                 */
                 "application/json": components["schemas"]["FitComparisonRequest"];
             };
         };
@@ -9144,6 +9325,91 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
+                    /**
+                     * @example {
+                     *       "fits": [
+                     *         {
+                     *           "created_at": "2026-12-18T11:17:07.911073Z",
+                     *           "dataset_id": "e2166a0720e74db49b785ae0852c964e",
+                     *           "dataset_name": "first interval",
+                     *           "fit_id": "a34ac8ed7a8947cb9a23131efffc4586",
+                     *           "n_intervals": 1,
+                     *           "options_text": "weighted, σ = 0.005 deg/s, λ = 0.056, ω₀ = 0.067 deg/s, no point excluded",
+                     *           "tau_mean_days": 6.039046290174009,
+                     *           "tau_std_days": null,
+                     *           "tau_weighted_days": 6.039046290174009,
+                     *           "tau_weighted_stderr_days": 0.20089568641718167
+                     *         },
+                     *         {
+                     *           "created_at": "2026-12-18T11:17:07.934373Z",
+                     *           "dataset_id": "e2166a0720e74db49b785ae0852c964e",
+                     *           "dataset_name": "first interval",
+                     *           "fit_id": "96cb7bf00aa2479ca6ea3fdeaca50f7f",
+                     *           "n_intervals": 1,
+                     *           "options_text": "unweighted, λ = 0.056, ω₀ = 0.067 deg/s, no point excluded",
+                     *           "tau_mean_days": 6.039046290174009,
+                     *           "tau_std_days": null,
+                     *           "tau_weighted_days": 6.039046290174009,
+                     *           "tau_weighted_stderr_days": 0.47370822077108526
+                     *         }
+                     *       ],
+                     *       "intervals": [
+                     *         {
+                     *           "differences": [
+                     *             {
+                     *               "delta_tau_ci95_days": [
+                     *                 -1.0084934741525848,
+                     *                 1.0084934741525848
+                     *               ],
+                     *               "delta_tau_days": 0,
+                     *               "delta_tau_stderr_days": 0.5145469417333445,
+                     *               "fit_id": "96cb7bf00aa2479ca6ea3fdeaca50f7f",
+                     *               "p_value": 1,
+                     *               "z": 0
+                     *             }
+                     *           ],
+                     *           "fits": [
+                     *             {
+                     *               "fit_id": "a34ac8ed7a8947cb9a23131efffc4586",
+                     *               "n_fitted": 4,
+                     *               "present": true,
+                     *               "tau_ci95_days": [
+                     *                 5.664479620852626,
+                     *                 6.460545383699506
+                     *               ],
+                     *               "tau_days": 6.039046290174009,
+                     *               "tau_stderr_days": 0.20089568641718167
+                     *             },
+                     *             {
+                     *               "fit_id": "96cb7bf00aa2479ca6ea3fdeaca50f7f",
+                     *               "n_fitted": 4,
+                     *               "present": true,
+                     *               "tau_ci95_days": [
+                     *                 4.460277632445207,
+                     *                 9.013799288895472
+                     *               ],
+                     *               "tau_days": 6.039046290174009,
+                     *               "tau_stderr_days": 0.47370822077108526
+                     *             }
+                     *           ],
+                     *           "label": "1"
+                     *         }
+                     *       ],
+                     *       "reference_fit_id": "a34ac8ed7a8947cb9a23131efffc4586",
+                     *       "summary_differences": [
+                     *         {
+                     *           "delta_tau_mean_days": 0,
+                     *           "delta_tau_mean_stderr_days": null,
+                     *           "delta_tau_weighted_days": 0,
+                     *           "delta_tau_weighted_stderr_days": 0.5145469417333445,
+                     *           "fit_id": "96cb7bf00aa2479ca6ea3fdeaca50f7f"
+                     *         }
+                     *       ],
+                     *       "warnings": [
+                     *         "Some compared fits are of the same dataset: their errors are positively correlated, so the standard error of a difference, taken as for independent fits, is larger than the true one (the differences' p-values are conservative)."
+                     *       ]
+                     *     }
+                     */
                     "application/json": components["schemas"]["FitComparisonOut"];
                 };
             };
@@ -9460,12 +9726,12 @@ export interface operations {
                      *         {
                      *           "attempts": 1,
                      *           "cancel_requested": false,
-                     *           "created_at": "2026-12-18T10:31:31.222102Z",
+                     *           "created_at": "2026-12-18T11:17:10.208646Z",
                      *           "created_by": "initial-admin",
                      *           "error": null,
-                     *           "eta_s": 150.1558975,
+                     *           "eta_s": 35.14855,
                      *           "finished_at": null,
-                     *           "id": "f8e0ae8badd941eea459bb06e754d911",
+                     *           "id": "e2b1acbd80704e73a04958bd3fba2643",
                      *           "kind": "design-map",
                      *           "name": null,
                      *           "params": {
@@ -9505,22 +9771,22 @@ export interface operations {
                      *             "n_c": 256
                      *           },
                      *           "progress": {
-                     *             "done": 4,
+                     *             "done": 6,
                      *             "total": 18
                      *           },
                      *           "result": null,
-                     *           "started_at": "2026-12-18T10:31:31.354723Z",
+                     *           "started_at": "2026-12-18T11:17:10.217711Z",
                      *           "status": "running"
                      *         },
                      *         {
                      *           "attempts": 1,
                      *           "cancel_requested": false,
-                     *           "created_at": "2026-12-18T10:31:11.434667Z",
+                     *           "created_at": "2026-12-18T11:17:08.009903Z",
                      *           "created_by": "initial-admin",
                      *           "error": null,
                      *           "eta_s": null,
-                     *           "finished_at": "2026-12-18T10:31:12.013326Z",
-                     *           "id": "7c39f88c4fba4f7ba08fc67faff88e85",
+                     *           "finished_at": "2026-12-18T11:17:08.181850Z",
+                     *           "id": "9a7d7d0ddfcc46f7ba7bc96152b6ae74",
                      *           "kind": "design-map",
                      *           "name": null,
                      *           "params": {
@@ -9564,7 +9830,7 @@ export interface operations {
                      *             "total": 2
                      *           },
                      *           "result": null,
-                     *           "started_at": "2026-12-18T10:31:11.522472Z",
+                     *           "started_at": "2026-12-18T11:17:08.088546Z",
                      *           "status": "succeeded"
                      *         }
                      *       ],
@@ -9642,7 +9908,7 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "id": "7c39f88c4fba4f7ba08fc67faff88e85",
+                     *       "id": "9a7d7d0ddfcc46f7ba7bc96152b6ae74",
                      *       "kind": "design-map",
                      *       "name": null,
                      *       "status": "queued"
@@ -9731,12 +9997,12 @@ export interface operations {
                      * @example {
                      *       "attempts": 1,
                      *       "cancel_requested": false,
-                     *       "created_at": "2026-12-18T10:31:11.434667Z",
+                     *       "created_at": "2026-12-18T11:17:08.009903Z",
                      *       "created_by": "initial-admin",
                      *       "error": null,
                      *       "eta_s": null,
-                     *       "finished_at": "2026-12-18T10:31:12.013326Z",
-                     *       "id": "7c39f88c4fba4f7ba08fc67faff88e85",
+                     *       "finished_at": "2026-12-18T11:17:08.181850Z",
+                     *       "id": "9a7d7d0ddfcc46f7ba7bc96152b6ae74",
                      *       "kind": "design-map",
                      *       "name": null,
                      *       "params": {
@@ -9940,7 +10206,7 @@ export interface operations {
                      *         "n_failed_cells": 0,
                      *         "success": true
                      *       },
-                     *       "started_at": "2026-12-18T10:31:11.522472Z",
+                     *       "started_at": "2026-12-18T11:17:08.088546Z",
                      *       "status": "succeeded"
                      *     }
                      */
@@ -10015,12 +10281,12 @@ export interface operations {
                      * @example {
                      *       "attempts": 1,
                      *       "cancel_requested": true,
-                     *       "created_at": "2026-12-18T10:31:31.222102Z",
+                     *       "created_at": "2026-12-18T11:17:10.208646Z",
                      *       "created_by": "initial-admin",
                      *       "error": null,
-                     *       "eta_s": 142.246344,
+                     *       "eta_s": 28.908995,
                      *       "finished_at": null,
-                     *       "id": "f8e0ae8badd941eea459bb06e754d911",
+                     *       "id": "e2b1acbd80704e73a04958bd3fba2643",
                      *       "kind": "design-map",
                      *       "name": null,
                      *       "params": {
@@ -10060,11 +10326,11 @@ export interface operations {
                      *         "n_c": 256
                      *       },
                      *       "progress": {
-                     *         "done": 6,
+                     *         "done": 8,
                      *         "total": 18
                      *       },
                      *       "result": null,
-                     *       "started_at": "2026-12-18T10:31:31.354723Z",
+                     *       "started_at": "2026-12-18T11:17:10.217711Z",
                      *       "status": "running"
                      *     }
                      */
@@ -10298,7 +10564,7 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "id": "d6f9bdec95f74395a49c86ba4964d9b1",
+                     *       "id": "e99e6c3cba79478690d08d5633238dd1",
                      *       "kind": "design-map",
                      *       "name": null,
                      *       "status": "queued"
@@ -12230,17 +12496,17 @@ export interface operations {
                      *       "items": [
                      *         {
                      *           "active": true,
-                     *           "created_at": "2026-12-18T10:30:12.004857Z",
-                     *           "id": "cf1eff2da8f44dbcae7bf82a14ed8846",
-                     *           "last_used_at": "2026-12-18T10:32:14.158176Z",
+                     *           "created_at": "2026-12-18T11:16:33.274093Z",
+                     *           "id": "1258f73ebe6d4860884f4f145bad889b",
+                     *           "last_used_at": "2026-12-18T11:16:40.238359Z",
                      *           "name": "initial-admin",
                      *           "revoked_at": null,
                      *           "role": "admin"
                      *         },
                      *         {
                      *           "active": true,
-                     *           "created_at": "2026-12-18T10:31:30.962262Z",
-                     *           "id": "4926284deca345ec92fc98ad02601eab",
+                     *           "created_at": "2026-12-18T11:17:10.134062Z",
+                     *           "id": "e3f4af5b93684994b2b52f5e2df886bc",
                      *           "last_used_at": null,
                      *           "name": "spare",
                      *           "revoked_at": null,
@@ -12318,8 +12584,8 @@ export interface operations {
                     /**
                      * @example {
                      *       "active": true,
-                     *       "created_at": "2026-12-18T10:33:09.114327Z",
-                     *       "id": "1cea47e733ee433c8fb5e9b802f8ffd7",
+                     *       "created_at": "2026-12-18T11:17:37.364157Z",
+                     *       "id": "563673c8babf488fbfd0780213a70149",
                      *       "last_used_at": null,
                      *       "name": "pipeline",
                      *       "revoked_at": null,
@@ -12406,11 +12672,11 @@ export interface operations {
                     /**
                      * @example {
                      *       "active": false,
-                     *       "created_at": "2026-12-18T10:31:30.962262Z",
-                     *       "id": "4926284deca345ec92fc98ad02601eab",
+                     *       "created_at": "2026-12-18T11:17:10.134062Z",
+                     *       "id": "e3f4af5b93684994b2b52f5e2df886bc",
                      *       "last_used_at": null,
                      *       "name": "spare",
-                     *       "revoked_at": "2026-12-18T10:33:09.174139Z",
+                     *       "revoked_at": "2026-12-18T11:17:37.371895Z",
                      *       "role": "viewer"
                      *     }
                      */
@@ -12482,6 +12748,65 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
+                    /**
+                     * @example {
+                     *       "alert_horizon_days": 2,
+                     *       "computed_at": "2026-12-18T11:17:37.176324Z",
+                     *       "items": [
+                     *         {
+                     *           "dataset_id": "e2166a0720e74db49b785ae0852c964e",
+                     *           "latest": {
+                     *             "computed_at": "2026-12-18T11:17:10.124789Z",
+                     *             "confidence": 0.9,
+                     *             "interval_label": "1",
+                     *             "last_measurement_at": "1986-10-07T00:00:00Z",
+                     *             "n_points": 6,
+                     *             "n_spinups_in_horizon": 4,
+                     *             "omega0_deg_s": 0.4071352214883699,
+                     *             "omega1_deg_s": 0.17731214099913328,
+                     *             "omega1_measured_deg_s": 0.198,
+                     *             "respin_due_at": "1986-10-08T06:55:41.856617Z",
+                     *             "respin_interval": [
+                     *               "1986-10-08T01:49:26.242543Z",
+                     *               "1986-10-10T04:30:45.278082Z"
+                     *             ],
+                     *             "respin_median_at": "1986-10-09T01:20:51.311152Z",
+                     *             "revision": 2,
+                     *             "sigma_deg_s": 0.015586694895631567,
+                     *             "tau_ci95_days": [
+                     *               5.605552855635175,
+                     *               9.937305973458963
+                     *             ],
+                     *             "tau_days": 7.2181868115050225,
+                     *             "threshold_deg_s": 0.13323223427420655,
+                     *             "warnings": []
+                     *           },
+                     *           "n_refits": 2,
+                     *           "name": "first interval",
+                     *           "respin_due_in_days": -14681.181890274385,
+                     *           "respin_interval_in_days": [
+                     *             -14681.394570992834,
+                     *             -14679.282545118542
+                     *           ],
+                     *           "status": "overdue",
+                     *           "tau_trend": [
+                     *             {
+                     *               "current": true,
+                     *               "interval_label": "1",
+                     *               "last_measurement_at": "1986-10-07T00:00:00Z",
+                     *               "n_points": 6,
+                     *               "tau_ci95_days": [
+                     *                 5.605552855635175,
+                     *                 9.937305973458963
+                     *               ],
+                     *               "tau_days": 7.2181868115050225
+                     *             }
+                     *           ],
+                     *           "tau_trend_figure": null
+                     *         }
+                     *       ]
+                     *     }
+                     */
                     "application/json": components["schemas"]["WatchList"];
                 };
             };
@@ -12542,7 +12867,7 @@ export interface operations {
                      * @example {
                      *       "name": "initial-admin",
                      *       "role": "admin",
-                     *       "token_id": "cf1eff2da8f44dbcae7bf82a14ed8846"
+                     *       "token_id": "1258f73ebe6d4860884f4f145bad889b"
                      *     }
                      */
                     "application/json": components["schemas"]["Identity"];
