@@ -18,6 +18,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import sqlalchemy as sa
 from fastapi.testclient import TestClient
 from prometheus_client.parser import text_string_to_metric_families
 from pydantic import SecretStr
@@ -26,6 +27,7 @@ from live_servers import ADMIN_TOKEN
 from spinlab.api.app import create_app
 from spinlab.execution.engines import Engine
 from spinlab.settings import Settings
+from spinlab.storage.database import make_engine
 
 AUTH = {"Authorization": f"Bearer {ADMIN_TOKEN}"}
 TAU_DAYS = 8.5
@@ -232,6 +234,18 @@ def _app_on(database_url: str, tmp_path: Path, engine: Engine, *, runner: bool) 
                       headers=AUTH)  # fmt: skip
 
 
+def _token_id_of(database_url: str, job_id: str) -> str | None:
+    engine = make_engine(database_url)
+    try:
+        with engine.connect() as conn:
+            token_id: str | None = conn.execute(
+                sa.text("SELECT created_by_token_id FROM jobs WHERE id = :id"), {"id": job_id}
+            ).scalar_one()
+    finally:
+        engine.dispose()
+    return token_id
+
+
 def _finished(client: TestClient, job_id: str, timeout_s: float = 60.0) -> dict[str, object]:
     deadline = time.monotonic() + timeout_s
     while time.monotonic() < deadline:
@@ -268,6 +282,8 @@ def test_a_large_current_interval_is_refitted_by_a_job_that_stores_the_forecast(
         job = api.get(f"/api/v1/jobs/{stale_job}").json()
         assert (job["kind"], job["status"]) == ("watch-refit", "queued")
         assert job["params"]["revision"] == 2 and job["params"]["n_points"] == 6
+        # the queued job is the appending token's, by id, so its per-token cap counts it
+        assert _token_id_of(database_url, stale_job) is not None
         assert api.get(f"/api/v1/datasets/{dataset_id}/watch").json()["latest"]["revision"] == 1
 
         # a spin-up and 4 points of a new interval: small again, refitted before the answer

@@ -26,6 +26,7 @@ from sqlalchemy import func, select
 from sqlalchemy.orm import Session
 
 from spinlab.api.schemas.watches import WatchRequest
+from spinlab.auth.tokens import Principal
 from spinlab.errors import ParameterError
 from spinlab.jobs.plan import ChunkResult, ChunkTask, IndependentChunks, JobKind
 from spinlab.services import watches
@@ -58,15 +59,19 @@ def params_for(prepared: watches.PreparedRefit) -> WatchRefitParams:
     )
 
 
-def queue(session: Session, prepared: watches.PreparedRefit, created_by: str | None) -> str:
-    """Queue the refit of ``prepared`` as a job (in ``session``'s transaction); its id."""
+def queue(session: Session, prepared: watches.PreparedRefit, submitter: Principal | None) -> str:
+    """Queue the refit of ``prepared`` as a job (in ``session``'s transaction); its id.
+
+    The job is the appending token's, by id as well as by name, like a job it submits.
+    """
     params = params_for(prepared)
     job = jobs_repository.add_job(
         session,
         kind=NAME,
         params=params.model_dump(mode="json", by_alias=True),
         progress_total=1,
-        created_by=created_by,
+        created_by=submitter.name if submitter is not None else None,
+        created_by_token_id=submitter.token_id if submitter is not None else None,
         name=None,
     )
     return job.id

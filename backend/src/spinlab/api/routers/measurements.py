@@ -14,6 +14,7 @@ from spinlab.api.reads import read, read_json
 from spinlab.api.schemas.appends import AppendOut, RevisionList
 from spinlab.api.schemas.watches import WatchOut, WatchRequest
 from spinlab.auth.guard import PrincipalDep
+from spinlab.auth.tokens import Principal
 from spinlab.errors import InputError, LimitExceeded, SpinlabError
 from spinlab.jobs import watch_refit
 from spinlab.services import appends, watches
@@ -72,7 +73,7 @@ def _filename(content_type: str | None) -> str:
 
 
 async def refresh_watch(
-    http: Request, settings: Settings, dataset_id: str, created_by: str | None
+    http: Request, settings: Settings, dataset_id: str, principal: Principal | None
 ) -> str | None:
     """Refit the current interval of a watched dataset and store its forecast, before the
     answer; from ``watch_refit_job_min_points`` points on, queue that as a job: its id."""
@@ -92,7 +93,7 @@ async def refresh_watch(
 
         def queue() -> str:
             with transaction(factory) as session:
-                return watch_refit.queue(session, prepared, created_by)
+                return watch_refit.queue(session, prepared, principal)
 
         return await run_in_threadpool(queue)
     result = await run_task(
@@ -168,7 +169,7 @@ async def append_measurements(
         try:
             answer = {
                 **answer,
-                "refit_job_id": await refresh_watch(http, settings, dataset_id, principal.name),
+                "refit_job_id": await refresh_watch(http, settings, dataset_id, principal),
             }
         except SpinlabError as exc:
             # the append is stored and is answered so; a refit that fails (no worker free in
@@ -226,7 +227,7 @@ async def put_watch(
 
     previous = await run_in_threadpool(put)
     try:
-        await refresh_watch(http, settings, dataset_id, principal.name)
+        await refresh_watch(http, settings, dataset_id, principal)
     except SpinlabError:
         # options the refit refuses (an empty domain without a threshold) are not kept
 
