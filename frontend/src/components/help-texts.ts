@@ -54,6 +54,14 @@ export const QUANTITY_HELP: Readonly<Record<string, string>> = {
     "Relative change of the conserved energy-like integral: how well the integrator kept it",
   "Segments · samples · evaluations":
     "Integration segments, output samples and right-hand-side evaluations of the run",
+  // Watch refits
+  "Revision refitted":
+    "The dataset's revision (its appends so far) whose current interval was refitted",
+  "Points of the current interval":
+    "Measurements of the interval after the last spin-up that the refit used",
+  τ: "Decay time of the exponential (4.2) fitted to the current interval",
+  "Re-spin due after the last measurement":
+    "Time from the last measurement until |Ω| is forecast to reach the re-spin threshold at the watch's confidence",
 };
 
 /** The help line of a card's quantity, if it has one. */
