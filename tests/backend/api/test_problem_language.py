@@ -64,9 +64,21 @@ CASES: dict[str, tuple[str, dict[str, Any]]] = {
         "/api/v1/orientation/simulate",
         _orientation(duration_days=200),
     ),
-    "below the largest resonance": (
-        "/api/v1/orientation/simulate",
-        _orientation(omega_initial_deg_s=0.01),
+    # The full equations and the exact average run through the resonances; the closed form
+    # of the decay law ends at the largest one.
+    "closed form below the largest resonance": (
+        "/api/v1/orientation/decay-law",
+        {
+            **{k: v for k, v in _orientation(omega_initial_deg_s=0.01).items() if k != "rtol"},
+            "law": "closed-form",
+        },
+    ),
+    "closed form past the synchronous limit": (
+        "/api/v1/orientation/decay-law",
+        {
+            **{k: v for k, v in _orientation(duration_days=11.0).items() if k != "rtol"},
+            "law": "closed-form",
+        },
     ),
     "too many output points": ("/api/v1/orientation/simulate", _orientation(n_points=10**7)),
     "too fine a tolerance": ("/api/v1/orientation/simulate", _orientation(rtol=1e-20)),
@@ -111,9 +123,9 @@ CASES: dict[str, tuple[str, dict[str, Any]]] = {
         "/api/v1/jobs",
         {"kind": "design-map", "params": {"n_a": 1024, "n_c": 1024}},
     ),
-    "simulation job beyond the synchronous limit": (
+    "simulation job of a zero flywheel axis": (
         "/api/v1/jobs",
-        {"kind": "satellite-simulation", "params": _orientation(duration_days=200)},
+        {"kind": "satellite-simulation", "params": _orientation(**{"damper.axis": [0, 0, 0]})},
     ),
     "replay of a long simulation job": (
         "/api/v1/replay",

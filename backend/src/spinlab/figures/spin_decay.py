@@ -282,10 +282,18 @@ def calendar_figure(result: dict[str, Any]) -> dict[str, Any] | None:
     """The log on absolute dates: every interval's measurements and its fitted curve (4.2)
     placed at t₀ + t, and a mark at every spin-up (the start of each interval after the
     first, where ω₁ jumps up). ``None`` when an interval has no date (a log in days from an
-    unknown origin has no calendar)."""
+    unknown origin has no calendar), or when the log or its curves reach past the last date
+    a calendar can show (year 9999)."""
     intervals = result["intervals"]
     if not intervals or any(not iv.get("t0") for iv in intervals):
         return None
+    try:
+        return _calendar_figure(intervals, result["domain"])
+    except OverflowError:
+        return None
+
+
+def _calendar_figure(intervals: list[dict[str, Any]], domain: Any) -> dict[str, Any]:
     fig = go.Figure()
     budget = trace_budget(len(intervals))
     starts: list[tuple[str, float, str]] = []
@@ -368,7 +376,6 @@ def calendar_figure(result: dict[str, Any]) -> dict[str, Any] | None:
         )
         for start, _, _ in starts:
             fig.add_vline(x=start, line={"color": "#888", "width": 1, "dash": "dot"})
-    domain = result["domain"]
     fig.add_hrect(
         y0=domain["omega_min_deg_s"],
         y1=domain["omega_max_deg_s"],
