@@ -4990,6 +4990,7 @@ export interface operations {
                 jobs?: boolean;
                 kind?: ("orientation-simulation" | "decay-law" | "coaxial-simulation" | "design-map") | ("job:design-map" | "job:satellite-simulation" | "job:monte-carlo" | "job:refit") | null;
                 limit?: number;
+                /** @description Items to skip (0 to 1,000,000,000) */
                 offset?: number;
             };
             header?: never;
@@ -9433,6 +9434,15 @@ export interface operations {
             };
             /** @description The token's role may not do this */
             403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description No stored fit of one of the fit_ids (the problem names fit_ids[k]) */
+            404: {
                 headers: {
                     [name: string]: unknown;
                 };

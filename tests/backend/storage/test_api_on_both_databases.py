@@ -40,7 +40,7 @@ def _upload(api: TestClient, filename: str, **form: str) -> dict[str, object]:
     return {"status": r.status_code, "body": r.json()}
 
 
-LIST_ROUTES = ["/api/v1/jobs", "/api/v1/datasets", "/api/v1/tokens", "FITS"]
+LIST_ROUTES = ["/api/v1/jobs", "/api/v1/datasets", "/api/v1/tokens", "/api/v1/analyses", "FITS"]
 
 
 #: Past the bounds: 2⁶³ (the value that answered 500), 2⁶³ − 1, one past the documented

@@ -21,6 +21,7 @@ from spinlab.api.schemas.analyses import (
     AnalysisOut,
     JobEntryKind,
 )
+from spinlab.api.schemas.common import Offset
 from spinlab.auth.guard import PrincipalDep
 from spinlab.services import analyses as service
 
@@ -65,7 +66,7 @@ async def list_analyses(
     request: Request,
     kind: AnalysisKind | JobEntryKind | None = None,
     limit: Annotated[int, Query(ge=1, le=500)] = 100,
-    offset: Annotated[int, Query(ge=0)] = 0,
+    offset: Offset = 0,
     jobs: Annotated[
         bool, Query(description="List the succeeded jobs too (kind `job:<job kind>`)")
     ] = True,

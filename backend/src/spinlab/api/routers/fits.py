@@ -2,13 +2,14 @@
 
 from __future__ import annotations
 
-from typing import Annotated
+from typing import Annotated, Any
 
 from fastapi import APIRouter, Body, Query, Request, Response, status
 from starlette.concurrency import run_in_threadpool
 
 from spinlab.api.computations import compute, run_task
 from spinlab.api.dependencies import SessionDep, SettingsDep
+from spinlab.api.problems import PROBLEM_JSON
 from spinlab.api.reads import read_json
 from spinlab.api.schemas.common import MAX_PAGE, Limit, Offset
 from spinlab.api.schemas.fit_comparison import FitComparisonOut, FitComparisonRequest
@@ -107,7 +108,16 @@ async def fit_spin_decay(
     return await compute(http, settings, "spinlab.tasks.fits:fit_stateless", request, figures)
 
 
-@router.post("/fits/compare", response_model=FitComparisonOut)
+#: A fit named in the body of a comparison that is not stored.
+FITS_NOT_FOUND: dict[int | str, dict[str, Any]] = {
+    404: {
+        "description": "No stored fit of one of the fit_ids (the problem names fit_ids[k])",
+        "content": {PROBLEM_JSON: {"schema": {"$ref": "#/components/schemas/Problem"}}},
+    }
+}
+
+
+@router.post("/fits/compare", response_model=FitComparisonOut, responses=FITS_NOT_FOUND)
 async def compare_fits(
     http: Request,
     session: SessionDep,
