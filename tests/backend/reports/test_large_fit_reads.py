@@ -81,7 +81,9 @@ def test_a_long_interval_is_thinned_in_its_figures_and_report(client: TestClient
     dataset_id, fit_id = _fit(client, [_interval("long", n, 7.0)])
     r = client.get(f"/api/v1/datasets/{dataset_id}/fits/{fit_id}/figures")
     assert r.status_code == 200, r.text
-    assert len(r.content) < MAX_REPORT_BYTES / 4
+    # every drawn point carries its interval and index (a click excludes it): a third of the
+    # report's budget, whatever the length of the log
+    assert len(r.content) < MAX_REPORT_BYTES / 3
     for figure in r.json()["figures"].values():
         (trace,) = _measured(figure)
         drawn = len(trace["x"])
