@@ -11,13 +11,21 @@ A. With K = Iω + εq̇n the absolute angular momentum (I = diag(1, (1 + εB/C)/
     K̇ + ω × K = 3ω₀² e × Ie,   e = (a₃₁, a₃₂, a₃₃)      Euler–Lagrange (1.1) with (1.2)
     q̈ + κ₁q̇ + κ₂q + n·ω̇ = 0                             damper (ERRATA form)
 
+An external moment m_ext = (m₁, 0, 0) about Ox₁ (the ⟨m₁⟩ of (2.9),
+:mod:`spinlab.physics.external_moments`: m₁/A = M_c/A − (k/A)ω₁) is added to the right-hand
+side of the body's equation, as in :mod:`spinlab.physics.fluid_damper_motion`.
+
 The state also carries the energy dissipated by the damper, E_d with Ė_d = εκ₁q̇², and
 ∫ω₁dt, from which the per-revolution means of ω₁ are exact differences. The Jacobi integral
 
     h = ½ω·Iω + ½εq̇² + εq̇(n·ω) − ω₀K·e₂ + (3/2)ω₀² e·Ie + ½εκ₂q²,  e₂ = (a₂₁, a₂₂, a₂₃)
 
-(T − ω₀K·X₂ − U in the orbital frame, which turns uniformly about X₂) obeys ḣ = −εκ₁q̇², so
-h + E_d is conserved. The loop runs compiled (:mod:`spinlab.physics.rk_dop853`).
+(T − ω₀K·X₂ − U in the orbital frame, which turns uniformly about X₂) obeys
+ḣ = −εκ₁q̇² + (ω − ω₀e₂)·m_ext: the damper drains it, the external moment does the work
+W = ∫(ω₁ − ω₀a₂₁)m₁dt on the motion relative to the orbital frame. With a non-zero moment the
+state carries W too, so h + E_d − W is conserved; without one the state and the arithmetic are
+those of the moment-free equations, bit for bit. The loop runs compiled
+(:mod:`spinlab.physics.rk_dop853`).
 """
 
 from __future__ import annotations
@@ -32,6 +40,7 @@ from numpy.typing import ArrayLike, NDArray
 from spinlab.physics import interruption
 from spinlab.physics.conical_precession import conical_precession
 from spinlab.physics.dampers import FlywheelDamper, flywheel_periodic_solution
+from spinlab.physics.external_moments import NO_MOMENT, ExternalMoment
 from spinlab.physics.parameter_checks import (
     ParameterValueError,
     check_finite,
@@ -65,14 +74,23 @@ __all__ = [
 N_STATE = 8
 #: Integrated state: the physical state plus E_d and ∫ω₁dt.
 N_INTEGRATED = 10
+#: With an external moment the state also carries its work W, after ∫ω₁dt.
+N_INTEGRATED_WITH_MOMENT = 11
 #: Largest accepted εB/C: the theory treats the asymmetry as a small perturbation.
 MAX_ASYMMETRY = 0.5
 
 
 def pack_parameters(
-    lam: float, omega0_rad_s: float, damper: FlywheelDamper, epsilon_b_over_c: float = 0.0
+    lam: float,
+    omega0_rad_s: float,
+    damper: FlywheelDamper,
+    epsilon_b_over_c: float = 0.0,
+    moment: ExternalMoment = NO_MOMENT,
 ) -> NDArray[np.float64]:
-    """Parameter vector of :func:`satellite_rhs`: [λ, ω₀, ε, κ₁, κ₂, n₁, n₂, n₃, εB/C]."""
+    """Parameter vector of :func:`satellite_rhs`.
+
+    [λ, ω₀, ε, κ₁, κ₂, n₁, n₂, n₃, εB/C, M_c/A (rad/s²), k/A (1/s)] (the moment of (2.9)).
+    """
     n = damper.axis
     return np.array(
         [
@@ -85,6 +103,8 @@ def pack_parameters(
             n[1],
             n[2],
             epsilon_b_over_c,
+            moment.constant_over_a_rad_s2,
+            moment.linear_over_a_per_s,
         ]
     )
 
@@ -95,15 +115,19 @@ def satellite_rhs(
 ) -> None:  # pragma: no cover - compiled; the same code runs as the plain-Python baseline
     """Right-hand side of (1.1)–(1.2) with the flywheel damper, written into ``out``.
 
+    The external moment m₁ = M_c − kω₁ of (2.9) about Ox₁ enters the body's equation (1.1);
+    with M_c = k = 0 it adds an exact zero, so the moment-free result is unchanged.
+
     Parameters
     ----------
     t : float
         Time, s (the system is autonomous in the orbital frame).
-    y : ndarray, shape (10,)
-        γ, δ, β (rad), ω₁, ω₂, ω₃ (rad/s), q (rad), q̇ (rad/s), E_d (1/s²), ∫ω₁dt (rad).
-    p : ndarray, shape (9,)
+    y : ndarray, shape (10,) or (11,)
+        γ, δ, β (rad), ω₁, ω₂, ω₃ (rad/s), q (rad), q̇ (rad/s), E_d (1/s²), ∫ω₁dt (rad) and,
+        with 11 entries, the external work W (1/s²).
+    p : ndarray, shape (11,)
         From :func:`pack_parameters`.
-    out : ndarray, shape (10,)
+    out : ndarray, shape of ``y``
         dy/dt.
     """
     lam = p[0]
@@ -114,6 +138,8 @@ def satellite_rhs(
     n1 = p[5]
     n2 = p[6]
     n3 = p[7]
+    mc = p[9]
+    kk = p[10]
     i1 = 1.0
     i2 = (1.0 + p[8]) / lam
     i3 = 1.0 / lam
@@ -142,7 +168,8 @@ def satellite_rhs(
     k_2 = i2 * w2 + eps * qd * n2
     k_3 = i3 * w3 + eps * qd * n3
     g3 = 3.0 * w0 * w0
-    r1 = g3 * (i3 - i2) * a32 * a33 - (w2 * k_3 - w3 * k_2)
+    me1 = mc - kk * w1
+    r1 = g3 * (i3 - i2) * a32 * a33 - (w2 * k_3 - w3 * k_2) + me1
     r2 = g3 * (i1 - i3) * a33 * a31 - (w3 * k_1 - w1 * k_3)
     r3 = g3 * (i2 - i1) * a31 * a32 - (w1 * k_2 - w2 * k_1)
     fq = -k1 * qd - k2 * q
@@ -162,6 +189,9 @@ def satellite_rhs(
     out[7] = fq - (n1 * dw1 + n2 * dw2 + n3 * dw3)
     out[8] = eps * k1 * qd * qd
     out[9] = w1
+    if y.shape[0] > 10:
+        # Ẇ = (ω − ω₀e₂)·m_ext, e₂ = (a₂₁, a₂₂, a₂₃), a₂₁ = sin β
+        out[10] = (w1 - w0 * sb) * me1
 
 
 @numba.njit(cache=True, nogil=True)
@@ -292,11 +322,15 @@ class SimulationResult:
         Jacobi integral h(t).
     dissipated : ndarray
         Energy E_d(t) dissipated by the damper since the start.
+    external_work : ndarray
+        W(t), the work of the external moment since the start (zeros without one).
     invariant_drift : float
-        max |h + E_d − h(0)| / max(|h(0)|, ω₀²): relative drift of the conserved combination.
+        max |h + E_d − W − h(0)| / max(|h(0)|, ω₀²): relative drift of the conserved
+        combination.
     lam, omega0_rad_s, epsilon_b_over_c : float
         The parameters.
     damper : FlywheelDamper
+    moment : ExternalMoment
     rtol : float
     success : bool
     message : str
@@ -319,11 +353,13 @@ class SimulationResult:
     revolution_mean_omega1_rad_s: NDArray[np.float64]
     jacobi: NDArray[np.float64]
     dissipated: NDArray[np.float64]
+    external_work: NDArray[np.float64]
     invariant_drift: float
     lam: float
     omega0_rad_s: float
     epsilon_b_over_c: float
     damper: FlywheelDamper
+    moment: ExternalMoment
     rtol: float
     success: bool
     message: str
@@ -339,7 +375,8 @@ def default_atol(
 
     Angles are measured against 1 rad, rates against max(|ω|, ω₀), the flywheel angle against
     the rate scale over the fastest of P₀, κ₁, √κ₂, the energy against the rate scale squared
-    and ∫ω₁dt against one orbital revolution's worth of it.
+    and ∫ω₁dt against one orbital revolution's worth of it. The external work W, when the
+    state carries it, is an energy too: :func:`simulate` appends the rate scale squared.
     """
     w_ref = max(float(np.max(np.abs(state0[3:6]))), omega0_rad_s)
     fast = max(abs(state0[3]), damper.kappa1_per_s, math.sqrt(damper.kappa2_per_s2), omega0_rad_s)
@@ -359,6 +396,7 @@ def simulate(
     state0: ArrayLike | None = None,
     gamma0_rad: float = 0.0,
     epsilon_b_over_c: float = 0.0,
+    moment: ExternalMoment = NO_MOMENT,
     n_samples: int = 2001,
     rtol: float = 1e-10,
 ) -> SimulationResult:
@@ -383,6 +421,8 @@ def simulate(
         Initial spin angle for the precession start.
     epsilon_b_over_c : float, optional
         Asymmetry εB/C: the moment about Ox₂ is C + εB. |εB/C| ≤ 0.5.
+    moment : ExternalMoment, optional
+        External moment about Ox₁ of (2.9) (per unit A); none by default.
     n_samples : int, optional
         Number of uniformly spaced output samples, 2 ≤ n ≤ 200001.
     rtol : float, optional
@@ -422,12 +462,16 @@ def simulate(
             raise ParameterValueError("state0", "must be 8 finite numbers γ, δ, β, ω₁..ω₃, q, q̇")
         if abs(math.cos(y0[2])) < 1e-6:
             raise ParameterValueError("state0", "β = ±90° is singular for the angles of (1.1)")
-    p = pack_parameters(lam, omega0, damper, asym)
-    y_full = np.concatenate([y0, [0.0, 0.0]])
+    p = pack_parameters(lam, omega0, damper, asym, moment)
+    atol = default_atol(y0, omega0, damper, rt)
+    # Without a moment W ≡ 0 is not integrated: the step control (an RMS over the state)
+    # and so the result stay exactly those of the moment-free equations.
+    extra = [0.0, 0.0] if moment.is_zero else [0.0, 0.0, 0.0]
+    if not moment.is_zero:
+        atol = np.append(atol, atol[8])
+    y_full = np.concatenate([y0, extra])
     grid = output_grid(duration, omega0, int(n_samples))
-    work = dop853_workspace(
-        y_full, 0.0, duration, grid.t_all, rtol=rt, atol=default_atol(y0, omega0, damper, rt)
-    )
+    work = dop853_workspace(y_full, 0.0, duration, grid.t_all, rtol=rt, atol=atol)
     if not _drive(work, p, interruption.current_flag()):
         raise interruption.Interrupted("stopped during the integration of (1.1)–(1.2)")
     res = dop853_result(work)
@@ -435,8 +479,9 @@ def simulate(
     rev = revolution_trend(grid, res.y[9])
     h = jacobi_integral(ys, p)
     e_d = ys[8]
+    w_ext = np.zeros_like(e_d) if moment.is_zero else ys[10]
     scale = max(abs(float(h[0])), omega0**2)
-    drift = float(np.nanmax(np.abs(h + e_d - h[0]))) / scale if res.success else math.nan
+    drift = float(np.nanmax(np.abs(h + e_d - w_ext - h[0]))) / scale if res.success else math.nan
     return SimulationResult(
         t_s=grid.t_samples,
         gamma_rad=ys[0],
@@ -453,11 +498,13 @@ def simulate(
         revolution_mean_omega1_rad_s=rev.mean_rad_s,
         jacobi=h,
         dissipated=e_d,
+        external_work=w_ext,
         invariant_drift=drift,
         lam=lam,
         omega0_rad_s=omega0,
         epsilon_b_over_c=asym,
         damper=damper,
+        moment=moment,
         rtol=rt,
         success=res.success,
         message=res.message,
