@@ -342,7 +342,6 @@ BAD_INPUTS = [
         "damper.r22_plus_r33_over_a",
     ),
     ("simulate", "damper", {"type": "fluid", "r_over_a_s": [1.0] * 5}, "damper.r_over_a_s"),
-    ("simulate", "external_moment", {"linear_per_day": 0.1}, "external_moment"),
     ("simulate", "external_moment", {"linear_per_day": -0.1}, "external_moment.linear_per_day"),
     ("simulate", "damper", {"type": "magnet"}, "damper"),
     ("simulate", "omega_initial_deg_s", 5.0, "omega_initial_deg_s"),

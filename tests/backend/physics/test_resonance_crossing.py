@@ -98,9 +98,22 @@ def test_the_comparison_arrays_line_up() -> None:
     assert c.evolution.resonances  # marks for the figure
 
 
-def test_flywheel_with_an_external_moment_is_refused() -> None:
-    with pytest.raises(ParameterValueError) as info:
-        full_equations_across_resonance(
-            LAM, OMEGA0, FLYWHEEL, 1.45 * OMEGA0, DAY, moment=external_moment(1e-9)
-        )
-    assert info.value.field == "moment"
+def test_flywheel_with_an_external_moment_carries_it_in_both() -> None:
+    # A spin-up moment of 0.05ω₀ per day in the full equations and in (2.8) with ⟨m₁⟩: they
+    # stay together per revolution, and both end above the moment-free run by nearly M·t
+    # (the damper brakes the extra spin too: measured 0.945 M·t).
+    m_over_a = 0.05 * OMEGA0 / DAY
+    moment = external_moment(m_over_a)
+    with_m = full_equations_across_resonance(
+        LAM, OMEGA0, FLYWHEEL, 1.45 * OMEGA0, DAY, moment=moment, n_samples=101
+    )
+    without = full_equations_across_resonance(
+        LAM, OMEGA0, FLYWHEEL, 1.45 * OMEGA0, DAY, n_samples=101
+    )
+    assert with_m.simulation.moment == moment
+    assert np.max(np.abs(with_m.relative_deviation)) < 1e-3
+    t_last = float(with_m.revolution_mid_s[-1])
+    gain = float(with_m.full_mean_rad_s[-1] - without.full_mean_rad_s[-1])
+    gain_averaged = float(with_m.averaged_mean_rad_s[-1] - without.averaged_mean_rad_s[-1])
+    assert gain == pytest.approx(gain_averaged, rel=1e-2)
+    assert 0.9 < gain / (m_over_a * t_last) < 1.0

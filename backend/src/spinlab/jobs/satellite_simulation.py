@@ -61,7 +61,7 @@ BODY_STATE = ("gamma_rad", "delta_rad", "beta_rad", "omega1_rad_s", "omega2_rad_
 STATE = {"flywheel": (*BODY_STATE, "q_rad", "qdot_rad_s"), "fluid": BODY_STATE}
 #: The series a segment returns besides the state (energies restart at 0 in each segment).
 EXTRA = {
-    "flywheel": ("orientation_error_rad", "omega1_trend_rad_s", "dissipated"),
+    "flywheel": ("orientation_error_rad", "omega1_trend_rad_s", "dissipated", "external_work"),
     "fluid": ("orientation_error_rad", "omega1_trend_rad_s", "dissipated", "external_work"),
 }
 
@@ -237,6 +237,7 @@ def assemble_run(si: SiInputs, done: Mapping[int, ChunkResult], n: int) -> FullR
     state = STATE[si.kind]
     series = {name: _concat(done, name, n) for name in (*state, *EXTRA[si.kind], "t_s")}
     e_d = _running_total(done, "dissipated", n)
+    w_ext = _running_total(done, "external_work", n)
     damper = si.full_damper()
     states = np.array([series[name] for name in state])
     common: dict[str, Any] = {
@@ -261,7 +262,6 @@ def assemble_run(si: SiInputs, done: Mapping[int, ChunkResult], n: int) -> FullR
     }
     if isinstance(damper, FluidCavityDamper):
         h = rigid_jacobi_integral(states, si.lam, si.omega0_rad_s, si.epsilon_b_over_c)
-        w_ext = _running_total(done, "external_work", n)
         scale = max(abs(float(h[0])), si.omega0_rad_s**2)
         return FluidSimulationResult(
             **common,
@@ -277,8 +277,10 @@ def assemble_run(si: SiInputs, done: Mapping[int, ChunkResult], n: int) -> FullR
     return SimulationResult(
         **common,
         jacobi=h,
-        invariant_drift=float(np.max(np.abs(h + e_d - h[0]))) / scale,
+        external_work=w_ext,
+        invariant_drift=float(np.max(np.abs(h + e_d - w_ext - h[0]))) / scale,
         damper=damper,
+        moment=si.moment(),
     )
 
 

@@ -31,7 +31,10 @@ from spinlab.physics.averaged_decay import (
 from spinlab.physics.averaged_evolution import averaged_evolution
 from spinlab.physics.conical_precession import check_precession_exists
 from spinlab.physics.dampers import Damper, FlywheelDamper
-from spinlab.physics.external_moments import fluid_with_moment_closed_form
+from spinlab.physics.external_moments import (
+    averaged_rate_with_moment,
+    fluid_with_moment_closed_form,
+)
 from spinlab.physics.fluid_damper_motion import FluidSimulationResult
 from spinlab.physics.parameter_checks import (
     ParameterValueError,
@@ -98,6 +101,8 @@ def compare_with_averaged(sim: SimulationResult | FluidSimulationResult) -> Aver
         raise ValueError(f"the simulation failed: {sim.message}")
     if isinstance(sim, FluidSimulationResult):
         return _compare_fluid(sim)
+    if not sim.moment.is_zero:
+        return _compare_flywheel_with_moment(sim)
     t = sim.t_s
     w_start = float(sim.omega1_rad_s[0])
     avg = decay_law(sim.lam, sim.omega0_rad_s, sim.damper, w_start, t, law="exact-average")
@@ -130,6 +135,47 @@ def compare_with_averaged(sim: SimulationResult | FluidSimulationResult) -> Aver
         tau_fit_averaged_s=fit_avg.tau_s,
         tau_local_s=np.array([tau_33(float(w)) for w in avg.omega_rad_s]),
         tau_exponential_s=tau_exp,
+    )
+
+
+def _compare_flywheel_with_moment(sim: SimulationResult) -> AveragedComparison:
+    """:func:`compare_with_averaged` for the flywheel with an external moment.
+
+    (3.3)/(3.4) have no term for ⟨m₁⟩, so both laws are (2.9) integrated with it: the exact
+    average (cos²β₀ kept) and its cos²β₀ ≈ 1 form, the counterpart of (3.4). The local τ is
+    −Ω/Ω̇ of the exact one; no single exponential τ exists.
+    """
+    t = sim.t_s
+    w_start = float(sim.omega1_rad_s[0])
+    avg = averaged_evolution(
+        sim.lam, sim.omega0_rad_s, sim.damper, w_start, t, moment=sim.moment
+    ).omega_rad_s
+    closed = averaged_evolution(
+        sim.lam, sim.omega0_rad_s, sim.damper, w_start, t, moment=sim.moment, exact_cos2=False
+    ).omega_rad_s
+    trend = sim.omega1_trend_rad_s
+    residual = trend - avg
+    ok = np.isfinite(residual)
+    max_rel = float(np.max(np.abs(residual[ok]) / np.abs(avg[ok]))) if ok.any() else math.nan
+    rates = np.array(
+        [
+            averaged_rate_with_moment(sim.lam, sim.omega0_rad_s, sim.damper, sim.moment, float(w))
+            for w in avg
+        ]
+    )
+    with np.errstate(divide="ignore", invalid="ignore"):
+        tau_local = np.where(rates != 0.0, -avg / rates, np.inf)
+    return AveragedComparison(
+        t_s=t,
+        trend_rad_s=trend,
+        averaged_rad_s=avg,
+        closed_form_rad_s=closed,
+        residual_rad_s=residual,
+        max_relative_deviation=max_rel,
+        tau_fit_s=fit_interval(t, sim.omega1_rad_s).tau_s,
+        tau_fit_averaged_s=fit_interval(t, avg).tau_s,
+        tau_local_s=np.asarray(tau_local, dtype=np.float64),
+        tau_exponential_s=None,
     )
 
 

@@ -149,7 +149,7 @@ def full_equations_across_resonance(
     epsilon_b_over_c : float, optional
         Asymmetry of the full equations (it has no first-order effect on (2.8), §2).
     moment : ExternalMoment, optional
-        External moment about Ox₁, in both (fluid damper only: the flywheel kernel has none).
+        External moment about Ox₁ of (2.9), in both.
     gamma0_rad, n_samples, rtol : optional
         As in the simulations.
     l_max, m_max : int, optional
@@ -163,8 +163,7 @@ def full_equations_across_resonance(
     Raises
     ------
     ParameterValueError
-        For impossible inputs (``field`` names the parameter), including an external moment
-        with the flywheel damper.
+        For impossible inputs (``field`` names the parameter).
     RuntimeError
         If the full integration stopped early.
     """
@@ -185,10 +184,6 @@ def full_equations_across_resonance(
         )
         averaged_damper = damper.averaged()
     else:
-        if not moment.is_zero:
-            raise ParameterValueError(
-                "moment", "the flywheel's full equations take no external moment"
-            )
         sim = simulate(
             lam,
             omega0_rad_s,
@@ -197,6 +192,7 @@ def full_equations_across_resonance(
             omega_initial_rad_s=omega_initial_rad_s,
             gamma0_rad=gamma0_rad,
             epsilon_b_over_c=epsilon_b_over_c,
+            moment=moment,
             n_samples=n_samples,
             rtol=rtol,
         )

@@ -28,11 +28,7 @@ from spinlab.physics.averaged_decay import decay_law
 from spinlab.physics.averaged_evolution import averaged_evolution
 from spinlab.physics.conical_precession import beta0_rad, p0_rad_s
 from spinlab.physics.dampers import FluidCavityDamper, FlywheelDamper
-from spinlab.physics.external_moments import (
-    NO_MOMENT,
-    ExternalMoment,
-    fluid_with_moment_closed_form,
-)
+from spinlab.physics.external_moments import ExternalMoment, fluid_with_moment_closed_form
 from spinlab.physics.fluid_damper_motion import FluidSimulationResult, simulate_fluid
 from spinlab.physics.orientation_comparison import AveragedComparison, compare_with_averaged
 from spinlab.physics.resonance_crossing import (
@@ -92,16 +88,7 @@ FullResult = SimulationResult | FluidSimulationResult
 
 def full_inputs(request: SimulationRequest) -> tuple[FullDamper, ExternalMoment]:
     """The damper and the external moment of the full equations, after their checks."""
-    damper = full_damper_from(request.damper)
-    moment = moment_from(request.external_moment)
-    if isinstance(damper, FlywheelDamper) and not moment.is_zero:
-        raise ParameterError(
-            "external_moment: the full equations with the flywheel damper take no external "
-            "moment; use the viscous-fluid damper (damper.r_over_a_s all 0 for none at all) or "
-            "the averaged law (POST /api/v1/orientation/decay-law)",
-            field="external_moment",
-        )
-    return damper, moment
+    return full_damper_from(request.damper), moment_from(request.external_moment)
 
 
 def integrate(
@@ -133,7 +120,6 @@ def integrate(
             n_samples=n_samples,
             rtol=rtol,
         )
-    assert moment.is_zero
     return simulate(
         lam,
         omega0,
@@ -143,6 +129,7 @@ def integrate(
         state0=state0,
         gamma0_rad=gamma0_rad,
         epsilon_b_over_c=epsilon_b_over_c,
+        moment=moment,
         n_samples=n_samples,
         rtol=rtol,
     )
@@ -319,6 +306,15 @@ def _comparison_without_fit(sim: FullResult) -> AveragedComparison:
             averaged = exact.omega_rad_s
             closed = fluid_with_moment_closed_form(lam, omega0, damper, moment, start, sim.t_s)
             tau_local = np.full(sim.t_s.shape, math.nan)
+        elif not sim.moment.is_zero:
+            # (3.3)/(3.4) have no ⟨m₁⟩: (2.9) with it, cos²β₀ kept and ≈ 1
+            lam, omega0, moment = sim.lam, sim.omega0_rad_s, sim.moment
+            exact = averaged_evolution(lam, omega0, sim.damper, start, sim.t_s, moment=moment)
+            averaged = exact.omega_rad_s
+            closed = averaged_evolution(
+                lam, omega0, sim.damper, start, sim.t_s, moment=moment, exact_cos2=False
+            ).omega_rad_s
+            tau_local = np.full(sim.t_s.shape, math.nan)
         else:
             law = decay_law(sim.lam, sim.omega0_rad_s, sim.damper, start, sim.t_s)
             averaged = law.omega_rad_s
@@ -344,9 +340,8 @@ def _crossing(sim: FullResult) -> ResonanceCrossingComparison | None:
     start = float(sim.omega1_rad_s[0])
     if not needs_evolution(sim.lam, sim.omega0_rad_s, damper, start, float(sim.t_s[-1])):
         return None
-    moment = sim.moment if isinstance(sim, FluidSimulationResult) else NO_MOMENT
     with api_fields():
-        return compare_across_resonance(sim, damper, start, moment=moment)
+        return compare_across_resonance(sim, damper, start, moment=sim.moment)
 
 
 def _comparison_across(

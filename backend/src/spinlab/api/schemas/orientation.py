@@ -445,8 +445,8 @@ class OrientationSimulationOut(BaseModel):
         "where it stops)"
     )
     closed_form_deg_s: list[float] = Field(
-        description="Ω(t) of the closed form: (3.4) for the flywheel, (3.1) with the moment "
-        "for the fluid damper"
+        description="Ω(t) of the closed form: (3.4) for the flywheel ((2.9) with cos²β₀ ≈ 1 "
+        "when an external moment is given), (3.1) with the moment for the fluid damper"
     )
     residual_deg_s: list[float | None] = Field(description="trend − averaged")
     orientation_error_deg: list[float] = Field(
