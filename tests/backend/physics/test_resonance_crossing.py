@@ -9,7 +9,6 @@ import pytest
 
 from spinlab.physics.dampers import fluid_cavity_damper, flywheel_damper
 from spinlab.physics.external_moments import external_moment
-from spinlab.physics.parameter_checks import ParameterValueError
 from spinlab.physics.resonance_crossing import full_equations_across_resonance
 from spinlab.physics.resonances import largest_resonance
 
