@@ -3487,7 +3487,7 @@ export interface components {
             beta0_initial_deg: number;
             /**
              * Closed Form Deg S
-             * @description Ω(t) of the closed form: (3.4) for the flywheel, (3.1) with the moment for the fluid damper
+             * @description Ω(t) of the closed form: (3.4) for the flywheel ((2.9) with cos²β₀ ≈ 1 when an external moment is given), (3.1) with the moment for the fluid damper
              */
             closed_form_deg_s: number[];
             /**
