@@ -27,8 +27,13 @@ DAMPER = flywheel_damper(0.043, 0.02, 0.0, (0.0, 1.0, 0.0))
 BASE: dict[str, Any] = {
     "lambda": 0.056,
     "omega0_deg_s": 0.067,
-    "damper": {"type": "flywheel", "j_over_a": 0.043, "kappa1_per_s": 0.02,
-               "kappa2_per_s2": 0.0, "axis": [0.0, 1.0, 0.0]},  # fmt: skip
+    "damper": {
+        "type": "flywheel",
+        "j_over_a": 0.043,
+        "kappa1_per_s": 0.02,
+        "kappa2_per_s2": 0.0,
+        "axis": [0.0, 1.0, 0.0],
+    },
     "external_moment": {"linear_per_day": K_PER_DAY, "constant_deg_s_per_day": M_PER_DAY},
     "omega_initial_deg_s": 0.42,
 }

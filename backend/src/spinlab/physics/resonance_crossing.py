@@ -29,7 +29,6 @@ from spinlab.physics.averaged_evolution import AveragedEvolution, averaged_evolu
 from spinlab.physics.dampers import Damper, FluidCavityDamper, FlywheelDamper
 from spinlab.physics.external_moments import NO_MOMENT, ExternalMoment
 from spinlab.physics.fluid_damper_motion import FluidSimulationResult, simulate_fluid
-from spinlab.physics.parameter_checks import ParameterValueError
 from spinlab.physics.resonances import Resonance
 from spinlab.physics.revolution_means import revolution_means_of
 from spinlab.physics.satellite_motion import SimulationResult, simulate
