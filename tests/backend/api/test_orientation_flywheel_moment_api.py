@@ -39,8 +39,11 @@ def test_constant_moment_alone_makes_omega1_grow_linearly(client: TestClient) ->
     # M_c/A = 0.02 deg/s per day on the decoupled flywheel: ω̇₁ = M_c/A exactly.
     body = {**RUN, "duration_days": 3.0, "n_points": 31, "damper": DECOUPLED}
     body["external_moment"] = {"constant_deg_s_per_day": 0.02}
-    out = _ok(client, body)
+    out = _ok(client, body, figures="true")
     assert out["damper_type"] == "flywheel" and out["success"]
+    # (3.4) has no moment term: the closed-form series is (2.9) with cos²β₀ ≈ 1
+    names = {t["name"] for t in out["figures"]["omega"]["data"]}
+    assert "closed form (2.9), cos²β₀ ≈ 1" in names
     line = 0.45 + 0.02 * np.array(out["t_days"])
     np.testing.assert_allclose(out["omega1_deg_s"], line, rtol=1e-9)
     np.testing.assert_allclose(out["averaged_deg_s"], line, rtol=1e-9)

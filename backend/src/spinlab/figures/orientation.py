@@ -161,15 +161,20 @@ def _line(
     return trace
 
 
-def _closed_form_name(result: dict[str, Any]) -> str:
-    """(3.4) of the flywheel, (3.1) of the fluid damper (with the external moment if any)."""
-    return "(3.1)" if result.get("damper_type") == "fluid" else "(3.4)"
+def _closed_form_name(result: dict[str, Any], external_moment: bool = False) -> str:
+    """(3.4) of the flywheel, (3.1) of the fluid damper (with the external moment if any).
+
+    (3.4) has no term for an external moment: with one the flywheel's series is (2.9).
+    """
+    if result.get("damper_type") == "fluid":
+        return "(3.1)"
+    return "(2.9)" if external_moment else "(3.4)"
 
 
-def omega_figure(result: dict[str, Any]) -> dict[str, Any]:
+def omega_figure(result: dict[str, Any], *, external_moment: bool = False) -> dict[str, Any]:
     """ω₁ of the full solution and its trend over the averaged law (2.8) and the closed form."""
     t = result["t_days"]
-    closed_name = _closed_form_name(result)
+    closed_name = _closed_form_name(result, external_moment)
     hover = "t = %{x:.3f} d<br>%{fullData.name}: %{y:.5f} deg/s"
     fig = go.Figure()
     fig.add_trace(
@@ -274,7 +279,7 @@ def orientation_error_figure(
     return figure_json(fig)
 
 
-def residuals_figure(result: dict[str, Any]) -> dict[str, Any]:
+def residuals_figure(result: dict[str, Any], *, external_moment: bool = False) -> dict[str, Any]:
     """Full minus averaged: the trend's deviation, O(ε) by the averaging theorem, and (3.4)'s."""
     t = result["t_days"]
     averaged = result["averaged_deg_s"]
@@ -282,7 +287,7 @@ def residuals_figure(result: dict[str, Any]) -> dict[str, Any]:
         None if a is None else c - a
         for c, a in zip(result["closed_form_deg_s"], averaged, strict=True)
     ]
-    closed_name = _closed_form_name(result)
+    closed_name = _closed_form_name(result, external_moment)
     raw = [
         None if a is None else w - a for w, a in zip(result["omega1_deg_s"], averaged, strict=True)
     ]
@@ -335,13 +340,13 @@ def residuals_figure(result: dict[str, Any]) -> dict[str, Any]:
 
 
 def simulation_figures(
-    result: dict[str, Any], *, lam: float, omega0_deg_s: float
+    result: dict[str, Any], *, lam: float, omega0_deg_s: float, external_moment: bool = False
 ) -> dict[str, dict[str, Any]]:
-    """Every figure of a simulation, by name."""
+    """Every figure of a simulation, by name; ``external_moment`` names the closed form (2.9)."""
     figures = {
-        "omega": omega_figure(result),
+        "omega": omega_figure(result, external_moment=external_moment),
         "orientation_error": orientation_error_figure(result, lam=lam, omega0_deg_s=omega0_deg_s),
-        "residuals": residuals_figure(result),
+        "residuals": residuals_figure(result, external_moment=external_moment),
         "beta0": beta0_figure(
             lam,
             omega0_deg_s,

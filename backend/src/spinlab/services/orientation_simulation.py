@@ -474,7 +474,10 @@ def compute_simulation(request: SimulationRequest, settings: Settings) -> dict[s
 
 def simulation_figures(request: SimulationRequest, result: dict[str, Any]) -> dict[str, Any]:
     return orientation_figures.simulation_figures(
-        result, lam=request.lam, omega0_deg_s=request.omega0_deg_s
+        result,
+        lam=request.lam,
+        omega0_deg_s=request.omega0_deg_s,
+        external_moment=not moment_from(request.external_moment).is_zero,
     )
 
 
