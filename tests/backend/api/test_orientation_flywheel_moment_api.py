@@ -100,6 +100,7 @@ def test_simulation_report_lists_the_flywheel_and_the_moment(client: TestClient)
     assert r.status_code == 200, r.text
     assert "an external moment about Ox₁" in r.text
     assert "k/A of −kω₁ (1/day)" in r.text
+    assert "closed form (2.9) at the end (deg/s)" in r.text
 
 
 def test_negative_linear_moment_is_refused_naming_the_field(client: TestClient) -> None:

@@ -161,7 +161,7 @@ def _line(
     return trace
 
 
-def _closed_form_name(result: dict[str, Any], external_moment: bool = False) -> str:
+def closed_form_name(result: dict[str, Any], external_moment: bool = False) -> str:
     """(3.4) of the flywheel, (3.1) of the fluid damper (with the external moment if any).
 
     (3.4) has no term for an external moment: with one the flywheel's series is (2.9).
@@ -174,7 +174,7 @@ def _closed_form_name(result: dict[str, Any], external_moment: bool = False) -> 
 def omega_figure(result: dict[str, Any], *, external_moment: bool = False) -> dict[str, Any]:
     """ω₁ of the full solution and its trend over the averaged law (2.8) and the closed form."""
     t = result["t_days"]
-    closed_name = _closed_form_name(result, external_moment)
+    closed_name = closed_form_name(result, external_moment)
     hover = "t = %{x:.3f} d<br>%{fullData.name}: %{y:.5f} deg/s"
     fig = go.Figure()
     fig.add_trace(
@@ -287,7 +287,7 @@ def residuals_figure(result: dict[str, Any], *, external_moment: bool = False) -
         None if a is None else c - a
         for c, a in zip(result["closed_form_deg_s"], averaged, strict=True)
     ]
-    closed_name = _closed_form_name(result, external_moment)
+    closed_name = closed_form_name(result, external_moment)
     raw = [
         None if a is None else w - a for w, a in zip(result["omega1_deg_s"], averaged, strict=True)
     ]

@@ -20,12 +20,14 @@ from spinlab.errors import Conflict, LimitExceeded
 from spinlab.figures import coaxial as coaxial_figures
 from spinlab.figures import monte_carlo as monte_carlo_figures
 from spinlab.figures import refit as refit_figures
+from spinlab.figures.orientation import closed_form_name
 from spinlab.jobs.satellite_simulation import SatelliteSimulationParams
 from spinlab.physics.coaxial_analytic import REGIONS_EXPLAINED
 from spinlab.reports.html_report import Report, Table
 from spinlab.reports.number_text import significant
 from spinlab.services import coaxial, orientation
 from spinlab.services.coaxial_reports import input_rows as coaxial_input_rows
+from spinlab.services.orientation_evolution import moment_from
 from spinlab.services.orientation_reports import common_inputs as orientation_inputs
 from spinlab.services.orientation_reports import (
     crossing_table,
@@ -202,7 +204,7 @@ def _satellite_report(job: Job) -> Report:
     request = _satellite_request(job)
     omega = result["omega1_deg_s"]
     error = result["orientation_error_deg"]
-    closed = "(3.1)" if result.get("damper_type") == "fluid" else "(3.4)"
+    closed = closed_form_name(result, not moment_from(request.external_moment).is_zero)
     decay = Table(
         "Decay time τ",
         ["quantity", "value (days)"],

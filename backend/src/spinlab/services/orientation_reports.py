@@ -18,9 +18,11 @@ from spinlab.api.schemas.orientation import (
     SimulationRequest,
 )
 from spinlab.errors import fields_under
+from spinlab.figures.orientation import closed_form_name
 from spinlab.reports.html_report import Report, Table
 from spinlab.reports.number_text import significant
 from spinlab.services import orientation
+from spinlab.services.orientation_evolution import moment_from
 from spinlab.settings import Settings, get_settings
 
 SIMULATION_KIND = "orientation-simulation"
@@ -172,7 +174,7 @@ def simulation_report(request: SimulationRequest, settings: Settings) -> Report:
         ],
     )
     omega = result["omega1_deg_s"]
-    closed = "(3.1)" if result["damper_type"] == "fluid" else "(3.4)"
+    closed = closed_form_name(result, not moment_from(request.external_moment).is_zero)
     agreement = Table(
         "Full equations (1.1)–(1.2) against the averaged theory",
         ["quantity", "value"],
