@@ -45,7 +45,7 @@ CHROMIUM_ARGS = [
 SERVER_START_TIMEOUT_S = 180.0
 # Generous waits: the machine that runs the suite may be busy with other work; an answer that
 # never comes still fails.
-TIMEOUT_MS = 20_000
+TIMEOUT_MS = 60_000
 
 expect.set_options(timeout=TIMEOUT_MS)
 
