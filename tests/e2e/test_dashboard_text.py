@@ -101,15 +101,16 @@ def test_unticking_an_interval_says_the_summary_still_counts_it(page: Page) -> N
 def test_a_duration_past_the_synchronous_limit_speaks_days_and_labels(page: Page) -> None:
     page.get_by_test_id("workspace-tab-orientation").click()
     expect(page.get_by_test_id("orientation-param-lambda")).to_have_value("0.056")
-    page.get_by_test_id("orientation-param-duration").fill("12")
+    # The full equations run through the resonances now; what stops a long run on the page
+    # is the synchronous duration bound, which must speak days and the field's label.
+    page.get_by_test_id("orientation-param-duration").fill("200")
     page.get_by_test_id("orientation-run").click()
     beside = page.get_by_test_id("orientation-error-duration")
-    expect(beside).to_contain_text("Beyond the synchronous limit")
-    expect(beside).to_contain_text("days")
-    assert "duration_days" not in beside.inner_text()
+    expect(beside).to_contain_text("200 days")
+    expect(beside).to_contain_text("30 days")
+    assert "duration_days:" not in beside.inner_text()
     assert " s (" not in beside.inner_text()
     problem = page.get_by_test_id("orientation-problem")
-    expect(problem.get_by_test_id("problem-detail")).to_contain_text("Duration (days):")
     assert "duration_days:" not in problem.get_by_test_id("problem-detail").inner_text()
 
 

@@ -146,5 +146,12 @@ export function linkTo(
 
 /** Shows `hash` in the address bar without a new history entry or a hashchange event. */
 export function replaceHash(hash: string): void {
-  if (window.location.hash !== hash) window.history.replaceState(null, "", hash);
+  const current = window.location.hash;
+  // A workspace left mounted behind another one must not take the address back.
+  if (current !== "" && current !== "#" && workspaceIdOf(current) !== workspaceIdOf(hash)) return;
+  if (current !== hash) window.history.replaceState(null, "", hash);
+}
+
+function workspaceIdOf(hash: string): string {
+  return hash.replace(/^#\/?/, "").split(/[/?]/)[0] ?? "";
 }
