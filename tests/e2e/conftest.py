@@ -58,8 +58,10 @@ def _free_port() -> int:
 
 
 def _healthy(base_url: str) -> bool:
+    """Ready, not only up: the first computation of a test then finds warm workers (a cold
+    pool made it wait about 20 s, past the tests' waits)."""
     try:
-        with urllib.request.urlopen(f"{base_url}/healthz", timeout=2) as response:
+        with urllib.request.urlopen(f"{base_url}/readyz", timeout=2) as response:
             return bool(response.status == 200)
     except (urllib.error.URLError, OSError):
         return False
@@ -125,7 +127,7 @@ def live_server(
                     log.flush()
                     output = log_path.read_text(errors="replace")[-4000:]
                     pytest.fail(
-                        f"the server did not answer {base_url}/healthz "
+                        f"the server was not ready at {base_url}/readyz "
                         f"(exit code {server.poll()}):\n{output}"
                     )
                 time.sleep(0.2)

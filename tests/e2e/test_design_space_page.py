@@ -6,14 +6,35 @@ import csv
 import io
 import re
 from pathlib import Path
+from typing import Any
 
 import pytest
-from playwright.sync_api import Locator, Page, expect
+from playwright.sync_api import Locator, Page, Request, expect
 
 pytestmark = pytest.mark.e2e
 
 #: The paper example's illustrative candidates by rank (4.9): four in D, three in N.
 RANKED = ["G", "E", "D", "F", "B", "C", "A"]
+
+
+def _is_map_request(request: Request) -> bool:
+    """A map computed at once: `POST /coaxial/design-map`, or (signed in) stored as an analysis."""
+    path = request.url.split("?")[0]
+    if request.method != "POST":
+        return False
+    if path.endswith("/coaxial/design-map"):
+        return True
+    body = request.post_data_json if path.endswith("/analyses") else None
+    return isinstance(body, dict) and body.get("kind") == "design-map"
+
+
+def _map_request(request: Request) -> dict[str, Any]:
+    """The map's request body, whichever of the two routes carried it."""
+    body = request.post_data_json
+    assert isinstance(body, dict)
+    inputs = body["inputs"] if request.url.split("?")[0].endswith("/analyses") else body
+    assert isinstance(inputs, dict)
+    return inputs
 
 
 def _open(page: Page) -> None:
@@ -270,13 +291,11 @@ def test_the_sign_of_the_transverse_rate_is_chosen_in_the_form_and_the_line_is_r
     page.get_by_test_id("field-n_a").fill("8")
     page.get_by_test_id("field-n_c").fill("8")
 
-    requests: list[dict[str, object]] = []
+    requests: list[dict[str, Any]] = []
     page.on(
         "request",
         lambda request: (
-            requests.append(request.post_data_json)
-            if request.url.split("?")[0].endswith("/coaxial/design-map")
-            else None
+            requests.append(_map_request(request)) if _is_map_request(request) else None
         ),
     )
     sign.select_option("-1")
@@ -336,9 +355,9 @@ def test_the_centre_of_mass_term_is_sent_with_the_map_and_refused_where_it_is_im
     page.get_by_test_id("field-n_c").fill("8")
     page.get_by_test_id("centre-of-mass-enabled").check()
     page.get_by_test_id("field-base.centre_of_mass.rho_c_final_m").fill("0.15")
-    with page.expect_request(lambda r: "/coaxial/design-map" in r.url) as sent:
+    with page.expect_request(_is_map_request) as sent:
         page.get_by_test_id("compute-map").click()
-    body = sent.value.post_data_json
+    body = _map_request(sent.value)
     assert body["base"]["centre_of_mass"] == {
         "mass_initial_kg": 60,
         "mass_final_kg": 40,

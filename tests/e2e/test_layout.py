@@ -9,6 +9,7 @@ that charts and tables are measured, not only the empty forms.
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import pytest
@@ -26,8 +27,30 @@ TRANSFORMED = """() => [...document.querySelectorAll('h1, h2, h3, h4, th, dt, le
   .map(e => e.textContent.trim())"""
 
 
-def _fill_in(page: Page, workspace: str) -> None:
+LONG_NAMED_LOG = {
+    "name": "Salyut-7–Kosmos-1686 re-reduced telemetry, October–November 1986, second pass",
+    "intervals": [{"label": "one", "t_days": [0, 1, 2, 3], "omega1_deg_s": [0.4, 0.36, 0.33, 0.3]}],
+}
+
+
+def _fill_in(page: Page, workspace: str, token: str) -> None:
     if workspace == "spin-decay":
+        # A second dataset with a long name: the compare card's dataset select was as wide
+        # as its longest option and made the page 458 px wide at 390 px.
+        upload = page.request.post(
+            "/api/v1/datasets",
+            headers={"Authorization": f"Bearer {token}"},
+            multipart={
+                "file": {
+                    "name": "long.json",
+                    "mimeType": "application/json",
+                    "buffer": json.dumps(LONG_NAMED_LOG).encode(),
+                },
+                "name": LONG_NAMED_LOG["name"],
+            },
+        )
+        assert upload.ok, upload.text()
+        page.reload()
         page.get_by_test_id("example-button").click()
         expect(page.get_by_test_id("summary-card")).to_be_visible()
         expect(page.locator('[data-testid="decay-chart"][data-state="drawn"]')).to_be_visible()
@@ -78,13 +101,18 @@ def _open(page: Page, workspace: str) -> None:
 @pytest.mark.parametrize("workspace", WORKSPACES)
 @pytest.mark.parametrize(("width", "height"), SIZES, ids=[f"{w}x{h}" for w, h in SIZES])
 def test_no_workspace_overflows_the_viewport(
-    page: Page, width: int, height: int, workspace: str, artifacts_dir: Path
+    page: Page,
+    width: int,
+    height: int,
+    workspace: str,
+    analyst_token: str,
+    artifacts_dir: Path,
 ) -> None:
     page.set_viewport_size({"width": width, "height": height})
     _open(page, workspace)
     tab = page.get_by_test_id(f"workspace-tab-{workspace}")
     expect(tab).to_have_attribute("aria-current", "page")
-    _fill_in(page, workspace)
+    _fill_in(page, workspace, analyst_token)
     page.wait_for_timeout(300)  # plotly's resize after the layout settles
     scroll_width, inner_width = page.evaluate(OVERFLOW)
     assert scroll_width <= inner_width, f"{workspace} at {width}×{height}: {scroll_width} px"

@@ -18,7 +18,7 @@ from playwright.sync_api import Browser, Locator, Page, expect
 pytestmark = pytest.mark.e2e
 
 # The e2e fixtures' wait (tests/e2e/conftest.py).
-TIMEOUT_MS = 20_000
+TIMEOUT_MS = 60_000
 
 
 def _api(server: Any, method: str, path: str, body: object | None = None) -> Any:

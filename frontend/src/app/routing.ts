@@ -147,11 +147,9 @@ export function linkTo(
 /** Shows `hash` in the address bar without a new history entry or a hashchange event. */
 export function replaceHash(hash: string): void {
   const current = window.location.hash;
-  // A workspace left mounted behind another one must not take the address back.
-  if (current !== "" && current !== "#" && workspaceIdOf(current) !== workspaceIdOf(hash)) return;
+  // A workspace left mounted behind another one must not take the address back. An address
+  // that names no workspace (`#/`, or a one-click login's `#token=…`) is the first one's.
+  const shown = hashWorkspace(current);
+  if (/^[a-z][a-z-]*$/.test(shown) && shown !== hashWorkspace(hash)) return;
   if (current !== hash) window.history.replaceState(null, "", hash);
-}
-
-function workspaceIdOf(hash: string): string {
-  return hash.replace(/^#\/?/, "").split(/[/?]/)[0] ?? "";
 }

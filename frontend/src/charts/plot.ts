@@ -213,16 +213,29 @@ export class Chart {
     });
     if (typeof ResizeObserver !== "undefined") {
       this.#resizeObserver = new ResizeObserver(() => {
-        // A chart taken out of the page (its workspace closed) is not resized: plotly rejects
-        // that with "Resize must be passed a displayed plot div element".
-        if (!this.#destroyed && graph.isConnected) {
-          void Promise.resolve(plotly.Plots.resize(graph)).then(() =>
-            this.#refitTitle(graph, plotly),
-          );
-        }
+        // Resizes join the draw queue, so none runs on a chart that destroy() has purged in
+        // the meantime (plotly's relayout then fails on the missing layout: "reading
+        // '_guiEditing'"). A chart taken out of the page (its workspace closed) is not
+        // resized: plotly rejects that with "Resize must be passed a displayed plot div".
+        this.#queue = this.#queue.then(async () => {
+          if (!this.#live(graph)) return;
+          try {
+            await plotly.Plots.resize(graph);
+            if (this.#live(graph)) await this.#refitTitle(graph, plotly);
+          } catch {
+            // A chart hidden while the resize waited its turn (display: none) is refused; it
+            // is resized again when it shows. The queue stays usable for the next draw.
+          }
+        });
       });
       this.#resizeObserver.observe(this.#root);
     }
+  }
+
+  /** Whether `graph` is still drawn on the page (not destroyed, purged or detached). */
+  #live(graph: PlotlyHTMLElement): boolean {
+    const drawn = (graph as unknown as { _fullLayout?: unknown })._fullLayout !== undefined;
+    return !this.#destroyed && graph.isConnected && drawn;
   }
 
   /**

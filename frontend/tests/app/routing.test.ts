@@ -1,4 +1,4 @@
-import { describe, expect, it } from "vitest";
+import { afterEach, describe, expect, it, vi } from "vitest";
 
 import {
   type DesignSpaceRoute,
@@ -11,6 +11,7 @@ import {
   linkTo,
   orientationHash,
   orientationRoute,
+  replaceHash,
   spinDecayHash,
   spinDecayRoute,
   workspaceForHash,
@@ -110,5 +111,41 @@ describe("result addresses", () => {
   it("decodes segments", () => {
     expect(hashSegments("#/orientation/a%2Fb/c")).toEqual(["a/b", "c"]);
     expect(hashSegments("#/orientation/%E0%A4%A")).toEqual(["%E0%A4%A"]);
+  });
+});
+
+describe("replaceHash", () => {
+  afterEach(() => vi.unstubAllGlobals());
+
+  /** The address bar after replaceHash(next) from `current`. */
+  function after(current: string, next: string): string {
+    const location = { hash: current };
+    vi.stubGlobal("window", {
+      location,
+      history: {
+        replaceState: (_state: unknown, _title: string, hash: string) => {
+          location.hash = hash;
+        },
+      },
+    });
+    replaceHash(next);
+    return location.hash;
+  }
+
+  it("writes the workspace's own address", () => {
+    expect(after("#/spin-decay", "#/spin-decay/D/F")).toBe("#/spin-decay/D/F");
+    expect(after("#/spin-decay/D/F", "#/spin-decay/D")).toBe("#/spin-decay/D");
+  });
+
+  it("writes over an address that names no workspace (the first one's)", () => {
+    // After the one-click login the address is `#/`: the Spin decay fit must still show.
+    expect(after("#/", "#/spin-decay/D/F")).toBe("#/spin-decay/D/F");
+    expect(after("", "#/spin-decay/D/F")).toBe("#/spin-decay/D/F");
+    expect(after("#token=abc", "#/spin-decay/D")).toBe("#/spin-decay/D");
+  });
+
+  it("leaves another workspace's address alone", () => {
+    expect(after("#/orientation/A", "#/spin-decay/D/F")).toBe("#/orientation/A");
+    expect(after("#/jobs", "#/design-space/job/J")).toBe("#/jobs");
   });
 });
