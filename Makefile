@@ -69,8 +69,15 @@ typecheck: backend-deps frontend-deps
 	cd backend && .venv/bin/mypy
 	cd frontend && npm run typecheck
 
+# The suite runs on PYTEST_WORKERS processes (most tests wait on servers, browsers and
+# databases rather than compute); the few that measure latency or elapsed time run after it,
+# alone, so that no other test's load is in their numbers.
+PYTEST_WORKERS ?= 3
+# Exit code 5 is "no test selected": PYTEST_ARGS may pick tests of one phase only.
 pytest: backend-deps frontend-build
-	cd backend && .venv/bin/pytest $(PYTEST_ARGS)
+	cd backend && { .venv/bin/pytest -n $(PYTEST_WORKERS) --dist loadfile -m "not serial" \
+	  $(PYTEST_ARGS) || [ $$? = 5 ]; }
+	cd backend && { .venv/bin/pytest -m serial $(PYTEST_ARGS) || [ $$? = 5 ]; }
 
 frontend-test: frontend-deps
 	cd frontend && npm run format:check

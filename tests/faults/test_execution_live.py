@@ -35,7 +35,7 @@ from live_stack import (
     wait_until,
 )
 
-pytestmark = pytest.mark.slow
+pytestmark = [pytest.mark.slow, pytest.mark.serial]
 
 BUDGET_S = 2.0
 SLOW_MAP = {"n_a": 64, "n_c": 64, "base": {"burn_time_s": 125.0}}

@@ -2,11 +2,11 @@
 
 from __future__ import annotations
 
-import asyncio
 from typing import Any
 
 from fastapi import FastAPI
 
+from event_loops import run_in_own_loop
 from spinlab.api.app import create_app
 from spinlab.settings import Settings
 
@@ -56,7 +56,7 @@ def _run(
         async with app.router.lifespan_context(app):
             return await _call(app, method, path, headers)
 
-    return asyncio.run(main())
+    return run_in_own_loop(main())
 
 
 def test_upload_without_token_is_refused_unread(settings: Settings) -> None:

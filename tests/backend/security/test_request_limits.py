@@ -11,6 +11,7 @@ import pytest
 from fastapi import FastAPI
 from fastapi.testclient import TestClient
 
+from event_loops import run_in_own_loop
 from spinlab.api.app import create_app
 from spinlab.api.limits import (
     RequestLimitsMiddleware,
@@ -85,7 +86,7 @@ def _stream(chunks: int, *, declared: int | None = None) -> tuple[int, bytes, in
 
     headers = [] if declared is None else [(b"content-length", str(declared).encode())]
     scope = {"type": "http", "method": "POST", "path": "/api/v1/x", "headers": headers}
-    asyncio.run(middleware(scope, receive, send))
+    run_in_own_loop(middleware(scope, receive, send))
     return out["status"], out["body"], sent
 
 
@@ -208,4 +209,4 @@ def test_writes_beyond_the_concurrency_bound_wait_then_get_a_retryable_503() -> 
         assert (await holder)[0] == 200
         assert (await call("POST", "/api/v1/other"))[0] == 200  # its slot was released
 
-    asyncio.run(scenario())
+    run_in_own_loop(scenario())

@@ -16,14 +16,14 @@ from pathlib import Path
 from typing import Any
 
 import pytest
+from playwright.sync_api import Browser
 
 from live_servers import ADMIN_TOKEN
 
 pytestmark = pytest.mark.e2e
 
-REPO_ROOT = Path(__file__).resolve().parents[3]
+REPO_ROOT = Path(__file__).resolve().parents[2]
 DIST = REPO_ROOT / "frontend" / "dist"
-CHROMIUM = Path(os.environ.get("SPINLAB_CHROMIUM", "/usr/bin/chromium"))
 RECORD_VIOLATIONS = """
 window.__violations = [];
 document.addEventListener("securitypolicyviolation", (e) => {
@@ -66,23 +66,17 @@ def _api(base_url: str, method: str, path: str, body: Any = None) -> Any:
 
 
 @pytest.fixture(scope="module")
-def browser_page(live_api: str) -> Iterator[Any]:
+def browser_page(live_api: str, browser: Browser) -> Iterator[Any]:
+    """A page of the session's Chromium (one Playwright per test process) on ``live_api``."""
     _require((DIST / "index.html").is_file(), "the dashboard has not been built")
-    _require(CHROMIUM.is_file(), f"Chromium not found at {CHROMIUM}")
-    from playwright.sync_api import sync_playwright
-
-    with sync_playwright() as playwright:
-        browser = playwright.chromium.launch(
-            executable_path=str(CHROMIUM), args=["--headless", "--no-sandbox", "--disable-gpu"]
-        )
-        try:
-            context = browser.new_context(base_url=live_api)
-            context.add_init_script(RECORD_VIOLATIONS)
-            page = context.new_page()
-            page.set_default_timeout(30_000)
-            yield page
-        finally:
-            browser.close()
+    context = browser.new_context(base_url=live_api)
+    try:
+        context.add_init_script(RECORD_VIOLATIONS)
+        page = context.new_page()
+        page.set_default_timeout(30_000)
+        yield page
+    finally:
+        context.close()
 
 
 def test_dashboard_and_plotly_run_without_policy_violations(
