@@ -16,6 +16,8 @@ export default defineConfig(
     },
     linterOptions: { reportUnusedDisableDirectives: "error" },
     rules: {
+      // `const { figures: _figures, ...rest } = fit` is how a key is left out of a copy.
+      "@typescript-eslint/no-unused-vars": ["error", { ignoreRestSiblings: true }],
       // `onClick={() => setOpen(false)}` is how Preact handlers and effects are written; a
       // void call in an arrow's shorthand body is not a confusion, elsewhere it still is.
       "@typescript-eslint/no-confusing-void-expression": ["error", { ignoreArrowShorthand: true }],
