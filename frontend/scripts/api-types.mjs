@@ -68,6 +68,7 @@ async function main(mode) {
 
 main(process.argv[2] ?? "").then(
   (code) => process.exit(code),
+  /** @param {unknown} error */
   (error) => {
     console.error(error instanceof Error ? error.message : error);
     process.exit(2);

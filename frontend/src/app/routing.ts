@@ -96,7 +96,10 @@ export function orientationRoute(hash: string): OrientationRoute {
   const params = hashParams(hash);
   const dataset = params.get("dataset");
   const fit = params.get("fit");
-  const from = dataset && fit ? { dataset, fit, interval: params.get("interval") || null } : null;
+  // An empty `interval=` names no interval.
+  const interval = params.get("interval");
+  const from =
+    dataset && fit ? { dataset, fit, interval: interval === "" ? null : interval } : null;
   return { view: "identify", from };
 }
 

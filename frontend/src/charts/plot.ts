@@ -2,7 +2,7 @@
 // passed through unchanged except for view state: which legend groups are hidden, the linked
 // x range, and a UI revision that keeps zoom and pan across redraws of the same figure.
 
-import type { Config, Data, Datum, Layout, PlotlyHTMLElement } from "plotly.js-dist-min";
+import type { Config, Datum, Layout, PlotlyHTMLElement } from "plotly.js-dist-min";
 
 import {
   type Figure,
@@ -17,6 +17,13 @@ import {
 import { fullTitle, type MeasureText, withFittedTitle } from "./title-fit";
 
 type Plotly = typeof import("plotly.js-dist-min").default;
+/**
+ * `Plotly.Plots` as plotly.js implements it: its declarations say `resize` returns nothing, but
+ * it returns a promise, rejected when the chart is not displayed.
+ */
+interface Plots {
+  resize(root: HTMLElement): Promise<unknown>;
+}
 
 let plotlyModule: Promise<Plotly> | null = null;
 
@@ -102,8 +109,8 @@ export function plotConfig(
     responsive: true,
     toImageButtonOptions: { format: "png", filename: imageName, scale: 2 },
   };
-  // Keys of plotly's config that its type declarations do not list (showEditInChartStudio).
-  return config as Partial<Config>;
+  // An open record: plotly's config declarations do not list every key (showEditInChartStudio).
+  return config;
 }
 
 /** One chart bound to a DOM element; draws are serialized so the latest view always wins. */
@@ -143,11 +150,13 @@ export class Chart {
     // shape plotly.js expects; its attributes are only typed as open records on our side.
     const graph = await plotly.react(
       this.#root,
-      data as Data[],
+      data,
       fitted as Partial<Layout>,
       plotConfig(figure.config, view.imageName),
     );
     this.#titleHover(graph);
+    // destroy() may have run while plotly drew: TypeScript keeps its narrowing across the await.
+    // eslint-disable-next-line @typescript-eslint/no-unnecessary-condition -- changed by destroy()
     if (this.#graph === null && !this.#destroyed) {
       this.#graph = graph;
       this.#listen(graph, plotly);
@@ -220,7 +229,7 @@ export class Chart {
         this.#queue = this.#queue.then(async () => {
           if (!this.#live(graph)) return;
           try {
-            await plotly.Plots.resize(graph);
+            await (plotly.Plots as Plots).resize(graph);
             if (this.#live(graph)) await this.#refitTitle(graph, plotly);
           } catch {
             // A chart hidden while the resize waited its turn (display: none) is refused; it

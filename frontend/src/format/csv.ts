@@ -93,7 +93,7 @@ export function parseCsv(text: string): CsvRecord[] {
   };
 
   for (let i = 0; i < source.length; i += 1) {
-    const char = source[i];
+    const char = source.charAt(i);
     if (quoted) {
       if (char === '"') {
         if (source[i + 1] === '"') {

@@ -75,9 +75,10 @@ export function formatDate(
   const match = ISO_DATETIME.exec(value);
   if (match === null) return value;
   const [, date, hours, minutes] = match;
+  if (date === undefined) return value;
   const midnight = hours === "00" && minutes === "00";
   if (options.time === false || hours === undefined || minutes === undefined || midnight) {
-    return date ?? value;
+    return date;
   }
   return `${date} ${hours}:${minutes}`;
 }

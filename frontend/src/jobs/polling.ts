@@ -206,14 +206,18 @@ export class Poller<T> {
     } finally {
       if (this.#controller === controller) this.#controller = null;
     }
-    // onValue/onError may have stopped the poller.
+    // onValue/onError may have stopped the poller, and refresh() may have asked for another
+    // poll while this one was in flight: TypeScript keeps its narrowing of #again across the
+    // await.
     if (this.#stopped()) return;
+    // eslint-disable-next-line @typescript-eslint/no-unnecessary-condition -- set by refresh()
     if (outcome === "finished" && !this.#again) {
       this.#state = "finished";
       this.#unsubscribe?.();
       this.#unsubscribe = null;
       return;
     }
+    // eslint-disable-next-line @typescript-eslint/no-unnecessary-condition -- set by refresh()
     const delay = this.#again
       ? 0
       : this.#backoff.next(outcome === "finished" ? "changed" : outcome);

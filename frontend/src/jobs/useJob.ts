@@ -14,8 +14,7 @@ import { type TrackedJob, type TrackedJobStore, trackedJobs } from "./tracked-jo
 export function classifyJob(job: Job, previous: Job | undefined): PollOutcome {
   if (!isActive(job.status)) return "finished";
   if (
-    previous === undefined ||
-    previous.status !== job.status ||
+    previous?.status !== job.status ||
     previous.progress.done !== job.progress.done ||
     previous.progress.total !== job.progress.total ||
     previous.attempts !== job.attempts ||

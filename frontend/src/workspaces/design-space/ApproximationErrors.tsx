@@ -84,13 +84,13 @@ function parseValues(text: string): number[] | null {
 function fittedLaw(cf: ClosedFormErrors, symbol: string): string {
   if (cf.at_solver_accuracy) return "exact: at the solver's accuracy (< 1e-7)";
   const law = cf.fitted_law === "floored" ? cf.floored_law : cf.power_law;
-  if (law === null || law === undefined) return "—";
+  if (law === null) return "—";
   const power = `${formatSignificant(law.prefactor, 3)}·${symbol}^${formatFixed(law.exponent, 2)}`;
   return law.floor > 0 ? `${formatSignificant(law.floor, 2)} + ${power}` : power;
 }
 
 function theory(cf: ClosedFormErrors): string {
-  if (cf.theory_exponent === null || cf.theory_exponent === undefined) return "—";
+  if (cf.theory_exponent === null) return "—";
   return `${cf.theory_exponent}${cf.theory_with_floor ? " above a floor" : ""}`;
 }
 
@@ -161,7 +161,7 @@ export function ApproximationErrors({ example }: { readonly example: CoaxialInpu
             data-testid="approximations-family"
             value={family}
             onChange={(event) => {
-              const next = (event.currentTarget as HTMLSelectElement).value as Family;
+              const next = event.currentTarget.value as Family;
               setFamily(next);
               setValuesText(FAMILIES[next].values);
             }}
@@ -178,7 +178,7 @@ export function ApproximationErrors({ example }: { readonly example: CoaxialInpu
             data-testid="approximations-values"
             value={valuesText}
             aria-invalid={values === null}
-            onInput={(event) => setValuesText((event.currentTarget as HTMLInputElement).value)}
+            onInput={(event) => setValuesText(event.currentTarget.value)}
           />
           {values === null && (
             <p class="field-error" role="alert">

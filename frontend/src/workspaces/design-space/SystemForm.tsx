@@ -6,7 +6,6 @@ import {
   METRICS,
   SYSTEM_FIELDS,
   type SystemDraft,
-  type TransverseMode,
   type TransverseSign,
 } from "./design-form";
 import { NumberField } from "./NumberField";
@@ -57,7 +56,7 @@ export function SystemForm({ draft, errors, onChange, onReset }: SystemFormProps
               value={mode}
               checked={draft.transverseMode === mode}
               data-testid={`transverse-mode-${mode}`}
-              onChange={() => onChange({ transverseMode: mode as TransverseMode })}
+              onChange={() => onChange({ transverseMode: mode })}
             />
             {text}
           </label>

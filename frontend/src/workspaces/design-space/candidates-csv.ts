@@ -95,13 +95,12 @@ export function parseCandidatesCsv(text: string): CandidateImport {
     const deltaA = parseDecimal(at("delta_a"));
     const deltaC = parseDecimal(at("delta_c"));
     const where = `line ${record.line}`;
+    const firstLine = seen.get(label);
     if (label === "") errors.push(`${where}: the label is empty`);
     else if (label.length > MAX_LABEL_LENGTH) {
       errors.push(`${where}: the label is longer than ${MAX_LABEL_LENGTH} characters`);
-    } else if (seen.has(label)) {
-      errors.push(
-        `${where}: the label ${JSON.stringify(label)} is used on line ${seen.get(label)}`,
-      );
+    } else if (firstLine !== undefined) {
+      errors.push(`${where}: the label ${JSON.stringify(label)} is used on line ${firstLine}`);
     }
     if (deltaA === null)
       errors.push(`${where}: delta_a ${JSON.stringify(at("delta_a"))} is not a number`);

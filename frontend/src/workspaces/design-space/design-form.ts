@@ -334,11 +334,11 @@ export function presetOfRequest(request: DesignMapRequest, preset: Preset): Pres
   return {
     ...preset,
     inputs: request.base ?? preset.inputs,
-    delta_a_range: request.delta_a_range ?? preset.delta_a_range,
-    delta_c_range: request.delta_c_range ?? preset.delta_c_range,
-    n_a: request.n_a ?? preset.n_a,
-    n_c: request.n_c ?? preset.n_c,
-    metric: request.metric ?? preset.metric,
+    delta_a_range: request.delta_a_range,
+    delta_c_range: request.delta_c_range,
+    n_a: request.n_a,
+    n_c: request.n_c,
+    metric: request.metric,
     candidates: request.candidates ?? preset.candidates,
   };
 }

@@ -265,9 +265,9 @@ export function formFieldOf(field: string | null): string | null {
   if (field === null) return null;
   const exact = SERVER_FIELDS[field];
   if (exact !== undefined) return exact;
-  const dispersion = /^params\.dispersions\[(\d+)\]\.(parameter|scale|distribution)$/.exec(field);
-  if (dispersion) {
-    const [, index, member] = dispersion;
+  const [, index, member] =
+    /^params\.dispersions\[(\d+)\]\.(parameter|scale|distribution)$/.exec(field) ?? [];
+  if (index !== undefined && member !== undefined) {
     return `dispersions[${index}].${member === "distribution" ? "parameter" : member}`;
   }
   if (/^params\.dataset_ids\[\d+\]$/.test(field)) return "datasets";

@@ -29,7 +29,9 @@ const LIST_BACKOFF = { initialMs: 1000, maxMs: 10_000, factor: 1.5, errorMaxMs: 
 /** A signature of what the list shows, to tell a changed answer from the same one. */
 export function listSignature(list: JobList): string {
   return list.items
-    .map((j) => `${j.id}:${j.status}:${j.progress.done}:${j.attempts}:${j.cancel_requested}`)
+    .map(
+      (j) => `${j.id}:${j.status}:${j.progress.done}:${j.attempts}:${String(j.cancel_requested)}`,
+    )
     .join("|");
 }
 

@@ -89,7 +89,7 @@ export function IdentifyPanel({ params, from, open, onSimulate }: IdentifyPanelP
   const write = useWriteAccess();
   const model = params.damperType;
   const frees = FREE_PARAMETERS[model];
-  const free = frees.includes(draft.free) ? draft.free : (frees[0] as FreeParameter);
+  const free = frees.includes(draft.free) ? draft.free : frees[0];
   const update = (patch: Partial<IdentifyDraft>) => setDraft((d) => ({ ...d, ...patch }));
 
   const identify = async () => {
@@ -254,7 +254,9 @@ function IdentifyAnswer({
   readonly answer: Identification;
   readonly onSimulate: (damper: Damper, satellite: Satellite) => void;
 }) {
-  const label = FREE_LABELS[answer.free_parameter as FreeParameter] ?? answer.free_parameter;
+  // The answer names its parameter as a plain string: one this form does not know shows as is.
+  const labels: Readonly<Partial<Record<string, string>>> = FREE_LABELS;
+  const label = labels[answer.free_parameter] ?? answer.free_parameter;
   const satellite: Satellite = {
     lambda: answer.lambda,
     omega0_deg_s: answer.omega0_deg_s,

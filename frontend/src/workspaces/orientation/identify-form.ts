@@ -24,8 +24,10 @@ export interface IdentifyDraft {
 export type IdentifyField = "tau" | "tauLo" | "tauHi" | "rateLo" | "rateHi";
 export type IdentifyErrors = Partial<Record<IdentifyField | "form", string>>;
 
-/** The free parameters of each model, as the form offers them. */
-export const FREE_PARAMETERS: Readonly<Record<"fluid" | "flywheel", readonly FreeParameter[]>> = {
+/** The free parameters of each model, as the form offers them (the first is the default). */
+export const FREE_PARAMETERS: Readonly<
+  Record<"fluid" | "flywheel", readonly [FreeParameter, ...FreeParameter[]]>
+> = {
   fluid: ["r22_plus_r33_over_a"],
   flywheel: ["kappa1_per_s", "kappa2_per_s2", "j_over_a"],
 };
@@ -83,7 +85,7 @@ export function identifyRequest(
   | { readonly ok: false; readonly errors: IdentifyErrors } {
   const free = FREE_PARAMETERS[params.damperType].includes(draft.free)
     ? draft.free
-    : (FREE_PARAMETERS[params.damperType][0] as FreeParameter);
+    : FREE_PARAMETERS[params.damperType][0];
   const base = { damper: damperModel(params, free), free_parameter: free, law: draft.law };
   if (draft.source === "fit") {
     if (from === null) return { ok: false, errors: { form: "No stored fit is named." } };
@@ -143,7 +145,7 @@ export function identifiedDamper(raw: Readonly<Record<string, unknown>>): Damper
     axis.length === 3 &&
     axis.every((n) => typeof n === "number")
   ) {
-    return { type: "flywheel", j_over_a, kappa1_per_s, kappa2_per_s2, axis: axis as number[] };
+    return { type: "flywheel", j_over_a, kappa1_per_s, kappa2_per_s2, axis };
   }
   return null;
 }

@@ -311,15 +311,15 @@ export function draftFromRequest(
     omega0: text(request.omega0_deg_s),
     omegaInitial: text(request.omega_initial_deg_s),
     duration: text(request.duration_days),
-    nPoints: text(request.n_points ?? Number(base.nPoints)),
-    law: "law" in request && request.law !== undefined ? request.law : base.law,
-    rtol: "rtol" in request && request.rtol !== undefined ? text(request.rtol) : base.rtol,
+    nPoints: text(request.n_points),
+    law: "law" in request ? request.law : base.law,
+    rtol: "rtol" in request ? text(request.rtol) : base.rtol,
   };
   const moment = "external_moment" in request ? request.external_moment : undefined;
   return {
     ...common,
-    momentConstant: moment ? text(moment.constant_deg_s_per_day ?? 0) : base.momentConstant,
-    momentLinear: moment ? text(moment.linear_per_day ?? 0) : base.momentLinear,
+    momentConstant: moment ? text(moment.constant_deg_s_per_day) : base.momentConstant,
+    momentLinear: moment ? text(moment.linear_per_day) : base.momentLinear,
     ...damperDraft(request.damper),
   };
 }
@@ -349,12 +349,12 @@ export function damperDraft(damper: Damper): Partial<ParamsDraft> {
       r22r33: text(damper.r22_plus_r33_over_a ?? 0),
     };
   }
-  const [n1, n2, n3] = damper.axis ?? [0, 1, 0];
+  const [n1, n2, n3] = damper.axis;
   return {
     damperType: "flywheel",
     jOverA: text(damper.j_over_a),
     kappa1: text(damper.kappa1_per_s),
-    kappa2: text(damper.kappa2_per_s2 ?? 0),
+    kappa2: text(damper.kappa2_per_s2),
     axis1: text(n1 ?? 0),
     axis2: text(n2 ?? 0),
     axis3: text(n3 ?? 0),

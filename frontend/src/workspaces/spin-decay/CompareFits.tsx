@@ -215,7 +215,7 @@ export function CompareFits({ fit, fits, datasetName, datasets }: CompareFitsPro
                       title={`${f.dataset_name}: ${f.options_text}`}
                     >
                       #{k + 1} τ <span class="unit">days, 95% CI</span>
-                      <span class="sub">{known.get(f.fit_id)?.text ?? `${f.dataset_name}`}</span>
+                      <span class="sub">{known.get(f.fit_id)?.text ?? f.dataset_name}</span>
                     </th>
                   ))}
                   {ready.comparison.fits.slice(1).map((f, k) => (
