@@ -11,9 +11,9 @@ interface Recorded {
 function fakeFetch(response: () => Response, calls: Recorded[] = []) {
   return {
     calls,
-    fetch: async (url: string, init?: RequestInit): Promise<Response> => {
+    fetch: (url: string, init?: RequestInit): Promise<Response> => {
       calls.push({ url, init });
-      return response();
+      return Promise.resolve(response());
     },
   };
 }
@@ -146,7 +146,7 @@ describe("ApiClient", () => {
     const call = double.calls[0];
     expect(call?.url).toBe("/api/v1/datasets/a%2Fb/fits");
     expect(new Headers(call?.init?.headers).get("Content-Type")).toBe("application/json");
-    expect(JSON.parse(String(call?.init?.body))).toEqual(options);
+    expect(await new Response(call?.init?.body).json()).toEqual(options);
   });
 
   it("rejects with the server's problem on a 422", async () => {
@@ -169,9 +169,7 @@ describe("ApiClient", () => {
 
   it("maps a failed connection to a network ApiError", async () => {
     const client = new ApiClient({
-      fetch: async () => {
-        throw new TypeError("connection refused");
-      },
+      fetch: () => Promise.reject(new TypeError("connection refused")),
     });
     await expect(client.listDatasets()).rejects.toMatchObject({
       status: 0,

@@ -37,7 +37,7 @@ describe("workspace routing", () => {
   });
 
   it("links to a workspace by its id", () => {
-    expect(hashFor(workspaces[1] as WorkspaceDefinition)).toBe("#/orientation");
+    expect(hashFor({ id: "orientation" })).toBe("#/orientation");
   });
 
   it("registers workspaces with unique ids, Spin decay first", () => {

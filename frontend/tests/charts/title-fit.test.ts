@@ -8,6 +8,7 @@ import {
 } from "../../src/charts/title-fit";
 
 // Every character 8 px wide at 16 px: widths are character counts × fontPx / 2.
+// eslint-disable-next-line @typescript-eslint/no-misused-spread -- code points are the characters here
 const measure = (text: string, fontPx: number): number => [...text].length * (fontPx / 2);
 
 const LONG = "Residuals ω₁ − Ω(tᵢ) (band: ±0.005 deg/s measurement accuracy)";

@@ -84,12 +84,12 @@ function scripted(
 ): { poller: Poller<string>; script: Script } {
   const script: Script = { calls: [], values: [], errors: [], signals: [] };
   const poller = new Poller<string>({
-    poll: async (signal) => {
+    poll: (signal) => {
       script.signals.push(signal);
       const answer = answers[Math.min(script.calls.length, answers.length - 1)];
       script.calls.push(Date.now());
-      if (answer instanceof Error) throw answer;
-      return answer ?? "";
+      if (answer instanceof Error) return Promise.reject(answer);
+      return Promise.resolve(answer ?? "");
     },
     classify: (value, previous) =>
       value === "done" ? "finished" : value === previous ? "unchanged" : "changed",

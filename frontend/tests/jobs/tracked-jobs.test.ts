@@ -146,9 +146,9 @@ describe("parseTracked", () => {
 function fakeApi(respond: (url: string, init?: RequestInit) => Response) {
   const calls: { url: string; init: RequestInit | undefined }[] = [];
   const api = new JobsApi({
-    fetch: async (url, init) => {
+    fetch: (url, init) => {
       calls.push({ url, init });
-      return respond(url, init);
+      return Promise.resolve(respond(url, init));
     },
   });
   return { api, calls };
@@ -176,7 +176,7 @@ describe("submitTrackedJob", () => {
     expect(calls[0]?.url).toBe("/api/v1/jobs");
     expect(calls[0]?.init?.method).toBe("POST");
     // The label is stored with the job as its name, for every browser to show.
-    expect(JSON.parse(String(calls[0]?.init?.body))).toEqual({
+    expect(await new Response(calls[0]?.init?.body).json()).toEqual({
       ...body,
       name: "Design map 256 × 256",
     });
@@ -247,21 +247,25 @@ describe("JobsApi", () => {
   it("rejects with the server's problem, and signs out on 401", async () => {
     const rejected: string[] = [];
     const api = new JobsApi({
-      fetch: async () =>
-        new Response(JSON.stringify({ title: "Not found", status: 404, detail: "No job" }), {
-          status: 404,
-          headers: { "Content-Type": "application/problem+json" },
-        }),
+      fetch: () =>
+        Promise.resolve(
+          new Response(JSON.stringify({ title: "Not found", status: 404, detail: "No job" }), {
+            status: 404,
+            headers: { "Content-Type": "application/problem+json" },
+          }),
+        ),
       onUnauthorized: (error) => rejected.push(error.title),
     });
     await expect(api.get("gone", { result: false })).rejects.toMatchObject({ status: 404 });
     expect(rejected).toEqual([]);
     const unauthorized = new JobsApi({
-      fetch: async () =>
-        new Response(JSON.stringify({ title: "Unauthorized", status: 401, detail: "" }), {
-          status: 401,
-          headers: { "Content-Type": "application/problem+json" },
-        }),
+      fetch: () =>
+        Promise.resolve(
+          new Response(JSON.stringify({ title: "Unauthorized", status: 401, detail: "" }), {
+            status: 401,
+            headers: { "Content-Type": "application/problem+json" },
+          }),
+        ),
       onUnauthorized: (error) => rejected.push(error.title),
     });
     await expect(unauthorized.list()).rejects.toMatchObject({ status: 401 });

@@ -204,7 +204,7 @@ describe("errorKey", () => {
 describe("newRow", () => {
   it("takes a label not yet used", () => {
     const { candidates } = drafts();
-    const taken = [...candidates, { ...candidates[0]!, id: 50, label: "P3" }];
+    const taken = [...candidates, { id: 50, label: "P3", deltaA: "0.1", deltaC: "0.01" }];
     expect(newRow(taken).label).toBe("P4");
   });
 });

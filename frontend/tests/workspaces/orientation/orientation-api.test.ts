@@ -39,7 +39,7 @@ describe("OrientationApi", () => {
     const headers = call?.init?.headers as Record<string, string>;
     expect(headers["Authorization"]).toBe("Bearer tok");
     expect(headers["Content-Type"]).toBe("application/json");
-    expect(JSON.parse(String(call?.init?.body))).toEqual(request);
+    expect(await new Response(call?.init?.body).json()).toEqual(request);
   });
 
   it("reads the preset without a body", async () => {

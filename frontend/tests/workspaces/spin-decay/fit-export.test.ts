@@ -16,7 +16,7 @@ function parseCsv(text: string): string[][] {
     let cell = "";
     let quoted = false;
     for (let i = 0; i < line.length; i += 1) {
-      const char = line[i];
+      const char = line.charAt(i);
       if (quoted) {
         if (char === '"' && line[i + 1] === '"') {
           cell += '"';
