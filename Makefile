@@ -81,6 +81,7 @@ pytest: backend-deps frontend-build
 
 frontend-test: frontend-deps
 	cd frontend && npm run format:check
+	cd frontend && npm run lint
 	cd frontend && npm test
 
 test: lint typecheck check-api-types frontend-test pytest
