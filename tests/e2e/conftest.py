@@ -101,6 +101,9 @@ def live_server(
         "SPINLAB_DATABASE_URL": f"sqlite:///{workdir / 'e2e.sqlite3'}",
         "SPINLAB_FRONTEND_DIST": str(frontend_dist),
         "SPINLAB_ADMIN_TOKEN": admin_token,
+        # The workers at the test process's own priority: the tests run beside other test
+        # processes, and niced workers would wait behind them (a Monte Carlo study took 4 min).
+        "SPINLAB_COMPUTE_WORKER_NICE": "0",
     }
     log_path = workdir / "server.log"
     command = [
