@@ -18,8 +18,8 @@ from playwright.sync_api import Locator, Page, expect
 
 pytestmark = pytest.mark.e2e
 
-# A coaxial study takes one to three milliseconds a sample once the workers are warm (more under load): 4,000
-# samples in 64 steps last long enough for several polls to see the bar between empty and full.
+# A coaxial study takes a few milliseconds a sample once the workers are warm (more under
+# load): 4,000 samples in 64 steps last long enough for several polls to see the bar move.
 COAXIAL_SAMPLES = 4_000
 # The satellite's full equations take about 0.15 s a sample: 2,000 samples run for minutes,
 # so the study is still running when it is cancelled.
