@@ -8,8 +8,18 @@ import {
   type SystemDraft,
   type TransverseSign,
 } from "./design-form";
-import { NumberField } from "./NumberField";
 import { useWriteAccess } from "../../app/identity";
+import { NumberField } from "../../components/NumberField";
+
+/** The input's id and test ids from the request field path the value fills. */
+function fieldOf(name: string) {
+  return {
+    id: `ds-${name.replace(/[^\w-]+/g, "-")}`,
+    name,
+    testId: `field-${name}`,
+    errorTestId: "field-error",
+  };
+}
 
 interface SystemFormProps {
   readonly draft: SystemDraft;
@@ -32,7 +42,7 @@ export function SystemForm({ draft, errors, onChange, onReset }: SystemFormProps
         {SYSTEM_FIELDS.map(({ key, label, unit }) => (
           <NumberField
             key={key}
-            name={`base.${key}`}
+            {...fieldOf(`base.${key}`)}
             label={label}
             unit={unit}
             value={draft.values[key]}
@@ -62,7 +72,7 @@ export function SystemForm({ draft, errors, onChange, onReset }: SystemFormProps
           </label>
         ))}
         <NumberField
-          name={transverseKey}
+          {...fieldOf(transverseKey)}
           label={draft.transverseMode === "g0" ? "G(0)" : "Transverse rate"}
           unit={draft.transverseMode === "g0" ? "" : "rad/s"}
           value={draft.transverse}
@@ -122,7 +132,7 @@ export function SystemForm({ draft, errors, onChange, onReset }: SystemFormProps
             {CENTRE_OF_MASS_FIELDS.map(({ key, draft: part, label, unit }) => (
               <NumberField
                 key={key}
-                name={`base.centre_of_mass.${key}`}
+                {...fieldOf(`base.centre_of_mass.${key}`)}
                 label={label}
                 unit={unit}
                 value={draft.centreOfMass[part]}
@@ -174,7 +184,7 @@ export function MapForm({ draft, errors, computing, disabled, onChange, onSubmit
       >
         <div class="ds-field-grid">
           <NumberField
-            name="delta_a_range.lo"
+            {...fieldOf("delta_a_range.lo")}
             label="Δ_A from"
             unit="kg·m²"
             value={draft.deltaALo}
@@ -182,7 +192,7 @@ export function MapForm({ draft, errors, computing, disabled, onChange, onSubmit
             onInput={(deltaALo) => onChange({ deltaALo })}
           />
           <NumberField
-            name="delta_a_range.hi"
+            {...fieldOf("delta_a_range.hi")}
             label="Δ_A to"
             unit="kg·m²"
             value={draft.deltaAHi}
@@ -190,7 +200,7 @@ export function MapForm({ draft, errors, computing, disabled, onChange, onSubmit
             onInput={(deltaAHi) => onChange({ deltaAHi })}
           />
           <NumberField
-            name="delta_c_range.lo"
+            {...fieldOf("delta_c_range.lo")}
             label="Δ_C from"
             unit="kg·m²"
             value={draft.deltaCLo}
@@ -198,7 +208,7 @@ export function MapForm({ draft, errors, computing, disabled, onChange, onSubmit
             onInput={(deltaCLo) => onChange({ deltaCLo })}
           />
           <NumberField
-            name="delta_c_range.hi"
+            {...fieldOf("delta_c_range.hi")}
             label="Δ_C to"
             unit="kg·m²"
             value={draft.deltaCHi}
@@ -206,7 +216,7 @@ export function MapForm({ draft, errors, computing, disabled, onChange, onSubmit
             onInput={(deltaCHi) => onChange({ deltaCHi })}
           />
           <NumberField
-            name="n_a"
+            {...fieldOf("n_a")}
             label="Cells along Δ_A"
             unit=""
             value={draft.nA}
@@ -214,7 +224,7 @@ export function MapForm({ draft, errors, computing, disabled, onChange, onSubmit
             onInput={(nA) => onChange({ nA })}
           />
           <NumberField
-            name="n_c"
+            {...fieldOf("n_c")}
             label="Cells along Δ_C"
             unit=""
             value={draft.nC}

@@ -3,7 +3,8 @@ import { useEffect, useState } from "preact/hooks";
 import type { ApiError } from "../../api/client";
 import { asApiError } from "../../jobs/submit";
 import { orientationApi } from "../orientation/orientation-api";
-import { SelectField, TextField } from "./FormField";
+import { NumberField } from "../../components/NumberField";
+import { SelectField } from "./SelectField";
 import {
   type CoaxialMetric,
   type DispersionDraft,
@@ -275,7 +276,7 @@ export function MonteCarloForm({ onSubmit }: MonteCarloFormProps) {
           </button>
         )}
       </div>
-      <TextField
+      <NumberField
         id="mc-samples"
         label="Samples"
         value={draft.nSamples}
@@ -284,7 +285,7 @@ export function MonteCarloForm({ onSubmit }: MonteCarloFormProps) {
         testId="mc-samples"
         onInput={(nSamples) => update({ nSamples })}
       />
-      <TextField
+      <NumberField
         id="mc-seed"
         label="Random seed"
         value={draft.seed}

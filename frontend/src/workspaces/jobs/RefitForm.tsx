@@ -5,7 +5,7 @@ import type { DatasetSummary } from "../../api/types";
 import { formatCount, formatDate } from "../../format/numbers";
 import { asApiError } from "../../jobs/submit";
 import type { FitOptionsDraft } from "../spin-decay/fit-options";
-import { TextField } from "./FormField";
+import { NumberField } from "../../components/NumberField";
 import { DEFAULT_REFIT_DRAFT, type FormErrors, parseRefit, type RefitDraft } from "./job-forms";
 import type { SubmitHandler } from "./SubmitPanel";
 import { useWriteAccess } from "../../app/identity";
@@ -141,20 +141,17 @@ export function RefitForm({ onSubmit }: RefitFormProps) {
         />
         Weighted fit with measurement σ
       </label>
-      <TextField
+      <NumberField
         id="refit-sigma"
-        label={
-          <>
-            Measurement σ <span class="unit">deg/s</span>
-          </>
-        }
+        label="Measurement σ"
+        unit="deg/s"
         value={draft.options.sigma}
         disabled={!draft.options.weighted}
         error={errors["options.sigma"]}
         testId="refit-sigma"
         onInput={(sigma) => updateOptions({ sigma })}
       />
-      <TextField
+      <NumberField
         id="refit-lambda"
         label="λ = A/C"
         value={draft.options.lambda}
@@ -162,25 +159,19 @@ export function RefitForm({ onSubmit }: RefitFormProps) {
         testId="refit-lambda"
         onInput={(lambda) => updateOptions({ lambda })}
       />
-      <TextField
+      <NumberField
         id="refit-omega0"
-        label={
-          <>
-            Orbital rate ω₀ <span class="unit">deg/s</span>
-          </>
-        }
+        label="Orbital rate ω₀"
+        unit="deg/s"
         value={draft.options.omega0}
         error={errors["options.omega0"]}
         testId="refit-omega0"
         onInput={(omega0) => updateOptions({ omega0 })}
       />
-      <TextField
+      <NumberField
         id="refit-threshold"
-        label={
-          <>
-            Re-spin threshold <span class="unit">deg/s</span>
-          </>
-        }
+        label="Re-spin threshold"
+        unit="deg/s"
         value={draft.options.threshold}
         placeholder="domain lower bound"
         error={errors["options.threshold"]}

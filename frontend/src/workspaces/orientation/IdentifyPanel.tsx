@@ -7,6 +7,7 @@ import { useState } from "preact/hooks";
 import type { ApiError } from "../../api/client";
 import { type IdentifyFrom, orientationHash, replaceHash } from "../../app/routing";
 import { useWriteAccess } from "../../app/identity";
+import { NumberField } from "../../components/NumberField";
 import { ProblemMessage } from "../../components/ProblemMessage";
 import { formatSignificant } from "../../format/numbers";
 import {
@@ -47,36 +48,6 @@ interface IdentifyPanelProps {
   readonly onSimulate: (damper: Damper, satellite: Satellite) => void;
 }
 
-function Field(props: {
-  readonly field: IdentifyField;
-  readonly label: string;
-  readonly unit: string;
-  readonly draft: IdentifyDraft;
-  readonly errors: IdentifyErrors;
-  readonly onInput: (patch: Partial<IdentifyDraft>) => void;
-}) {
-  const { field, label, unit, draft, errors, onInput } = props;
-  const id = `identify-${field}`;
-  return (
-    <div class="field">
-      <label for={id}>
-        {label} <span class="unit">{unit}</span>
-      </label>
-      <input
-        id={id}
-        type="text"
-        inputMode="decimal"
-        autoComplete="off"
-        value={draft[field]}
-        aria-invalid={errors[field] !== undefined}
-        data-testid={id}
-        onInput={(event) => onInput({ [field]: event.currentTarget.value })}
-      />
-      {errors[field] && <p class="field-error">{errors[field]}</p>}
-    </div>
-  );
-}
-
 export function IdentifyPanel({ params, from, open, onSimulate }: IdentifyPanelProps) {
   const [draft, setDraft] = useState<IdentifyDraft>(() => ({
     ...DEFAULT_IDENTIFY,
@@ -91,6 +62,13 @@ export function IdentifyPanel({ params, from, open, onSimulate }: IdentifyPanelP
   const frees = FREE_PARAMETERS[model];
   const free = frees.includes(draft.free) ? draft.free : frees[0];
   const update = (patch: Partial<IdentifyDraft>) => setDraft((d) => ({ ...d, ...patch }));
+  const fieldOf = (field: IdentifyField) => ({
+    id: `identify-${field}`,
+    testId: `identify-${field}`,
+    value: draft[field],
+    error: errors[field],
+    onInput: (value: string) => update({ [field]: value }),
+  });
 
   const identify = async () => {
     const parsed = identifyRequest({ ...draft, free }, params, from);
@@ -156,44 +134,14 @@ export function IdentifyPanel({ params, from, open, onSimulate }: IdentifyPanelP
         </div>
         {draft.source === "given" && (
           <>
-            <Field
-              field="tau"
-              label="Fitted τ"
-              unit="days"
-              {...{ draft, errors }}
-              onInput={update}
-            />
+            <NumberField {...fieldOf("tau")} label="Fitted τ" unit="days" />
             <div class="field-pair">
-              <Field
-                field="tauLo"
-                label="τ 95% low"
-                unit="days"
-                {...{ draft, errors }}
-                onInput={update}
-              />
-              <Field
-                field="tauHi"
-                label="τ 95% high"
-                unit="days"
-                {...{ draft, errors }}
-                onInput={update}
-              />
+              <NumberField {...fieldOf("tauLo")} label="τ 95% low" unit="days" />
+              <NumberField {...fieldOf("tauHi")} label="τ 95% high" unit="days" />
             </div>
             <div class="field-pair">
-              <Field
-                field="rateLo"
-                label="Lowest rate"
-                unit="deg/s"
-                {...{ draft, errors }}
-                onInput={update}
-              />
-              <Field
-                field="rateHi"
-                label="Highest rate"
-                unit="deg/s"
-                {...{ draft, errors }}
-                onInput={update}
-              />
+              <NumberField {...fieldOf("rateLo")} label="Lowest rate" unit="deg/s" />
+              <NumberField {...fieldOf("rateHi")} label="Highest rate" unit="deg/s" />
             </div>
           </>
         )}

@@ -11,45 +11,16 @@ import {
   type TensorField,
 } from "./orientation-params";
 import { useWriteAccess } from "../../app/identity";
+import { NumberField } from "../../components/NumberField";
 
-interface ParamInputProps {
-  readonly field: ParamField;
-  readonly label: string;
-  readonly unit: string;
-  readonly value: string;
-  readonly error?: string | undefined;
-  readonly hint?: string;
-  readonly onInput: (value: string) => void;
-}
-
-function ParamInput({ field, label, unit, value, error, hint, onInput }: ParamInputProps) {
-  const id = `orientation-${field}`;
-  return (
-    <div class="field">
-      <label for={id}>
-        {label} {unit && <span class="unit">{unit}</span>}
-      </label>
-      <input
-        id={id}
-        name={field}
-        type="text"
-        inputMode="decimal"
-        autoComplete="off"
-        value={value}
-        aria-invalid={error !== undefined}
-        aria-describedby={error ? `${id}-error` : undefined}
-        data-testid={`orientation-param-${field}`}
-        onInput={(event) => onInput(event.currentTarget.value)}
-      />
-      {error ? (
-        <p class="field-error" id={`${id}-error`} data-testid={`orientation-error-${field}`}>
-          {error}
-        </p>
-      ) : (
-        hint && <p class="hint">{hint}</p>
-      )}
-    </div>
-  );
+/** The input's id and test ids of a parameter field. */
+function paramOf(field: ParamField) {
+  return {
+    id: `orientation-${field}`,
+    name: field,
+    testId: `orientation-param-${field}`,
+    errorTestId: `orientation-error-${field}`,
+  };
 }
 
 type AxisField = "axis1" | "axis2" | "axis3";
@@ -149,8 +120,8 @@ export function ParameterPanel(props: ParameterPanelProps) {
           onRun();
         }}
       >
-        <ParamInput
-          field="lambda"
+        <NumberField
+          {...paramOf("lambda")}
           label="λ = A/C"
           unit=""
           value={draft.lambda}
@@ -158,8 +129,8 @@ export function ParameterPanel(props: ParameterPanelProps) {
           hint="Axial over equatorial moment of inertia, 0 < λ < 1"
           onInput={(lambda) => onChange({ lambda })}
         />
-        <ParamInput
-          field="omega0"
+        <NumberField
+          {...paramOf("omega0")}
           label="Orbital rate ω₀"
           unit="deg/s"
           value={draft.omega0}
@@ -186,8 +157,8 @@ export function ParameterPanel(props: ParameterPanelProps) {
         </div>
         {flywheel ? (
           <>
-            <ParamInput
-              field="jOverA"
+            <NumberField
+              {...paramOf("jOverA")}
               label="ε = J/A"
               unit=""
               value={draft.jOverA}
@@ -195,16 +166,16 @@ export function ParameterPanel(props: ParameterPanelProps) {
               hint="Flywheel over carrier axial moment"
               onInput={(jOverA) => onChange({ jOverA })}
             />
-            <ParamInput
-              field="kappa1"
+            <NumberField
+              {...paramOf("kappa1")}
               label="Friction κ₁ = g₁/J"
               unit="1/s"
               value={draft.kappa1}
               error={errors.kappa1}
               onInput={(kappa1) => onChange({ kappa1 })}
             />
-            <ParamInput
-              field="kappa2"
+            <NumberField
+              {...paramOf("kappa2")}
               label="Spring κ₂ = g₂/J"
               unit="1/s²"
               value={draft.kappa2}
@@ -257,8 +228,8 @@ export function ParameterPanel(props: ParameterPanelProps) {
               <TensorFields draft={draft} error={tensorError} onChange={onChange} />
             ) : (
               <>
-                <ParamInput
-                  field="r22r33"
+                <NumberField
+                  {...paramOf("r22r33")}
                   label="(R₂₂ + R₃₃)/A"
                   unit="s"
                   value={draft.r22r33}
@@ -284,8 +255,8 @@ export function ParameterPanel(props: ParameterPanelProps) {
         )}
         <details class="advanced" open={draft.momentConstant !== "0" || draft.momentLinear !== "0"}>
           <summary>External moment about Ox₁</summary>
-          <ParamInput
-            field="momentConstant"
+          <NumberField
+            {...paramOf("momentConstant")}
             label="Constant moment M_c/A"
             unit="deg/s per day"
             value={draft.momentConstant}
@@ -293,8 +264,8 @@ export function ParameterPanel(props: ParameterPanelProps) {
             hint="The change of Ω it alone makes; 0 for none"
             onInput={(momentConstant) => onChange({ momentConstant })}
           />
-          <ParamInput
-            field="momentLinear"
+          <NumberField
+            {...paramOf("momentLinear")}
             label="Dissipative moment −kω₁, k/A"
             unit="1/day"
             value={draft.momentLinear}
@@ -303,16 +274,16 @@ export function ParameterPanel(props: ParameterPanelProps) {
             onInput={(momentLinear) => onChange({ momentLinear })}
           />
         </details>
-        <ParamInput
-          field="omegaInitial"
+        <NumberField
+          {...paramOf("omegaInitial")}
           label="Initial spin rate Ω(0)"
           unit="deg/s"
           value={draft.omegaInitial}
           error={errors.omegaInitial}
           onInput={(omegaInitial) => onChange({ omegaInitial })}
         />
-        <ParamInput
-          field="duration"
+        <NumberField
+          {...paramOf("duration")}
           label="Duration"
           unit="days"
           value={draft.duration}
@@ -322,8 +293,8 @@ export function ParameterPanel(props: ParameterPanelProps) {
         <details class="advanced">
           <summary>Integration</summary>
           {full && (
-            <ParamInput
-              field="rtol"
+            <NumberField
+              {...paramOf("rtol")}
               label="Relative tolerance"
               unit=""
               value={draft.rtol}
@@ -331,8 +302,8 @@ export function ParameterPanel(props: ParameterPanelProps) {
               onInput={(rtol) => onChange({ rtol })}
             />
           )}
-          <ParamInput
-            field="nPoints"
+          <NumberField
+            {...paramOf("nPoints")}
             label="Points per series"
             unit=""
             value={draft.nPoints}

@@ -1,7 +1,8 @@
 import type { ApplicabilityDomain } from "../../api/types";
 import { formatFixed } from "../../format/numbers";
-import type { DraftField, FieldErrors, FitOptionsDraft } from "./fit-options";
+import type { FieldErrors, FitOptionsDraft } from "./fit-options";
 import { useWriteAccess } from "../../app/identity";
+import { NumberField } from "../../components/NumberField";
 
 interface FitOptionsFormProps {
   readonly draft: FitOptionsDraft;
@@ -12,51 +13,6 @@ interface FitOptionsFormProps {
   readonly onChange: (patch: Partial<FitOptionsDraft>) => void;
   readonly onSubmit: () => void;
   readonly onReset: () => void;
-}
-
-interface NumberFieldProps {
-  readonly field: DraftField;
-  readonly label: string;
-  readonly unit: string;
-  readonly value: string;
-  readonly placeholder?: string;
-  readonly hint?: string;
-  readonly error: string | undefined;
-  readonly disabled?: boolean;
-  readonly onInput: (value: string) => void;
-}
-
-function NumberField(props: NumberFieldProps) {
-  const { field, label, unit, value, placeholder, hint, error, disabled, onInput } = props;
-  const id = `fit-${field}`;
-  return (
-    <div class="field">
-      <label for={id}>
-        {label} <span class="unit">{unit}</span>
-      </label>
-      <input
-        id={id}
-        name={field}
-        type="text"
-        inputMode="decimal"
-        autoComplete="off"
-        value={value}
-        placeholder={placeholder}
-        disabled={disabled}
-        aria-invalid={error !== undefined}
-        aria-describedby={error ? `${id}-error` : undefined}
-        data-testid={`fit-option-${field}`}
-        onInput={(event) => onInput(event.currentTarget.value)}
-      />
-      {error ? (
-        <p class="field-error" id={`${id}-error`}>
-          {error}
-        </p>
-      ) : (
-        hint && <p class="hint">{hint}</p>
-      )}
-    </div>
-  );
 }
 
 /** Options of the fit (4.2): weighting, and the parameters of the applicability domain. */
@@ -84,7 +40,9 @@ export function FitOptionsForm(props: FitOptionsFormProps) {
           Weighted fit with measurement σ
         </label>
         <NumberField
-          field="sigma"
+          id="fit-sigma"
+          name="sigma"
+          testId="fit-option-sigma"
           label="Measurement σ"
           unit="deg/s"
           value={draft.sigma}
@@ -94,7 +52,9 @@ export function FitOptionsForm(props: FitOptionsFormProps) {
           onInput={(sigma) => onChange({ sigma })}
         />
         <NumberField
-          field="lambda"
+          id="fit-lambda"
+          name="lambda"
+          testId="fit-option-lambda"
           label="λ = A/C"
           unit=""
           value={draft.lambda}
@@ -102,7 +62,9 @@ export function FitOptionsForm(props: FitOptionsFormProps) {
           onInput={(lambda) => onChange({ lambda })}
         />
         <NumberField
-          field="omega0"
+          id="fit-omega0"
+          name="omega0"
+          testId="fit-option-omega0"
           label="Orbital rate ω₀"
           unit="deg/s"
           value={draft.omega0}
@@ -110,7 +72,9 @@ export function FitOptionsForm(props: FitOptionsFormProps) {
           onInput={(omega0) => onChange({ omega0 })}
         />
         <NumberField
-          field="threshold"
+          id="fit-threshold"
+          name="threshold"
+          testId="fit-option-threshold"
           label="Re-spin threshold"
           unit="deg/s"
           value={draft.threshold}

@@ -5,6 +5,7 @@ import type { Fit } from "../../api/types";
 import { downloadText } from "../../browser/download";
 import { type Figure, parseFigure } from "../../charts/figure";
 import { PlotlyChart } from "../../charts/PlotlyChart";
+import { NumberField } from "../../components/NumberField";
 import { ProblemMessage } from "../../components/ProblemMessage";
 import { formatDate, formatFixed, formatPValue } from "../../format/numbers";
 import {
@@ -29,34 +30,6 @@ type PlanState =
 function asApiError(error: unknown): ApiError {
   if (error instanceof ApiError) return error;
   return new ApiError({ status: 0, title: "Re-spin plan failed", detail: String(error) });
-}
-
-interface FieldProps {
-  readonly id: PlannerField;
-  readonly label: string;
-  readonly value: string;
-  readonly placeholder?: string;
-  readonly error: string | undefined;
-  readonly onInput: (value: string) => void;
-}
-
-function Field({ id, label, value, placeholder, error, onInput }: FieldProps) {
-  const inputId = `respin-${id}`;
-  return (
-    <div class="field">
-      <label for={inputId}>{label}</label>
-      <input
-        id={inputId}
-        inputMode="decimal"
-        value={value}
-        placeholder={placeholder}
-        aria-invalid={error !== undefined}
-        data-testid={inputId}
-        onInput={(event) => onInput(event.currentTarget.value)}
-      />
-      {error && <p class="field-error">{error}</p>}
-    </div>
-  );
 }
 
 function Schedule({ plan }: { readonly plan: RespinPlan }) {
@@ -181,22 +154,25 @@ export function RespinPlanner({ fit, baseName }: RespinPlannerProps) {
           void run();
         }}
       >
-        <Field
-          id="horizon"
+        <NumberField
+          id="respin-horizon"
+          testId="respin-horizon"
           label="Horizon (days)"
           value={draft.horizon}
           error={errors.horizon}
           onInput={(horizon) => update({ horizon })}
         />
-        <Field
-          id="confidence"
+        <NumberField
+          id="respin-confidence"
+          testId="respin-confidence"
           label="Confidence (%)"
           value={draft.confidence}
           error={errors.confidence}
           onInput={(confidence) => update({ confidence })}
         />
-        <Field
-          id="restored"
+        <NumberField
+          id="respin-restored"
+          testId="respin-restored"
           label="Restored rate (deg/s)"
           value={draft.restored}
           placeholder={`Ω_max, ${formatFixed(fit.domain.omega_max_deg_s, 4)}`}

@@ -1,6 +1,7 @@
 import { useEffect, useRef, useState } from "preact/hooks";
 
 import type { UploadOptions } from "../../api/types";
+import { NumberField } from "../../components/NumberField";
 import { ProblemMessage } from "../../components/ProblemMessage";
 import type { Busy, UploadFailure } from "./useSpinDecay";
 import { useWriteAccess } from "../../app/identity";
@@ -118,32 +119,22 @@ export function UploadPanel({
           Logs without an <code>interval</code> column are split at spin-ups and at long gaps. Empty
           fields use the server's defaults.
         </p>
-        <div class="field">
-          <label for="spinup-threshold">Spin-up rise (deg/s)</label>
-          <input
-            id="spinup-threshold"
-            type="text"
-            inputMode="decimal"
-            placeholder="default"
-            value={spinupThreshold}
-            aria-invalid={threshold === null}
-            onInput={(event) => setSpinupThreshold(event.currentTarget.value)}
-          />
-          {threshold === null && <p class="field-error">Enter a rate greater than 0</p>}
-        </div>
-        <div class="field">
-          <label for="max-gap">Longest gap (days)</label>
-          <input
-            id="max-gap"
-            type="text"
-            inputMode="decimal"
-            placeholder="default"
-            value={maxGap}
-            aria-invalid={gap === null}
-            onInput={(event) => setMaxGap(event.currentTarget.value)}
-          />
-          {gap === null && <p class="field-error">Enter a duration greater than 0</p>}
-        </div>
+        <NumberField
+          id="spinup-threshold"
+          label="Spin-up rise (deg/s)"
+          placeholder="default"
+          value={spinupThreshold}
+          error={threshold === null ? "Enter a rate greater than 0" : undefined}
+          onInput={setSpinupThreshold}
+        />
+        <NumberField
+          id="max-gap"
+          label="Longest gap (days)"
+          placeholder="default"
+          value={maxGap}
+          error={gap === null ? "Enter a duration greater than 0" : undefined}
+          onInput={setMaxGap}
+        />
       </details>
       <div class="or-divider">or</div>
       <button
