@@ -22,7 +22,6 @@ export type Dataset = ResponseBody<"/api/v1/datasets", "post", 201>;
 export type DatasetList = ResponseBody<"/api/v1/datasets", "get", 200>;
 export type DatasetSummary = DatasetList["items"][number];
 export type DatasetDetail = ResponseBody<"/api/v1/datasets/{dataset_id}", "get", 200>;
-export type IntervalInfo = Dataset["intervals"][number];
 
 export type Fit = ResponseBody<"/api/v1/datasets/{dataset_id}/fits", "post", 201>;
 export type FitList = ResponseBody<"/api/v1/datasets/{dataset_id}/fits", "get", 200>;

@@ -9,7 +9,6 @@ import { type ApiClient, api } from "../api/client";
 import type { components } from "../api/schema";
 
 export type Identity = components["schemas"]["Identity"];
-export type Role = Identity["role"];
 
 /** The tooltip of an action a viewer's token may not take. */
 export const VIEWER_TOOLTIP = "viewers can read only";

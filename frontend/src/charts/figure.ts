@@ -50,16 +50,6 @@ export function traceGroup(trace: FigureTrace): string | null {
   return typeof group === "string" && group !== "" ? group : null;
 }
 
-/** Legend groups in order of first appearance. */
-export function legendGroups(figure: Figure): string[] {
-  const seen = new Set<string>();
-  for (const trace of figure.data) {
-    const group = traceGroup(trace);
-    if (group !== null) seen.add(group);
-  }
-  return [...seen];
-}
-
 function colourOf(trace: FigureTrace): string | null {
   for (const key of ["marker", "line"]) {
     const part = trace[key];

@@ -3,7 +3,6 @@ import { describe, expect, it } from "vitest";
 import {
   type Figure,
   groupColours,
-  legendGroups,
   parseFigure,
   withHiddenGroups,
   withUiRevision,
@@ -39,10 +38,6 @@ describe("parseFigure", () => {
 });
 
 describe("legend groups", () => {
-  it("lists groups in order of first appearance, once each", () => {
-    expect(legendGroups(decay)).toEqual(["1", "2"]);
-  });
-
   it("takes each group's first explicit marker or line colour", () => {
     expect([...groupColours(decay)]).toEqual([
       ["1", "#1f77b4"],

@@ -1,6 +1,6 @@
 import { describe, expect, it } from "vitest";
 
-import { extent, resultFigures, summarizeResult } from "../../src/workspaces/jobs/result-summary";
+import { extent, summarizeResult } from "../../src/workspaces/jobs/result-summary";
 
 describe("summarizeResult", () => {
   it("orders the percentiles of a Monte Carlo study by their level", () => {
@@ -167,18 +167,5 @@ describe("extent", () => {
   it("skips nulls and non-finite values", () => {
     expect(extent([[null, 2, Number.NaN], [-1]])).toEqual([-1, 2]);
     expect(extent([[null]])).toEqual([null, null]);
-  });
-});
-
-describe("resultFigures", () => {
-  it("takes the server's figures by name and leaves out what is not a figure", () => {
-    const map = { data: [{ type: "heatmap", z: [[1]] }], layout: { title: { text: "Fig. 3" } } };
-    const figures = resultFigures({ figures: { map, broken: { data: 3 }, empty: null } });
-    expect(figures).toEqual([{ name: "map", figure: map }]);
-  });
-
-  it("finds none in a result the server gave without figures", () => {
-    expect(resultFigures({ figures: null })).toEqual([]);
-    expect(resultFigures({})).toEqual([]);
   });
 });

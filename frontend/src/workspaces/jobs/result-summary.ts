@@ -3,7 +3,6 @@
 // so every member is read through a guard: a missing or malformed member shows as missing
 // rather than breaking the view.
 
-import { type Figure, parseFigure } from "../../charts/figure";
 import type { JobKindName, JobResult } from "../../jobs/jobs-api";
 
 type Json = Readonly<Record<string, unknown>>;
@@ -297,26 +296,4 @@ export function summarizeResult(kind: JobKindName, result: JobResult): ResultSum
     case "watch-refit":
       return watchRefit(result);
   }
-}
-
-export interface NamedFigure {
-  readonly name: string;
-  readonly figure: Figure;
-}
-
-/**
- * The server-built figures a result carries (`result.figures`, by name, as the synchronous
- * routes answer with `?figures=true`); none when the server did not include them. A member
- * that is not a plotly figure is left out.
- */
-export function resultFigures(result: JobResult): readonly NamedFigure[] {
-  const figures = record(result["figures"]);
-  if (figures === null) return [];
-  return Object.entries(figures).flatMap(([name, value]) => {
-    try {
-      return [{ name, figure: parseFigure(value, `figures.${name}`) }];
-    } catch {
-      return [];
-    }
-  });
 }

@@ -24,8 +24,6 @@ export type Simulation = Answer<"/api/v1/orientation/simulate">;
 export type IdentifyRequest = Body<"/api/v1/orientation/identify">;
 export type Identification = Answer<"/api/v1/orientation/identify">;
 export type Damper = SimulationRequest["damper"];
-export type FlywheelDamper = Extract<Damper, { type: "flywheel" }>;
-export type FluidDamper = Extract<Damper, { type: "fluid" }>;
 
 export type OrientationApiOptions = Pick<ApiClientOptions, "fetch" | "token" | "onUnauthorized">;
 

@@ -7,7 +7,6 @@ type RespinOperation = paths["/api/v1/planning/respin"]["post"];
 // Every field of the body has a default on the server; the schema lists them as required.
 export type RespinRequest = Partial<RespinOperation["requestBody"]["content"]["application/json"]>;
 export type RespinPlan = RespinOperation["responses"][200]["content"]["application/json"];
-export type RespinEvent = RespinPlan["schedule"][number];
 
 export interface PlannerDraft {
   readonly horizon: string;
