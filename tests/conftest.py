@@ -52,6 +52,18 @@ hypothesis_settings.register_profile("spinlab", deadline=None)
 hypothesis_settings.load_profile("spinlab")
 
 
+def pytest_configure(config: pytest.Config) -> None:
+    """Before parallel test processes start, compile the numba kernels once into their
+    on-disk cache. In a fresh clone every test process and each of its workers otherwise
+    compiled the same kernels at the same time, on two cores, in its first test."""
+    if hasattr(config, "workerinput") or not config.getoption("numprocesses", None):
+        return
+    from spinlab.execution.worker import WARM_UP_TASKS, resolve
+
+    for task in WARM_UP_TASKS:
+        resolve(task)()
+
+
 @pytest.fixture(scope="session")
 def postgres_url() -> Iterator[str]:
     """URL of a fresh PostgreSQL database for this test session."""
