@@ -160,7 +160,11 @@ export function CompareFits({ fit, fits, datasetName, datasets }: CompareFitsPro
           data-testid="compare-run"
           onClick={() => void run()}
         >
-          {result.state === "loading" ? "Comparing…" : `Compare ${chosen.length + 1} fits`}
+          {result.state === "loading"
+            ? "Comparing…"
+            : chosen.length === 0
+              ? "Compare fits"
+              : `Compare ${chosen.length + 1} fits`}
         </button>
       </div>
       {result.state === "failed" && (
