@@ -53,6 +53,17 @@ class WorkerFailed(SpinlabError):
 
 RETRY_AFTER_S = 2
 
+#: What the engines raise when the process under a call is gone, rather than the call's own
+#: code: pebble's ``ProcessExpired`` (a local worker killed, or out of memory), the standard
+#: pool's ``BrokenProcessPool``, and Dask's ``KilledWorker``. Named, not imported, so that the
+#: request path imports no cluster client.
+WORKER_DEATHS = frozenset({"ProcessExpired", "BrokenProcessPool", "KilledWorker"})
+
+
+def worker_died(exc: BaseException) -> bool:
+    """Whether ``exc`` says the worker process died (a retry may succeed), not the task."""
+    return any(kind.__name__ in WORKER_DEATHS for kind in type(exc).__mro__)
+
 
 class Executor:
     def __init__(self, scheduler: ComputeScheduler, *, queue_timeout_s: float) -> None:
@@ -126,7 +137,12 @@ class Executor:
         except SpinlabError:
             raise
         except Exception as exc:
-            _log.error("a worker failed under %s: %r", call.task, exc)
+            if not worker_died(exc):
+                # The task's own bug: logged with its traceback and answered as the internal
+                # error it is, not as a lost worker that a retry would cure.
+                _log.error("the task %s raised %r", call.task, exc, exc_info=exc)
+                raise
+            _log.error("a worker died under %s: %r", call.task, exc)
             raise WorkerFailed(
                 "The worker running the computation died; retry shortly.",
             ) from exc
