@@ -1,6 +1,6 @@
 // Response bodies shaped as the API's schema promises, for the unit tests.
 
-import type { Fit, IntervalFit } from "../src/api/types";
+import type { Fit, IntervalFit } from "../src/workspaces/spin-decay/spin-decay-api";
 
 export function intervalFit(overrides: Partial<IntervalFit> = {}): IntervalFit {
   return {

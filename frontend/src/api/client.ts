@@ -3,16 +3,6 @@
 // views only ever handle one error type.
 
 import { tokens } from "./auth";
-import type {
-  Dataset,
-  DatasetDetail,
-  DatasetList,
-  FigureSet,
-  Fit,
-  FitList,
-  FitOptions,
-  UploadOptions,
-} from "./types";
 
 export const API_PREFIX = "/api/v1";
 
@@ -165,10 +155,6 @@ interface RequestSpec {
   readonly accept?: string;
 }
 
-function segment(id: string): string {
-  return encodeURIComponent(id);
-}
-
 /** The API's operations, bound to a fetch implementation (the browser's, or a test double). */
 export class ApiClient {
   readonly #fetch: FetchLike;
@@ -249,61 +235,14 @@ export class ApiClient {
     return response.text();
   }
 
-  listDatasets(signal?: AbortSignal): Promise<DatasetList> {
-    return this.#json({ method: "GET", path: "/datasets", signal });
+  /** Any route that takes a multipart form (a file upload), the JSON answer typed as `T`. */
+  requestForm<T>(method: HttpMethod, path: string, form: FormData): Promise<T> {
+    return this.#json({ method, path, form });
   }
 
-  getDataset(id: string, signal?: AbortSignal): Promise<DatasetDetail> {
-    return this.#json({ method: "GET", path: `/datasets/${segment(id)}`, signal });
-  }
-
-  uploadDataset(file: Blob, fileName: string, options: UploadOptions = {}): Promise<Dataset> {
-    const form = new FormData();
-    form.append("file", file, fileName);
-    if (options.name) form.append("name", options.name);
-    if (options.spinupThresholdDegS !== undefined) {
-      form.append("spinup_threshold_deg_s", String(options.spinupThresholdDegS));
-    }
-    if (options.maxGapDays !== undefined) form.append("max_gap_days", String(options.maxGapDays));
-    return this.#json({ method: "POST", path: "/datasets", form });
-  }
-
-  createExampleDataset(): Promise<Dataset> {
-    return this.#json({ method: "POST", path: "/datasets/examples/salyut7" });
-  }
-
-  async deleteDataset(id: string): Promise<void> {
-    await this.#send({ method: "DELETE", path: `/datasets/${segment(id)}` });
-  }
-
-  createFit(datasetId: string, options: FitOptions): Promise<Fit> {
-    return this.#json({
-      method: "POST",
-      path: `/datasets/${segment(datasetId)}/fits`,
-      json: options,
-    });
-  }
-
-  listFits(datasetId: string, signal?: AbortSignal): Promise<FitList> {
-    return this.#json({ method: "GET", path: `/datasets/${segment(datasetId)}/fits`, signal });
-  }
-
-  /** The self-contained HTML report of a stored fit, as text (to save as a file). */
-  async getFitReport(datasetId: string, fitId: string): Promise<string> {
-    const response = await this.#send({
-      method: "GET",
-      path: `/datasets/${segment(datasetId)}/fits/${segment(fitId)}/report.html`,
-      accept: "text/html, application/problem+json",
-    });
-    return response.text();
-  }
-
-  getFitFigures(datasetId: string, fitId: string, signal?: AbortSignal): Promise<FigureSet> {
-    return this.#json({
-      method: "GET",
-      path: `/datasets/${segment(datasetId)}/fits/${segment(fitId)}/figures`,
-      signal,
-    });
+  /** Any route that answers without a body (a delete's 204). */
+  async requestNoContent(method: HttpMethod, path: string): Promise<void> {
+    await this.#send({ method, path });
   }
 }
 

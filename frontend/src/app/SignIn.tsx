@@ -1,6 +1,7 @@
 import { useState } from "preact/hooks";
 
-import { ApiClient, ApiError } from "../api/client";
+import { ApiError } from "../api/client";
+import { DatasetsApi } from "../api/datasets-api";
 import type { Rejection, TokenStore } from "../api/auth";
 import { ProblemMessage } from "../components/ProblemMessage";
 
@@ -23,7 +24,7 @@ export function SignIn({ store, rejection }: SignInProps) {
     setChecking(true);
     setError(null);
     try {
-      await new ApiClient({ token: () => candidate }).listDatasets();
+      await new DatasetsApi({ token: () => candidate }).listDatasets();
       store.set(candidate);
     } catch (failure) {
       setError(

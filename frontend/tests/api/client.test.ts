@@ -1,6 +1,7 @@
 import { describe, expect, it } from "vitest";
 
-import { ApiClient, ApiError, networkError, problemFromResponse } from "../../src/api/client";
+import { ApiError, networkError, problemFromResponse } from "../../src/api/client";
+import { SpinDecayApi as ApiClient } from "../../src/workspaces/spin-decay/spin-decay-api";
 import { fit } from "../fixtures";
 
 interface Recorded {

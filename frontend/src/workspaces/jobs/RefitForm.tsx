@@ -1,7 +1,7 @@
 import { useEffect, useState } from "preact/hooks";
 
-import { type ApiError, api } from "../../api/client";
-import type { DatasetSummary } from "../../api/types";
+import type { ApiError } from "../../api/client";
+import { type DatasetSummary, datasetsApi } from "../../api/datasets-api";
 import { formatCount, formatDate } from "../../format/numbers";
 import { asApiError } from "../../jobs/submit";
 import type { FitOptionsDraft } from "../spin-decay/fit-options";
@@ -20,7 +20,7 @@ function useDatasets(): Datasets {
   const [datasets, setDatasets] = useState<Datasets>({ state: "loading" });
   useEffect(() => {
     const controller = new AbortController();
-    api.listDatasets(controller.signal).then(
+    datasetsApi.listDatasets(controller.signal).then(
       (list) => setDatasets({ state: "ready", items: list.items }),
       (cause: unknown) => {
         if (!controller.signal.aborted) {

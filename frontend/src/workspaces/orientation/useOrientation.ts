@@ -5,7 +5,8 @@
 
 import { useCallback, useEffect, useRef, useState } from "preact/hooks";
 
-import { ApiError, api } from "../../api/client";
+import { ApiError } from "../../api/client";
+import { datasetsApi } from "../../api/datasets-api";
 import { analysesApi } from "../../api/analyses-api";
 import { orientationHash, orientationRoute, replaceHash, spinDecayHash } from "../../app/routing";
 import { downloadText } from "../../browser/download";
@@ -381,7 +382,8 @@ export function useOrientation(canStore: boolean) {
     try {
       const log = simulatedLog(shown.result, shown.request);
       const file = new Blob([log], { type: "application/json" });
-      const dataset = await api.uploadDataset(file, `${exportBaseName(shown.request)}.json`, {
+      const fileName = `${exportBaseName(shown.request)}.json`;
+      const dataset = await datasetsApi.uploadDataset(file, fileName, {
         name: runName(shown.request),
       });
       window.location.hash = spinDecayHash(dataset.id);

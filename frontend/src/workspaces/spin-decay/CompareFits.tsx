@@ -1,7 +1,7 @@
 import { useState } from "preact/hooks";
 
-import { ApiError, api } from "../../api/client";
-import type { DatasetSummary, Fit } from "../../api/types";
+import { ApiError } from "../../api/client";
+import type { DatasetSummary } from "../../api/datasets-api";
 import { type Figure, parseFigure } from "../../charts/figure";
 import { PlotlyChart } from "../../charts/PlotlyChart";
 import { ProblemMessage } from "../../components/ProblemMessage";
@@ -14,6 +14,7 @@ import {
   optionsSummary,
   summaryDifference,
 } from "./compare";
+import { type Fit, spinDecayApi } from "./spin-decay-api";
 
 /** No legend group of the comparison figures is hidden from outside. */
 const NO_HIDDEN: ReadonlySet<string> = new Set();
@@ -79,7 +80,7 @@ export function CompareFits({ fit, fits, datasetName, datasets }: CompareFitsPro
     if (datasetId === "") return;
     const name = datasets.find((d) => d.id === datasetId)?.name ?? datasetId;
     try {
-      const list = await api.listFits(datasetId);
+      const list = await spinDecayApi.listFits(datasetId);
       setOthers((previous) => [
         ...previous.filter((c) => !list.items.some((f) => f.id === c.id)),
         ...list.items.map((candidate, index) => candidateOf(candidate, index, name)),
@@ -92,9 +93,7 @@ export function CompareFits({ fit, fits, datasetName, datasets }: CompareFitsPro
   const run = async () => {
     setResult({ state: "loading" });
     try {
-      const comparison = await api.request<FitComparison>("POST", "/fits/compare?figures=true", {
-        fit_ids: comparedIds(fit.id, chosen),
-      });
+      const comparison = await spinDecayApi.compareFits(comparedIds(fit.id, chosen));
       setResult({
         state: "ready",
         comparison,

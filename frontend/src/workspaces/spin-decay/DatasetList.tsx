@@ -1,7 +1,7 @@
 import { useEffect, useState } from "preact/hooks";
 
 import type { ApiError } from "../../api/client";
-import type { DatasetSummary } from "../../api/types";
+import type { DatasetSummary } from "../../api/datasets-api";
 import { ProblemMessage } from "../../components/ProblemMessage";
 import { formatDate } from "../../format/numbers";
 

@@ -1,4 +1,4 @@
-import type { ApplicabilityDomain } from "../../api/types";
+import type { ApplicabilityDomain } from "./spin-decay-api";
 import { formatFixed } from "../../format/numbers";
 import type { FieldErrors, FitOptionsDraft } from "./fit-options";
 import { useWriteAccess } from "../../app/identity";

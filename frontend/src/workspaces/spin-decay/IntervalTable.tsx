@@ -1,7 +1,7 @@
 import { Fragment } from "preact";
 import { useState } from "preact/hooks";
 
-import type { IntervalFit } from "../../api/types";
+import type { IntervalFit } from "./spin-decay-api";
 import {
   MISSING,
   formatDate,

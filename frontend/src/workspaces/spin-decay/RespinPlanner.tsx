@@ -1,7 +1,6 @@
 import { useState } from "preact/hooks";
 
-import { ApiError, api } from "../../api/client";
-import type { Fit } from "../../api/types";
+import { ApiError } from "../../api/client";
 import { downloadText } from "../../browser/download";
 import { type Figure, parseFigure } from "../../charts/figure";
 import { PlotlyChart } from "../../charts/PlotlyChart";
@@ -18,6 +17,7 @@ import {
   reportQuery,
   respinRequest,
 } from "./respin-plan";
+import { type Fit, spinDecayApi } from "./spin-decay-api";
 
 /** The forecast has no legend groups to hide; one set, so that a render does not redraw it. */
 const NO_HIDDEN: ReadonlySet<string> = new Set();
@@ -108,11 +108,7 @@ export function RespinPlanner({ fit, baseName }: RespinPlannerProps) {
     setErrors({});
     setPlan({ state: "loading" });
     try {
-      const answer = await api.request<RespinPlan>(
-        "POST",
-        "/planning/respin?figures=true",
-        respinRequest(fit, parsed),
-      );
+      const answer = await spinDecayApi.planRespin(respinRequest(fit, parsed));
       const figure = parseFigure(answer.figures?.["forecast"], "figures.forecast");
       setPlan({ state: "ready", plan: answer, figure });
     } catch (error) {
@@ -128,8 +124,7 @@ export function RespinPlanner({ fit, baseName }: RespinPlannerProps) {
     if (!parsed.ok) return;
     setReport("loading");
     try {
-      const path = `/datasets/${encodeURIComponent(fit.dataset_id)}/fits/${encodeURIComponent(fit.id)}/report.html?${reportQuery(parsed)}`;
-      const html = await api.requestText("GET", path);
+      const html = await spinDecayApi.getFitReport(fit.dataset_id, fit.id, reportQuery(parsed));
       downloadText(`${baseName}-respin-report.html`, "text/html", html);
     } catch (error) {
       setPlan({ state: "failed", error: asApiError(error) });

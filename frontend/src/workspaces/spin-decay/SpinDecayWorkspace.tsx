@@ -2,7 +2,7 @@ import { useMemo, useState } from "preact/hooks";
 
 import "./spin-decay.css";
 
-import { ApiError, api } from "../../api/client";
+import { ApiError } from "../../api/client";
 import { orientationHash, spinDecayHash } from "../../app/routing";
 import { CopyLink } from "../../components/CopyLink";
 import { ProblemMessage } from "../../components/ProblemMessage";
@@ -18,6 +18,7 @@ import { IntervalTable } from "./IntervalTable";
 import { optionsSummary } from "./compare";
 import { CompareFits } from "./CompareFits";
 import { RespinPlanner } from "./RespinPlanner";
+import { spinDecayApi } from "./spin-decay-api";
 import { type ExcludedPoint, clickedMeasurement, exclusionsOf } from "./outliers";
 import { SummaryCard } from "./SummaryCard";
 import { UploadPanel } from "./UploadPanel";
@@ -105,7 +106,7 @@ function Results({ state, shown, datasetName }: ResultsProps) {
   const downloadReport = async () => {
     setReport({ state: "loading" });
     try {
-      const html = await api.getFitReport(fit.dataset_id, fit.id);
+      const html = await spinDecayApi.getFitReport(fit.dataset_id, fit.id);
       downloadText(`${baseName}-report.html`, "text/html", html);
       setReport({ state: "idle" });
     } catch (error) {

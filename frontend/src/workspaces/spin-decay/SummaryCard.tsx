@@ -1,4 +1,4 @@
-import type { ApplicabilityDomain, FitSummary } from "../../api/types";
+import type { ApplicabilityDomain, FitSummary } from "./spin-decay-api";
 import { quantityHelp } from "../../components/help-texts";
 import {
   formatCount,

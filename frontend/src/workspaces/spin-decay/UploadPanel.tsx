@@ -1,6 +1,6 @@
 import { useEffect, useRef, useState } from "preact/hooks";
 
-import type { UploadOptions } from "../../api/types";
+import type { UploadOptions } from "../../api/datasets-api";
 import { NumberField } from "../../components/NumberField";
 import { ProblemMessage } from "../../components/ProblemMessage";
 import type { Busy, UploadFailure } from "./useSpinDecay";

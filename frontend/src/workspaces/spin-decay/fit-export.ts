@@ -2,7 +2,7 @@
 // and statistics repeated on each row, so the file loads as one tidy table) and as JSON (the
 // API's own body, statistics included).
 
-import type { Fit } from "../../api/types";
+import type { Fit } from "./spin-decay-api";
 import { csvRow } from "../../format/csv";
 
 export const CSV_COLUMNS = [

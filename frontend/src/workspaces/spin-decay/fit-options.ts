@@ -2,7 +2,7 @@
 // conversion into the API's request body with a message for every field that is not a number
 // in its range.
 
-import type { FitOptions } from "../../api/types";
+import type { FitOptions } from "./spin-decay-api";
 import { type ExcludedPoint, exclusionsOf } from "./outliers";
 
 export interface FitOptionsDraft {

@@ -1,7 +1,7 @@
 // The full statistics of an interval's fit (the API's IntervalFitOut), as the rows of the
 // table's expandable details: the same quantities and units as the report's statistics table.
 
-import type { IntervalFit } from "../../api/types";
+import type { IntervalFit } from "./spin-decay-api";
 import {
   MISSING,
   formatFixed,

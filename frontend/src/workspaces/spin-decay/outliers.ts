@@ -3,7 +3,7 @@
 // put `[interval label, index in the interval, note]` in every point's customdata, so the
 // point is named by the figure itself, not by where it happens to sit in a trace.
 
-import type { FitOptions, IntervalFit } from "../../api/types";
+import type { FitOptions, IntervalFit } from "./spin-decay-api";
 import type { Figure } from "../../charts/figure";
 import type { PlotPoint } from "../../charts/plot";
 

@@ -4,8 +4,8 @@
 
 import { useCallback, useEffect, useRef, useState } from "preact/hooks";
 
-import { ApiError, api } from "../../api/client";
-import type { DatasetSummary, Fit, UploadOptions } from "../../api/types";
+import { ApiError } from "../../api/client";
+import type { DatasetSummary, UploadOptions } from "../../api/datasets-api";
 import { replaceHash, spinDecayHash, spinDecayRoute } from "../../app/routing";
 import { type Figure, type XRange, parseFigure } from "../../charts/figure";
 import {
@@ -18,6 +18,7 @@ import {
 } from "./fit-options";
 import { detailForField } from "../../api/field-labels";
 import { type ExcludedPoint, exclusionsOf, toggledExclusion } from "./outliers";
+import { type Fit, spinDecayApi } from "./spin-decay-api";
 
 export interface FitFigures {
   readonly decay: Figure;
@@ -83,7 +84,7 @@ export function useSpinDecay() {
 
   const refreshDatasets = useCallback(async (): Promise<readonly DatasetSummary[]> => {
     try {
-      const list = await api.listDatasets();
+      const list = await spinDecayApi.listDatasets();
       setDatasets(list.items);
       setDatasetsState("ready");
       setDatasetsError(null);
@@ -101,7 +102,7 @@ export function useSpinDecay() {
     setHighlighted(null);
     setShown({ fit, figures: null, figuresError: null });
     try {
-      const set = await api.getFitFigures(fit.dataset_id, fit.id);
+      const set = await spinDecayApi.getFitFigures(fit.dataset_id, fit.id);
       if (token !== selection.current) return;
       setShown({ fit, figures: parseFigures(set.figures), figuresError: null });
     } catch (error) {
@@ -122,7 +123,7 @@ export function useSpinDecay() {
       setResultsError(null);
       setBusy("fit");
       try {
-        const fit = await api.createFit(datasetId, parsed.options);
+        const fit = await spinDecayApi.createFit(datasetId, parsed.options);
         if (token !== selection.current) return;
         setFits((previous) => [...previous, fit]);
         await show(fit, token);
@@ -154,7 +155,7 @@ export function useSpinDecay() {
       setResultsError(null);
       setBusy("load");
       try {
-        const stored = options.refit ? [] : (await api.listFits(datasetId)).items;
+        const stored = options.refit ? [] : (await spinDecayApi.listFits(datasetId)).items;
         if (token !== selection.current) return;
         setFits(stored);
         // A link names the fit to show; without one (or if it is gone) the latest is shown.
@@ -219,7 +220,7 @@ export function useSpinDecay() {
         try {
           // The dataset name field applies to a single file; several files keep their names.
           const perFile = files.length === 1 ? options : { ...options, name: undefined };
-          const dataset = await api.uploadDataset(file, file.name, perFile);
+          const dataset = await spinDecayApi.uploadDataset(file, file.name, perFile);
           lastStored = dataset.id;
         } catch (error) {
           failures.push({ fileName: file.name, error: asApiError(error) });
@@ -237,7 +238,7 @@ export function useSpinDecay() {
     setBusy("example");
     setUploadFailures([]);
     try {
-      const dataset = await api.createExampleDataset();
+      const dataset = await spinDecayApi.createExampleDataset();
       setBusy(null);
       await refreshDatasets();
       await select(dataset.id, { refit: true });
@@ -251,7 +252,7 @@ export function useSpinDecay() {
     async (datasetId: string) => {
       setBusy("delete");
       try {
-        await api.deleteDataset(datasetId);
+        await spinDecayApi.deleteDataset(datasetId);
         if (datasetId === selectedId) {
           selection.current += 1;
           replaceHash(spinDecayHash(null));
