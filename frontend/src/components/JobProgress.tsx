@@ -1,8 +1,8 @@
 import type { ApiError } from "../api/client";
-import { formatTimeLeft, type TimeLeft } from "../jobs/eta";
-import { isActive, type Job, type JobStatus } from "../jobs/jobs-api";
-import { type UseJobOptions, useJob } from "../jobs/useJob";
-import "../jobs/jobs.css";
+import { formatTimeLeft, type TimeLeft } from "../job-tracking/eta";
+import { isActive, type Job, type JobStatus } from "../job-tracking/jobs-api";
+import { type UseJobOptions, useJob } from "../job-tracking/useJob";
+import "../job-tracking/jobs.css";
 
 const STATUS_TEXT: Readonly<Record<JobStatus, string>> = {
   queued: "Queued",

@@ -17,9 +17,9 @@ import {
 import { type Figure, parseFigure } from "../../charts/figure";
 import type { PlotPoint } from "../../charts/plot";
 import { formatSignificant } from "../../format/numbers";
-import { submitTrackedJob } from "../../jobs/submit";
-import { trackedJobs } from "../../jobs/tracked-jobs";
-import { useTrackedJobs } from "../../jobs/useJob";
+import { submitTrackedJob } from "../../job-tracking/submit";
+import { trackedJobs } from "../../job-tracking/tracked-jobs";
+import { useTrackedJobs } from "../../job-tracking/useJob";
 import { parseCandidatesCsv } from "./candidates-csv";
 import {
   type CurvePoint,

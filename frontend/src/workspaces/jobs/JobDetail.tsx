@@ -9,9 +9,15 @@ import { PlotlyChart } from "../../charts/PlotlyChart";
 import { JobProgressView } from "../../components/JobProgress";
 import { ProblemMessage } from "../../components/ProblemMessage";
 import { formatDate } from "../../format/numbers";
-import { isActive, type Job, type JobResult, jobsApi, KIND_TITLES } from "../../jobs/jobs-api";
-import { asApiError } from "../../jobs/submit";
-import { type JobView, useJob } from "../../jobs/useJob";
+import {
+  isActive,
+  type Job,
+  type JobResult,
+  jobsApi,
+  KIND_TITLES,
+} from "../../job-tracking/jobs-api";
+import { asApiError } from "../../job-tracking/submit";
+import { type JobView, useJob } from "../../job-tracking/useJob";
 import { ResultSummary } from "./ResultSummary";
 import { summarizeResult } from "./result-summary";
 import type { JobListState } from "./useJobList";

@@ -1,7 +1,7 @@
 import { JobProgressView } from "../../components/JobProgress";
 import { ProblemMessage } from "../../components/ProblemMessage";
 import { formatDate } from "../../format/numbers";
-import { KIND_TITLES } from "../../jobs/jobs-api";
+import { KIND_TITLES } from "../../job-tracking/jobs-api";
 import type { JobListState } from "./useJobList";
 
 /** Every job on the server, newest first: kind, progress with time left and Cancel, created. */

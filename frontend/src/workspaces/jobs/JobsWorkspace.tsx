@@ -1,4 +1,4 @@
-import { isActive } from "../../jobs/jobs-api";
+import { isActive } from "../../job-tracking/jobs-api";
 import { JobDetail } from "./JobDetail";
 import { JobTable } from "./JobTable";
 import { SubmitPanel } from "./SubmitPanel";

@@ -3,7 +3,7 @@ import { useEffect, useState } from "preact/hooks";
 import type { ApiError } from "../../api/client";
 import { type DatasetSummary, datasetsApi } from "../../api/datasets-api";
 import { formatCount, formatDate } from "../../format/numbers";
-import { asApiError } from "../../jobs/submit";
+import { asApiError } from "../../job-tracking/submit";
 import type { FitOptionsDraft } from "../spin-decay/fit-options";
 import { NumberField } from "../../components/NumberField";
 import { DEFAULT_REFIT_DRAFT, type FormErrors, parseRefit, type RefitDraft } from "./job-forms";

@@ -1,8 +1,8 @@
 import { useState } from "preact/hooks";
 
 import type { ApiError } from "../../api/client";
-import type { JobCreate } from "../../jobs/jobs-api";
-import { asApiError } from "../../jobs/submit";
+import type { JobCreate } from "../../job-tracking/jobs-api";
+import { asApiError } from "../../job-tracking/submit";
 import { formFieldOf } from "./job-forms";
 import { MonteCarloForm } from "./MonteCarloForm";
 import { RefitForm } from "./RefitForm";

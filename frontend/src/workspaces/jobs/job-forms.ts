@@ -5,7 +5,7 @@
 // message next to the field.
 
 import type { components } from "../../api/schema";
-import type { JobCreate } from "../../jobs/jobs-api";
+import type { JobCreate } from "../../job-tracking/jobs-api";
 import { DEFAULT_DRAFT, type FitOptionsDraft, parseFitOptions } from "../spin-decay/fit-options";
 
 export type Model = "coaxial" | "satellite";

@@ -3,7 +3,7 @@
 // so every member is read through a guard: a missing or malformed member shows as missing
 // rather than breaking the view.
 
-import type { JobKindName, JobResult } from "../../jobs/jobs-api";
+import type { JobKindName, JobResult } from "../../job-tracking/jobs-api";
 
 type Json = Readonly<Record<string, unknown>>;
 

@@ -6,7 +6,7 @@
 import { useCallback, useEffect, useMemo, useRef, useState } from "preact/hooks";
 
 import type { ApiError } from "../../api/client";
-import { ProgressHistory, type TimeLeft } from "../../jobs/eta";
+import { ProgressHistory, type TimeLeft } from "../../job-tracking/eta";
 import {
   isActive,
   type Job,
@@ -14,11 +14,11 @@ import {
   type JobCreate,
   type JobList,
   jobsApi,
-} from "../../jobs/jobs-api";
-import { Poller } from "../../jobs/polling";
-import { asApiError, submitTrackedJob } from "../../jobs/submit";
-import { type TrackedJob, trackedJobs } from "../../jobs/tracked-jobs";
-import { useClock, useTrackedJobs } from "../../jobs/useJob";
+} from "../../job-tracking/jobs-api";
+import { Poller } from "../../job-tracking/polling";
+import { asApiError, submitTrackedJob } from "../../job-tracking/submit";
+import { type TrackedJob, trackedJobs } from "../../job-tracking/tracked-jobs";
+import { useClock, useTrackedJobs } from "../../job-tracking/useJob";
 
 export const ORIGIN = "jobs";
 /** Jobs listed (newest first). */

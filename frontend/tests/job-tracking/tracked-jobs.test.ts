@@ -1,8 +1,8 @@
 import { describe, expect, it } from "vitest";
 
 import { ApiError } from "../../src/api/client";
-import { JobsApi } from "../../src/jobs/jobs-api";
-import { submitTrackedJob } from "../../src/jobs/submit";
+import { JobsApi } from "../../src/job-tracking/jobs-api";
+import { submitTrackedJob } from "../../src/job-tracking/submit";
 import {
   MAX_TRACKED,
   parseTracked,
@@ -10,7 +10,7 @@ import {
   type StorageLike,
   type TrackedJob,
   TrackedJobStore,
-} from "../../src/jobs/tracked-jobs";
+} from "../../src/job-tracking/tracked-jobs";
 
 /** localStorage as the tests see it: a map of strings, optionally refusing writes. */
 class MemoryStorage implements StorageLike {

@@ -1,6 +1,6 @@
 // Job bodies shaped as GET /api/v1/jobs/{id} answers them, for the unit tests of the job views.
 
-import type { Job } from "../../src/jobs/jobs-api";
+import type { Job } from "../../src/job-tracking/jobs-api";
 
 export function job(overrides: Partial<Job> = {}): Job {
   return {

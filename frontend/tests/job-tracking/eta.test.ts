@@ -6,7 +6,7 @@ import {
   observedRate,
   ProgressHistory,
   RATE_WINDOW_MS,
-} from "../../src/jobs/eta";
+} from "../../src/job-tracking/eta";
 import { at, job } from "./job-fixtures";
 
 describe("estimateTimeLeft", () => {

@@ -11,7 +11,7 @@ import {
   DEFAULT_REFIT_DRAFT,
   SATELLITE_PARAMETERS,
   satelliteBaseFromPreset,
-} from "../../src/workspaces/jobs/job-forms";
+} from "../../../src/workspaces/jobs/job-forms";
 
 const PRESET: OrientationPreset = {
   lambda: 0.056,

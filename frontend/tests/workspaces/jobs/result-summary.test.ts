@@ -1,6 +1,6 @@
 import { describe, expect, it } from "vitest";
 
-import { extent, summarizeResult } from "../../src/workspaces/jobs/result-summary";
+import { extent, summarizeResult } from "../../../src/workspaces/jobs/result-summary";
 
 describe("summarizeResult", () => {
   it("orders the percentiles of a Monte Carlo study by their level", () => {

@@ -1,7 +1,7 @@
 import { afterEach, beforeEach, describe, expect, it, vi } from "vitest";
 
-import { Backoff, DEFAULT_BACKOFF, Poller, type Visibility } from "../../src/jobs/polling";
-import { classifyJob } from "../../src/jobs/useJob";
+import { Backoff, DEFAULT_BACKOFF, Poller, type Visibility } from "../../src/job-tracking/polling";
+import { classifyJob } from "../../src/job-tracking/useJob";
 import { at, job } from "./job-fixtures";
 
 describe("Backoff", () => {
