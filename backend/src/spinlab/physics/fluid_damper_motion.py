@@ -36,7 +36,8 @@ the fluid takes out, which grows on average: ⟨·⟩ along (2.3) is ½ω₀²(R
 and W = ∫(ω − ω₀e₂)·m_ext dt (the work of the external moment), so h₀ + E_d − W is conserved.
 
 Everything is per unit A: R/A in s, energies in 1/s². The loop runs compiled
-(:mod:`spinlab.physics.rk_dop853`).
+(:mod:`spinlab.physics.rk_dop853`); the input checks, the start and the sampling of a run, which
+the flywheel shares, are in :mod:`spinlab.physics.motion_run`.
 """
 
 from __future__ import annotations
@@ -48,29 +49,12 @@ import numba
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from spinlab.physics import interruption
+from spinlab.physics import motion_run
 from spinlab.physics.conical_precession import conical_precession
 from spinlab.physics.dampers import FluidCavityDamper
 from spinlab.physics.external_moments import NO_MOMENT, ExternalMoment
-from spinlab.physics.parameter_checks import (
-    ParameterValueError,
-    check_finite,
-    check_inertia_ratio,
-    check_positive,
-)
-from spinlab.physics.revolution_means import output_grid, revolution_trend
-from spinlab.physics.rk_dop853 import (
-    TQ,
-    Dop853Work,
-    dop853_advance,
-    dop853_result,
-    dop853_workspace,
-)
-from spinlab.physics.satellite_motion import (
-    MAX_ASYMMETRY,
-    orientation_error_rad,
-    rigid_jacobi_integral,
-)
+from spinlab.physics.rk_dop853 import TQ, Dop853Work, dop853_advance
+from spinlab.physics.satellite_motion import orientation_error_rad, rigid_jacobi_integral
 
 __all__ = [
     "N_FLUID_STATE",
@@ -215,69 +199,20 @@ def _drive(
 
 
 @dataclass(frozen=True)
-class FluidSimulationResult:
+class FluidSimulationResult(motion_run.MotionResult):
     """Solution of (1.1)–(1.2) with the fluid damper, sampled on a uniform grid.
 
-    All series have shape (m,) and share ``t_s``. Angles in rad, rates in rad/s, energies per
-    unit A in 1/s².
+    The series and the bookkeeping are those of :class:`~spinlab.physics.motion_run.MotionResult`;
+    ``jacobi`` is the carrier's Jacobi integral h₀(t) and ``dissipated`` the energy E_d(t) taken
+    out by the fluid since the start. One right-hand-side evaluation (``nfev``) costs about as
+    much as one of the flywheel kernel.
 
     Attributes
     ----------
-    t_s : ndarray
-        Sample times from the start, s.
-    gamma_rad, delta_rad, beta_rad, omega1_rad_s, omega2_rad_s, omega3_rad_s
-        The state.
-    orientation_error_rad : ndarray
-        Angle between Ox₁ and −OX₃.
-    omega1_trend_rad_s : ndarray
-        Per-revolution means of ω₁ interpolated to the samples (NaN for a run shorter than
-        one revolution 2π/ω₀).
-    revolution_mid_s, revolution_mean_omega1_rad_s : ndarray, shape (k,)
-        Mid-times and means of ω₁ over the complete revolutions.
-    jacobi : ndarray
-        The carrier's Jacobi integral h₀(t).
-    dissipated : ndarray
-        E_d(t), the energy taken out by the fluid since the start.
-    external_work : ndarray
-        W(t), the work of the external moment since the start.
-    invariant_drift : float
-        max |h₀ + E_d − W − h₀(0)| / max(|h₀(0)|, ω₀²).
-    lam, omega0_rad_s, epsilon_b_over_c : float
     damper : FluidCavityDamper
-    moment : ExternalMoment
-    rtol : float
-    success : bool
-    message : str
-    nfev, nsteps, nrejected : int
-        Integrator counts (one evaluation costs about as much as one of the flywheel kernel).
     """
 
-    t_s: NDArray[np.float64]
-    gamma_rad: NDArray[np.float64]
-    delta_rad: NDArray[np.float64]
-    beta_rad: NDArray[np.float64]
-    omega1_rad_s: NDArray[np.float64]
-    omega2_rad_s: NDArray[np.float64]
-    omega3_rad_s: NDArray[np.float64]
-    orientation_error_rad: NDArray[np.float64]
-    omega1_trend_rad_s: NDArray[np.float64]
-    revolution_mid_s: NDArray[np.float64]
-    revolution_mean_omega1_rad_s: NDArray[np.float64]
-    jacobi: NDArray[np.float64]
-    dissipated: NDArray[np.float64]
-    external_work: NDArray[np.float64]
-    invariant_drift: float
-    lam: float
-    omega0_rad_s: float
-    epsilon_b_over_c: float
     damper: FluidCavityDamper
-    moment: ExternalMoment
-    rtol: float
-    success: bool
-    message: str
-    nfev: int
-    nsteps: int
-    nrejected: int
 
 
 def fluid_default_atol(
@@ -355,75 +290,32 @@ def simulate_fluid(
     2 deg/s), and 1.7 times as many at rtol 1e-12. One evaluation costs about what one of the
     flywheel kernel does.
     """
-    lam = check_inertia_ratio(lam)
-    omega0 = check_positive("omega0_rad_s", omega0_rad_s)
-    duration = check_positive("duration_s", duration_s)
-    asym = check_finite("epsilon_b_over_c", epsilon_b_over_c)
-    if abs(asym) > MAX_ASYMMETRY:
-        raise ParameterValueError("epsilon_b_over_c", f"|εB/C| must be <= {MAX_ASYMMETRY}")
-    if isinstance(n_samples, bool) or int(n_samples) != n_samples or not 2 <= n_samples <= 200_001:
-        raise ParameterValueError("n_samples", "must be an integer in [2, 200001]")
-    rt = check_finite("rtol", rtol)
-    if not 1e-13 <= rt <= 1e-3:
-        raise ParameterValueError("rtol", f"must lie in [1e-13, 1e-3], got {rt!r}")
-    if (omega_initial_rad_s is None) == (state0 is None):
-        raise ParameterValueError(
-            "omega_initial_rad_s", "give exactly one of omega_initial_rad_s and state0"
-        )
-    if state0 is None:
-        assert omega_initial_rad_s is not None
-        cp = conical_precession(lam, omega0, omega_initial_rad_s, gamma0_rad)
-        y0 = cp.state([0.0])[:, 0]
-    else:
-        y0 = np.asarray(state0, dtype=np.float64).ravel()
-        if y0.shape != (N_FLUID_STATE,) or not np.all(np.isfinite(y0)):
-            raise ParameterValueError("state0", "must be 6 finite numbers γ, δ, β, ω₁, ω₂, ω₃")
-        if abs(math.cos(y0[2])) < 1e-6:
-            raise ParameterValueError("state0", "β = ±90° is singular for the angles of (1.1)")
-    p = pack_fluid_parameters(lam, omega0, damper, asym, moment)
-    grid = output_grid(duration, omega0, int(n_samples))
-    work = dop853_workspace(
-        np.concatenate([y0, [0.0, 0.0, 0.0]]),
-        0.0,
-        duration,
-        grid.t_all,
-        rtol=rt,
-        atol=fluid_default_atol(y0, omega0, rt),
+    run = motion_run.check_run_inputs(
+        lam, omega0_rad_s, duration_s, epsilon_b_over_c, n_samples, rtol
     )
-    if not _drive(work, p, interruption.current_flag()):
-        raise interruption.Interrupted("stopped during the integration of (1.1)–(1.2)")
-    res = dop853_result(work)
-    ys = grid.at(res.y, grid.t_samples)
-    rev = revolution_trend(grid, res.y[8])
+    lam, omega0, asym, rt = run.lam, run.omega0_rad_s, run.epsilon_b_over_c, run.rtol
+
+    def on_precession(omega: float) -> NDArray[np.float64]:
+        """The rigid body's state on the conical precession (2.3) with Ω = omega."""
+        return conical_precession(lam, omega0, omega, gamma0_rad).state([0.0])[:, 0]
+
+    y0 = motion_run.start_state(
+        omega_initial_rad_s, state0, on_precession, N_FLUID_STATE, "γ, δ, β, ω₁, ω₂, ω₃"
+    )
+    p = pack_fluid_parameters(lam, omega0, damper, asym, moment)
+    y_full = np.concatenate([y0, [0.0, 0.0, 0.0]])
+    atol = fluid_default_atol(y0, omega0, rt)
+    sampled = motion_run.integrate_sampled(_drive, y_full, p, atol, run, omega1_integral_row=8)
+    ys = sampled.states
     h = rigid_jacobi_integral(ys, lam, omega0, asym)
-    e_d, w_ext = ys[6], ys[7]
-    scale = max(abs(float(h[0])), omega0**2)
-    drift = float(np.nanmax(np.abs(h + e_d - w_ext - h[0]))) / scale if res.success else math.nan
-    return FluidSimulationResult(
-        t_s=grid.t_samples,
-        gamma_rad=ys[0],
-        delta_rad=ys[1],
-        beta_rad=ys[2],
-        omega1_rad_s=ys[3],
-        omega2_rad_s=ys[4],
-        omega3_rad_s=ys[5],
-        orientation_error_rad=orientation_error_rad(ys[1], ys[2]),
-        omega1_trend_rad_s=rev.trend_rad_s,
-        revolution_mid_s=rev.mid_s,
-        revolution_mean_omega1_rad_s=rev.mean_rad_s,
+    return motion_run.motion_result(
+        FluidSimulationResult,
+        run,
+        sampled,
+        orientation_error=orientation_error_rad(ys[1], ys[2]),
         jacobi=h,
-        dissipated=e_d,
-        external_work=w_ext,
-        invariant_drift=drift,
-        lam=lam,
-        omega0_rad_s=omega0,
-        epsilon_b_over_c=asym,
-        damper=damper,
+        dissipated=ys[6],
+        external_work=ys[7],
         moment=moment,
-        rtol=rt,
-        success=res.success,
-        message=res.message,
-        nfev=res.nfev,
-        nsteps=res.nsteps,
-        nrejected=res.nrejected,
+        damper=damper,
     )

@@ -25,36 +25,25 @@ The state also carries the energy dissipated by the damper, E_d with Ė_d = εκ
 W = ∫(ω₁ − ω₀a₂₁)m₁dt on the motion relative to the orbital frame. With a non-zero moment the
 state carries W too, so h + E_d − W is conserved; without one the state and the arithmetic are
 those of the moment-free equations, bit for bit. The loop runs compiled
-(:mod:`spinlab.physics.rk_dop853`).
+(:mod:`spinlab.physics.rk_dop853`); the input checks, the start and the sampling of a run, which
+the fluid damper shares, are in :mod:`spinlab.physics.motion_run`.
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import partial
 
 import numba
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from spinlab.physics import interruption
+from spinlab.physics import motion_run
 from spinlab.physics.conical_precession import conical_precession
 from spinlab.physics.dampers import FlywheelDamper, flywheel_periodic_solution
 from spinlab.physics.external_moments import NO_MOMENT, ExternalMoment
-from spinlab.physics.parameter_checks import (
-    ParameterValueError,
-    check_finite,
-    check_inertia_ratio,
-    check_positive,
-)
-from spinlab.physics.revolution_means import output_grid, revolution_trend
-from spinlab.physics.rk_dop853 import (
-    TQ,
-    Dop853Work,
-    dop853_advance,
-    dop853_result,
-    dop853_workspace,
-)
+from spinlab.physics.rk_dop853 import TQ, Dop853Work, dop853_advance
 
 __all__ = [
     "N_STATE",
@@ -76,8 +65,6 @@ N_STATE = 8
 N_INTEGRATED = 10
 #: With an external moment the state also carries its work W, after ∫ω₁dt.
 N_INTEGRATED_WITH_MOMENT = 11
-#: Largest accepted εB/C: the theory treats the asymmetry as a small perturbation.
-MAX_ASYMMETRY = 0.5
 
 
 def pack_parameters(
@@ -298,74 +285,24 @@ def initial_state_on_precession(
 
 
 @dataclass(frozen=True)
-class SimulationResult:
+class SimulationResult(motion_run.MotionResult):
     """Solution of (1.1)–(1.2) with the flywheel damper, sampled on a uniform grid.
 
-    All series have shape (m,) and share ``t_s``. Angles in rad, rates in rad/s, energies per
-    unit axial moment A in 1/s² (rad²/s²).
+    The carrier's series and the bookkeeping are those of
+    :class:`~spinlab.physics.motion_run.MotionResult`; ``jacobi`` is h of
+    :func:`jacobi_integral` and ``dissipated`` the energy E_d(t) dissipated by the flywheel's
+    friction since the start.
 
     Attributes
     ----------
-    t_s : ndarray
-        Sample times from the start, s.
-    gamma_rad, delta_rad, beta_rad, omega1_rad_s, omega2_rad_s, omega3_rad_s, q_rad, qdot_rad_s
-        The state.
-    orientation_error_rad : ndarray
-        Angle between Ox₁ and −OX₃.
-    omega1_trend_rad_s : ndarray
-        Slow trend of ω₁: the per-revolution means below, interpolated linearly to the samples
-        (held constant before the first and after the last mid-revolution time); NaN if the run
-        is shorter than one revolution 2π/ω₀.
-    revolution_mid_s, revolution_mean_omega1_rad_s : ndarray, shape (k,)
-        Mid-times and means of ω₁ over the consecutive complete revolutions [jT, (j + 1)T].
-    jacobi : ndarray
-        Jacobi integral h(t).
-    dissipated : ndarray
-        Energy E_d(t) dissipated by the damper since the start.
-    external_work : ndarray
-        W(t), the work of the external moment since the start (zeros without one).
-    invariant_drift : float
-        max |h + E_d − W − h(0)| / max(|h(0)|, ω₀²): relative drift of the conserved
-        combination.
-    lam, omega0_rad_s, epsilon_b_over_c : float
-        The parameters.
+    q_rad, qdot_rad_s : ndarray, shape (m,)
+        The flywheel's angle and rate.
     damper : FlywheelDamper
-    moment : ExternalMoment
-    rtol : float
-    success : bool
-    message : str
-    nfev, nsteps, nrejected : int
-        Integrator counts.
     """
 
-    t_s: NDArray[np.float64]
-    gamma_rad: NDArray[np.float64]
-    delta_rad: NDArray[np.float64]
-    beta_rad: NDArray[np.float64]
-    omega1_rad_s: NDArray[np.float64]
-    omega2_rad_s: NDArray[np.float64]
-    omega3_rad_s: NDArray[np.float64]
     q_rad: NDArray[np.float64]
     qdot_rad_s: NDArray[np.float64]
-    orientation_error_rad: NDArray[np.float64]
-    omega1_trend_rad_s: NDArray[np.float64]
-    revolution_mid_s: NDArray[np.float64]
-    revolution_mean_omega1_rad_s: NDArray[np.float64]
-    jacobi: NDArray[np.float64]
-    dissipated: NDArray[np.float64]
-    external_work: NDArray[np.float64]
-    invariant_drift: float
-    lam: float
-    omega0_rad_s: float
-    epsilon_b_over_c: float
     damper: FlywheelDamper
-    moment: ExternalMoment
-    rtol: float
-    success: bool
-    message: str
-    nfev: int
-    nsteps: int
-    nrejected: int
 
 
 def default_atol(
@@ -438,30 +375,14 @@ def simulate(
     ParameterValueError
         For impossible inputs; ``field`` names the parameter.
     """
-    lam = check_inertia_ratio(lam)
-    omega0 = check_positive("omega0_rad_s", omega0_rad_s)
-    duration = check_positive("duration_s", duration_s)
-    asym = check_finite("epsilon_b_over_c", epsilon_b_over_c)
-    if abs(asym) > MAX_ASYMMETRY:
-        raise ParameterValueError("epsilon_b_over_c", f"|εB/C| must be <= {MAX_ASYMMETRY}")
-    if isinstance(n_samples, bool) or int(n_samples) != n_samples or not 2 <= n_samples <= 200_001:
-        raise ParameterValueError("n_samples", "must be an integer in [2, 200001]")
-    rt = check_finite("rtol", rtol)
-    if not 1e-13 <= rt <= 1e-3:
-        raise ParameterValueError("rtol", f"must lie in [1e-13, 1e-3], got {rt!r}")
-    if (omega_initial_rad_s is None) == (state0 is None):
-        raise ParameterValueError(
-            "omega_initial_rad_s", "give exactly one of omega_initial_rad_s and state0"
-        )
-    if state0 is None:
-        assert omega_initial_rad_s is not None
-        y0 = initial_state_on_precession(lam, omega0, damper, omega_initial_rad_s, gamma0_rad)
-    else:
-        y0 = np.asarray(state0, dtype=np.float64).ravel()
-        if y0.shape != (N_STATE,) or not np.all(np.isfinite(y0)):
-            raise ParameterValueError("state0", "must be 8 finite numbers γ, δ, β, ω₁..ω₃, q, q̇")
-        if abs(math.cos(y0[2])) < 1e-6:
-            raise ParameterValueError("state0", "β = ±90° is singular for the angles of (1.1)")
+    run = motion_run.check_run_inputs(
+        lam, omega0_rad_s, duration_s, epsilon_b_over_c, n_samples, rtol
+    )
+    lam, omega0, asym, rt = run.lam, run.omega0_rad_s, run.epsilon_b_over_c, run.rtol
+    precession = partial(initial_state_on_precession, lam, omega0, damper, gamma0_rad=gamma0_rad)
+    y0 = motion_run.start_state(
+        omega_initial_rad_s, state0, precession, N_STATE, "γ, δ, β, ω₁..ω₃, q, q̇"
+    )
     p = pack_parameters(lam, omega0, damper, asym, moment)
     atol = default_atol(y0, omega0, damper, rt)
     # Without a moment W ≡ 0 is not integrated: the step control (an RMS over the state)
@@ -469,46 +390,22 @@ def simulate(
     extra = [0.0, 0.0] if moment.is_zero else [0.0, 0.0, 0.0]
     if not moment.is_zero:
         atol = np.append(atol, atol[8])
-    y_full = np.concatenate([y0, extra])
-    grid = output_grid(duration, omega0, int(n_samples))
-    work = dop853_workspace(y_full, 0.0, duration, grid.t_all, rtol=rt, atol=atol)
-    if not _drive(work, p, interruption.current_flag()):
-        raise interruption.Interrupted("stopped during the integration of (1.1)–(1.2)")
-    res = dop853_result(work)
-    ys = grid.at(res.y, grid.t_samples)
-    rev = revolution_trend(grid, res.y[9])
-    h = jacobi_integral(ys, p)
+    sampled = motion_run.integrate_sampled(
+        _drive, np.concatenate([y0, extra]), p, atol, run, omega1_integral_row=9
+    )
+    ys = sampled.states
     e_d = ys[8]
     w_ext = np.zeros_like(e_d) if moment.is_zero else ys[10]
-    scale = max(abs(float(h[0])), omega0**2)
-    drift = float(np.nanmax(np.abs(h + e_d - w_ext - h[0]))) / scale if res.success else math.nan
-    return SimulationResult(
-        t_s=grid.t_samples,
-        gamma_rad=ys[0],
-        delta_rad=ys[1],
-        beta_rad=ys[2],
-        omega1_rad_s=ys[3],
-        omega2_rad_s=ys[4],
-        omega3_rad_s=ys[5],
-        q_rad=ys[6],
-        qdot_rad_s=ys[7],
-        orientation_error_rad=orientation_error_rad(ys[1], ys[2]),
-        omega1_trend_rad_s=rev.trend_rad_s,
-        revolution_mid_s=rev.mid_s,
-        revolution_mean_omega1_rad_s=rev.mean_rad_s,
-        jacobi=h,
+    return motion_run.motion_result(
+        SimulationResult,
+        run,
+        sampled,
+        orientation_error=orientation_error_rad(ys[1], ys[2]),
+        jacobi=jacobi_integral(ys, p),
         dissipated=e_d,
         external_work=w_ext,
-        invariant_drift=drift,
-        lam=lam,
-        omega0_rad_s=omega0,
-        epsilon_b_over_c=asym,
-        damper=damper,
         moment=moment,
-        rtol=rt,
-        success=res.success,
-        message=res.message,
-        nfev=res.nfev,
-        nsteps=res.nsteps,
-        nrejected=res.nrejected,
+        q_rad=ys[6],
+        qdot_rad_s=ys[7],
+        damper=damper,
     )
