@@ -54,7 +54,11 @@ from spinlab.physics.conical_precession import conical_precession
 from spinlab.physics.dampers import FluidCavityDamper
 from spinlab.physics.external_moments import NO_MOMENT, ExternalMoment
 from spinlab.physics.rk_dop853 import TQ, Dop853Work, dop853_advance
-from spinlab.physics.satellite_motion import orientation_error_rad, rigid_jacobi_integral
+from spinlab.physics.satellite_motion import (
+    carrier_kinematics,
+    orientation_error_rad,
+    rigid_jacobi_integral,
+)
 
 __all__ = [
     "N_FLUID_STATE",
@@ -130,28 +134,13 @@ def fluid_rhs(
     r23 = p[8]
     mc = p[9]
     kk = p[10]
-    g = y[0]
-    d = y[1]
-    b = y[2]
     w1 = y[3]
     w2 = y[4]
     w3 = y[5]
-    sg = math.sin(g)
-    cg = math.cos(g)
-    sd = math.sin(d)
-    cd = math.cos(d)
-    sb = math.sin(b)
-    cb = math.cos(b)
+    sg, cg, sb, cb, a31, a32, a33 = carrier_kinematics(y, w0, out)
     a21 = sb
     a22 = cb * cg
     a23 = -cb * sg
-    a31 = -cd * cb
-    a32 = -sd * sg + cd * sb * cg
-    a33 = -sd * cg - cd * sb * sg
-    tt = w2 * cg - w3 * sg
-    out[0] = w1 - sb / cb * tt
-    out[1] = tt / cb - w0
-    out[2] = w2 * sg + w3 * cg
     # a = ω̇ of the rigid body (m = 0), written as the flywheel kernel writes it for ε = 0
     g3 = 3.0 * w0 * w0
     k_1 = i1 * w1

@@ -48,6 +48,7 @@ from spinlab.physics.rk_dop853 import TQ, Dop853Work, dop853_advance
 __all__ = [
     "N_STATE",
     "SimulationResult",
+    "carrier_kinematics",
     "default_atol",
     "direction_cosines",
     "initial_state_on_precession",
@@ -96,6 +97,50 @@ def pack_parameters(
     )
 
 
+@numba.njit(cache=True, nogil=True, inline="always")
+def carrier_kinematics(
+    y: NDArray[np.float64], w0: float, out: NDArray[np.float64]
+) -> tuple[float, float, float, float, float, float, float]:  # pragma: no cover - compiled
+    """Kinematic equations (1.1) of γ, δ, β, written into ``out[0:3]``, for any damper.
+
+    Parameters
+    ----------
+    y : ndarray, shape (≥ 6,)
+        γ, δ, β (rad), ω₁, ω₂, ω₃ (rad/s), then the damper's state.
+    w0 : float
+        Orbital rate ω₀, rad/s.
+    out : ndarray, shape of ``y``
+        Receives γ̇, δ̇, β̇ in its first three entries.
+
+    Returns
+    -------
+    tuple of float
+        sin γ, cos γ, sin β, cos β and the direction cosines a₃₁, a₃₂, a₃₃ of §1 (the local
+        vertical e of the gravity-gradient torque (1.2)), which the dynamics reuse. Inlined,
+        so a right-hand side costs what it did with these lines written in it.
+    """
+    g = y[0]
+    d = y[1]
+    b = y[2]
+    w1 = y[3]
+    w2 = y[4]
+    w3 = y[5]
+    sg = math.sin(g)
+    cg = math.cos(g)
+    sd = math.sin(d)
+    cd = math.cos(d)
+    sb = math.sin(b)
+    cb = math.cos(b)
+    a31 = -cd * cb
+    a32 = -sd * sg + cd * sb * cg
+    a33 = -sd * cg - cd * sb * sg
+    tt = w2 * cg - w3 * sg
+    out[0] = w1 - sb / cb * tt
+    out[1] = tt / cb - w0
+    out[2] = w2 * sg + w3 * cg
+    return sg, cg, sb, cb, a31, a32, a33
+
+
 @numba.njit(cache=True, nogil=True)
 def satellite_rhs(
     t: float, y: NDArray[np.float64], p: NDArray[np.float64], out: NDArray[np.float64]
@@ -130,27 +175,12 @@ def satellite_rhs(
     i1 = 1.0
     i2 = (1.0 + p[8]) / lam
     i3 = 1.0 / lam
-    g = y[0]
-    d = y[1]
-    b = y[2]
     w1 = y[3]
     w2 = y[4]
     w3 = y[5]
     q = y[6]
     qd = y[7]
-    sg = math.sin(g)
-    cg = math.cos(g)
-    sd = math.sin(d)
-    cd = math.cos(d)
-    sb = math.sin(b)
-    cb = math.cos(b)
-    a31 = -cd * cb
-    a32 = -sd * sg + cd * sb * cg
-    a33 = -sd * cg - cd * sb * sg
-    tt = w2 * cg - w3 * sg
-    out[0] = w1 - sb / cb * tt
-    out[1] = tt / cb - w0
-    out[2] = w2 * sg + w3 * cg
+    _, _, sb, _, a31, a32, a33 = carrier_kinematics(y, w0, out)
     k_1 = i1 * w1 + eps * qd * n1
     k_2 = i2 * w2 + eps * qd * n2
     k_3 = i3 * w3 + eps * qd * n3
