@@ -19,24 +19,18 @@ from pebble import ProcessExpired
 from starlette.requests import Request
 
 from event_loops import run_in_own_loop
+from manual_engine import ManualEngine
 from spinlab.execution.calls import Call
 from spinlab.execution.executor import Executor, WorkerFailed, worker_died
 from spinlab.execution.scheduler import ComputeScheduler
 
 
-class FailingEngine:
+class FailingEngine(ManualEngine):
     """Every call fails at once with ``error``."""
 
-    name = "local"
-
     def __init__(self, error: BaseException) -> None:
+        super().__init__(workers=1)
         self.error = error
-
-    def capacity(self) -> int:
-        return 1
-
-    def ready(self) -> bool:
-        return True
 
     def start(
         self,
@@ -47,16 +41,9 @@ class FailingEngine:
         timeout_s: float | None,
         priority: int,
     ) -> cf.Future[Any]:
-        future: cf.Future[Any] = cf.Future()
-        future.set_running_or_notify_cancel()
+        future = super().start(fn, args, key=key, timeout_s=timeout_s, priority=priority)
         future.set_exception(self.error)
         return future
-
-    def cancel(self, future: cf.Future[Any]) -> None:
-        pass
-
-    def close(self) -> None:
-        pass
 
 
 def _request() -> Request:
