@@ -1010,6 +1010,26 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/v1/orientation/required-moments/report.html": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Orientation Required Moments Report
+         * @description A self-contained HTML report of the required external moments (§4's check).
+         */
+        post: operations["required_moments_report"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/v1/orientation/resonances": {
         parameters: {
             query?: never;
@@ -3806,10 +3826,29 @@ export interface components {
              */
             constant_deg_s_per_day: number;
             /**
+             * Constant Largest Gap At Days
+             * @description Time after the start of the interval at which that gap is largest, days
+             */
+            constant_largest_gap_at_days: number;
+            /**
+             * Constant Largest Gap Deg S
+             * @description Largest |Ω| gap over the interval between the constant moment's straight line and the exponential (4.2) it replaces, deg/s: measurements this much apart tell the two laws apart
+             */
+            constant_largest_gap_deg_s: number;
+            /**
              * Constant N M
              * @description M_c = A·(M_c/A), N·m (null without A)
              */
             constant_n_m: number | null;
+            /**
+             * Figures
+             * @description With ?figures=true: omega (Ω(t) over the interval under each moment alone, beside the observed exponential)
+             */
+            figures?: {
+                [key: string]: {
+                    [key: string]: unknown;
+                };
+            } | null;
             /** Interval Days */
             interval_days: number;
             /**
@@ -5009,43 +5048,43 @@ export interface operations {
                      * @example {
                      *       "items": [
                      *         {
-                     *           "created_at": "2026-12-18T11:17:35.698947Z",
+                     *           "created_at": "2026-12-18T16:16:08.435698Z",
                      *           "created_by": "initial-admin",
-                     *           "id": "e99e6c3cba79478690d08d5633238dd1",
-                     *           "job_id": "e99e6c3cba79478690d08d5633238dd1",
+                     *           "id": "a84cedf2f85f4f7ca1b2b866aca46fa4",
+                     *           "job_id": "a84cedf2f85f4f7ca1b2b866aca46fa4",
                      *           "kind": "job:design-map",
                      *           "links": {
-                     *             "api": "/api/v1/jobs/e99e6c3cba79478690d08d5633238dd1",
-                     *             "dashboard": "#/design-space/job/e99e6c3cba79478690d08d5633238dd1",
-                     *             "report": "/api/v1/jobs/e99e6c3cba79478690d08d5633238dd1/report.html"
+                     *             "api": "/api/v1/jobs/a84cedf2f85f4f7ca1b2b866aca46fa4",
+                     *             "dashboard": "#/design-space/job/a84cedf2f85f4f7ca1b2b866aca46fa4",
+                     *             "report": "/api/v1/jobs/a84cedf2f85f4f7ca1b2b866aca46fa4/report.html"
                      *           },
                      *           "name": "design-map job",
                      *           "spinlab_version": null
                      *         },
                      *         {
-                     *           "created_at": "2026-12-18T11:17:10.189312Z",
+                     *           "created_at": "2026-12-18T16:15:50.677943Z",
                      *           "created_by": "initial-admin",
-                     *           "id": "cc47c28643f04cedb79a810e961f79c9",
+                     *           "id": "758c611b8205408f8cfc348b546b5cf0",
                      *           "job_id": null,
                      *           "kind": "decay-law",
                      *           "links": {
-                     *             "api": "/api/v1/analyses/cc47c28643f04cedb79a810e961f79c9",
-                     *             "dashboard": "#/orientation/cc47c28643f04cedb79a810e961f79c9",
-                     *             "report": "/api/v1/analyses/cc47c28643f04cedb79a810e961f79c9/report.html"
+                     *             "api": "/api/v1/analyses/758c611b8205408f8cfc348b546b5cf0",
+                     *             "dashboard": "#/orientation/758c611b8205408f8cfc348b546b5cf0",
+                     *             "report": "/api/v1/analyses/758c611b8205408f8cfc348b546b5cf0/report.html"
                      *           },
                      *           "name": "fluid damper, 10 days",
                      *           "spinlab_version": "0.1.0"
                      *         },
                      *         {
-                     *           "created_at": "2026-12-18T11:17:08.181850Z",
+                     *           "created_at": "2026-12-18T16:15:48.716947Z",
                      *           "created_by": "initial-admin",
-                     *           "id": "9a7d7d0ddfcc46f7ba7bc96152b6ae74",
-                     *           "job_id": "9a7d7d0ddfcc46f7ba7bc96152b6ae74",
+                     *           "id": "8e27332c44d34c23979e8d627325211b",
+                     *           "job_id": "8e27332c44d34c23979e8d627325211b",
                      *           "kind": "job:design-map",
                      *           "links": {
-                     *             "api": "/api/v1/jobs/9a7d7d0ddfcc46f7ba7bc96152b6ae74",
-                     *             "dashboard": "#/design-space/job/9a7d7d0ddfcc46f7ba7bc96152b6ae74",
-                     *             "report": "/api/v1/jobs/9a7d7d0ddfcc46f7ba7bc96152b6ae74/report.html"
+                     *             "api": "/api/v1/jobs/8e27332c44d34c23979e8d627325211b",
+                     *             "dashboard": "#/design-space/job/8e27332c44d34c23979e8d627325211b",
+                     *             "report": "/api/v1/jobs/8e27332c44d34c23979e8d627325211b/report.html"
                      *           },
                      *           "name": "design-map job",
                      *           "spinlab_version": null
@@ -5136,9 +5175,9 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T11:17:10.189312Z",
+                     *       "created_at": "2026-12-18T16:15:50.677943Z",
                      *       "created_by": "initial-admin",
-                     *       "id": "cc47c28643f04cedb79a810e961f79c9",
+                     *       "id": "758c611b8205408f8cfc348b546b5cf0",
                      *       "inputs": {
                      *         "damper": {
                      *           "r22_plus_r33_over_a": 1.7,
@@ -5328,9 +5367,9 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T11:17:10.189312Z",
+                     *       "created_at": "2026-12-18T16:15:50.677943Z",
                      *       "created_by": "initial-admin",
-                     *       "id": "cc47c28643f04cedb79a810e961f79c9",
+                     *       "id": "758c611b8205408f8cfc348b546b5cf0",
                      *       "inputs": {
                      *         "damper": {
                      *           "r22_plus_r33_over_a": 1.7,
@@ -5670,27 +5709,27 @@ export interface operations {
                      *           "error_of": "largest |Δ(p₂, q₂)| over [0, T], relative to |ωG|",
                      *           "fitted_law": null,
                      *           "floored_law": {
-                     *             "exponent": -0.5973768005006113,
-                     *             "floor": 7.278088047618975e-10,
-                     *             "prefactor": 5.991334411091994e-11,
-                     *             "rms_log_residual": 8.198743989715004e-10,
+                     *             "exponent": -0.5975101645861343,
+                     *             "floor": 7.279054231248414e-10,
+                     *             "prefactor": 5.987261120365058e-11,
+                     *             "rms_log_residual": 1.6433073372809044e-9,
                      *             "x_max": 0.08,
                      *             "x_min": 0.02
                      *           },
                      *           "label": "transverse rates with the exact phase (3.4)",
                      *           "name": "exact_phase_3_4",
                      *           "power_law": {
-                     *             "exponent": -0.2162911783996792,
+                     *             "exponent": -0.21628769739027587,
                      *             "floor": 0,
-                     *             "prefactor": 5.745630305633289e-10,
-                     *             "rms_log_residual": 0.00926323322257412,
+                     *             "prefactor": 5.745689069532305e-10,
+                     *             "rms_log_residual": 0.009266372005609105,
                      *             "x_max": 0.08,
                      *             "x_min": 0.02
                      *           },
                      *           "relative_errors": [
-                     *             1.347890377509491e-9,
-                     *             1.1376546075032469e-9,
-                     *             9.98698293840893e-10
+                     *             1.3478887993929952e-9,
+                     *             1.1376484456209e-9,
+                     *             9.987019439882069e-10
                      *           ],
                      *           "theory_exponent": null,
                      *           "theory_reason": null,
@@ -5701,27 +5740,27 @@ export interface operations {
                      *           "error_of": "largest |Δ(p₂, q₂)| over [0, T], relative to |ωG|",
                      *           "fitted_law": null,
                      *           "floored_law": {
-                     *             "exponent": -0.5973768005006113,
-                     *             "floor": 7.278088047618975e-10,
-                     *             "prefactor": 5.991334411091994e-11,
-                     *             "rms_log_residual": 8.198743989715004e-10,
+                     *             "exponent": -0.5975101645861343,
+                     *             "floor": 7.279054231248414e-10,
+                     *             "prefactor": 5.987261120365058e-11,
+                     *             "rms_log_residual": 1.6433073372809044e-9,
                      *             "x_max": 0.08,
                      *             "x_min": 0.02
                      *           },
                      *           "label": "transverse rates with the truncated phase (3.6)",
                      *           "name": "truncated_rates_3_6",
                      *           "power_law": {
-                     *             "exponent": -0.2162911783996792,
+                     *             "exponent": -0.21628769739027587,
                      *             "floor": 0,
-                     *             "prefactor": 5.745630305633289e-10,
-                     *             "rms_log_residual": 0.00926323322257412,
+                     *             "prefactor": 5.745689069532305e-10,
+                     *             "rms_log_residual": 0.009266372005609105,
                      *             "x_max": 0.08,
                      *             "x_min": 0.02
                      *           },
                      *           "relative_errors": [
-                     *             1.347890377509491e-9,
-                     *             1.1376546075032469e-9,
-                     *             9.98698293840893e-10
+                     *             1.3478887993929952e-9,
+                     *             1.1376484456209e-9,
+                     *             9.987019439882069e-10
                      *           ],
                      *           "theory_exponent": null,
                      *           "theory_reason": null,
@@ -5732,27 +5771,27 @@ export interface operations {
                      *           "error_of": "largest |Δθ| over [0, T], relative to max θ",
                      *           "fitted_law": "power",
                      *           "floored_law": {
-                     *             "exponent": 1.9985917042207886,
+                     *             "exponent": 1.9985917042176913,
                      *             "floor": 0,
-                     *             "prefactor": 0.11484729120339564,
-                     *             "rms_log_residual": 0.00023341370005410084,
+                     *             "prefactor": 0.11484729120241553,
+                     *             "rms_log_residual": 0.00023341369904317062,
                      *             "x_max": 0.08,
                      *             "x_min": 0.02
                      *           },
                      *           "label": "small-angle angle √(γ² + ψ²) (3.8)",
                      *           "name": "small_angle_3_8",
                      *           "power_law": {
-                     *             "exponent": 1.9985917042207886,
+                     *             "exponent": 1.9985917042176913,
                      *             "floor": 0,
-                     *             "prefactor": 0.11484729120339564,
-                     *             "rms_log_residual": 0.00023341370005410084,
+                     *             "prefactor": 0.11484729120241553,
+                     *             "rms_log_residual": 0.00023341369904317062,
                      *             "x_max": 0.08,
                      *             "x_min": 0.02
                      *           },
                      *           "relative_errors": [
-                     *             0.000046185082140004575,
-                     *             0.000184651487794851,
-                     *             0.0007375200381995073
+                     *             0.000046185082140203106,
+                     *             0.0001846514877948521,
+                     *             0.0007375200381995097
                      *           ],
                      *           "theory_exponent": 2,
                      *           "theory_reason": "θ − √(γ² + ψ²) = O(θ³)",
@@ -5763,27 +5802,27 @@ export interface operations {
                      *           "error_of": "largest |Δθ| over [0, T], relative to max θ",
                      *           "fitted_law": "power",
                      *           "floored_law": {
-                     *             "exponent": 1.9933293260163076,
+                     *             "exponent": 1.9933293260163465,
                      *             "floor": 0,
-                     *             "prefactor": 18.347901677405332,
-                     *             "rms_log_residual": 0.0020557582085732433,
+                     *             "prefactor": 18.347901677407872,
+                     *             "rms_log_residual": 0.0020557582086287197,
                      *             "x_max": 0.08,
                      *             "x_min": 0.02
                      *           },
                      *           "label": "Fresnel-integral angles (3.10)",
                      *           "name": "fresnel_angles_3_10",
                      *           "power_law": {
-                     *             "exponent": 1.9933293260163076,
+                     *             "exponent": 1.9933293260163465,
                      *             "floor": 0,
-                     *             "prefactor": 18.347901677405332,
-                     *             "rms_log_residual": 0.0020557582085732433,
+                     *             "prefactor": 18.347901677407872,
+                     *             "rms_log_residual": 0.0020557582086287197,
                      *             "x_max": 0.08,
                      *             "x_min": 0.02
                      *           },
                      *           "relative_errors": [
-                     *             0.007522260382679849,
-                     *             0.030081134051883587,
-                     *             0.11924830074036996
+                     *             0.007522260382679458,
+                     *             0.03008113405188635,
+                     *             0.11924830074037004
                      *           ],
                      *           "theory_exponent": 2,
                      *           "theory_reason": "nutation at |ω|√(1 + G²) against the model's |ω|: phase lag ½G²|ω|t",
@@ -6690,27 +6729,27 @@ export interface operations {
                      *       "criterion": 0,
                      *       "delta_rad": [
                      *         0,
-                     *         9.999999999999996,
-                     *         19.999999999999993,
-                     *         29.999999999999993
+                     *         10,
+                     *         20,
+                     *         30
                      *       ],
                      *       "errors": {
-                     *         "averaged_gamma_rad": 0.589435000473738,
-                     *         "averaged_psi_rad": 0.5993461883110867,
-                     *         "averaged_theta_rad": 0.4334151875447153,
-                     *         "exact_phase_rate_rad_s": 7.496939180562379e-10,
-                     *         "final_theta_averaged_rad": 0.39269936238393316,
-                     *         "fresnel_gamma_rad": 0.5894350004737381,
-                     *         "fresnel_psi_rad": 0.5993461883110867,
-                     *         "fresnel_theta_rad": 0.4334151875447153,
-                     *         "max_theta_averaged_rad": 0.018037664044951884,
-                     *         "mean_theta2_averaged_rel": 0.07378633669735796,
-                     *         "small_angle_theta_rad": 0.005058816291429458,
-                     *         "transverse_rate_drift_rad_s": 3.7529312990614017e-10,
-                     *         "truncated_rate_rad_s": 7.496939180562379e-10
+                     *         "averaged_gamma_rad": 0.5894350004737404,
+                     *         "averaged_psi_rad": 0.5993461883110915,
+                     *         "averaged_theta_rad": 0.4334151875447156,
+                     *         "exact_phase_rate_rad_s": 7.49696582591497e-10,
+                     *         "final_theta_averaged_rad": 0.3926993623839305,
+                     *         "fresnel_gamma_rad": 0.5894350004737405,
+                     *         "fresnel_psi_rad": 0.5993461883110915,
+                     *         "fresnel_theta_rad": 0.4334151875447156,
+                     *         "max_theta_averaged_rad": 0.01803766404495266,
+                     *         "mean_theta2_averaged_rel": 0.07378633669736279,
+                     *         "small_angle_theta_rad": 0.005058816291429569,
+                     *         "transverse_rate_drift_rad_s": 3.75290687415486e-10,
+                     *         "truncated_rate_rad_s": 7.49696582591497e-10
                      *       },
                      *       "final_theta_averaged_rad": 0.5064940316143434,
-                     *       "final_theta_rad": 0.1137946692304102,
+                     *       "final_theta_rad": 0.11379466923041287,
                      *       "fresnel_case": 1,
                      *       "g": -0.3055555555555556,
                      *       "gamma_approx_rad": [
@@ -6727,9 +6766,9 @@ export interface operations {
                      *       ],
                      *       "gamma_rad": [
                      *         0.1,
-                     *         0.37414358696368144,
-                     *         -0.0853022241739365,
-                     *         -0.07478208029809932
+                     *         0.37414358696367955,
+                     *         -0.08530222417393404,
+                     *         -0.07478208029809813
                      *       ],
                      *       "inputs": {
                      *         "a1": 2.5,
@@ -6756,24 +6795,24 @@ export interface operations {
                      *       "k": 5.555555555555555,
                      *       "kappa_rad_s2": 0,
                      *       "max_theta_averaged_rad": 0.5341448956826776,
-                     *       "max_theta_rad": 0.5161072316377258,
-                     *       "mean_theta2": 0.13561104194945528,
+                     *       "max_theta_rad": 0.516107231637725,
+                     *       "mean_theta2": 0.13561104194945467,
                      *       "mean_theta2_averaged": 0.14561728395061732,
-                     *       "mean_theta2_small_angle": 0.1367851962207696,
+                     *       "mean_theta2_small_angle": 0.1367851962207688,
                      *       "message": "The solver successfully reached the end of the integration interval.",
                      *       "mu": 0,
                      *       "omega_rad_s": -3.6,
                      *       "p2_rad_s": [
                      *         0,
-                     *         -1.0712323939633646,
-                     *         0.486772487573089,
-                     *         0.8500409363150493
+                     *         -1.071232393963362,
+                     *         0.4867724875730847,
+                     *         0.8500409363150462
                      *       ],
                      *       "phi_rad": [
                      *         0,
-                     *         0.13618107539883,
-                     *         0.1948419139249525,
-                     *         0.2732165255136701
+                     *         0.13618107539882876,
+                     *         0.1948419139249535,
+                     *         0.2732165255136694
                      *       ],
                      *       "psi_approx_rad": [
                      *         0.1,
@@ -6789,15 +6828,15 @@ export interface operations {
                      *       ],
                      *       "psi_rad": [
                      *         0.1,
-                     *         -0.3030330559047769,
-                     *         -0.4332327543013289,
-                     *         0.045057006659306564
+                     *         -0.3030330559047756,
+                     *         -0.433232754301326,
+                     *         0.04505700665930673
                      *       ],
                      *       "q2_rad_s": [
                      *         1.1,
-                     *         -0.2499223041588245,
-                     *         -0.9864342578339694,
-                     *         0.6981621635063245
+                     *         -0.24992230415882402,
+                     *         -0.9864342578339569,
+                     *         0.6981621635063222
                      *       ],
                      *       "r2_rad_s": [
                      *         0,
@@ -6835,15 +6874,15 @@ export interface operations {
                      *       ],
                      *       "theta_rad": [
                      *         0.1413032986961242,
-                     *         0.4769290953806478,
-                     *         0.4410281560339872,
-                     *         0.08728520519880754
+                     *         0.47692909538064554,
+                     *         0.4410281560339839,
+                     *         0.0872852051988066
                      *       ],
                      *       "theta_small_angle_rad": [
                      *         0.1414213562373095,
-                     *         0.4814690609343839,
-                     *         0.4415507772029579,
-                     *         0.08730689195480601
+                     *         0.48146906093438163,
+                     *         0.44155077720295455,
+                     *         0.08730689195480508
                      *       ],
                      *       "transverse_rate_rad_s": 1.1,
                      *       "warnings": []
@@ -7023,10 +7062,10 @@ export interface operations {
                      * @example {
                      *       "items": [
                      *         {
-                     *           "created_at": "2026-12-18T11:17:07.842756Z",
+                     *           "created_at": "2026-12-18T16:15:48.284229Z",
                      *           "filename": "salyut7-kosmos1686-1986.json",
                      *           "format": "json",
-                     *           "id": "6836fb98af3d4ba796e9a3f2db7994a3",
+                     *           "id": "9fa0b31bcc0f41459e2fcb0fd2d928e5",
                      *           "intervals": [
                      *             {
                      *               "label": "interval 1",
@@ -7059,10 +7098,10 @@ export interface operations {
                      *           "sha256": "3ddee606fa6ee606af7b8770edc353f771182f5d361d1b9f2c46f4d38d62e947"
                      *         },
                      *         {
-                     *           "created_at": "2026-12-18T11:17:07.678051Z",
+                     *           "created_at": "2026-12-18T16:15:48.274377Z",
                      *           "filename": "log.csv",
                      *           "format": "csv",
-                     *           "id": "0e10d2159b854fc9af419e7c3fa34793",
+                     *           "id": "8bd4a32758a648599d74094ae94a4bd8",
                      *           "intervals": [
                      *             {
                      *               "label": "1",
@@ -7077,10 +7116,10 @@ export interface operations {
                      *           "sha256": "3be97b345faecc07f57d4a637b1b8c853091dcf7dff636f75302cfef68755dc7"
                      *         },
                      *         {
-                     *           "created_at": "2026-12-18T11:17:07.640760Z",
+                     *           "created_at": "2026-12-18T16:15:48.260815Z",
                      *           "filename": "log.csv",
                      *           "format": "csv",
-                     *           "id": "e2166a0720e74db49b785ae0852c964e",
+                     *           "id": "aeb564941adc4871851f1041b5e75bb8",
                      *           "intervals": [
                      *             {
                      *               "label": "1",
@@ -7166,10 +7205,10 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T11:17:07.640760Z",
+                     *       "created_at": "2026-12-18T16:15:48.260815Z",
                      *       "filename": "log.csv",
                      *       "format": "csv",
-                     *       "id": "e2166a0720e74db49b785ae0852c964e",
+                     *       "id": "aeb564941adc4871851f1041b5e75bb8",
                      *       "intervals": [
                      *         {
                      *           "label": "1",
@@ -7265,10 +7304,10 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T11:17:07.640760Z",
+                     *       "created_at": "2026-12-18T16:15:48.260815Z",
                      *       "filename": "log.csv",
                      *       "format": "csv",
-                     *       "id": "e2166a0720e74db49b785ae0852c964e",
+                     *       "id": "aeb564941adc4871851f1041b5e75bb8",
                      *       "intervals": [
                      *         {
                      *           "label": "1",
@@ -7438,33 +7477,33 @@ export interface operations {
                      * @example {
                      *       "items": [
                      *         {
-                     *           "created_at": "2026-12-18T11:17:07.911073Z",
-                     *           "dataset_id": "e2166a0720e74db49b785ae0852c964e",
+                     *           "created_at": "2026-12-18T16:15:48.313336Z",
+                     *           "dataset_id": "aeb564941adc4871851f1041b5e75bb8",
                      *           "domain": {
                      *             "limited_by_max": "cos²β₀ ≥ 0.99",
                      *             "limited_by_min": "resonance l=1 (2.7)",
                      *             "omega_max_deg_s": 0.45847142857142875,
                      *             "omega_min_deg_s": 0.13323223427420655
                      *           },
-                     *           "id": "a34ac8ed7a8947cb9a23131efffc4586",
+                     *           "id": "f5162d1ed27c4213aad672723de951a8",
                      *           "intervals": [
                      *             {
-                     *               "aic": 8.089857388677942,
-                     *               "bic": 6.8624461109177215,
-                     *               "chi2_p_value": 0.003848489240583049,
-                     *               "chi2_reduced": 5.560074612736814,
+                     *               "aic": 8.089857388677956,
+                     *               "bic": 6.8624461109177375,
+                     *               "chi2_p_value": 0.003848489240582962,
+                     *               "chi2_reduced": 5.560074612736837,
                      *               "ci_method": "profile-likelihood-chi2",
                      *               "covariance_deg_s_days": [
                      *                 [
-                     *                   0.000018562108709723267,
-                     *                   -0.0005661870238197634
+                     *                   0.00001856210870972328,
+                     *                   -0.000566187023819764
                      *                 ],
                      *                 [
-                     *                   -0.0005661870238197633,
-                     *                   0.040359076821030584
+                     *                   -0.0005661870238197639,
+                     *                   0.04035907682103062
                      *                 ]
                      *               ],
-                     *               "durbin_watson": 2.2590186239767176,
+                     *               "durbin_watson": 2.2590186239767163,
                      *               "excluded": [
                      *                 false,
                      *                 false,
@@ -7475,22 +7514,22 @@ export interface operations {
                      *                 0.41643357416598936,
                      *                 0.352883474842144,
                      *                 0.25339759637373854,
-                     *                 0.2147277017807633
+                     *                 0.21472770178076325
                      *               ],
                      *               "label": "1",
                      *               "leverage": [
                      *                 0.742484348388931,
-                     *                 0.3129150525387234,
-                     *                 0.4018270370471469,
-                     *                 0.5427735620251992
+                     *                 0.3129150525387233,
+                     *                 0.40182703704714684,
+                     *                 0.5427735620251991
                      *               ],
                      *               "message": "`ftol` termination condition is satisfied.",
                      *               "n_fitted": 4,
                      *               "n_points": 4,
                      *               "omega0_deg_s": 0.41643357416598936,
-                     *               "omega0_stderr_deg_s": 0.004308376574734765,
-                     *               "omega0_stderr_scaled_deg_s": 0.010159070301744804,
-                     *               "omega0_tau_correlation": -0.6541474368903758,
+                     *               "omega0_stderr_deg_s": 0.004308376574734766,
+                     *               "omega0_stderr_scaled_deg_s": 0.010159070301744825,
+                     *               "omega0_tau_correlation": -0.654147436890376,
                      *               "omega0_wald_ci95_deg_s": [
                      *                 0.4079893112476732,
                      *                 0.42487783708430554
@@ -7513,18 +7552,18 @@ export interface operations {
                      *                 0.0035664258340106555,
                      *                 -0.0028834748421440173,
                      *                 -0.011397596373738552,
-                     *                 0.011272298219236684
+                     *                 0.011272298219236733
                      *               ],
                      *               "respin_after_days": 6.8822978612352115,
                      *               "respin_date": "1986-10-07T21:10:30.535211Z",
                      *               "runs_test_n_runs": 3,
                      *               "runs_test_p_value": 1,
-                     *               "sigma_deg_s": 0.008336721937261083,
+                     *               "sigma_deg_s": 0.008336721937261099,
                      *               "standardized_residuals": [
                      *                 1.4055987994852819,
-                     *                 -0.6957303437261201,
+                     *                 -0.69573034372612,
                      *                 -2.9473375632406755,
-                     *                 3.3340860035353437
+                     *                 3.334086003535358
                      *               ],
                      *               "success": true,
                      *               "t0": "1986-10-01T00:00:00Z",
@@ -7535,18 +7574,18 @@ export interface operations {
                      *                 4
                      *               ],
                      *               "tau_ci95_days": [
-                     *                 5.664479620852626,
-                     *                 6.460545383699506
+                     *                 5.664479620852623,
+                     *                 6.460545383699508
                      *               ],
                      *               "tau_ci95_scaled_days": [
-                     *                 4.460277632445208,
-                     *                 9.013799288895472
+                     *                 4.460277632445205,
+                     *                 9.013799288895482
                      *               ],
                      *               "tau_days": 6.039046290174009,
-                     *               "tau_stderr_days": 0.20089568641718167,
-                     *               "tau_stderr_scaled_days": 0.473708220771085,
+                     *               "tau_stderr_days": 0.20089568641718175,
+                     *               "tau_stderr_scaled_days": 0.4737082207710861,
                      *               "tau_wald_ci95_days": [
-                     *                 5.64529798014688,
+                     *                 5.6452979801468794,
                      *                 6.432794600201138
                      *               ],
                      *               "wald_method": "normal",
@@ -7574,40 +7613,40 @@ export interface operations {
                      *             "tau_mean_days": 6.039046290174009,
                      *             "tau_std_days": null,
                      *             "tau_weighted_days": 6.039046290174009,
-                     *             "tau_weighted_stderr_days": 0.20089568641718167,
+                     *             "tau_weighted_stderr_days": 0.20089568641718175,
                      *             "warnings": [
                      *               "only one interval has a standard error: no χ² test of a common τ"
                      *             ]
                      *           }
                      *         },
                      *         {
-                     *           "created_at": "2026-12-18T11:17:07.934373Z",
-                     *           "dataset_id": "e2166a0720e74db49b785ae0852c964e",
+                     *           "created_at": "2026-12-18T16:15:48.328939Z",
+                     *           "dataset_id": "aeb564941adc4871851f1041b5e75bb8",
                      *           "domain": {
                      *             "limited_by_max": "cos²β₀ ≥ 0.99",
                      *             "limited_by_min": "resonance l=1 (2.7)",
                      *             "omega_max_deg_s": 0.45847142857142875,
                      *             "omega_min_deg_s": 0.13323223427420655
                      *           },
-                     *           "id": "96cb7bf00aa2479ca6ea3fdeaca50f7f",
+                     *           "id": "feeeff72d88d4ea385b7a6bd5d1d935e",
                      *           "intervals": [
                      *             {
-                     *               "aic": -34.296681543706335,
-                     *               "bic": -35.52409282146656,
+                     *               "aic": -34.29668154370632,
+                     *               "bic": -35.524092821466546,
                      *               "chi2_p_value": null,
                      *               "chi2_reduced": null,
                      *               "ci_method": "profile-likelihood-F",
                      *               "covariance_deg_s_days": [
                      *                 [
-                     *                   0.00010320670939579338,
-                     *                   -0.003148042097201284
+                     *                   0.00010320670939579378,
+                     *                   -0.0031480420972012967
                      *                 ],
                      *                 [
-                     *                   -0.003148042097201284,
-                     *                   0.22439947842610725
+                     *                   -0.0031480420972012976,
+                     *                   0.22439947842610827
                      *                 ]
                      *               ],
-                     *               "durbin_watson": 2.2590186239767194,
+                     *               "durbin_watson": 2.259018623976721,
                      *               "excluded": [
                      *                 false,
                      *                 false,
@@ -7617,26 +7656,26 @@ export interface operations {
                      *               "fitted_deg_s": [
                      *                 0.4164335741659893,
                      *                 0.35288347484214394,
-                     *                 0.25339759637373854,
+                     *                 0.2533975963737386,
                      *                 0.21472770178076328
                      *               ],
                      *               "label": "1",
                      *               "leverage": [
-                     *                 0.7424843483889308,
+                     *                 0.742484348388931,
                      *                 0.3129150525387232,
                      *                 0.40182703704714673,
-                     *                 0.542773562025199
+                     *                 0.5427735620251991
                      *               ],
                      *               "message": "`ftol` termination condition is satisfied.",
                      *               "n_fitted": 4,
                      *               "n_points": 4,
                      *               "omega0_deg_s": 0.4164335741659893,
-                     *               "omega0_stderr_deg_s": 0.010159070301744809,
+                     *               "omega0_stderr_deg_s": 0.010159070301744828,
                      *               "omega0_stderr_scaled_deg_s": null,
                      *               "omega0_tau_correlation": -0.6541474368903757,
                      *               "omega0_wald_ci95_deg_s": [
-                     *                 0.3727226226004703,
-                     *                 0.4601445257315083
+                     *                 0.3727226226004702,
+                     *                 0.4601445257315084
                      *               ],
                      *               "omega1_deg_s": [
                      *                 0.42,
@@ -7655,19 +7694,19 @@ export interface operations {
                      *               "residuals_deg_s": [
                      *                 0.0035664258340107054,
                      *                 -0.0028834748421439674,
-                     *                 -0.011397596373738552,
+                     *                 -0.0113975963737386,
                      *                 0.011272298219236709
                      *               ],
                      *               "respin_after_days": 6.88229786123521,
                      *               "respin_date": "1986-10-07T21:10:30.535211Z",
                      *               "runs_test_n_runs": 3,
                      *               "runs_test_p_value": 1,
-                     *               "sigma_deg_s": 0.008336721937261093,
+                     *               "sigma_deg_s": 0.00833672193726111,
                      *               "standardized_residuals": [
-                     *                 0.5961026709439831,
-                     *                 -0.2950534080590934,
-                     *                 -1.249941159785168,
-                     *                 1.4139579320871183
+                     *                 0.5961026709439821,
+                     *                 -0.2950534080590928,
+                     *                 -1.249941159785171,
+                     *                 1.4139579320871156
                      *               ],
                      *               "success": true,
                      *               "t0": "1986-10-01T00:00:00Z",
@@ -7678,16 +7717,16 @@ export interface operations {
                      *                 4
                      *               ],
                      *               "tau_ci95_days": [
-                     *                 4.460277632445207,
-                     *                 9.013799288895472
+                     *                 4.460277632445204,
+                     *                 9.013799288895482
                      *               ],
                      *               "tau_ci95_scaled_days": null,
                      *               "tau_days": 6.039046290174009,
-                     *               "tau_stderr_days": 0.47370822077108526,
+                     *               "tau_stderr_days": 0.4737082207710863,
                      *               "tau_stderr_scaled_days": null,
                      *               "tau_wald_ci95_days": [
-                     *                 4.000844320968539,
-                     *                 8.077248259379479
+                     *                 4.000844320968534,
+                     *                 8.077248259379484
                      *               ],
                      *               "wald_method": "student-t",
                      *               "warnings": []
@@ -7712,7 +7751,7 @@ export interface operations {
                      *             "tau_mean_days": 6.039046290174009,
                      *             "tau_std_days": null,
                      *             "tau_weighted_days": 6.039046290174009,
-                     *             "tau_weighted_stderr_days": 0.47370822077108526,
+                     *             "tau_weighted_stderr_days": 0.4737082207710863,
                      *             "warnings": [
                      *               "only one interval has a standard error: no χ² test of a common τ"
                      *             ]
@@ -7802,33 +7841,33 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T11:17:07.911073Z",
-                     *       "dataset_id": "e2166a0720e74db49b785ae0852c964e",
+                     *       "created_at": "2026-12-18T16:15:48.313336Z",
+                     *       "dataset_id": "aeb564941adc4871851f1041b5e75bb8",
                      *       "domain": {
                      *         "limited_by_max": "cos²β₀ ≥ 0.99",
                      *         "limited_by_min": "resonance l=1 (2.7)",
                      *         "omega_max_deg_s": 0.45847142857142875,
                      *         "omega_min_deg_s": 0.13323223427420655
                      *       },
-                     *       "id": "a34ac8ed7a8947cb9a23131efffc4586",
+                     *       "id": "f5162d1ed27c4213aad672723de951a8",
                      *       "intervals": [
                      *         {
-                     *           "aic": 8.089857388677942,
-                     *           "bic": 6.8624461109177215,
-                     *           "chi2_p_value": 0.003848489240583049,
-                     *           "chi2_reduced": 5.560074612736814,
+                     *           "aic": 8.089857388677956,
+                     *           "bic": 6.8624461109177375,
+                     *           "chi2_p_value": 0.003848489240582962,
+                     *           "chi2_reduced": 5.560074612736837,
                      *           "ci_method": "profile-likelihood-chi2",
                      *           "covariance_deg_s_days": [
                      *             [
-                     *               0.000018562108709723267,
-                     *               -0.0005661870238197634
+                     *               0.00001856210870972328,
+                     *               -0.000566187023819764
                      *             ],
                      *             [
-                     *               -0.0005661870238197633,
-                     *               0.040359076821030584
+                     *               -0.0005661870238197639,
+                     *               0.04035907682103062
                      *             ]
                      *           ],
-                     *           "durbin_watson": 2.2590186239767176,
+                     *           "durbin_watson": 2.2590186239767163,
                      *           "excluded": [
                      *             false,
                      *             false,
@@ -7839,22 +7878,22 @@ export interface operations {
                      *             0.41643357416598936,
                      *             0.352883474842144,
                      *             0.25339759637373854,
-                     *             0.2147277017807633
+                     *             0.21472770178076325
                      *           ],
                      *           "label": "1",
                      *           "leverage": [
                      *             0.742484348388931,
-                     *             0.3129150525387234,
-                     *             0.4018270370471469,
-                     *             0.5427735620251992
+                     *             0.3129150525387233,
+                     *             0.40182703704714684,
+                     *             0.5427735620251991
                      *           ],
                      *           "message": "`ftol` termination condition is satisfied.",
                      *           "n_fitted": 4,
                      *           "n_points": 4,
                      *           "omega0_deg_s": 0.41643357416598936,
-                     *           "omega0_stderr_deg_s": 0.004308376574734765,
-                     *           "omega0_stderr_scaled_deg_s": 0.010159070301744804,
-                     *           "omega0_tau_correlation": -0.6541474368903758,
+                     *           "omega0_stderr_deg_s": 0.004308376574734766,
+                     *           "omega0_stderr_scaled_deg_s": 0.010159070301744825,
+                     *           "omega0_tau_correlation": -0.654147436890376,
                      *           "omega0_wald_ci95_deg_s": [
                      *             0.4079893112476732,
                      *             0.42487783708430554
@@ -7877,18 +7916,18 @@ export interface operations {
                      *             0.0035664258340106555,
                      *             -0.0028834748421440173,
                      *             -0.011397596373738552,
-                     *             0.011272298219236684
+                     *             0.011272298219236733
                      *           ],
                      *           "respin_after_days": 6.8822978612352115,
                      *           "respin_date": "1986-10-07T21:10:30.535211Z",
                      *           "runs_test_n_runs": 3,
                      *           "runs_test_p_value": 1,
-                     *           "sigma_deg_s": 0.008336721937261083,
+                     *           "sigma_deg_s": 0.008336721937261099,
                      *           "standardized_residuals": [
                      *             1.4055987994852819,
-                     *             -0.6957303437261201,
+                     *             -0.69573034372612,
                      *             -2.9473375632406755,
-                     *             3.3340860035353437
+                     *             3.334086003535358
                      *           ],
                      *           "success": true,
                      *           "t0": "1986-10-01T00:00:00Z",
@@ -7899,18 +7938,18 @@ export interface operations {
                      *             4
                      *           ],
                      *           "tau_ci95_days": [
-                     *             5.664479620852626,
-                     *             6.460545383699506
+                     *             5.664479620852623,
+                     *             6.460545383699508
                      *           ],
                      *           "tau_ci95_scaled_days": [
-                     *             4.460277632445208,
-                     *             9.013799288895472
+                     *             4.460277632445205,
+                     *             9.013799288895482
                      *           ],
                      *           "tau_days": 6.039046290174009,
-                     *           "tau_stderr_days": 0.20089568641718167,
-                     *           "tau_stderr_scaled_days": 0.473708220771085,
+                     *           "tau_stderr_days": 0.20089568641718175,
+                     *           "tau_stderr_scaled_days": 0.4737082207710861,
                      *           "tau_wald_ci95_days": [
-                     *             5.64529798014688,
+                     *             5.6452979801468794,
                      *             6.432794600201138
                      *           ],
                      *           "wald_method": "normal",
@@ -7938,7 +7977,7 @@ export interface operations {
                      *         "tau_mean_days": 6.039046290174009,
                      *         "tau_std_days": null,
                      *         "tau_weighted_days": 6.039046290174009,
-                     *         "tau_weighted_stderr_days": 0.20089568641718167,
+                     *         "tau_weighted_stderr_days": 0.20089568641718175,
                      *         "warnings": [
                      *           "only one interval has a standard error: no χ² test of a common τ"
                      *         ]
@@ -8036,33 +8075,33 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T11:17:07.911073Z",
-                     *       "dataset_id": "e2166a0720e74db49b785ae0852c964e",
+                     *       "created_at": "2026-12-18T16:15:48.313336Z",
+                     *       "dataset_id": "aeb564941adc4871851f1041b5e75bb8",
                      *       "domain": {
                      *         "limited_by_max": "cos²β₀ ≥ 0.99",
                      *         "limited_by_min": "resonance l=1 (2.7)",
                      *         "omega_max_deg_s": 0.45847142857142875,
                      *         "omega_min_deg_s": 0.13323223427420655
                      *       },
-                     *       "id": "a34ac8ed7a8947cb9a23131efffc4586",
+                     *       "id": "f5162d1ed27c4213aad672723de951a8",
                      *       "intervals": [
                      *         {
-                     *           "aic": 8.089857388677942,
-                     *           "bic": 6.8624461109177215,
-                     *           "chi2_p_value": 0.003848489240583049,
-                     *           "chi2_reduced": 5.560074612736814,
+                     *           "aic": 8.089857388677956,
+                     *           "bic": 6.8624461109177375,
+                     *           "chi2_p_value": 0.003848489240582962,
+                     *           "chi2_reduced": 5.560074612736837,
                      *           "ci_method": "profile-likelihood-chi2",
                      *           "covariance_deg_s_days": [
                      *             [
-                     *               0.000018562108709723267,
-                     *               -0.0005661870238197634
+                     *               0.00001856210870972328,
+                     *               -0.000566187023819764
                      *             ],
                      *             [
-                     *               -0.0005661870238197633,
-                     *               0.040359076821030584
+                     *               -0.0005661870238197639,
+                     *               0.04035907682103062
                      *             ]
                      *           ],
-                     *           "durbin_watson": 2.2590186239767176,
+                     *           "durbin_watson": 2.2590186239767163,
                      *           "excluded": [
                      *             false,
                      *             false,
@@ -8073,22 +8112,22 @@ export interface operations {
                      *             0.41643357416598936,
                      *             0.352883474842144,
                      *             0.25339759637373854,
-                     *             0.2147277017807633
+                     *             0.21472770178076325
                      *           ],
                      *           "label": "1",
                      *           "leverage": [
                      *             0.742484348388931,
-                     *             0.3129150525387234,
-                     *             0.4018270370471469,
-                     *             0.5427735620251992
+                     *             0.3129150525387233,
+                     *             0.40182703704714684,
+                     *             0.5427735620251991
                      *           ],
                      *           "message": "`ftol` termination condition is satisfied.",
                      *           "n_fitted": 4,
                      *           "n_points": 4,
                      *           "omega0_deg_s": 0.41643357416598936,
-                     *           "omega0_stderr_deg_s": 0.004308376574734765,
-                     *           "omega0_stderr_scaled_deg_s": 0.010159070301744804,
-                     *           "omega0_tau_correlation": -0.6541474368903758,
+                     *           "omega0_stderr_deg_s": 0.004308376574734766,
+                     *           "omega0_stderr_scaled_deg_s": 0.010159070301744825,
+                     *           "omega0_tau_correlation": -0.654147436890376,
                      *           "omega0_wald_ci95_deg_s": [
                      *             0.4079893112476732,
                      *             0.42487783708430554
@@ -8111,18 +8150,18 @@ export interface operations {
                      *             0.0035664258340106555,
                      *             -0.0028834748421440173,
                      *             -0.011397596373738552,
-                     *             0.011272298219236684
+                     *             0.011272298219236733
                      *           ],
                      *           "respin_after_days": 6.8822978612352115,
                      *           "respin_date": "1986-10-07T21:10:30.535211Z",
                      *           "runs_test_n_runs": 3,
                      *           "runs_test_p_value": 1,
-                     *           "sigma_deg_s": 0.008336721937261083,
+                     *           "sigma_deg_s": 0.008336721937261099,
                      *           "standardized_residuals": [
                      *             1.4055987994852819,
-                     *             -0.6957303437261201,
+                     *             -0.69573034372612,
                      *             -2.9473375632406755,
-                     *             3.3340860035353437
+                     *             3.334086003535358
                      *           ],
                      *           "success": true,
                      *           "t0": "1986-10-01T00:00:00Z",
@@ -8133,18 +8172,18 @@ export interface operations {
                      *             4
                      *           ],
                      *           "tau_ci95_days": [
-                     *             5.664479620852626,
-                     *             6.460545383699506
+                     *             5.664479620852623,
+                     *             6.460545383699508
                      *           ],
                      *           "tau_ci95_scaled_days": [
-                     *             4.460277632445208,
-                     *             9.013799288895472
+                     *             4.460277632445205,
+                     *             9.013799288895482
                      *           ],
                      *           "tau_days": 6.039046290174009,
-                     *           "tau_stderr_days": 0.20089568641718167,
-                     *           "tau_stderr_scaled_days": 0.473708220771085,
+                     *           "tau_stderr_days": 0.20089568641718175,
+                     *           "tau_stderr_scaled_days": 0.4737082207710861,
                      *           "tau_wald_ci95_days": [
-                     *             5.64529798014688,
+                     *             5.6452979801468794,
                      *             6.432794600201138
                      *           ],
                      *           "wald_method": "normal",
@@ -8172,7 +8211,7 @@ export interface operations {
                      *         "tau_mean_days": 6.039046290174009,
                      *         "tau_std_days": null,
                      *         "tau_weighted_days": 6.039046290174009,
-                     *         "tau_weighted_stderr_days": 0.20089568641718167,
+                     *         "tau_weighted_stderr_days": 0.20089568641718175,
                      *         "warnings": [
                      *           "only one interval has a standard error: no χ² test of a common τ"
                      *         ]
@@ -8418,7 +8457,7 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "dataset_id": "e2166a0720e74db49b785ae0852c964e",
+                     *       "dataset_id": "aeb564941adc4871851f1041b5e75bb8",
                      *       "extended_interval": "1",
                      *       "format": "csv",
                      *       "intervals": [
@@ -8600,7 +8639,7 @@ export interface operations {
                      * @example {
                      *       "items": [
                      *         {
-                     *           "created_at": "2026-12-18T11:17:07.640760Z",
+                     *           "created_at": "2026-12-18T16:15:48.260815Z",
                      *           "created_by": "initial-admin",
                      *           "format": "csv",
                      *           "n_intervals": 1,
@@ -8610,7 +8649,7 @@ export interface operations {
                      *           "sha256": "3be97b345faecc07f57d4a637b1b8c853091dcf7dff636f75302cfef68755dc7"
                      *         },
                      *         {
-                     *           "created_at": "2026-12-18T11:17:10.094239Z",
+                     *           "created_at": "2026-12-18T16:15:50.586522Z",
                      *           "created_by": "initial-admin",
                      *           "format": "csv",
                      *           "n_intervals": 1,
@@ -8765,11 +8804,11 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T11:17:09.964407Z",
-                     *       "dataset_id": "e2166a0720e74db49b785ae0852c964e",
+                     *       "created_at": "2026-12-18T16:15:50.549464Z",
+                     *       "dataset_id": "aeb564941adc4871851f1041b5e75bb8",
                      *       "history": [
                      *         {
-                     *           "computed_at": "2026-12-18T11:17:10.059990Z",
+                     *           "computed_at": "2026-12-18T16:15:50.570042Z",
                      *           "confidence": 0.9,
                      *           "interval_label": "1",
                      *           "last_measurement_at": "1986-10-05T00:00:00Z",
@@ -8785,23 +8824,23 @@ export interface operations {
                      *           ],
                      *           "respin_median_at": "1986-10-07T21:07:32.382150Z",
                      *           "revision": 1,
-                     *           "sigma_deg_s": 0.008336721937261093,
+                     *           "sigma_deg_s": 0.00833672193726111,
                      *           "tau_ci95_days": [
-                     *             4.460277632445207,
-                     *             9.013799288895472
+                     *             4.460277632445204,
+                     *             9.013799288895482
                      *           ],
                      *           "tau_days": 6.039046290174009,
                      *           "threshold_deg_s": 0.13323223427420655,
                      *           "warnings": []
                      *         },
                      *         {
-                     *           "computed_at": "2026-12-18T11:17:10.124789Z",
+                     *           "computed_at": "2026-12-18T16:15:50.639095Z",
                      *           "confidence": 0.9,
                      *           "interval_label": "1",
                      *           "last_measurement_at": "1986-10-07T00:00:00Z",
                      *           "n_points": 6,
                      *           "n_spinups_in_horizon": 4,
-                     *           "omega0_deg_s": 0.4071352214883699,
+                     *           "omega0_deg_s": 0.40713522148837,
                      *           "omega1_deg_s": 0.17731214099913328,
                      *           "omega1_measured_deg_s": 0.198,
                      *           "respin_due_at": "1986-10-08T06:55:41.856617Z",
@@ -8816,19 +8855,19 @@ export interface operations {
                      *             5.605552855635175,
                      *             9.937305973458963
                      *           ],
-                     *           "tau_days": 7.2181868115050225,
+                     *           "tau_days": 7.218186811505021,
                      *           "threshold_deg_s": 0.13323223427420655,
                      *           "warnings": []
                      *         }
                      *       ],
                      *       "latest": {
-                     *         "computed_at": "2026-12-18T11:17:10.124789Z",
+                     *         "computed_at": "2026-12-18T16:15:50.639095Z",
                      *         "confidence": 0.9,
                      *         "interval_label": "1",
                      *         "last_measurement_at": "1986-10-07T00:00:00Z",
                      *         "n_points": 6,
                      *         "n_spinups_in_horizon": 4,
-                     *         "omega0_deg_s": 0.4071352214883699,
+                     *         "omega0_deg_s": 0.40713522148837,
                      *         "omega1_deg_s": 0.17731214099913328,
                      *         "omega1_measured_deg_s": 0.198,
                      *         "respin_due_at": "1986-10-08T06:55:41.856617Z",
@@ -8843,7 +8882,7 @@ export interface operations {
                      *           5.605552855635175,
                      *           9.937305973458963
                      *         ],
-                     *         "tau_days": 7.2181868115050225,
+                     *         "tau_days": 7.218186811505021,
                      *         "threshold_deg_s": 0.13323223427420655,
                      *         "warnings": []
                      *       },
@@ -8938,11 +8977,11 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T11:17:09.964407Z",
-                     *       "dataset_id": "e2166a0720e74db49b785ae0852c964e",
+                     *       "created_at": "2026-12-18T16:15:50.549464Z",
+                     *       "dataset_id": "aeb564941adc4871851f1041b5e75bb8",
                      *       "history": [
                      *         {
-                     *           "computed_at": "2026-12-18T11:17:10.059990Z",
+                     *           "computed_at": "2026-12-18T16:15:50.570042Z",
                      *           "confidence": 0.9,
                      *           "interval_label": "1",
                      *           "last_measurement_at": "1986-10-05T00:00:00Z",
@@ -8958,10 +8997,10 @@ export interface operations {
                      *           ],
                      *           "respin_median_at": "1986-10-07T21:07:32.382150Z",
                      *           "revision": 1,
-                     *           "sigma_deg_s": 0.008336721937261093,
+                     *           "sigma_deg_s": 0.00833672193726111,
                      *           "tau_ci95_days": [
-                     *             4.460277632445207,
-                     *             9.013799288895472
+                     *             4.460277632445204,
+                     *             9.013799288895482
                      *           ],
                      *           "tau_days": 6.039046290174009,
                      *           "threshold_deg_s": 0.13323223427420655,
@@ -8969,7 +9008,7 @@ export interface operations {
                      *         }
                      *       ],
                      *       "latest": {
-                     *         "computed_at": "2026-12-18T11:17:10.059990Z",
+                     *         "computed_at": "2026-12-18T16:15:50.570042Z",
                      *         "confidence": 0.9,
                      *         "interval_label": "1",
                      *         "last_measurement_at": "1986-10-05T00:00:00Z",
@@ -8985,10 +9024,10 @@ export interface operations {
                      *         ],
                      *         "respin_median_at": "1986-10-07T21:07:32.382150Z",
                      *         "revision": 1,
-                     *         "sigma_deg_s": 0.008336721937261093,
+                     *         "sigma_deg_s": 0.00833672193726111,
                      *         "tau_ci95_days": [
-                     *           4.460277632445207,
-                     *           9.013799288895472
+                     *           4.460277632445204,
+                     *           9.013799288895482
                      *         ],
                      *         "tau_days": 6.039046290174009,
                      *         "threshold_deg_s": 0.13323223427420655,
@@ -9156,10 +9195,10 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T11:17:07.842756Z",
+                     *       "created_at": "2026-12-18T16:15:48.284229Z",
                      *       "filename": "salyut7-kosmos1686-1986.json",
                      *       "format": "json",
-                     *       "id": "6836fb98af3d4ba796e9a3f2db7994a3",
+                     *       "id": "9fa0b31bcc0f41459e2fcb0fd2d928e5",
                      *       "intervals": [
                      *         {
                      *           "label": "interval 1",
@@ -9249,11 +9288,11 @@ export interface operations {
                     /**
                      * @example id: 1
                      *     event: job-finished
-                     *     data: {"job_id":"9a7d7d0ddfcc46f7ba7bc96152b6ae74","status":"succeeded"}
+                     *     data: {"job_id":"8e27332c44d34c23979e8d627325211b","status":"succeeded"}
                      *
                      *     id: 2
                      *     event: refit
-                     *     data: {"dataset_id":"e2166a0720e74db49b785ae0852c964e","revision":1,"interval_label":"1","tau_days":6.039046290174009,"omega1_deg_s":0.21472770178076328,"respin_due_at":"1986-10-07T07:35:57.499957+00:00"}
+                     *     data: {"dataset_id":"aeb564941adc4871851f1041b5e75bb8","revision":1,"interval_label":"1","tau_days":6.039046290174009,"omega1_deg_s":0.21472770178076328,"respin_due_at":"1986-10-07T07:35:57.499957+00:00"}
                      */
                     "text/event-stream": string;
                 };
@@ -9311,8 +9350,8 @@ export interface operations {
                 /**
                  * @example {
                  *       "fit_ids": [
-                 *         "a34ac8ed7a8947cb9a23131efffc4586",
-                 *         "96cb7bf00aa2479ca6ea3fdeaca50f7f"
+                 *         "f5162d1ed27c4213aad672723de951a8",
+                 *         "feeeff72d88d4ea385b7a6bd5d1d935e"
                  *       ]
                  *     }
                  */
@@ -9330,28 +9369,28 @@ export interface operations {
                      * @example {
                      *       "fits": [
                      *         {
-                     *           "created_at": "2026-12-18T11:17:07.911073Z",
-                     *           "dataset_id": "e2166a0720e74db49b785ae0852c964e",
+                     *           "created_at": "2026-12-18T16:15:48.313336Z",
+                     *           "dataset_id": "aeb564941adc4871851f1041b5e75bb8",
                      *           "dataset_name": "first interval",
-                     *           "fit_id": "a34ac8ed7a8947cb9a23131efffc4586",
+                     *           "fit_id": "f5162d1ed27c4213aad672723de951a8",
                      *           "n_intervals": 1,
                      *           "options_text": "weighted, σ = 0.005 deg/s, λ = 0.056, ω₀ = 0.067 deg/s, no point excluded",
                      *           "tau_mean_days": 6.039046290174009,
                      *           "tau_std_days": null,
                      *           "tau_weighted_days": 6.039046290174009,
-                     *           "tau_weighted_stderr_days": 0.20089568641718167
+                     *           "tau_weighted_stderr_days": 0.20089568641718175
                      *         },
                      *         {
-                     *           "created_at": "2026-12-18T11:17:07.934373Z",
-                     *           "dataset_id": "e2166a0720e74db49b785ae0852c964e",
+                     *           "created_at": "2026-12-18T16:15:48.328939Z",
+                     *           "dataset_id": "aeb564941adc4871851f1041b5e75bb8",
                      *           "dataset_name": "first interval",
-                     *           "fit_id": "96cb7bf00aa2479ca6ea3fdeaca50f7f",
+                     *           "fit_id": "feeeff72d88d4ea385b7a6bd5d1d935e",
                      *           "n_intervals": 1,
                      *           "options_text": "unweighted, λ = 0.056, ω₀ = 0.067 deg/s, no point excluded",
                      *           "tau_mean_days": 6.039046290174009,
                      *           "tau_std_days": null,
                      *           "tau_weighted_days": 6.039046290174009,
-                     *           "tau_weighted_stderr_days": 0.47370822077108526
+                     *           "tau_weighted_stderr_days": 0.4737082207710863
                      *         }
                      *       ],
                      *       "intervals": [
@@ -9359,51 +9398,51 @@ export interface operations {
                      *           "differences": [
                      *             {
                      *               "delta_tau_ci95_days": [
-                     *                 -1.0084934741525848,
-                     *                 1.0084934741525848
+                     *                 -1.0084934741525868,
+                     *                 1.0084934741525868
                      *               ],
                      *               "delta_tau_days": 0,
-                     *               "delta_tau_stderr_days": 0.5145469417333445,
-                     *               "fit_id": "96cb7bf00aa2479ca6ea3fdeaca50f7f",
+                     *               "delta_tau_stderr_days": 0.5145469417333455,
+                     *               "fit_id": "feeeff72d88d4ea385b7a6bd5d1d935e",
                      *               "p_value": 1,
                      *               "z": 0
                      *             }
                      *           ],
                      *           "fits": [
                      *             {
-                     *               "fit_id": "a34ac8ed7a8947cb9a23131efffc4586",
+                     *               "fit_id": "f5162d1ed27c4213aad672723de951a8",
                      *               "n_fitted": 4,
                      *               "present": true,
                      *               "tau_ci95_days": [
-                     *                 5.664479620852626,
-                     *                 6.460545383699506
+                     *                 5.664479620852623,
+                     *                 6.460545383699508
                      *               ],
                      *               "tau_days": 6.039046290174009,
-                     *               "tau_stderr_days": 0.20089568641718167
+                     *               "tau_stderr_days": 0.20089568641718175
                      *             },
                      *             {
-                     *               "fit_id": "96cb7bf00aa2479ca6ea3fdeaca50f7f",
+                     *               "fit_id": "feeeff72d88d4ea385b7a6bd5d1d935e",
                      *               "n_fitted": 4,
                      *               "present": true,
                      *               "tau_ci95_days": [
-                     *                 4.460277632445207,
-                     *                 9.013799288895472
+                     *                 4.460277632445204,
+                     *                 9.013799288895482
                      *               ],
                      *               "tau_days": 6.039046290174009,
-                     *               "tau_stderr_days": 0.47370822077108526
+                     *               "tau_stderr_days": 0.4737082207710863
                      *             }
                      *           ],
                      *           "label": "1"
                      *         }
                      *       ],
-                     *       "reference_fit_id": "a34ac8ed7a8947cb9a23131efffc4586",
+                     *       "reference_fit_id": "f5162d1ed27c4213aad672723de951a8",
                      *       "summary_differences": [
                      *         {
                      *           "delta_tau_mean_days": 0,
                      *           "delta_tau_mean_stderr_days": null,
                      *           "delta_tau_weighted_days": 0,
-                     *           "delta_tau_weighted_stderr_days": 0.5145469417333445,
-                     *           "fit_id": "96cb7bf00aa2479ca6ea3fdeaca50f7f"
+                     *           "delta_tau_weighted_stderr_days": 0.5145469417333455,
+                     *           "fit_id": "feeeff72d88d4ea385b7a6bd5d1d935e"
                      *         }
                      *       ],
                      *       "warnings": [
@@ -9539,12 +9578,12 @@ export interface operations {
                      *           "ci_method": "profile-likelihood-F",
                      *           "covariance_deg_s_days": [
                      *             [
-                     *               0.000019625361698061763,
-                     *               -0.00042478407782929877
+                     *               0.000019625361698061766,
+                     *               -0.0004247840778292988
                      *             ],
                      *             [
                      *               -0.00042478407782929877,
-                     *               0.03507605070660695
+                     *               0.03507605070660696
                      *             ]
                      *           ],
                      *           "durbin_watson": 2.631256474625959,
@@ -9568,11 +9607,11 @@ export interface operations {
                      *           "n_fitted": 3,
                      *           "n_points": 3,
                      *           "omega0_deg_s": 0.43838047759679466,
-                     *           "omega0_stderr_deg_s": 0.004430052110084232,
+                     *           "omega0_stderr_deg_s": 0.004430052110084233,
                      *           "omega0_stderr_scaled_deg_s": null,
                      *           "omega0_tau_correlation": -0.5119812428919344,
                      *           "omega0_wald_ci95_deg_s": [
-                     *             0.38209132849414174,
+                     *             0.3820913284941417,
                      *             0.49466962669944764
                      *           ],
                      *           "omega1_deg_s": [
@@ -9615,7 +9654,7 @@ export interface operations {
                      *           ],
                      *           "tau_ci95_scaled_days": null,
                      *           "tau_days": 8.089661043256053,
-                     *           "tau_stderr_days": 0.1872860131099142,
+                     *           "tau_stderr_days": 0.18728601310991422,
                      *           "tau_stderr_scaled_days": null,
                      *           "tau_wald_ci95_days": [
                      *             5.709966616459585,
@@ -9642,7 +9681,7 @@ export interface operations {
                      *         "tau_mean_days": 8.089661043256053,
                      *         "tau_std_days": null,
                      *         "tau_weighted_days": 8.089661043256053,
-                     *         "tau_weighted_stderr_days": 0.1872860131099142,
+                     *         "tau_weighted_stderr_days": 0.18728601310991425,
                      *         "warnings": [
                      *           "only one interval has a standard error: no χ² test of a common τ"
                      *         ]
@@ -9736,12 +9775,12 @@ export interface operations {
                      *         {
                      *           "attempts": 1,
                      *           "cancel_requested": false,
-                     *           "created_at": "2026-12-18T11:17:10.208646Z",
+                     *           "created_at": "2026-12-18T16:15:50.688862Z",
                      *           "created_by": "initial-admin",
                      *           "error": null,
-                     *           "eta_s": 35.14855,
+                     *           "eta_s": 29.166266999999998,
                      *           "finished_at": null,
-                     *           "id": "e2b1acbd80704e73a04958bd3fba2643",
+                     *           "id": "3fb5f0b8ee824062a391e3ce321afc77",
                      *           "kind": "design-map",
                      *           "name": null,
                      *           "params": {
@@ -9781,22 +9820,22 @@ export interface operations {
                      *             "n_c": 256
                      *           },
                      *           "progress": {
-                     *             "done": 6,
+                     *             "done": 5,
                      *             "total": 18
                      *           },
                      *           "result": null,
-                     *           "started_at": "2026-12-18T11:17:10.217711Z",
+                     *           "started_at": "2026-12-18T16:15:50.780969Z",
                      *           "status": "running"
                      *         },
                      *         {
                      *           "attempts": 1,
                      *           "cancel_requested": false,
-                     *           "created_at": "2026-12-18T11:17:08.009903Z",
+                     *           "created_at": "2026-12-18T16:15:48.421988Z",
                      *           "created_by": "initial-admin",
                      *           "error": null,
                      *           "eta_s": null,
-                     *           "finished_at": "2026-12-18T11:17:08.181850Z",
-                     *           "id": "9a7d7d0ddfcc46f7ba7bc96152b6ae74",
+                     *           "finished_at": "2026-12-18T16:15:48.716947Z",
+                     *           "id": "8e27332c44d34c23979e8d627325211b",
                      *           "kind": "design-map",
                      *           "name": null,
                      *           "params": {
@@ -9840,7 +9879,7 @@ export interface operations {
                      *             "total": 2
                      *           },
                      *           "result": null,
-                     *           "started_at": "2026-12-18T11:17:08.088546Z",
+                     *           "started_at": "2026-12-18T16:15:48.607798Z",
                      *           "status": "succeeded"
                      *         }
                      *       ],
@@ -9918,7 +9957,7 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "id": "9a7d7d0ddfcc46f7ba7bc96152b6ae74",
+                     *       "id": "8e27332c44d34c23979e8d627325211b",
                      *       "kind": "design-map",
                      *       "name": null,
                      *       "status": "queued"
@@ -10007,12 +10046,12 @@ export interface operations {
                      * @example {
                      *       "attempts": 1,
                      *       "cancel_requested": false,
-                     *       "created_at": "2026-12-18T11:17:08.009903Z",
+                     *       "created_at": "2026-12-18T16:15:48.421988Z",
                      *       "created_by": "initial-admin",
                      *       "error": null,
                      *       "eta_s": null,
-                     *       "finished_at": "2026-12-18T11:17:08.181850Z",
-                     *       "id": "9a7d7d0ddfcc46f7ba7bc96152b6ae74",
+                     *       "finished_at": "2026-12-18T16:15:48.716947Z",
+                     *       "id": "8e27332c44d34c23979e8d627325211b",
                      *       "kind": "design-map",
                      *       "name": null,
                      *       "params": {
@@ -10216,7 +10255,7 @@ export interface operations {
                      *         "n_failed_cells": 0,
                      *         "success": true
                      *       },
-                     *       "started_at": "2026-12-18T11:17:08.088546Z",
+                     *       "started_at": "2026-12-18T16:15:48.607798Z",
                      *       "status": "succeeded"
                      *     }
                      */
@@ -10291,12 +10330,12 @@ export interface operations {
                      * @example {
                      *       "attempts": 1,
                      *       "cancel_requested": true,
-                     *       "created_at": "2026-12-18T11:17:10.208646Z",
+                     *       "created_at": "2026-12-18T16:15:50.688862Z",
                      *       "created_by": "initial-admin",
                      *       "error": null,
-                     *       "eta_s": 28.908995,
+                     *       "eta_s": 24.342178142857144,
                      *       "finished_at": null,
-                     *       "id": "e2b1acbd80704e73a04958bd3fba2643",
+                     *       "id": "3fb5f0b8ee824062a391e3ce321afc77",
                      *       "kind": "design-map",
                      *       "name": null,
                      *       "params": {
@@ -10336,11 +10375,11 @@ export interface operations {
                      *         "n_c": 256
                      *       },
                      *       "progress": {
-                     *         "done": 8,
+                     *         "done": 7,
                      *         "total": 18
                      *       },
                      *       "result": null,
-                     *       "started_at": "2026-12-18T11:17:10.217711Z",
+                     *       "started_at": "2026-12-18T16:15:50.780969Z",
                      *       "status": "running"
                      *     }
                      */
@@ -10574,7 +10613,7 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "id": "e99e6c3cba79478690d08d5633238dd1",
+                     *       "id": "a84cedf2f85f4f7ca1b2b866aca46fa4",
                      *       "kind": "design-map",
                      *       "name": null,
                      *       "status": "queued"
@@ -11470,7 +11509,10 @@ export interface operations {
     };
     required_moments: {
         parameters: {
-            query?: never;
+            query?: {
+                /** @description Include plotly figure JSON */
+                figures?: boolean;
+            };
             header?: never;
             path?: never;
             cookie?: never;
@@ -11497,6 +11539,8 @@ export interface operations {
                     /**
                      * @example {
                      *       "constant_deg_s_per_day": -0.031123567444653836,
+                     *       "constant_largest_gap_at_days": 4.515336777044683,
+                     *       "constant_largest_gap_deg_s": 0.044916288004766325,
                      *       "constant_n_m": null,
                      *       "interval_days": 10,
                      *       "linear_n_m_s": null,
@@ -11545,6 +11589,99 @@ export interface operations {
                 };
             };
             /** @description Invalid input (problem+json naming the field, line, column or limit) */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Retry after the Retry-After seconds: too many changes or computations at once, or the database is unavailable */
+            503: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    required_moments_report: {
+        parameters: {
+            query?: {
+                /** @description Send as an attachment */
+                download?: boolean;
+            };
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                /**
+                 * @example {
+                 *       "interval_days": 10,
+                 *       "omega_initial_deg_s": 0.45,
+                 *       "tau_days": 8.5
+                 *     }
+                 */
+                "application/json": components["schemas"]["RequiredMomentsRequest"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    /**
+                     * @example <!DOCTYPE html>
+                     *     <html lang="en"><head><meta charset="utf-8">
+                     *     <meta http-equiv="Content-Security-Policy" content="default-src &#x27;none&#x27;; script-src &#x27;sha256-O24V1F27f8pb0glCkelh3cVHLNiHAJ5gCaVtq2aNch8=&#x27; &#x27;sha256-UxTkytnMHTKo4ojIRwXFeUJSPZF08UoTLj8Ep3ziNus=&#x27;; style-src &#x27;u
+                     */
+                    "text/html": string;
+                };
+            };
+            /** @description The request body cannot be read as its declared content type */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Missing, unknown or revoked API token */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description The token's role may not do this */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description The request body is over its size limit (the limit is named) */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Invalid input (problem+json naming the field, line or limit) */
             422: {
                 headers: {
                     [name: string]: unknown;
@@ -11824,7 +11961,7 @@ export interface operations {
                      *         0.002479044219668842
                      *       ],
                      *       "evolution": null,
-                     *       "fitted_tau_averaged_days": 9.14546574773664,
+                     *       "fitted_tau_averaged_days": 9.145465747736642,
                      *       "fitted_tau_days": 9.142364221087544,
                      *       "invariant_drift": 8.843896656059846e-11,
                      *       "max_relative_deviation": 0.00003463839449703345,
@@ -12089,7 +12226,7 @@ export interface operations {
                      *           0.44,
                      *           0.4321473303892139,
                      *           0.424434807191058,
-                     *           0.41685992921569043
+                     *           0.4168599292156904
                      *         ],
                      *         "t_days": [
                      *           0,
@@ -12099,7 +12236,7 @@ export interface operations {
                      *         ],
                      *         "upper_deg_s": [
                      *           0.44,
-                     *           0.4343456456214127,
+                     *           0.43434564562141265,
                      *           0.42876395426039887,
                      *           0.42325399213840886
                      *         ]
@@ -12293,22 +12430,22 @@ export interface operations {
                      *         },
                      *         "intervals": [
                      *           {
-                     *             "aic": 8.089857388677942,
-                     *             "bic": 6.8624461109177215,
-                     *             "chi2_p_value": 0.003848489240583049,
-                     *             "chi2_reduced": 5.560074612736814,
+                     *             "aic": 8.089857388677956,
+                     *             "bic": 6.8624461109177375,
+                     *             "chi2_p_value": 0.003848489240582962,
+                     *             "chi2_reduced": 5.560074612736837,
                      *             "ci_method": "profile-likelihood-chi2",
                      *             "covariance_deg_s_days": [
                      *               [
-                     *                 0.000018562108709723267,
-                     *                 -0.0005661870238197634
+                     *                 0.00001856210870972328,
+                     *                 -0.000566187023819764
                      *               ],
                      *               [
-                     *                 -0.0005661870238197633,
-                     *                 0.040359076821030584
+                     *                 -0.0005661870238197639,
+                     *                 0.04035907682103062
                      *               ]
                      *             ],
-                     *             "durbin_watson": 2.2590186239767176,
+                     *             "durbin_watson": 2.2590186239767163,
                      *             "excluded": [
                      *               false,
                      *               false,
@@ -12319,22 +12456,22 @@ export interface operations {
                      *               0.41643357416598936,
                      *               0.352883474842144,
                      *               0.25339759637373854,
-                     *               0.2147277017807633
+                     *               0.21472770178076325
                      *             ],
                      *             "label": "1",
                      *             "leverage": [
                      *               0.742484348388931,
-                     *               0.3129150525387234,
-                     *               0.4018270370471469,
-                     *               0.5427735620251992
+                     *               0.3129150525387233,
+                     *               0.40182703704714684,
+                     *               0.5427735620251991
                      *             ],
                      *             "message": "`ftol` termination condition is satisfied.",
                      *             "n_fitted": 4,
                      *             "n_points": 4,
                      *             "omega0_deg_s": 0.41643357416598936,
-                     *             "omega0_stderr_deg_s": 0.004308376574734765,
-                     *             "omega0_stderr_scaled_deg_s": 0.010159070301744804,
-                     *             "omega0_tau_correlation": -0.6541474368903758,
+                     *             "omega0_stderr_deg_s": 0.004308376574734766,
+                     *             "omega0_stderr_scaled_deg_s": 0.010159070301744825,
+                     *             "omega0_tau_correlation": -0.654147436890376,
                      *             "omega0_wald_ci95_deg_s": [
                      *               0.4079893112476732,
                      *               0.42487783708430554
@@ -12357,18 +12494,18 @@ export interface operations {
                      *               0.0035664258340106555,
                      *               -0.0028834748421440173,
                      *               -0.011397596373738552,
-                     *               0.011272298219236684
+                     *               0.011272298219236733
                      *             ],
                      *             "respin_after_days": 6.8822978612352115,
                      *             "respin_date": "1986-10-07T21:10:30.535211Z",
                      *             "runs_test_n_runs": 3,
                      *             "runs_test_p_value": 1,
-                     *             "sigma_deg_s": 0.008336721937261083,
+                     *             "sigma_deg_s": 0.008336721937261099,
                      *             "standardized_residuals": [
                      *               1.4055987994852819,
-                     *               -0.6957303437261201,
+                     *               -0.69573034372612,
                      *               -2.9473375632406755,
-                     *               3.3340860035353437
+                     *               3.334086003535358
                      *             ],
                      *             "success": true,
                      *             "t0": "1986-10-01T00:00:00Z",
@@ -12379,18 +12516,18 @@ export interface operations {
                      *               4
                      *             ],
                      *             "tau_ci95_days": [
-                     *               5.664479620852626,
-                     *               6.460545383699506
+                     *               5.664479620852623,
+                     *               6.460545383699508
                      *             ],
                      *             "tau_ci95_scaled_days": [
-                     *               4.460277632445208,
-                     *               9.013799288895472
+                     *               4.460277632445205,
+                     *               9.013799288895482
                      *             ],
                      *             "tau_days": 6.039046290174009,
-                     *             "tau_stderr_days": 0.20089568641718167,
-                     *             "tau_stderr_scaled_days": 0.473708220771085,
+                     *             "tau_stderr_days": 0.20089568641718175,
+                     *             "tau_stderr_scaled_days": 0.4737082207710861,
                      *             "tau_wald_ci95_days": [
-                     *               5.64529798014688,
+                     *               5.6452979801468794,
                      *               6.432794600201138
                      *             ],
                      *             "wald_method": "normal",
@@ -12414,7 +12551,7 @@ export interface operations {
                      *           "tau_mean_days": 6.039046290174009,
                      *           "tau_std_days": null,
                      *           "tau_weighted_days": 6.039046290174009,
-                     *           "tau_weighted_stderr_days": 0.20089568641718167,
+                     *           "tau_weighted_stderr_days": 0.20089568641718175,
                      *           "warnings": [
                      *             "only one interval has a standard error: no χ² test of a common τ"
                      *           ]
@@ -12506,17 +12643,17 @@ export interface operations {
                      *       "items": [
                      *         {
                      *           "active": true,
-                     *           "created_at": "2026-12-18T11:16:33.274093Z",
-                     *           "id": "1258f73ebe6d4860884f4f145bad889b",
-                     *           "last_used_at": "2026-12-18T11:16:40.238359Z",
+                     *           "created_at": "2026-12-18T16:15:25.483990Z",
+                     *           "id": "3347831553ac44f0bd6fd956a38e6a05",
+                     *           "last_used_at": "2026-12-18T16:15:29.900178Z",
                      *           "name": "initial-admin",
                      *           "revoked_at": null,
                      *           "role": "admin"
                      *         },
                      *         {
                      *           "active": true,
-                     *           "created_at": "2026-12-18T11:17:10.134062Z",
-                     *           "id": "e3f4af5b93684994b2b52f5e2df886bc",
+                     *           "created_at": "2026-12-18T16:15:50.644419Z",
+                     *           "id": "7e8a9efd682e48619c5781d86eade2f2",
                      *           "last_used_at": null,
                      *           "name": "spare",
                      *           "revoked_at": null,
@@ -12594,8 +12731,8 @@ export interface operations {
                     /**
                      * @example {
                      *       "active": true,
-                     *       "created_at": "2026-12-18T11:17:37.364157Z",
-                     *       "id": "563673c8babf488fbfd0780213a70149",
+                     *       "created_at": "2026-12-18T16:16:09.757021Z",
+                     *       "id": "dd9add6b5c3f43cbbc15ee9dbbb6d629",
                      *       "last_used_at": null,
                      *       "name": "pipeline",
                      *       "revoked_at": null,
@@ -12682,11 +12819,11 @@ export interface operations {
                     /**
                      * @example {
                      *       "active": false,
-                     *       "created_at": "2026-12-18T11:17:10.134062Z",
-                     *       "id": "e3f4af5b93684994b2b52f5e2df886bc",
+                     *       "created_at": "2026-12-18T16:15:50.644419Z",
+                     *       "id": "7e8a9efd682e48619c5781d86eade2f2",
                      *       "last_used_at": null,
                      *       "name": "spare",
-                     *       "revoked_at": "2026-12-18T11:17:37.371895Z",
+                     *       "revoked_at": "2026-12-18T16:16:09.763077Z",
                      *       "role": "viewer"
                      *     }
                      */
@@ -12761,18 +12898,18 @@ export interface operations {
                     /**
                      * @example {
                      *       "alert_horizon_days": 2,
-                     *       "computed_at": "2026-12-18T11:17:37.176324Z",
+                     *       "computed_at": "2026-12-18T16:16:09.609715Z",
                      *       "items": [
                      *         {
-                     *           "dataset_id": "e2166a0720e74db49b785ae0852c964e",
+                     *           "dataset_id": "aeb564941adc4871851f1041b5e75bb8",
                      *           "latest": {
-                     *             "computed_at": "2026-12-18T11:17:10.124789Z",
+                     *             "computed_at": "2026-12-18T16:15:50.639095Z",
                      *             "confidence": 0.9,
                      *             "interval_label": "1",
                      *             "last_measurement_at": "1986-10-07T00:00:00Z",
                      *             "n_points": 6,
                      *             "n_spinups_in_horizon": 4,
-                     *             "omega0_deg_s": 0.4071352214883699,
+                     *             "omega0_deg_s": 0.40713522148837,
                      *             "omega1_deg_s": 0.17731214099913328,
                      *             "omega1_measured_deg_s": 0.198,
                      *             "respin_due_at": "1986-10-08T06:55:41.856617Z",
@@ -12787,16 +12924,16 @@ export interface operations {
                      *               5.605552855635175,
                      *               9.937305973458963
                      *             ],
-                     *             "tau_days": 7.2181868115050225,
+                     *             "tau_days": 7.218186811505021,
                      *             "threshold_deg_s": 0.13323223427420655,
                      *             "warnings": []
                      *           },
                      *           "n_refits": 2,
                      *           "name": "first interval",
-                     *           "respin_due_in_days": -14681.181890274385,
+                     *           "respin_due_in_days": -14681.3892101053,
                      *           "respin_interval_in_days": [
-                     *             -14681.394570992834,
-                     *             -14679.282545118542
+                     *             -14681.60189082375,
+                     *             -14679.489864949457
                      *           ],
                      *           "status": "overdue",
                      *           "tau_trend": [
@@ -12809,7 +12946,7 @@ export interface operations {
                      *                 5.605552855635175,
                      *                 9.937305973458963
                      *               ],
-                     *               "tau_days": 7.2181868115050225
+                     *               "tau_days": 7.218186811505021
                      *             }
                      *           ],
                      *           "tau_trend_figure": null
@@ -12877,7 +13014,7 @@ export interface operations {
                      * @example {
                      *       "name": "initial-admin",
                      *       "role": "admin",
-                     *       "token_id": "1258f73ebe6d4860884f4f145bad889b"
+                     *       "token_id": "3347831553ac44f0bd6fd956a38e6a05"
                      *     }
                      */
                     "application/json": components["schemas"]["Identity"];

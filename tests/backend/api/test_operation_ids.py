@@ -63,6 +63,7 @@ PUBLISHED = {
     "POST /api/v1/orientation/simulate/report.html": "orientation_simulation_report",
     "POST /api/v1/orientation/identify": "identify_damper",
     "POST /api/v1/orientation/required-moments": "required_moments",
+    "POST /api/v1/orientation/required-moments/report.html": "required_moments_report",
     "POST /api/v1/analyses": "create_analysis",
     "GET /api/v1/analyses": "list_analyses",
     "GET /api/v1/analyses/{analysis_id}": "get_analysis",

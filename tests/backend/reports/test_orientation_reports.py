@@ -130,3 +130,40 @@ def test_replay_names_the_bad_input(client: TestClient) -> None:
     assert r.status_code == 422
     assert r.json()["field"] == "inputs.duration_days"
     assert r.json()["detail"].startswith("inputs.duration_days: beyond the synchronous limit")
+
+
+MOMENTS = {"tau_days": 5.9, "omega_initial_deg_s": 0.45, "interval_days": 10.0, "a_kg_m2": 2e5}
+
+
+def test_required_moments_report_gives_both_moments_and_replays(client: TestClient) -> None:
+    direct = client.post(f"{API}/required-moments", json=MOMENTS).json()
+    r = client.post(f"{API}/required-moments/report.html", json=MOMENTS)
+    assert r.status_code == 200, r.text
+    html = r.text
+    _assert_self_contained(html)
+    # §4's numbers for τ = 5.9 d over 10 d from 0.45 deg/s: k/A = 0.1695 1/day, M_c/A =
+    # −0.03674 deg/s per day, and the line strays 0.07491 deg/s from the exponential.
+    for text in ("0.1695 1/day", "−0.03674 deg/s per day", "0.07491", "N·m·s", "N·m"):
+        assert text in html, text
+    assert [f["layout"]["meta"]["figure"] for f in _figures(html)] == ["required-moments"]
+    payload = _replay_json(html)
+    assert payload == {"kind": "orientation-required-moments", "inputs": MOMENTS}
+    got = client.post("/api/v1/replay", json=payload).json()["result"]
+    assert got == {k: v for k, v in direct.items() if k != "figures"}
+
+
+def test_required_moments_report_without_a_says_so(client: TestClient) -> None:
+    body = {k: v for k, v in MOMENTS.items() if k != "a_kg_m2"}
+    html = client.post(f"{API}/required-moments/report.html", json=body).text
+    assert "per unit axial moment of inertia only" in html
+    assert "N·m·s" not in html
+
+
+def test_required_moments_report_of_a_bad_body_names_the_field(client: TestClient) -> None:
+    r = client.post(f"{API}/required-moments/report.html", json={**MOMENTS, "tau_days": -1})
+    assert r.status_code == 422
+    assert r.json()["field"] == "tau_days"
+    payload = {"kind": "orientation-required-moments", "inputs": {**MOMENTS, "interval_days": 0}}
+    r = client.post("/api/v1/replay", json=payload)
+    assert r.status_code == 422
+    assert r.json()["field"] == "inputs.interval_days"

@@ -131,6 +131,12 @@ def _requests(ids: dict[str, str]) -> list[tuple[str, str, str, dict[str, Any]]]
         ("get_orientation_preset", "GET", "/api/v1/orientation/preset", {}),
         ("required_moments", "POST", "/api/v1/orientation/required-moments", {"json": _MOMENTS}),
         (
+            "required_moments_report",
+            "POST",
+            "/api/v1/orientation/required-moments/report.html",
+            {"json": _MOMENTS},
+        ),
+        (
             "precession",
             "POST",
             "/api/v1/orientation/precession",

@@ -529,3 +529,63 @@ def decay_law_figure(result: dict[str, Any]) -> dict[str, Any]:
     )
     fig.update_layout(margin={"r": 70})  # room for the second axis
     return figure_json(fig)
+
+
+def required_moments_figure(
+    t_days: Sequence[float],
+    exponential_deg_s: Sequence[float],
+    line_deg_s: Sequence[float],
+    *,
+    gap_at_days: float,
+    gap_between_deg_s: tuple[float, float],
+    tau_days: float,
+) -> dict[str, Any]:
+    """Ω(t) over one interval under either external moment alone (§4's check of (2.9)).
+
+    The linear moment −kω₁ with k/A = 1/τ gives the observed exponential (4.2) itself; the
+    constant moment takes Ω along a straight line to the same end, and the vertical segment
+    marks where the two are farthest apart.
+    """
+    fig = go.Figure()
+    fig.add_trace(
+        _line(
+            t_days,
+            exponential_deg_s,
+            f"observed (4.2), τ = {tau_days:.4g} d = the linear moment −kω₁",
+            AVERAGED_COLOUR,
+            hover="t = %{x:.3f} d<br>Ω = %{y:.5f} deg/s",
+            role="exponential",
+        )
+    )
+    fig.add_trace(
+        _line(
+            t_days,
+            line_deg_s,
+            "constant moment M_c alone",
+            CLOSED_FORM_COLOUR,
+            dash="dash",
+            hover="t = %{x:.3f} d<br>Ω = %{y:.5f} deg/s",
+            role="constant",
+        )
+    )
+    low, high = gap_between_deg_s
+    fig.add_trace(
+        go.Scatter(
+            x=[gap_at_days, gap_at_days],
+            y=[low, high],
+            mode="lines+markers",
+            name=f"largest gap {abs(high - low):.3g} deg/s",
+            line={"color": MARK_COLOUR, "width": 2},
+            marker={"size": 7},
+            hovertemplate="t = %{x:.3f} d<br>Ω = %{y:.5f} deg/s<extra></extra>",
+            meta={"role": "gap"},
+        )
+    )
+    _layout(
+        fig,
+        "Either external moment alone over the interval",
+        xaxis_title="t − t₀ (days)",
+        yaxis={"title": {"text": "Ω (deg/s)"}},
+        meta={"kind": "orientation", "figure": "required-moments"},
+    )
+    return figure_json(fig)

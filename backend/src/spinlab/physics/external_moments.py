@@ -50,6 +50,7 @@ __all__ = [
     "RequiredMoments",
     "averaged_rate_with_moment",
     "constant_moment_for_tau",
+    "constant_moment_largest_gap",
     "external_moment",
     "external_moment_from_si",
     "fluid_with_moment_closed_form",
@@ -225,6 +226,39 @@ def constant_moment_for_tau(tau_s: float, omega_initial_rad_s: float, interval_s
     w0 = check_finite("omega_initial_rad_s", omega_initial_rad_s)
     interval = check_positive("interval_s", interval_s)
     return -w0 * -math.expm1(-interval / tau) / interval
+
+
+def constant_moment_largest_gap(
+    tau_s: float, omega_initial_rad_s: float, interval_s: float
+) -> tuple[float, float]:
+    """Largest gap between the constant moment's line and the exponential (4.2) it replaces.
+
+    With M = M_c/A of :func:`constant_moment_for_tau`, f(t) = Ω₀ + Mt − Ω₀e^(−t/τ) vanishes at
+    both ends of [0, T] and has one extremum, where e^(−t/τ) = c := −Mτ/Ω₀ = (1 − e^(−x))/x,
+    x = T/τ: t* = −τ ln c and |f(t*)| = |Ω₀|·g with g = δ + (1 − δ) ln(1 − δ), δ = 1 − c.
+    For Ω₀ > 0 the line runs above the exponential (f is concave). Small x would cancel
+    digits in both δ and g, so there they come from their series: δ = x/2 − x²/6 + x³/24 − …,
+    g = Σ_{n≥2} δⁿ/(n(n − 1)).
+
+    Returns
+    -------
+    gap_rad_s, at_s : float
+        |f(t*)| in rad/s (the most a measured Ω could tell the two apart by) and t* in s.
+    """
+    tau = check_positive("tau_s", tau_s)
+    w0 = check_finite("omega_initial_rad_s", omega_initial_rad_s)
+    interval = check_positive("interval_s", interval_s)
+    x = interval / tau
+    if x < 1e-2:
+        # δ = Σ_{n≥1} (−1)^(n+1) xⁿ/(n + 1)!; the first term left out is below 1e-19·δ.
+        delta = sum((-1) ** (n + 1) * x**n / math.factorial(n + 1) for n in range(1, 8))
+    else:
+        delta = 1.0 + math.expm1(-x) / x
+    if delta < 0.1:
+        g = sum(delta**n / (n * (n - 1)) for n in range(2, 24))
+    else:
+        g = delta + (1.0 - delta) * math.log1p(-delta)
+    return abs(w0) * g, -tau * math.log1p(-delta)
 
 
 @dataclass(frozen=True)

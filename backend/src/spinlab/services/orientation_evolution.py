@@ -18,12 +18,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from spinlab import units
-from spinlab.api.schemas.orientation import (
-    ExternalMomentIn,
-    RequiredMomentsOut,
-    RequiredMomentsRequest,
-)
-from spinlab.errors import ParameterError
+from spinlab.api.schemas.orientation import ExternalMomentIn
 from spinlab.physics.averaged_decay import synchronous_limit_s
 from spinlab.physics.averaged_evolution import (
     AveragedEvolution,
@@ -37,7 +32,6 @@ from spinlab.physics.external_moments import (
     ExternalMoment,
     averaged_rate_with_moment,
     external_moment,
-    required_external_moments,
 )
 from spinlab.services.orientation_inputs import api_fields, days, deg, resonance_json
 
@@ -169,27 +163,3 @@ def moment_from(spec: ExternalMomentIn | None) -> ExternalMoment:
             constant_over_a_rad_s2=spec.constant_deg_s_per_day * units.DEG / units.DAY,
             linear_over_a_per_s=spec.linear_per_day / units.DAY,
         )
-
-
-def required_moments(request: RequiredMomentsRequest) -> RequiredMomentsOut:
-    """How large a linear or a constant moment would have to be, alone, to give τ (§4)."""
-    if request.omega_initial_deg_s == 0.0:
-        raise ParameterError(
-            "omega_initial_deg_s: Ω₀ = 0 has nothing to brake", field="omega_initial_deg_s"
-        )
-    with api_fields():
-        req = required_external_moments(
-            units.days_to_s(request.tau_days),
-            request.omega_initial_deg_s * units.DEG,
-            units.days_to_s(request.interval_days),
-            request.a_kg_m2,
-        )
-    return RequiredMomentsOut(
-        tau_days=request.tau_days,
-        omega_initial_deg_s=request.omega_initial_deg_s,
-        interval_days=request.interval_days,
-        linear_per_day=req.linear_over_a_per_s * units.DAY,
-        constant_deg_s_per_day=req.constant_over_a_rad_s2 / units.DEG * units.DAY,
-        linear_n_m_s=req.linear_n_m_s,
-        constant_n_m=req.constant_n_m,
-    )

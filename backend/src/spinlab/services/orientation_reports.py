@@ -15,6 +15,7 @@ from spinlab.api.schemas.orientation import (
     DecayLawRequest,
     FluidDamperIn,
     FlywheelDamperIn,
+    RequiredMomentsRequest,
     SimulationRequest,
 )
 from spinlab.errors import fields_under
@@ -23,10 +24,12 @@ from spinlab.reports.html_report import Report, Table
 from spinlab.reports.number_text import significant
 from spinlab.services import orientation
 from spinlab.services.orientation_evolution import moment_from
+from spinlab.services.required_moments import required_moments
 from spinlab.settings import Settings, get_settings
 
 SIMULATION_KIND = "orientation-simulation"
 DECAY_LAW_KIND = "orientation-decay-law"
+REQUIRED_MOMENTS_KIND = "orientation-required-moments"
 
 
 def _replay(kind: str, request: BaseModel) -> dict[str, Any]:
@@ -45,6 +48,13 @@ def replay_decay_law(payload: dict[str, Any]) -> dict[str, Any]:
     request = DecayLawRequest.model_validate(payload["inputs"])
     with fields_under("inputs."):
         return orientation.compute_decay_law(request, get_settings())
+
+
+def replay_required_moments(payload: dict[str, Any]) -> dict[str, Any]:
+    """Recompute the required external moments from the replay JSON of their report."""
+    request = RequiredMomentsRequest.model_validate(payload["inputs"])
+    with fields_under("inputs."):
+        return required_moments(request).model_dump(mode="json", exclude={"figures"})
 
 
 def _damper_rows(damper: FlywheelDamperIn | FluidDamperIn) -> list[tuple[str, str]]:
@@ -264,4 +274,63 @@ def decay_law_report(request: DecayLawRequest, settings: Settings) -> Report:
         figures=orientation.decay_law_figures(request, result),
         replay=_replay(DECAY_LAW_KIND, request),
         warnings=list(result["warnings"]),
+    )
+
+
+def required_moments_report(request: RequiredMomentsRequest) -> Report:
+    """The report of §4's check: the external moment that alone would give the observed τ."""
+    out = required_moments(request, figures=True)
+    with_a = out.linear_n_m_s is not None and out.constant_n_m is not None
+    columns = ["moment about Ox₁", "per unit A", "for the given A"]
+
+    def in_si(value: float | None, unit: str) -> str:
+        return "—" if value is None else f"{significant(value, 4)} {unit}"
+
+    moments = Table(
+        "External moments that would each, alone, give the observed τ",
+        columns,
+        [
+            [
+                "linear, −kω₁ (the form of the eddy-current moment): k/A = 1/τ",
+                f"{significant(out.linear_per_day, 4)} 1/day",
+                in_si(out.linear_n_m_s, "N·m·s"),
+            ],
+            [
+                "constant, M_c: takes Ω₀ to Ω₀e^(−T/τ) over the interval",
+                f"{significant(out.constant_deg_s_per_day, 4)} deg/s per day",
+                in_si(out.constant_n_m, "N·m"),
+            ],
+        ],
+    )
+    gap = Table(
+        "How far the constant moment's straight line strays from the exponential (4.2)",
+        ["quantity", "value"],
+        [
+            ["largest |gap| (deg/s)", significant(out.constant_largest_gap_deg_s, 4)],
+            [
+                "largest |gap| / |Ω₀|",
+                significant(out.constant_largest_gap_deg_s / abs(out.omega_initial_deg_s), 3),
+            ],
+            ["at t − t₀ (days)", significant(out.constant_largest_gap_at_days, 4)],
+        ],
+    )
+    inputs = [
+        ("observed τ (days)", f"{request.tau_days:g}"),
+        ("Ω₀ at the start of the interval (deg/s)", f"{request.omega_initial_deg_s:g}"),
+        ("interval T (days)", f"{request.interval_days:g}"),
+        ("A (kg·m²)", "—" if request.a_kg_m2 is None else f"{request.a_kg_m2:g}"),
+    ]
+    warnings = (
+        [] if with_a else ["Without A the moments are given per unit axial moment of inertia only."]
+    )
+    figures = out.figures or {}
+    return Report(
+        title="External moments that would explain the observed spin decay",
+        subtitle="§4's check of the ⟨m₁⟩ term of (2.9): how large a moment about the "
+        "longitudinal axis, with no damper, would have to be to give the decay time τ of (4.1)",
+        inputs=inputs,
+        tables=[moments, gap],
+        figures=figures,
+        replay=_replay(REQUIRED_MOMENTS_KIND, request),
+        warnings=warnings,
     )

@@ -30,6 +30,7 @@ REPLAYERS: dict[str, Replayer] = {
     coaxial_errors.KIND: coaxial_errors.replay,
     orientation_reports.SIMULATION_KIND: orientation_reports.replay_simulation,
     orientation_reports.DECAY_LAW_KIND: orientation_reports.replay_decay_law,
+    orientation_reports.REQUIRED_MOMENTS_KIND: orientation_reports.replay_required_moments,
     report_sources.KIND: job_replay.replay,
 }
 

@@ -11,7 +11,7 @@ from spinlab.api.schemas.orientation import (
     SimulationRequest,
 )
 from spinlab.reports.html_report import render
-from spinlab.services import orientation, orientation_evolution, orientation_reports
+from spinlab.services import orientation, orientation_reports, required_moments
 from spinlab.settings import Settings
 from spinlab.tasks.answers import json_bytes
 
@@ -44,5 +44,9 @@ def decay_law_report(request: DecayLawRequest, settings: Settings) -> bytes:
     return render(orientation_reports.decay_law_report(request, settings)).encode()
 
 
-def required_moments(request: RequiredMomentsRequest) -> bytes:
-    return json_bytes(orientation_evolution.required_moments(request))
+def required_moments_answer(request: RequiredMomentsRequest, figures: bool) -> bytes:
+    return json_bytes(required_moments.required_moments(request, figures=figures))
+
+
+def required_moments_report(request: RequiredMomentsRequest) -> bytes:
+    return render(orientation_reports.required_moments_report(request)).encode()

@@ -73,7 +73,10 @@ async def decay_law(
 
 @router.post("/required-moments", response_model=RequiredMomentsOut)
 async def required_moments(
-    http: Request, settings: SettingsDep, request: RequiredMomentsRequest
+    http: Request,
+    settings: SettingsDep,
+    request: RequiredMomentsRequest,
+    figures: FiguresQuery = False,
 ) -> Response:
     """How large an external moment would have to be, alone, to give an observed τ (§4).
 
@@ -82,7 +85,8 @@ async def required_moments(
     interval is M_c/A = −Ω₀(1 − e^(−T/τ))/T. With A given, both are also in N·m·s and N·m,
     to set beside the moments §4 estimates.
     """
-    return await compute(http, settings, "spinlab.tasks.orientation:required_moments", request)
+    task = "spinlab.tasks.orientation:required_moments_answer"
+    return await compute(http, settings, task, request, figures)
 
 
 @router.post("/simulate", response_model=OrientationSimulationOut)

@@ -15,7 +15,11 @@ from spinlab.api.problems import PROBLEM_RESPONSES
 from spinlab.api.routers.jobs import NOT_SUCCEEDED_RESPONSES
 from spinlab.api.schemas.coaxial import DesignMapRequest, SimulateRequest
 from spinlab.api.schemas.coaxial_errors import ApproximationErrorsRequest
-from spinlab.api.schemas.orientation import DecayLawRequest, SimulationRequest
+from spinlab.api.schemas.orientation import (
+    DecayLawRequest,
+    RequiredMomentsRequest,
+    SimulationRequest,
+)
 from spinlab.api.schemas.planning import RespinPlanRequest
 from spinlab.api.schemas.reports import ReplayRequest, ReplayResult
 from spinlab.reports.html_report import content_security_policy
@@ -145,6 +149,23 @@ async def orientation_decay_law_report(
     task = "spinlab.tasks.orientation:decay_law_report"
     html = await run_task(http, settings, task, request, worker_settings(settings))
     return report_response(html, "spinlab-orientation-decay-law.html", download)
+
+
+@router.post(
+    "/orientation/required-moments/report.html",
+    response_class=HTMLResponse,
+    responses=PROBLEM_RESPONSES,
+)
+async def orientation_required_moments_report(
+    http: Request,
+    settings: SettingsDep,
+    request: RequiredMomentsRequest,
+    download: DownloadQuery = False,
+) -> HTMLResponse:
+    """A self-contained HTML report of the required external moments (§4's check)."""
+    task = "spinlab.tasks.orientation:required_moments_report"
+    html = await run_task(http, settings, task, request)
+    return report_response(html, "spinlab-required-moments.html", download)
 
 
 @router.get(

@@ -550,3 +550,16 @@ class RequiredMomentsOut(BaseModel):
     )
     linear_n_m_s: float | None = Field(description="k = A·(k/A), N·m·s (null without A)")
     constant_n_m: float | None = Field(description="M_c = A·(M_c/A), N·m (null without A)")
+    constant_largest_gap_deg_s: float = Field(
+        description="Largest |Ω| gap over the interval between the constant moment's straight "
+        "line and the exponential (4.2) it replaces, deg/s: measurements this much apart tell "
+        "the two laws apart"
+    )
+    constant_largest_gap_at_days: float = Field(
+        description="Time after the start of the interval at which that gap is largest, days"
+    )
+    figures: dict[str, FigureJSON] | None = Field(
+        None,
+        description="With ?figures=true: omega (Ω(t) over the interval under each moment "
+        "alone, beside the observed exponential)",
+    )
