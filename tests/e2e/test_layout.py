@@ -59,6 +59,10 @@ def _fill_in(page: Page, workspace: str, token: str) -> None:
         page.get_by_test_id("orientation-param-duration").fill("1")
         page.get_by_test_id("orientation-run").click()
         expect(page.get_by_test_id("orientation-results")).to_be_visible()
+        # The required-moments card with its answer and chart, below the simulation.
+        page.get_by_test_id("moments-a").fill("200000")
+        page.get_by_test_id("moments-run").click()
+        expect(page.locator('[data-testid="moments-chart"][data-state="drawn"]')).to_be_visible()
     elif workspace == "design-space":
         expect(page.get_by_test_id("field-base.a1")).to_have_value("2.5")
         page.get_by_test_id("field-n_a").fill("8")

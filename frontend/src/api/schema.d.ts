@@ -5048,43 +5048,43 @@ export interface operations {
                      * @example {
                      *       "items": [
                      *         {
-                     *           "created_at": "2026-12-18T16:16:08.435698Z",
+                     *           "created_at": "2026-12-18T16:25:59.607076Z",
                      *           "created_by": "initial-admin",
-                     *           "id": "a84cedf2f85f4f7ca1b2b866aca46fa4",
-                     *           "job_id": "a84cedf2f85f4f7ca1b2b866aca46fa4",
+                     *           "id": "c0af6fbd0e5145778639a9d630a55d94",
+                     *           "job_id": "c0af6fbd0e5145778639a9d630a55d94",
                      *           "kind": "job:design-map",
                      *           "links": {
-                     *             "api": "/api/v1/jobs/a84cedf2f85f4f7ca1b2b866aca46fa4",
-                     *             "dashboard": "#/design-space/job/a84cedf2f85f4f7ca1b2b866aca46fa4",
-                     *             "report": "/api/v1/jobs/a84cedf2f85f4f7ca1b2b866aca46fa4/report.html"
+                     *             "api": "/api/v1/jobs/c0af6fbd0e5145778639a9d630a55d94",
+                     *             "dashboard": "#/design-space/job/c0af6fbd0e5145778639a9d630a55d94",
+                     *             "report": "/api/v1/jobs/c0af6fbd0e5145778639a9d630a55d94/report.html"
                      *           },
                      *           "name": "design-map job",
                      *           "spinlab_version": null
                      *         },
                      *         {
-                     *           "created_at": "2026-12-18T16:15:50.677943Z",
+                     *           "created_at": "2026-12-18T16:25:29.855058Z",
                      *           "created_by": "initial-admin",
-                     *           "id": "758c611b8205408f8cfc348b546b5cf0",
+                     *           "id": "8762aa2502334c32b17263137df60cef",
                      *           "job_id": null,
                      *           "kind": "decay-law",
                      *           "links": {
-                     *             "api": "/api/v1/analyses/758c611b8205408f8cfc348b546b5cf0",
-                     *             "dashboard": "#/orientation/758c611b8205408f8cfc348b546b5cf0",
-                     *             "report": "/api/v1/analyses/758c611b8205408f8cfc348b546b5cf0/report.html"
+                     *             "api": "/api/v1/analyses/8762aa2502334c32b17263137df60cef",
+                     *             "dashboard": "#/orientation/8762aa2502334c32b17263137df60cef",
+                     *             "report": "/api/v1/analyses/8762aa2502334c32b17263137df60cef/report.html"
                      *           },
                      *           "name": "fluid damper, 10 days",
                      *           "spinlab_version": "0.1.0"
                      *         },
                      *         {
-                     *           "created_at": "2026-12-18T16:15:48.716947Z",
+                     *           "created_at": "2026-12-18T16:25:28.804819Z",
                      *           "created_by": "initial-admin",
-                     *           "id": "8e27332c44d34c23979e8d627325211b",
-                     *           "job_id": "8e27332c44d34c23979e8d627325211b",
+                     *           "id": "6a5477824559429bb0de00a2a451606e",
+                     *           "job_id": "6a5477824559429bb0de00a2a451606e",
                      *           "kind": "job:design-map",
                      *           "links": {
-                     *             "api": "/api/v1/jobs/8e27332c44d34c23979e8d627325211b",
-                     *             "dashboard": "#/design-space/job/8e27332c44d34c23979e8d627325211b",
-                     *             "report": "/api/v1/jobs/8e27332c44d34c23979e8d627325211b/report.html"
+                     *             "api": "/api/v1/jobs/6a5477824559429bb0de00a2a451606e",
+                     *             "dashboard": "#/design-space/job/6a5477824559429bb0de00a2a451606e",
+                     *             "report": "/api/v1/jobs/6a5477824559429bb0de00a2a451606e/report.html"
                      *           },
                      *           "name": "design-map job",
                      *           "spinlab_version": null
@@ -5175,9 +5175,9 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T16:15:50.677943Z",
+                     *       "created_at": "2026-12-18T16:25:29.855058Z",
                      *       "created_by": "initial-admin",
-                     *       "id": "758c611b8205408f8cfc348b546b5cf0",
+                     *       "id": "8762aa2502334c32b17263137df60cef",
                      *       "inputs": {
                      *         "damper": {
                      *           "r22_plus_r33_over_a": 1.7,
@@ -5367,9 +5367,9 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T16:15:50.677943Z",
+                     *       "created_at": "2026-12-18T16:25:29.855058Z",
                      *       "created_by": "initial-admin",
-                     *       "id": "758c611b8205408f8cfc348b546b5cf0",
+                     *       "id": "8762aa2502334c32b17263137df60cef",
                      *       "inputs": {
                      *         "damper": {
                      *           "r22_plus_r33_over_a": 1.7,
@@ -7062,10 +7062,10 @@ export interface operations {
                      * @example {
                      *       "items": [
                      *         {
-                     *           "created_at": "2026-12-18T16:15:48.284229Z",
+                     *           "created_at": "2026-12-18T16:25:28.547006Z",
                      *           "filename": "salyut7-kosmos1686-1986.json",
                      *           "format": "json",
-                     *           "id": "9fa0b31bcc0f41459e2fcb0fd2d928e5",
+                     *           "id": "d056dcb191884ae9b989704eb6bae804",
                      *           "intervals": [
                      *             {
                      *               "label": "interval 1",
@@ -7098,10 +7098,10 @@ export interface operations {
                      *           "sha256": "3ddee606fa6ee606af7b8770edc353f771182f5d361d1b9f2c46f4d38d62e947"
                      *         },
                      *         {
-                     *           "created_at": "2026-12-18T16:15:48.274377Z",
+                     *           "created_at": "2026-12-18T16:25:28.536313Z",
                      *           "filename": "log.csv",
                      *           "format": "csv",
-                     *           "id": "8bd4a32758a648599d74094ae94a4bd8",
+                     *           "id": "7724f8c4dc064a879623ebc7d4813a79",
                      *           "intervals": [
                      *             {
                      *               "label": "1",
@@ -7116,10 +7116,10 @@ export interface operations {
                      *           "sha256": "3be97b345faecc07f57d4a637b1b8c853091dcf7dff636f75302cfef68755dc7"
                      *         },
                      *         {
-                     *           "created_at": "2026-12-18T16:15:48.260815Z",
+                     *           "created_at": "2026-12-18T16:25:28.477078Z",
                      *           "filename": "log.csv",
                      *           "format": "csv",
-                     *           "id": "aeb564941adc4871851f1041b5e75bb8",
+                     *           "id": "0f56b50271464be0a1f19d76216b8f4d",
                      *           "intervals": [
                      *             {
                      *               "label": "1",
@@ -7205,10 +7205,10 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T16:15:48.260815Z",
+                     *       "created_at": "2026-12-18T16:25:28.477078Z",
                      *       "filename": "log.csv",
                      *       "format": "csv",
-                     *       "id": "aeb564941adc4871851f1041b5e75bb8",
+                     *       "id": "0f56b50271464be0a1f19d76216b8f4d",
                      *       "intervals": [
                      *         {
                      *           "label": "1",
@@ -7304,10 +7304,10 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T16:15:48.260815Z",
+                     *       "created_at": "2026-12-18T16:25:28.477078Z",
                      *       "filename": "log.csv",
                      *       "format": "csv",
-                     *       "id": "aeb564941adc4871851f1041b5e75bb8",
+                     *       "id": "0f56b50271464be0a1f19d76216b8f4d",
                      *       "intervals": [
                      *         {
                      *           "label": "1",
@@ -7477,15 +7477,15 @@ export interface operations {
                      * @example {
                      *       "items": [
                      *         {
-                     *           "created_at": "2026-12-18T16:15:48.313336Z",
-                     *           "dataset_id": "aeb564941adc4871851f1041b5e75bb8",
+                     *           "created_at": "2026-12-18T16:25:28.576262Z",
+                     *           "dataset_id": "0f56b50271464be0a1f19d76216b8f4d",
                      *           "domain": {
                      *             "limited_by_max": "cos²β₀ ≥ 0.99",
                      *             "limited_by_min": "resonance l=1 (2.7)",
                      *             "omega_max_deg_s": 0.45847142857142875,
                      *             "omega_min_deg_s": 0.13323223427420655
                      *           },
-                     *           "id": "f5162d1ed27c4213aad672723de951a8",
+                     *           "id": "f4558e17e2bd4a4e8d78b74b7064c543",
                      *           "intervals": [
                      *             {
                      *               "aic": 8.089857388677956,
@@ -7620,15 +7620,15 @@ export interface operations {
                      *           }
                      *         },
                      *         {
-                     *           "created_at": "2026-12-18T16:15:48.328939Z",
-                     *           "dataset_id": "aeb564941adc4871851f1041b5e75bb8",
+                     *           "created_at": "2026-12-18T16:25:28.606875Z",
+                     *           "dataset_id": "0f56b50271464be0a1f19d76216b8f4d",
                      *           "domain": {
                      *             "limited_by_max": "cos²β₀ ≥ 0.99",
                      *             "limited_by_min": "resonance l=1 (2.7)",
                      *             "omega_max_deg_s": 0.45847142857142875,
                      *             "omega_min_deg_s": 0.13323223427420655
                      *           },
-                     *           "id": "feeeff72d88d4ea385b7a6bd5d1d935e",
+                     *           "id": "ce92322cdc984840ac7823451e9b206e",
                      *           "intervals": [
                      *             {
                      *               "aic": -34.29668154370632,
@@ -7841,15 +7841,15 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T16:15:48.313336Z",
-                     *       "dataset_id": "aeb564941adc4871851f1041b5e75bb8",
+                     *       "created_at": "2026-12-18T16:25:28.576262Z",
+                     *       "dataset_id": "0f56b50271464be0a1f19d76216b8f4d",
                      *       "domain": {
                      *         "limited_by_max": "cos²β₀ ≥ 0.99",
                      *         "limited_by_min": "resonance l=1 (2.7)",
                      *         "omega_max_deg_s": 0.45847142857142875,
                      *         "omega_min_deg_s": 0.13323223427420655
                      *       },
-                     *       "id": "f5162d1ed27c4213aad672723de951a8",
+                     *       "id": "f4558e17e2bd4a4e8d78b74b7064c543",
                      *       "intervals": [
                      *         {
                      *           "aic": 8.089857388677956,
@@ -8075,15 +8075,15 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T16:15:48.313336Z",
-                     *       "dataset_id": "aeb564941adc4871851f1041b5e75bb8",
+                     *       "created_at": "2026-12-18T16:25:28.576262Z",
+                     *       "dataset_id": "0f56b50271464be0a1f19d76216b8f4d",
                      *       "domain": {
                      *         "limited_by_max": "cos²β₀ ≥ 0.99",
                      *         "limited_by_min": "resonance l=1 (2.7)",
                      *         "omega_max_deg_s": 0.45847142857142875,
                      *         "omega_min_deg_s": 0.13323223427420655
                      *       },
-                     *       "id": "f5162d1ed27c4213aad672723de951a8",
+                     *       "id": "f4558e17e2bd4a4e8d78b74b7064c543",
                      *       "intervals": [
                      *         {
                      *           "aic": 8.089857388677956,
@@ -8457,7 +8457,7 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "dataset_id": "aeb564941adc4871851f1041b5e75bb8",
+                     *       "dataset_id": "0f56b50271464be0a1f19d76216b8f4d",
                      *       "extended_interval": "1",
                      *       "format": "csv",
                      *       "intervals": [
@@ -8639,7 +8639,7 @@ export interface operations {
                      * @example {
                      *       "items": [
                      *         {
-                     *           "created_at": "2026-12-18T16:15:48.260815Z",
+                     *           "created_at": "2026-12-18T16:25:28.477078Z",
                      *           "created_by": "initial-admin",
                      *           "format": "csv",
                      *           "n_intervals": 1,
@@ -8649,7 +8649,7 @@ export interface operations {
                      *           "sha256": "3be97b345faecc07f57d4a637b1b8c853091dcf7dff636f75302cfef68755dc7"
                      *         },
                      *         {
-                     *           "created_at": "2026-12-18T16:15:50.586522Z",
+                     *           "created_at": "2026-12-18T16:25:29.786329Z",
                      *           "created_by": "initial-admin",
                      *           "format": "csv",
                      *           "n_intervals": 1,
@@ -8804,11 +8804,11 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T16:15:50.549464Z",
-                     *       "dataset_id": "aeb564941adc4871851f1041b5e75bb8",
+                     *       "created_at": "2026-12-18T16:25:29.721789Z",
+                     *       "dataset_id": "0f56b50271464be0a1f19d76216b8f4d",
                      *       "history": [
                      *         {
-                     *           "computed_at": "2026-12-18T16:15:50.570042Z",
+                     *           "computed_at": "2026-12-18T16:25:29.748195Z",
                      *           "confidence": 0.9,
                      *           "interval_label": "1",
                      *           "last_measurement_at": "1986-10-05T00:00:00Z",
@@ -8834,7 +8834,7 @@ export interface operations {
                      *           "warnings": []
                      *         },
                      *         {
-                     *           "computed_at": "2026-12-18T16:15:50.639095Z",
+                     *           "computed_at": "2026-12-18T16:25:29.803612Z",
                      *           "confidence": 0.9,
                      *           "interval_label": "1",
                      *           "last_measurement_at": "1986-10-07T00:00:00Z",
@@ -8861,7 +8861,7 @@ export interface operations {
                      *         }
                      *       ],
                      *       "latest": {
-                     *         "computed_at": "2026-12-18T16:15:50.639095Z",
+                     *         "computed_at": "2026-12-18T16:25:29.803612Z",
                      *         "confidence": 0.9,
                      *         "interval_label": "1",
                      *         "last_measurement_at": "1986-10-07T00:00:00Z",
@@ -8977,11 +8977,11 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T16:15:50.549464Z",
-                     *       "dataset_id": "aeb564941adc4871851f1041b5e75bb8",
+                     *       "created_at": "2026-12-18T16:25:29.721789Z",
+                     *       "dataset_id": "0f56b50271464be0a1f19d76216b8f4d",
                      *       "history": [
                      *         {
-                     *           "computed_at": "2026-12-18T16:15:50.570042Z",
+                     *           "computed_at": "2026-12-18T16:25:29.748195Z",
                      *           "confidence": 0.9,
                      *           "interval_label": "1",
                      *           "last_measurement_at": "1986-10-05T00:00:00Z",
@@ -9008,7 +9008,7 @@ export interface operations {
                      *         }
                      *       ],
                      *       "latest": {
-                     *         "computed_at": "2026-12-18T16:15:50.570042Z",
+                     *         "computed_at": "2026-12-18T16:25:29.748195Z",
                      *         "confidence": 0.9,
                      *         "interval_label": "1",
                      *         "last_measurement_at": "1986-10-05T00:00:00Z",
@@ -9195,10 +9195,10 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T16:15:48.284229Z",
+                     *       "created_at": "2026-12-18T16:25:28.547006Z",
                      *       "filename": "salyut7-kosmos1686-1986.json",
                      *       "format": "json",
-                     *       "id": "9fa0b31bcc0f41459e2fcb0fd2d928e5",
+                     *       "id": "d056dcb191884ae9b989704eb6bae804",
                      *       "intervals": [
                      *         {
                      *           "label": "interval 1",
@@ -9288,11 +9288,11 @@ export interface operations {
                     /**
                      * @example id: 1
                      *     event: job-finished
-                     *     data: {"job_id":"8e27332c44d34c23979e8d627325211b","status":"succeeded"}
+                     *     data: {"job_id":"6a5477824559429bb0de00a2a451606e","status":"succeeded"}
                      *
                      *     id: 2
                      *     event: refit
-                     *     data: {"dataset_id":"aeb564941adc4871851f1041b5e75bb8","revision":1,"interval_label":"1","tau_days":6.039046290174009,"omega1_deg_s":0.21472770178076328,"respin_due_at":"1986-10-07T07:35:57.499957+00:00"}
+                     *     data: {"dataset_id":"0f56b50271464be0a1f19d76216b8f4d","revision":1,"interval_label":"1","tau_days":6.039046290174009,"omega1_deg_s":0.21472770178076328,"respin_due_at":"1986-10-07T07:35:57.499957+00:00"}
                      */
                     "text/event-stream": string;
                 };
@@ -9350,8 +9350,8 @@ export interface operations {
                 /**
                  * @example {
                  *       "fit_ids": [
-                 *         "f5162d1ed27c4213aad672723de951a8",
-                 *         "feeeff72d88d4ea385b7a6bd5d1d935e"
+                 *         "f4558e17e2bd4a4e8d78b74b7064c543",
+                 *         "ce92322cdc984840ac7823451e9b206e"
                  *       ]
                  *     }
                  */
@@ -9369,10 +9369,10 @@ export interface operations {
                      * @example {
                      *       "fits": [
                      *         {
-                     *           "created_at": "2026-12-18T16:15:48.313336Z",
-                     *           "dataset_id": "aeb564941adc4871851f1041b5e75bb8",
+                     *           "created_at": "2026-12-18T16:25:28.576262Z",
+                     *           "dataset_id": "0f56b50271464be0a1f19d76216b8f4d",
                      *           "dataset_name": "first interval",
-                     *           "fit_id": "f5162d1ed27c4213aad672723de951a8",
+                     *           "fit_id": "f4558e17e2bd4a4e8d78b74b7064c543",
                      *           "n_intervals": 1,
                      *           "options_text": "weighted, σ = 0.005 deg/s, λ = 0.056, ω₀ = 0.067 deg/s, no point excluded",
                      *           "tau_mean_days": 6.039046290174009,
@@ -9381,10 +9381,10 @@ export interface operations {
                      *           "tau_weighted_stderr_days": 0.20089568641718175
                      *         },
                      *         {
-                     *           "created_at": "2026-12-18T16:15:48.328939Z",
-                     *           "dataset_id": "aeb564941adc4871851f1041b5e75bb8",
+                     *           "created_at": "2026-12-18T16:25:28.606875Z",
+                     *           "dataset_id": "0f56b50271464be0a1f19d76216b8f4d",
                      *           "dataset_name": "first interval",
-                     *           "fit_id": "feeeff72d88d4ea385b7a6bd5d1d935e",
+                     *           "fit_id": "ce92322cdc984840ac7823451e9b206e",
                      *           "n_intervals": 1,
                      *           "options_text": "unweighted, λ = 0.056, ω₀ = 0.067 deg/s, no point excluded",
                      *           "tau_mean_days": 6.039046290174009,
@@ -9403,14 +9403,14 @@ export interface operations {
                      *               ],
                      *               "delta_tau_days": 0,
                      *               "delta_tau_stderr_days": 0.5145469417333455,
-                     *               "fit_id": "feeeff72d88d4ea385b7a6bd5d1d935e",
+                     *               "fit_id": "ce92322cdc984840ac7823451e9b206e",
                      *               "p_value": 1,
                      *               "z": 0
                      *             }
                      *           ],
                      *           "fits": [
                      *             {
-                     *               "fit_id": "f5162d1ed27c4213aad672723de951a8",
+                     *               "fit_id": "f4558e17e2bd4a4e8d78b74b7064c543",
                      *               "n_fitted": 4,
                      *               "present": true,
                      *               "tau_ci95_days": [
@@ -9421,7 +9421,7 @@ export interface operations {
                      *               "tau_stderr_days": 0.20089568641718175
                      *             },
                      *             {
-                     *               "fit_id": "feeeff72d88d4ea385b7a6bd5d1d935e",
+                     *               "fit_id": "ce92322cdc984840ac7823451e9b206e",
                      *               "n_fitted": 4,
                      *               "present": true,
                      *               "tau_ci95_days": [
@@ -9435,14 +9435,14 @@ export interface operations {
                      *           "label": "1"
                      *         }
                      *       ],
-                     *       "reference_fit_id": "f5162d1ed27c4213aad672723de951a8",
+                     *       "reference_fit_id": "f4558e17e2bd4a4e8d78b74b7064c543",
                      *       "summary_differences": [
                      *         {
                      *           "delta_tau_mean_days": 0,
                      *           "delta_tau_mean_stderr_days": null,
                      *           "delta_tau_weighted_days": 0,
                      *           "delta_tau_weighted_stderr_days": 0.5145469417333455,
-                     *           "fit_id": "feeeff72d88d4ea385b7a6bd5d1d935e"
+                     *           "fit_id": "ce92322cdc984840ac7823451e9b206e"
                      *         }
                      *       ],
                      *       "warnings": [
@@ -9775,12 +9775,12 @@ export interface operations {
                      *         {
                      *           "attempts": 1,
                      *           "cancel_requested": false,
-                     *           "created_at": "2026-12-18T16:15:50.688862Z",
+                     *           "created_at": "2026-12-18T16:25:29.870248Z",
                      *           "created_by": "initial-admin",
                      *           "error": null,
-                     *           "eta_s": 29.166266999999998,
+                     *           "eta_s": 44.0441508,
                      *           "finished_at": null,
-                     *           "id": "3fb5f0b8ee824062a391e3ce321afc77",
+                     *           "id": "ab2830f0232a4d599708fecfb698361e",
                      *           "kind": "design-map",
                      *           "name": null,
                      *           "params": {
@@ -9824,18 +9824,18 @@ export interface operations {
                      *             "total": 18
                      *           },
                      *           "result": null,
-                     *           "started_at": "2026-12-18T16:15:50.780969Z",
+                     *           "started_at": "2026-12-18T16:25:30.077355Z",
                      *           "status": "running"
                      *         },
                      *         {
                      *           "attempts": 1,
                      *           "cancel_requested": false,
-                     *           "created_at": "2026-12-18T16:15:48.421988Z",
+                     *           "created_at": "2026-12-18T16:25:28.653068Z",
                      *           "created_by": "initial-admin",
                      *           "error": null,
                      *           "eta_s": null,
-                     *           "finished_at": "2026-12-18T16:15:48.716947Z",
-                     *           "id": "8e27332c44d34c23979e8d627325211b",
+                     *           "finished_at": "2026-12-18T16:25:28.804819Z",
+                     *           "id": "6a5477824559429bb0de00a2a451606e",
                      *           "kind": "design-map",
                      *           "name": null,
                      *           "params": {
@@ -9879,7 +9879,7 @@ export interface operations {
                      *             "total": 2
                      *           },
                      *           "result": null,
-                     *           "started_at": "2026-12-18T16:15:48.607798Z",
+                     *           "started_at": "2026-12-18T16:25:28.729609Z",
                      *           "status": "succeeded"
                      *         }
                      *       ],
@@ -9957,7 +9957,7 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "id": "8e27332c44d34c23979e8d627325211b",
+                     *       "id": "6a5477824559429bb0de00a2a451606e",
                      *       "kind": "design-map",
                      *       "name": null,
                      *       "status": "queued"
@@ -10046,12 +10046,12 @@ export interface operations {
                      * @example {
                      *       "attempts": 1,
                      *       "cancel_requested": false,
-                     *       "created_at": "2026-12-18T16:15:48.421988Z",
+                     *       "created_at": "2026-12-18T16:25:28.653068Z",
                      *       "created_by": "initial-admin",
                      *       "error": null,
                      *       "eta_s": null,
-                     *       "finished_at": "2026-12-18T16:15:48.716947Z",
-                     *       "id": "8e27332c44d34c23979e8d627325211b",
+                     *       "finished_at": "2026-12-18T16:25:28.804819Z",
+                     *       "id": "6a5477824559429bb0de00a2a451606e",
                      *       "kind": "design-map",
                      *       "name": null,
                      *       "params": {
@@ -10255,7 +10255,7 @@ export interface operations {
                      *         "n_failed_cells": 0,
                      *         "success": true
                      *       },
-                     *       "started_at": "2026-12-18T16:15:48.607798Z",
+                     *       "started_at": "2026-12-18T16:25:28.729609Z",
                      *       "status": "succeeded"
                      *     }
                      */
@@ -10330,12 +10330,12 @@ export interface operations {
                      * @example {
                      *       "attempts": 1,
                      *       "cancel_requested": true,
-                     *       "created_at": "2026-12-18T16:15:50.688862Z",
+                     *       "created_at": "2026-12-18T16:25:29.870248Z",
                      *       "created_by": "initial-admin",
                      *       "error": null,
-                     *       "eta_s": 24.342178142857144,
+                     *       "eta_s": 40.79537942857143,
                      *       "finished_at": null,
-                     *       "id": "3fb5f0b8ee824062a391e3ce321afc77",
+                     *       "id": "ab2830f0232a4d599708fecfb698361e",
                      *       "kind": "design-map",
                      *       "name": null,
                      *       "params": {
@@ -10379,7 +10379,7 @@ export interface operations {
                      *         "total": 18
                      *       },
                      *       "result": null,
-                     *       "started_at": "2026-12-18T16:15:50.780969Z",
+                     *       "started_at": "2026-12-18T16:25:30.077355Z",
                      *       "status": "running"
                      *     }
                      */
@@ -10613,7 +10613,7 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "id": "a84cedf2f85f4f7ca1b2b866aca46fa4",
+                     *       "id": "c0af6fbd0e5145778639a9d630a55d94",
                      *       "kind": "design-map",
                      *       "name": null,
                      *       "status": "queued"
@@ -12643,17 +12643,17 @@ export interface operations {
                      *       "items": [
                      *         {
                      *           "active": true,
-                     *           "created_at": "2026-12-18T16:15:25.483990Z",
-                     *           "id": "3347831553ac44f0bd6fd956a38e6a05",
-                     *           "last_used_at": "2026-12-18T16:15:29.900178Z",
+                     *           "created_at": "2026-12-18T16:25:22.334971Z",
+                     *           "id": "b450f5d14f3843a7b5b305b4c364feb9",
+                     *           "last_used_at": "2026-12-18T16:25:27.574323Z",
                      *           "name": "initial-admin",
                      *           "revoked_at": null,
                      *           "role": "admin"
                      *         },
                      *         {
                      *           "active": true,
-                     *           "created_at": "2026-12-18T16:15:50.644419Z",
-                     *           "id": "7e8a9efd682e48619c5781d86eade2f2",
+                     *           "created_at": "2026-12-18T16:25:29.808758Z",
+                     *           "id": "98d2dc2efcea4df1a21d7fb26903f1a1",
                      *           "last_used_at": null,
                      *           "name": "spare",
                      *           "revoked_at": null,
@@ -12731,8 +12731,8 @@ export interface operations {
                     /**
                      * @example {
                      *       "active": true,
-                     *       "created_at": "2026-12-18T16:16:09.757021Z",
-                     *       "id": "dd9add6b5c3f43cbbc15ee9dbbb6d629",
+                     *       "created_at": "2026-12-18T16:26:02.349785Z",
+                     *       "id": "a05324c6be1341d2bab6013e6776dc49",
                      *       "last_used_at": null,
                      *       "name": "pipeline",
                      *       "revoked_at": null,
@@ -12819,11 +12819,11 @@ export interface operations {
                     /**
                      * @example {
                      *       "active": false,
-                     *       "created_at": "2026-12-18T16:15:50.644419Z",
-                     *       "id": "7e8a9efd682e48619c5781d86eade2f2",
+                     *       "created_at": "2026-12-18T16:25:29.808758Z",
+                     *       "id": "98d2dc2efcea4df1a21d7fb26903f1a1",
                      *       "last_used_at": null,
                      *       "name": "spare",
-                     *       "revoked_at": "2026-12-18T16:16:09.763077Z",
+                     *       "revoked_at": "2026-12-18T16:26:02.356457Z",
                      *       "role": "viewer"
                      *     }
                      */
@@ -12898,12 +12898,12 @@ export interface operations {
                     /**
                      * @example {
                      *       "alert_horizon_days": 2,
-                     *       "computed_at": "2026-12-18T16:16:09.609715Z",
+                     *       "computed_at": "2026-12-18T16:26:02.063573Z",
                      *       "items": [
                      *         {
-                     *           "dataset_id": "aeb564941adc4871851f1041b5e75bb8",
+                     *           "dataset_id": "0f56b50271464be0a1f19d76216b8f4d",
                      *           "latest": {
-                     *             "computed_at": "2026-12-18T16:15:50.639095Z",
+                     *             "computed_at": "2026-12-18T16:25:29.803612Z",
                      *             "confidence": 0.9,
                      *             "interval_label": "1",
                      *             "last_measurement_at": "1986-10-07T00:00:00Z",
@@ -12930,10 +12930,10 @@ export interface operations {
                      *           },
                      *           "n_refits": 2,
                      *           "name": "first interval",
-                     *           "respin_due_in_days": -14681.3892101053,
+                     *           "respin_due_in_days": -14681.396067210138,
                      *           "respin_interval_in_days": [
-                     *             -14681.60189082375,
-                     *             -14679.489864949457
+                     *             -14681.608747928587,
+                     *             -14679.496722054293
                      *           ],
                      *           "status": "overdue",
                      *           "tau_trend": [
@@ -13014,7 +13014,7 @@ export interface operations {
                      * @example {
                      *       "name": "initial-admin",
                      *       "role": "admin",
-                     *       "token_id": "3347831553ac44f0bd6fd956a38e6a05"
+                     *       "token_id": "b450f5d14f3843a7b5b305b4c364feb9"
                      *     }
                      */
                     "application/json": components["schemas"]["Identity"];

@@ -37,6 +37,14 @@ export const QUANTITY_HELP: Readonly<Record<string, string>> = {
   "Ω start → end": "Spin rate of the averaged law at the first and the last output time",
   "resonances passed (2.7)":
     "Resonances of (2.7) the exact average crossed during the run, and the time of the first",
+  "linear moment, k/A":
+    "Coefficient of the dissipative moment −kω₁ (the form of the eddy-current moment) that alone gives the observed τ: k/A = 1/τ",
+  "linear moment, k": "The same coefficient for the given axial moment of inertia A",
+  "constant moment, M_c/A":
+    "Constant moment about the symmetry axis that alone takes Ω₀ to Ω₀e^(−T/τ) over the interval",
+  "constant moment, M_c": "The same moment for the given axial moment of inertia A",
+  "largest gap, line − (4.2)":
+    "Most the constant moment's straight line and the exponential (4.2) differ over the interval: rates measured this precisely tell the two apart",
   // Jobs
   "Mean ± standard deviation": "Sample mean of the valid samples ± their sample standard deviation",
   Range: "Smallest and largest valid sample",

@@ -551,9 +551,9 @@ def required_moments_figure(
         _line(
             t_days,
             exponential_deg_s,
-            f"observed (4.2), τ = {tau_days:.4g} d = the linear moment −kω₁",
+            "exponential (4.2) = −kω₁ alone",
             AVERAGED_COLOUR,
-            hover="t = %{x:.3f} d<br>Ω = %{y:.5f} deg/s",
+            hover=f"τ = {tau_days:.4g} d<br>t = %{{x:.3f}} d<br>Ω = %{{y:.5f}} deg/s",
             role="exponential",
         )
     )
@@ -561,7 +561,7 @@ def required_moments_figure(
         _line(
             t_days,
             line_deg_s,
-            "constant moment M_c alone",
+            "constant M_c alone",
             CLOSED_FORM_COLOUR,
             dash="dash",
             hover="t = %{x:.3f} d<br>Ω = %{y:.5f} deg/s",
@@ -583,7 +583,7 @@ def required_moments_figure(
     )
     _layout(
         fig,
-        "Either external moment alone over the interval",
+        "Ω under either moment alone",
         xaxis_title="t − t₀ (days)",
         yaxis={"title": {"text": "Ω (deg/s)"}},
         meta={"kind": "orientation", "figure": "required-moments"},

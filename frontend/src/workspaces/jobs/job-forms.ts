@@ -7,6 +7,7 @@
 import type { components } from "../../api/schema";
 import type { JobCreate } from "../../job-tracking/jobs-api";
 import { DEFAULT_DRAFT, type FitOptionsDraft, parseFitOptions } from "../spin-decay/fit-options";
+import { parseDecimal } from "../../format/decimal-input";
 
 export type Model = "coaxial" | "satellite";
 export type CoaxialMetric = "max_theta" | "final_theta" | "mean_theta2";
@@ -106,13 +107,6 @@ export type FormErrors = Readonly<Record<string, string>>;
 
 export type Parsed<T> =
   { readonly ok: true; readonly value: T } | { readonly ok: false; readonly errors: FormErrors };
-
-function parseDecimal(text: string): number | null {
-  const trimmed = text.trim().replace(",", ".");
-  if (!/^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$/.test(trimmed)) return null;
-  const value = Number(trimmed);
-  return Number.isFinite(value) ? value : null;
-}
 
 function parseInteger(text: string, min: number, max: number): number | string {
   const trimmed = text.trim();

@@ -8,7 +8,7 @@ import { ProblemMessage } from "../../components/ProblemMessage";
 import { formatFixed, formatSignificant } from "../../format/numbers";
 import type { DecayLaw, Simulation } from "./orientation-api";
 import type { OrientationState, Shown } from "./useOrientation";
-import { quantityHelp } from "../../components/help-texts";
+import { Stat } from "./Stat";
 
 const NO_GROUPS: ReadonlySet<string> = new Set();
 
@@ -34,29 +34,6 @@ function ChartCard({ title, figure, testId, label, revision, xRange, events }: C
         events={events ?? {}}
       />
     </section>
-  );
-}
-
-function Stat({
-  label,
-  value,
-  unit,
-  testId,
-}: {
-  label: string;
-  value: string;
-  unit?: string;
-  testId?: string;
-}) {
-  return (
-    <div class="stat">
-      <dt title={quantityHelp(label)} class="has-help">
-        {label}
-      </dt>
-      <dd data-testid={testId}>
-        {value} {unit && value !== "—" && <span class="unit">{unit}</span>}
-      </dd>
-    </div>
   );
 }
 

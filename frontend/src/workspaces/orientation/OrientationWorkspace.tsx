@@ -7,6 +7,7 @@ import { orientationRoute } from "../../app/routing";
 import { IdentifyPanel } from "./IdentifyPanel";
 import { OrientationResults } from "./OrientationResults";
 import { ParameterPanel } from "./ParameterPanel";
+import { RequiredMomentsCard } from "./RequiredMomentsCard";
 import { useOrientation } from "./useOrientation";
 import "./orientation.css";
 
@@ -97,6 +98,7 @@ export default function OrientationWorkspace() {
             <p class="chart-placeholder muted">Loading chart…</p>
           )}
         </section>
+        <RequiredMomentsCard />
       </div>
     </div>
   );

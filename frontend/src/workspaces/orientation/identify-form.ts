@@ -6,6 +6,7 @@
 import type { IdentifyFrom } from "../../app/routing";
 import type { Damper, IdentifyRequest } from "./orientation-api";
 import type { Law, ParamsDraft } from "./orientation-params";
+import { parseDecimal } from "../../format/decimal-input";
 
 export type FreeParameter = IdentifyRequest["free_parameter"];
 
@@ -51,23 +52,16 @@ export const DEFAULT_IDENTIFY: IdentifyDraft = {
   law: "exact-average",
 };
 
-function number(raw: string): number | null {
-  const trimmed = raw.trim().replace(",", ".");
-  if (trimmed === "") return null;
-  const value = Number(trimmed);
-  return Number.isFinite(value) ? value : null;
-}
-
 function damperModel(params: ParamsDraft, free: FreeParameter): IdentifyRequest["damper"] {
   if (params.damperType === "fluid") return { type: "fluid" };
   const known = (field: FreeParameter, raw: string) =>
-    field === free ? null : (number(raw) ?? null);
+    field === free ? null : (parseDecimal(raw) ?? null);
   return {
     type: "flywheel",
     j_over_a: known("j_over_a", params.jOverA),
     kappa1_per_s: known("kappa1_per_s", params.kappa1),
     kappa2_per_s2: known("kappa2_per_s2", params.kappa2),
-    axis: [params.axis1, params.axis2, params.axis3].map((raw) => number(raw) ?? 0),
+    axis: [params.axis1, params.axis2, params.axis3].map((raw) => parseDecimal(raw) ?? 0),
   };
 }
 
@@ -96,7 +90,7 @@ export function identifyRequest(
   }
   const errors: IdentifyErrors = {};
   const read = (field: IdentifyField, what: string, optional = false): number | null => {
-    const value = number(draft[field]);
+    const value = parseDecimal(draft[field]);
     if (value === null && !(optional && draft[field].trim() === "")) {
       errors[field] = `${what} must be a number`;
     } else if (value !== null && value <= 0) errors[field] = `${what} must be positive`;
@@ -111,8 +105,8 @@ export function identifyRequest(
   if (tau !== null && hi !== null && hi < tau) errors.tauHi = "The upper end must be at least τ";
   if (rateLo !== null && rateHi !== null && rateHi <= rateLo)
     errors.rateHi = "The highest rate must exceed the lowest";
-  const lambda = number(params.lambda);
-  const omega0 = number(params.omega0);
+  const lambda = parseDecimal(params.lambda);
+  const omega0 = parseDecimal(params.omega0);
   if (lambda === null || omega0 === null) errors.form = "λ and ω₀ of the form must be numbers";
   if (Object.keys(errors).length > 0 || tau === null || rateLo === null || rateHi === null) {
     return { ok: false, errors };

@@ -23,6 +23,8 @@ export type SimulationRequest = Body<"/api/v1/orientation/simulate">;
 export type Simulation = Answer<"/api/v1/orientation/simulate">;
 export type IdentifyRequest = Body<"/api/v1/orientation/identify">;
 export type Identification = Answer<"/api/v1/orientation/identify">;
+export type RequiredMomentsRequest = Body<"/api/v1/orientation/required-moments">;
+export type RequiredMoments = Answer<"/api/v1/orientation/required-moments">;
 export type Damper = SimulationRequest["damper"];
 
 export type OrientationApiOptions = Pick<ApiClientOptions, "fetch" | "token" | "onUnauthorized">;
@@ -60,10 +62,15 @@ export class OrientationApi {
     return this.#json("POST", "/identify", request);
   }
 
+  /** How large an external moment would have to be, alone, to give an observed τ (§4). */
+  requiredMoments(request: RequiredMomentsRequest): Promise<RequiredMoments> {
+    return this.#json("POST", "/required-moments?figures=true", request);
+  }
+
   /** The self-contained HTML report of the result of `request`, as text (to save as a file). */
   report(
-    kind: "simulate" | "decay-law",
-    request: SimulationRequest | DecayLawRequest,
+    kind: "simulate" | "decay-law" | "required-moments",
+    request: SimulationRequest | DecayLawRequest | RequiredMomentsRequest,
   ): Promise<string> {
     return this.#client.requestText("POST", `/orientation/${kind}/report.html`, request);
   }

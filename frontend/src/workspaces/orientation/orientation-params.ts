@@ -10,6 +10,7 @@ import type {
   Preset,
   SimulationRequest,
 } from "./orientation-api";
+import { parseDecimal } from "../../format/decimal-input";
 
 export type DamperType = "flywheel" | "fluid";
 export type Law = "exact-average" | "closed-form";
@@ -154,13 +155,6 @@ export function paramFieldOf(requestField: string | null): FormField | null {
   return REQUEST_FIELD[name] ?? null;
 }
 
-function parseNumber(raw: string): number | null {
-  const trimmed = raw.trim().replace(",", ".");
-  if (!/^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$/.test(trimmed)) return null;
-  const value = Number(trimmed);
-  return Number.isFinite(value) ? value : null;
-}
-
 interface Range {
   readonly min?: number;
   readonly minExclusive?: boolean;
@@ -173,7 +167,7 @@ class Collector {
   readonly errors: ParamErrors = {};
 
   number(field: ParamField, raw: string, what: string, range: Range = {}): number {
-    const value = parseNumber(raw);
+    const value = parseDecimal(raw);
     const fail = (message: string): number => {
       this.errors[field] ??= message;
       return Number.NaN;
@@ -243,7 +237,7 @@ function damper(c: Collector, draft: ParamsDraft): Damper {
 
 /** The external moment of the form, or nothing when both parts are empty or 0. */
 function externalMoment(c: Collector, draft: ParamsDraft) {
-  const blank = (raw: string) => raw.trim() === "" || parseNumber(raw) === 0;
+  const blank = (raw: string) => raw.trim() === "" || parseDecimal(raw) === 0;
   if (blank(draft.momentConstant) && blank(draft.momentLinear)) return {};
   const constant = draft.momentConstant.trim() === "" ? "0" : draft.momentConstant;
   const linear = draft.momentLinear.trim() === "" ? "0" : draft.momentLinear;

@@ -5,6 +5,7 @@ import { NumberField } from "../../components/NumberField";
 import { ProblemMessage } from "../../components/ProblemMessage";
 import type { Busy, UploadFailure } from "./useSpinDecay";
 import { useWriteAccess } from "../../app/identity";
+import { parseDecimal } from "../../format/decimal-input";
 
 interface UploadPanelProps {
   readonly busy: Busy;
@@ -19,8 +20,8 @@ const ACCEPT = ".csv,.tsv,.txt,.json,text/csv,application/json,text/plain";
 /** The number in an optional positive field: undefined when empty, null when invalid. */
 function optionalPositive(text: string): number | undefined | null {
   if (text.trim() === "") return undefined;
-  const value = Number(text.trim().replace(",", "."));
-  return Number.isFinite(value) && value > 0 ? value : null;
+  const value = parseDecimal(text);
+  return value !== null && value > 0 ? value : null;
 }
 
 /** Upload of measurement logs (drop or pick a file) and the built-in example dataset. */

@@ -4,6 +4,7 @@
 
 import type { FitOptions } from "./spin-decay-api";
 import { type ExcludedPoint, exclusionsOf } from "./outliers";
+import { parseDecimal } from "../../format/decimal-input";
 
 export interface FitOptionsDraft {
   /** Weighted least squares with a per-point sigma; unweighted as in the paper otherwise. */
@@ -54,17 +55,10 @@ export function draftFieldOf(requestField: string | null): DraftField | null {
   return null;
 }
 
-function parseNumber(text: string): number | null {
-  const trimmed = text.trim().replace(",", ".");
-  if (!/^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$/.test(trimmed)) return null;
-  const value = Number(trimmed);
-  return Number.isFinite(value) ? value : null;
-}
-
 type Check = { ok: true; value: number } | { ok: false; message: string };
 
 function positive(text: string, what: string, below?: number): Check {
-  const value = parseNumber(text);
+  const value = parseDecimal(text);
   if (value === null) return { ok: false, message: `${what} must be a number` };
   if (value <= 0) return { ok: false, message: `${what} must be greater than 0` };
   if (below !== undefined && value >= below) {

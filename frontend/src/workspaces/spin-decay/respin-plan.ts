@@ -2,6 +2,7 @@
 // `POST /api/v1/planning/respin` from the shown fit; the answer's type from the schema.
 
 import type { paths } from "../../api/schema";
+import { parseDecimal } from "../../format/decimal-input";
 
 type RespinOperation = paths["/api/v1/planning/respin"]["post"];
 // Every field of the body has a default on the server; the schema lists them as required.
@@ -30,26 +31,19 @@ export type ParsedPlanner =
     }
   | { readonly ok: false; readonly errors: Partial<Record<PlannerField, string>> };
 
-function parseNumber(text: string): number | null {
-  const trimmed = text.trim().replace(",", ".");
-  if (!/^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$/.test(trimmed)) return null;
-  const value = Number(trimmed);
-  return Number.isFinite(value) ? value : null;
-}
-
 /** The draft's values in the request's units, or a message for every field out of range
  *  (the route's own limits: 0 < horizon ≤ 3650 days, 0 < confidence < 100 %). */
 export function parsePlanner(draft: PlannerDraft): ParsedPlanner {
   const errors: Partial<Record<PlannerField, string>> = {};
-  const horizon = parseNumber(draft.horizon);
+  const horizon = parseDecimal(draft.horizon);
   if (horizon === null) errors.horizon = "Horizon must be a number of days";
   else if (horizon <= 0 || horizon > 3650) errors.horizon = "Horizon must be in (0, 3650] days";
-  const percent = parseNumber(draft.confidence);
+  const percent = parseDecimal(draft.confidence);
   if (percent === null) errors.confidence = "Confidence must be a number (percent)";
   else if (percent <= 0 || percent >= 100) errors.confidence = "Confidence must be in (0, 100) %";
   let restored: number | null = null;
   if (draft.restored.trim() !== "") {
-    restored = parseNumber(draft.restored);
+    restored = parseDecimal(draft.restored);
     if (restored === null) errors.restored = "Restored rate must be a number";
     else if (restored <= 0) errors.restored = "Restored rate must be greater than 0";
   }

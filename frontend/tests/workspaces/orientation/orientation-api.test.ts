@@ -42,6 +42,15 @@ describe("OrientationApi", () => {
     expect(await new Response(call?.init?.body).json()).toEqual(request);
   });
 
+  it("asks for the required moments with their figure", async () => {
+    const answer = { tau_days: 5.9, linear_per_day: 0.1695 };
+    const { api, calls } = client(() => json(answer));
+    const request = { tau_days: 5.9, omega_initial_deg_s: 0.45, interval_days: 10 };
+    expect((await api.requiredMoments(request)).linear_per_day).toBe(0.1695);
+    expect(calls[0]?.url).toBe("/api/v1/orientation/required-moments?figures=true");
+    expect(await new Response(calls[0]?.init?.body).json()).toEqual(request);
+  });
+
   it("reads the preset without a body", async () => {
     const { api, calls } = client(() => json(preset()), null);
     expect((await api.preset()).lambda).toBe(0.056);
