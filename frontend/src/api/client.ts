@@ -246,8 +246,14 @@ export class ApiClient {
   }
 }
 
-/** The client the dashboard uses: same origin as the page, the session's token. */
-export const api = new ApiClient({
+/**
+ * How the dashboard's clients call the API: same origin as the page, the session's token, and
+ * a 401 signs the session out with the server's reason. Every workspace's API binds to these.
+ */
+export const SESSION: Pick<ApiClientOptions, "token" | "onUnauthorized"> = {
   token: () => tokens.token,
   onUnauthorized: (error) => tokens.reject({ title: error.title, detail: error.detail }),
-});
+};
+
+/** The client the dashboard uses for the routes no workspace owns. */
+export const api = new ApiClient(SESSION);

@@ -2,14 +2,12 @@
 // (spin decay fits them, the Jobs workspace refits them, orientation stores a simulated series
 // as one), and that the sign-in form reads once to check a token.
 
-import { tokens } from "./auth";
-import { ApiClient, type ApiClientOptions } from "./client";
+import { ApiClient, type ApiClientOptions, SESSION } from "./client";
 import type { ResponseBody } from "./types";
 
 export type Dataset = ResponseBody<"/api/v1/datasets", "post", 201>;
 export type DatasetList = ResponseBody<"/api/v1/datasets", "get", 200>;
 export type DatasetSummary = DatasetList["items"][number];
-export type DatasetDetail = ResponseBody<"/api/v1/datasets/{dataset_id}", "get", 200>;
 
 /** Optional form fields of an upload, besides the file itself. */
 export interface UploadOptions {
@@ -36,10 +34,6 @@ export class DatasetsApi {
     return this.client.request("GET", "/datasets", undefined, signal);
   }
 
-  getDataset(id: string, signal?: AbortSignal): Promise<DatasetDetail> {
-    return this.client.request("GET", `/datasets/${segment(id)}`, undefined, signal);
-  }
-
   uploadDataset(file: Blob, fileName: string, options: UploadOptions = {}): Promise<Dataset> {
     const form = new FormData();
     form.append("file", file, fileName);
@@ -61,7 +55,4 @@ export class DatasetsApi {
 }
 
 /** The dataset routes as the dashboard calls them: same origin, the session's token. */
-export const datasetsApi = new DatasetsApi({
-  token: () => tokens.token,
-  onUnauthorized: (error) => tokens.reject({ title: error.title, detail: error.detail }),
-});
+export const datasetsApi = new DatasetsApi(SESSION);

@@ -7,7 +7,10 @@ const DECIMAL = /^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$/;
 
 /** The finite number `text` spells, or null (empty, not a decimal, or overflowing). */
 export function parseDecimal(text: string): number | null {
-  const trimmed = text.trim().replace(",", ".").replace(/^\u2212/, "-");
+  const trimmed = text
+    .trim()
+    .replace(",", ".")
+    .replace(/^\u2212/, "-");
   if (!DECIMAL.test(trimmed)) return null;
   const value = Number(trimmed);
   return Number.isFinite(value) ? value : null;

@@ -2,8 +2,7 @@
 // schema types; failures reject with the same ApiError as every other call, built from the
 // server's problem+json answer, and a 401 signs the analyst out as elsewhere.
 
-import { tokens } from "../api/auth";
-import { ApiClient, type ApiClientOptions, type HttpMethod } from "../api/client";
+import { ApiClient, type ApiClientOptions, type HttpMethod, SESSION } from "../api/client";
 import type { components } from "../api/schema";
 
 type Schemas = components["schemas"];
@@ -120,7 +119,4 @@ export class JobsApi {
 }
 
 /** The job routes as the dashboard calls them: same origin, the session's token. */
-export const jobsApi = new JobsApi({
-  token: () => tokens.token,
-  onUnauthorized: (error) => tokens.reject({ title: error.title, detail: error.detail }),
-});
+export const jobsApi = new JobsApi(SESSION);

@@ -2,8 +2,7 @@
 // generated schema types; failures reject with the same ApiError as every other call, built
 // from the server's problem+json answer, and a 401 signs the analyst out as elsewhere.
 
-import { tokens } from "../../api/auth";
-import { ApiClient, type ApiClientOptions } from "../../api/client";
+import { ApiClient, type ApiClientOptions, SESSION } from "../../api/client";
 import type { components } from "../../api/schema";
 
 type Schemas = components["schemas"];
@@ -86,7 +85,4 @@ export class CoaxialApi {
 }
 
 /** The client the workspace uses: same origin as the page, the session's token. */
-export const coaxialApi = new CoaxialApi({
-  token: () => tokens.token,
-  onUnauthorized: (error) => tokens.reject({ title: error.title, detail: error.detail }),
-});
+export const coaxialApi = new CoaxialApi(SESSION);

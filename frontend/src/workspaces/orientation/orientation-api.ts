@@ -2,8 +2,7 @@
 // are the ApiError of the shared client, built from the server's problem+json answer, and a
 // 401 signs the session out exactly as the shared client does.
 
-import { tokens } from "../../api/auth";
-import { ApiClient, type ApiClientOptions } from "../../api/client";
+import { ApiClient, type ApiClientOptions, SESSION } from "../../api/client";
 import type { paths } from "../../api/schema";
 
 type Post<P extends keyof paths> = NonNullable<paths[P]["post"]>;
@@ -77,7 +76,4 @@ export class OrientationApi {
 }
 
 /** The routes as the dashboard calls them: same origin, the session's token. */
-export const orientationApi = new OrientationApi({
-  token: () => tokens.token,
-  onUnauthorized: (error) => tokens.reject({ title: error.title, detail: error.detail }),
-});
+export const orientationApi = new OrientationApi(SESSION);

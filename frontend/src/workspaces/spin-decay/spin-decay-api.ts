@@ -2,7 +2,7 @@
 // the fits of a dataset with their figures and reports, the comparison of fits and the
 // re-spin plan. Errors are the shared client's ApiError, built from the problem+json answer.
 
-import { tokens } from "../../api/auth";
+import { SESSION } from "../../api/client";
 import { DatasetsApi } from "../../api/datasets-api";
 import type { RequestBody, ResponseBody } from "../../api/types";
 import type { FitComparison } from "./compare";
@@ -64,7 +64,4 @@ export class SpinDecayApi extends DatasetsApi {
 }
 
 /** The workspace's routes as the dashboard calls them: same origin, the session's token. */
-export const spinDecayApi = new SpinDecayApi({
-  token: () => tokens.token,
-  onUnauthorized: (error) => tokens.reject({ title: error.title, detail: error.detail }),
-});
+export const spinDecayApi = new SpinDecayApi(SESSION);
