@@ -1,28 +1,33 @@
 """Benchmark of the coaxial ensemble: the shared DOP853 stepper against its own old loop.
 
 The ensemble (:mod:`spinlab.physics.coaxial_ensemble`) integrates every cell of a design map
-with the DOP853 of :mod:`spinlab.physics.rk_dop853`, the integrator the satellite simulation
-uses, paused after every step to locate the maxima of θ. Before, the ensemble had a step loop
-of its own with the right-hand side called directly; that loop is kept below, verbatim, as the
-baseline with the ``integrate_ensemble`` around it, and both are timed in the same run on the
-same cells (interleaved, best of ``--repeats``), metrics only as the design map asks, and with
-θ(t) samples as the curves do.
+with :func:`~spinlab.physics.rk_dop853.dop853_step`, the stepper the satellite simulation
+integrates with too, and locates the maxima of θ after every step. Before, the ensemble had a
+step loop and kernels of its own; that loop is kept below, verbatim, as the baseline with the
+``integrate_ensemble`` around it, and both are timed in the same run on the same cells
+(interleaved, best of ``--repeats``), metrics only as the design map asks, and with θ(t)
+samples as the curves do.
 
-Prints the two times, their ratio (target: the shared stepper no slower than 1.05× the old
-loop) and the largest difference between the two results (the same steps: zero).
+With ``--baseline-commit REV`` the baseline is instead the ensemble of that commit: its
+``coaxial_ensemble.py`` and ``rk_dop853.py`` (read with ``git show``, imported under other
+names; the modules they import besides are this checkout's), in the same process.
 
-It also prints what driving rk_dop853's reverse-communication state machine
-(``dop853_advance``, the satellite simulation's way) would cost the ensemble, one cell at a
-time on one thread against the old loop on the same cells: the reason the ensemble calls its
-right-hand side between the shared kernels instead.
+Prints the two times, their ratio (target: the shared stepper no slower than 1.05× the
+baseline) and the largest difference between the two results.
 """
 
 from __future__ import annotations
 
 import argparse
+import atexit
+import importlib
 import math
+import shutil
+import subprocess
 import sys
+import tempfile
 import time
+from collections.abc import Callable
 from dataclasses import replace
 from pathlib import Path
 
@@ -45,13 +50,6 @@ from spinlab.physics.coaxial_presets import (
     PAPER_DELTA_A_RANGE,
     PAPER_DELTA_C_RANGE,
     paper_example,
-)
-from spinlab.physics.rk_dop853 import (
-    TQ,
-    Dop853Work,
-    dop853_advance,
-    dop853_result,
-    dop853_workspace,
 )
 
 MAX_STEPS = 1_000_000
@@ -557,75 +555,59 @@ def _old_integrate_ensemble(
 # ---- end of the baseline ---------------------------------------------------------------------
 
 
-@nb.njit(cache=True, nogil=True)
-def _drive_state_machine(work: Dop853Work, par: NDArray[np.float64]) -> None:
-    while dop853_advance(work):
-        _rhs(work.fw[TQ], work.yq, par, work.fq)
+Run = Callable[
+    [CoaxialParameters, NDArray[np.float64], NDArray[np.float64], int],
+    dict[str, NDArray[np.float64]],
+]
 
 
-def _per_cell_state_machine_ratio(
-    base: CoaxialParameters, da: NDArray[np.float64], dc: NDArray[np.float64], repeats: int
-) -> tuple[float, float]:
-    """Best per-cell times (s) of the state machine and of the old loop, one thread, no events."""
-    t_end = base.burn_time_s
-    y0 = initial_state(base)
-    pars = []
-    for a, c in zip(da, dc, strict=True):
-        par = np.zeros(10)
-        par[:7] = [base.a1, base.a2, base.c1, base.c2, a / t_end, c / t_end, base.m_delta_n_m]
-        pars.append(par)
-    empty = np.empty(0)
-    out = np.empty(N_STATE)
-    flag = interruption.current_flag()
-    best_machine = best_old = math.inf
-    for _ in range(repeats):
-        works = [dop853_workspace(y0, 0.0, t_end, [], rtol=1e-10, atol=1e-12) for _ in pars]
-        t0 = time.perf_counter()
-        for work, par in zip(works, pars, strict=True):
-            _drive_state_machine(work, par)
-        best_machine = min(best_machine, (time.perf_counter() - t0) / len(pars))
-        assert all(dop853_result(w).success for w in works)
-        t0 = time.perf_counter()
-        for par in pars:
-            _old_integrate_cell(
-                par, y0, t_end, empty, 1e-10, 1e-12, empty, np.empty((0, N_STATE)), out, flag
-            )
-        best_old = min(best_old, (time.perf_counter() - t0) / len(pars))
-    return best_machine, best_old
+def _runner(integrate: Callable[..., EnsembleResult]) -> Run:
+    def run(
+        base: CoaxialParameters, da: NDArray[np.float64], dc: NDArray[np.float64], n_samples: int
+    ) -> dict[str, NDArray[np.float64]]:
+        ens = integrate(base, da, dc, n_samples=n_samples)
+        assert ens.success, ens.message
+        return {
+            "theta": ens.theta,
+            "mean_theta2": ens.mean_theta2,
+            "final_state": ens.final_state,
+            "max_theta": ens.max_theta,
+            "nfev": ens.nfev.astype(np.float64),
+        }
+
+    return run
 
 
-def _old_ensemble(
-    base: CoaxialParameters, da: NDArray[np.float64], dc: NDArray[np.float64], n_samples: int
-) -> dict[str, NDArray[np.float64]]:
-    ens = _old_integrate_ensemble(base, da, dc, n_samples=n_samples)
-    assert ens.success, ens.message
-    return {
-        "theta": ens.theta,
-        "mean_theta2": ens.mean_theta2,
-        "final_state": ens.final_state,
-        "max_theta": ens.max_theta,
-        "nfev": ens.nfev.astype(np.float64),
-    }
-
-
-def _new_ensemble(
-    base: CoaxialParameters, da: NDArray[np.float64], dc: NDArray[np.float64], n_samples: int
-) -> dict[str, NDArray[np.float64]]:
-    ens: EnsembleResult = integrate_ensemble(base, da, dc, n_samples=n_samples)
-    assert ens.success, ens.message
-    return {
-        "theta": ens.theta,
-        "mean_theta2": ens.mean_theta2,
-        "final_state": ens.final_state,
-        "max_theta": ens.max_theta,
-        "nfev": ens.nfev.astype(np.float64),
-    }
+def _commit_integrate_ensemble(commit: str) -> Callable[..., EnsembleResult]:
+    """``integrate_ensemble`` of ``commit``'s coaxial_ensemble with that commit's rk_dop853."""
+    repo = Path(__file__).resolve().parents[1]
+    tmp = Path(tempfile.mkdtemp(prefix="spinlab-ensemble-baseline-"))
+    atexit.register(shutil.rmtree, tmp, ignore_errors=True)
+    for name in ("rk_dop853", "coaxial_ensemble"):
+        source = subprocess.run(
+            ["git", "-C", str(repo), "show", f"{commit}:backend/src/spinlab/physics/{name}.py"],
+            check=True,
+            capture_output=True,
+            text=True,
+        ).stdout
+        renamed = source.replace("spinlab.physics.rk_dop853", "baseline_rk_dop853")
+        (tmp / f"baseline_{name}.py").write_text(renamed, encoding="utf-8")
+    sys.path.insert(0, str(tmp))
+    module = importlib.import_module("baseline_coaxial_ensemble")
+    module.warm_up()
+    integrate: Callable[..., EnsembleResult] = module.integrate_ensemble
+    return integrate
 
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--n", type=int, default=32, help="grid points per axis (default 32)")
     ap.add_argument("--repeats", type=int, default=7, help="interleaved repeats (best is kept)")
+    ap.add_argument(
+        "--baseline-commit",
+        metavar="REV",
+        help="time against the ensemble of this commit instead of the old loop kept here",
+    )
     args = ap.parse_args()
 
     base = paper_example()
@@ -639,8 +621,14 @@ def main() -> int:
     )
     t0 = time.perf_counter()
     warm_up()
-    _old_ensemble(base, da[:2], dc[:2], 3)
-    _per_cell_state_machine_ratio(base, da[:1], dc[:1], 1)
+    if args.baseline_commit:
+        old_name = f"ensemble of {args.baseline_commit}"
+        run_old = _runner(_commit_integrate_ensemble(args.baseline_commit))
+    else:
+        old_name = "old loop"
+        run_old = _runner(_old_integrate_ensemble)
+    run_new = _runner(integrate_ensemble)
+    run_old(base, da[:2], dc[:2], 3)
     print(f"kernels compile / cache load: {time.perf_counter() - t0:.2f} s")
 
     worst_ratio = 0.0
@@ -649,7 +637,7 @@ def main() -> int:
         results = {}
         for i in range(args.repeats):
             # Alternate which runs first, so that neither always meets the warmer machine.
-            order = (("old", _old_ensemble), ("new", _new_ensemble))
+            order = (("old", run_old), ("new", run_new))
             for name, run in order if i % 2 == 0 else order[::-1]:
                 t0 = time.perf_counter()
                 results[name] = run(base, da, dc, n_samples)
@@ -662,17 +650,10 @@ def main() -> int:
         )
         nfev = int(np.max(np.abs(results["new"]["nfev"] - results["old"]["nfev"])))
         print(
-            f"{what}: old loop {best['old']:.3f} s, shared stepper {best['new']:.3f} s "
+            f"{what}: {old_name} {best['old']:.3f} s, shared stepper {best['new']:.3f} s "
             f"(best of {args.repeats}); ratio new/old = {ratio:.3f} (target <= 1.05); "
             f"max |difference| {diff:.1e}, max |nfev difference| {nfev}"
         )
-    sub = np.linspace(0, da.size - 1, 32).round().astype(int)
-    machine, old = _per_cell_state_machine_ratio(base, da[sub], dc[sub], args.repeats)
-    print(
-        f"for comparison, one thread, {sub.size} cells: dop853_advance state machine "
-        f"{1e3 * machine:.3f} ms per cell (without the max-theta events), old loop "
-        f"{1e3 * old:.3f} ms (with them); ratio {machine / old:.2f}"
-    )
     return 0 if worst_ratio <= 1.05 else 1
 
 

@@ -10,9 +10,8 @@ import pytest
 from scipy.integrate import solve_ivp
 
 from spinlab.physics.rk_dop853 import (
-    TQ,
     Dop853Work,
-    dop853_advance,
+    dop853_integrate,
     dop853_result,
     dop853_workspace,
 )
@@ -29,8 +28,7 @@ def _kepler(t: float, y: np.ndarray, p: np.ndarray, out: np.ndarray) -> None:
 
 @numba.njit(cache=True)
 def _drive(work: Dop853Work, p: np.ndarray) -> None:
-    while dop853_advance(work):
-        _kepler(work.fw[TQ], work.yq, p, work.fq)
+    dop853_integrate(_kepler, work, p, np.zeros(1, dtype=np.int64))
 
 
 def _kepler_py(t: float, y: np.ndarray) -> np.ndarray:

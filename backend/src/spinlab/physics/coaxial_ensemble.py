@@ -3,12 +3,13 @@
 Every cell of a design map is an independent simulation of the same ten-state system
 (:mod:`spinlab.physics.coaxial_equations`) with its own inertia laws (3.1). This module
 integrates all of them with Dormand–Prince 8(5,3) — the DOP853 of Hairer, Nørsett & Wanner,
-with SciPy's coefficients, error norm, step-size control and 7th-order dense output, the
-kernels of :mod:`spinlab.physics.rk_dop853` that the satellite simulation steps with too —
-compiled with numba and spread over the cores with ``prange``. Each cell reports the metrics of the
-burn: (1/T)∫θ² dt (from a quadrature state), θ(T), and max θ, where the local maxima of θ are
-located on the dense output as the upward zero crossings of d(cos θ)/dt, as the reference
-:func:`~spinlab.physics.coaxial_equations.simulate_coaxial` does with a SciPy event.
+with SciPy's coefficients, error norm, step-size control and 7th-order dense output: the
+stepper :func:`~spinlab.physics.rk_dop853.dop853_step` that the satellite simulation
+integrates with too — compiled with numba and spread over the cores with ``prange``. Each
+cell reports the metrics of the burn: (1/T)∫θ² dt (from a quadrature state), θ(T), and max θ,
+where the local maxima of θ are located on the dense output as the upward zero crossings of
+d(cos θ)/dt, as the reference :func:`~spinlab.physics.coaxial_equations.simulate_coaxial` does
+with a SciPy event.
 
 The choice of a hand-written kernel over heyoka's ensemble mode and CyRK is explained, with
 measurements, in ``bench/README.md``.
@@ -31,17 +32,16 @@ from spinlab.physics.coaxial_params import (
     ParameterValueError,
 )
 from spinlab.physics.rk_dop853 import (
+    ACCEPTED,
     N_DENSE,
     N_STAGES,
     N_STAGES_EXTENDED,
     dop853_dense_coefficients,
-    dop853_error_norm,
+    dop853_dense_stages,
     dop853_initial_step,
     dop853_initial_trial,
     dop853_interpolate,
-    dop853_solution,
-    dop853_stage_point,
-    dop853_step_factor,
+    dop853_step,
 )
 
 __all__ = ["EnsembleResult", "integrate_ensemble", "warm_up"]
@@ -64,6 +64,7 @@ _STATUS_TEXT = {
 
 _NS = N_STAGES
 _NSE = N_STAGES_EXTENDED
+_NO_TRIAL_CAP = 2**62
 
 
 @nb.njit(cache=True, nogil=True)
@@ -143,8 +144,9 @@ def _integrate_cell(
 ) -> tuple[int, int, float, float]:
     """DOP853 over [0, t_end] for one cell; returns (status, nfev, max θ, time of max θ).
 
-    The right-hand side is called directly between the kernels of rk_dop853 (see there why
-    not through its state machine); the control flow is that of its driver.
+    rk_dop853's stepper, with this module's right-hand side inlined; after every step the
+    maxima of θ are located on the step's dense output, which is built only for steps with an
+    event or a sample.
     """
     n = y0.shape[0]
     K = np.empty((_NSE, n))
@@ -184,35 +186,27 @@ def _integrate_cell(
         if stop[0] != 0:  # see spinlab.physics.interruption
             status = STATUS_INTERRUPTED
             break
-        min_step = 10.0 * (np.nextafter(t, np.inf) - t)
-        h_abs = max(h_abs, min_step)
-        rejected = False
-        while True:
-            if h_abs < min_step:
-                status = STATUS_STEP_TOO_SMALL
-                break
-            t_new = t + h_abs
-            if t_new > t_end:
-                t_new = t_end
-            h = t_new - t
-            # The 12 stages of the 8th-order step; K[12] becomes f(t_new, y_new) (FSAL).
-            K[0, :] = f
-            for s in range(1, _NS):
-                _rhs(dop853_stage_point(K, s, t, y, h, y_stage), y_stage, par, K[s])
-            dop853_solution(K, y, h, y_new)
-            _rhs(t_new, y_new, par, K[_NS])
-            nfev += _NS
-            finite = True
-            for j in range(n):
-                if not math.isfinite(y_new[j]) or not math.isfinite(K[_NS, j]):
-                    finite = False
-            # A non-finite trial step is rejected (factor 1/5), as SciPy's NaN error norm is.
-            err_norm = dop853_error_norm(K, y, y_new, h, rtol, atol_v) if finite else math.inf
-            h_abs *= dop853_step_factor(err_norm, rejected)
-            if err_norm < 1.0:
-                break
-            rejected = True
-        if status != STATUS_OK:
+        # Accepted steps are capped below, not trials; a non-finite trial step is rejected.
+        step, t_new, h, h_abs, n_trials = dop853_step(
+            _rhs,
+            par,
+            t,
+            y,
+            f,
+            h_abs,
+            t_end,
+            math.inf,
+            rtol,
+            atol_v,
+            K,
+            y_new,
+            y_stage,
+            _NO_TRIAL_CAP,
+            False,
+        )
+        nfev += _NS * n_trials
+        if step != ACCEPTED:
+            status = STATUS_STEP_TOO_SMALL  # the only failure left to dop853_step here
             break
         n_steps += 1
         if n_steps > MAX_STEPS:
@@ -225,8 +219,7 @@ def _integrate_cell(
         need_samples = i_s < m and t_samples[i_s] <= t_new
         if need_event or need_samples:
             # Three extra stages and the coefficients of the 7th-order interpolant.
-            for s in range(_NS + 1, _NSE):
-                _rhs(dop853_stage_point(K, s, t, y, h, y_stage), y_stage, par, K[s])
+            dop853_dense_stages(_rhs, par, t, y, h, K, y_stage)
             nfev += _NSE - _NS - 1
             dop853_dense_coefficients(K, y, y_new, f_new, h, F)
         if need_event:

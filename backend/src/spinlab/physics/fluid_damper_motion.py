@@ -53,7 +53,7 @@ from spinlab.physics import motion_run
 from spinlab.physics.conical_precession import conical_precession
 from spinlab.physics.dampers import FluidCavityDamper
 from spinlab.physics.external_moments import NO_MOMENT, ExternalMoment
-from spinlab.physics.rk_dop853 import TQ, Dop853Work, dop853_advance
+from spinlab.physics.rk_dop853 import Dop853Work, dop853_integrate
 from spinlab.physics.satellite_motion import (
     carrier_kinematics,
     orientation_error_rad,
@@ -180,11 +180,7 @@ def _drive(
     work: Dop853Work, p: NDArray[np.float64], stop: NDArray[np.int64]
 ) -> bool:  # pragma: no cover - compiled
     """Run the integration; False if ``stop[0]`` was set before it ended (see interruption)."""
-    while dop853_advance(work):
-        if stop[0] != 0:
-            return False
-        fluid_rhs(work.fw[TQ], work.yq, p, work.fq)
-    return True
+    return dop853_integrate(fluid_rhs, work, p, stop)
 
 
 @dataclass(frozen=True)

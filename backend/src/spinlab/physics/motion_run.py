@@ -2,10 +2,10 @@
 
 The flywheel (:mod:`spinlab.physics.satellite_motion`) and the viscous-fluid cavity
 (:mod:`spinlab.physics.fluid_damper_motion`) each write their own right-hand side, parameter
-vector and compiled driver: numba cannot cache a compiled function that receives another one
-(:mod:`spinlab.physics.rk_dop853`), so the driver cannot be shared without slowing the loop;
-the kinematics (1.1) that both right-hand sides start with are one inlined kernel,
-:func:`~spinlab.physics.satellite_motion.carrier_kinematics`.
+vector and a one-line compiled driver that hands the right-hand side to
+:func:`~spinlab.physics.rk_dop853.dop853_integrate`, so that numba caches the driver with the
+right-hand side inlined; the kinematics (1.1) that both right-hand sides start with are one
+inlined kernel, :func:`~spinlab.physics.satellite_motion.carrier_kinematics`.
 Around those the run is the same, and lives here: the inputs checked once, the start on the
 conical precession (2.3) or from a given state, DOP853 on the output grid of whole orbital
 revolutions with the per-revolution means of ω₁, and the drift of the conserved combination

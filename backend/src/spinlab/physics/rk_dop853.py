@@ -7,40 +7,40 @@ integrate with the very same coefficients), the error norm, the step-size contro
 initial-step heuristic follow ``scipy.integrate.DOP853`` line by line, so for the same right-hand
 side and tolerances the two produce the same solution to round-off.
 
-Reverse communication
----------------------
-numba cannot cache a compiled function that receives another compiled function as an argument,
-so the integrator never calls the right-hand side itself. Instead :func:`dop853_advance` runs
-until it needs f(t, y), leaves t in ``work.fw[TQ]`` and y in ``work.yq``, and returns True; the
-caller evaluates f into ``work.fq`` and calls it again. A problem module therefore writes one
-small compiled driver around its own right-hand side::
+One stepper, the right-hand side passed in
+------------------------------------------
+:func:`dop853_step` takes one accepted step (trial steps, error norm, step-size controller,
+rejections) and :func:`dop853_dense_stages` the three extra stages of the continuous extension;
+:func:`dop853_integrate` is the whole integration on a :class:`Dop853Work` with output at
+``t_eval``. Each takes the right-hand side ``rhs(t, y, p, out)`` -- a numba-compiled function
+-- as its first argument and is inlined (``inline="always"``) into the compiled caller, so
+numba specialises it for that right-hand side, calls it directly, and caches the caller with
+it. A problem module writes one small compiled driver around its own right-hand side::
 
     @numba.njit(cache=True, nogil=True)
-    def _drive(work, p):
-        while dop853_advance(work):
-            my_rhs(work.fw[TQ], work.yq, p, work.fq)
+    def _drive(work, p, stop):
+        return dop853_integrate(my_rhs, work, p, stop)
 
     work = dop853_workspace(y0, t0, t1, t_eval, rtol=1e-10, atol=1e-12)
-    _drive(work, p)
+    _drive(work, p, interruption.current_flag())
     result = dop853_result(work)          # Dop853Result: t, y (n, m), success, counts
+
+The satellite simulation runs that way; the coaxial ensemble
+(:mod:`spinlab.physics.coaxial_ensemble`), which locates events on the dense output after
+every step, writes its own loop around :func:`dop853_step`.
 
 Only forward integration (t_bound > t0) is supported. Output is produced only at ``t_eval``,
 by the method's 7th-order continuous extension, exactly as ``solve_ivp(..., t_eval=...)``.
 
-The method itself
------------------
-The pieces of a step — stage points, the 8th-order solution, the error norm, the step-size
-factor, the initial step and the continuous extension — are the ``dop853_*`` kernels below,
-written once. The state machine of :func:`dop853_advance` is one driver; the coaxial ensemble
-(:mod:`spinlab.physics.coaxial_ensemble`) is the other: with a right-hand side a tenth of a
-microsecond long and events to locate after every step, it calls its right-hand side between
-the same kernels directly, because driving this state machine costs it 1.5–2.7× the time
-(``bench/bench_ensemble_stepper.py``).
+numba's on-disk cache is keyed by the source of the cached function's own module: a caller
+compiled with this module's inlined code is not recompiled when only this module changes, so
+after an edit here delete the callers' cache files (``*.nbi``, ``*.nbc`` in ``__pycache__``).
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import NamedTuple
 
@@ -50,21 +50,27 @@ from numpy.typing import ArrayLike, NDArray
 from scipy.integrate._ivp import dop853_coefficients as _coef
 
 __all__ = [
+    "ACCEPTED",
+    "NOT_FINITE",
     "N_DENSE",
     "N_STAGES",
     "N_STAGES_EXTENDED",
-    "TQ",
+    "STEP_TOO_SMALL",
+    "TOO_MANY_STEPS",
     "Dop853Result",
     "Dop853Work",
-    "dop853_advance",
+    "Rhs",
     "dop853_dense_coefficients",
+    "dop853_dense_stages",
     "dop853_error_norm",
     "dop853_initial_step",
     "dop853_initial_trial",
+    "dop853_integrate",
     "dop853_interpolate",
     "dop853_result",
     "dop853_solution",
     "dop853_stage_point",
+    "dop853_step",
     "dop853_step_factor",
     "dop853_workspace",
 ]
@@ -73,39 +79,24 @@ __all__ = [
 T = 0
 T_BOUND = 1
 H_ABS = 2
-H = 3
-T_NEW = 4
-T_OLD = 5
-RTOL = 6
-MAX_STEP = 7
-TQ = 8  #: time at which the caller must evaluate the right-hand side
-H0 = 9
-FIRST_STEP = 10
-_N_FW = 11
+T_OLD = 3
+RTOL = 4
+MAX_STEP = 5
+FIRST_STEP = 6
+_N_FW = 7
 
 # Indices into Dop853Work.iw (integer scalars).
-PHASE = 0
-STAGE = 1
-NFEV = 2
-NSTEPS = 3
-NREJECT = 4
-STATUS = 5
-REJECTED = 6
-EVAL_I = 7
-MAX_STEPS = 8
-_N_IW = 9
+NFEV = 0
+NSTEPS = 1
+NREJECT = 2
+STATUS = 3
+EVAL_I = 4
+MAX_STEPS = 5
+_N_IW = 6
 
-# Phases of the state machine.
-_P_START = 0
-_P_F0 = 1
-_P_H1 = 2
-_P_STAGE = 3
-_P_FNEW = 4
-_P_DENSE = 5
-_P_DONE = 6
-
-# STATUS values.
+# STATUS values of an integration; dop853_step returns ACCEPTED or one of the failures.
 RUNNING = 0
+ACCEPTED = 0
 SUCCEEDED = 1
 STEP_TOO_SMALL = -1
 TOO_MANY_STEPS = -2
@@ -144,12 +135,12 @@ class Dop853Work(NamedTuple):
     Attributes
     ----------
     fw, iw : ndarray
-        Float and integer scalars of the state machine (indices are module constants).
+        Float and integer scalars of the integration (indices are module constants).
     atol : ndarray, shape (n,)
         Absolute tolerances.
-    y, y_new, y_old, f, yq, fq : ndarray, shape (n,)
-        Current state, trial state, previous state, f(t, y), the requested evaluation point
-        and the caller's answer f(TQ, yq).
+    y, y_new, y_old, f, y_stage, f_stage : ndarray, shape (n,)
+        Current state, trial state, previous state, f(t, y), and scratch for a stage point
+        and (for the initial step) its f.
     k : ndarray, shape (16, n)
         Stages.
     dense : ndarray, shape (7, n)
@@ -167,8 +158,8 @@ class Dop853Work(NamedTuple):
     y_new: NDArray[np.float64]
     y_old: NDArray[np.float64]
     f: NDArray[np.float64]
-    yq: NDArray[np.float64]
-    fq: NDArray[np.float64]
+    y_stage: NDArray[np.float64]
+    f_stage: NDArray[np.float64]
     k: NDArray[np.float64]
     dense: NDArray[np.float64]
     t_eval: NDArray[np.float64]
@@ -265,7 +256,6 @@ def dop853_workspace(
     fw[MAX_STEP] = max_step
     fw[FIRST_STEP] = 0.0 if first_step is None else float(first_step)
     iw[MAX_STEPS] = max_steps
-    iw[PHASE] = _P_START
     return Dop853Work(
         fw=fw,
         iw=iw,
@@ -274,8 +264,8 @@ def dop853_workspace(
         y_new=np.zeros(n),
         y_old=np.zeros(n),
         f=np.zeros(n),
-        yq=np.zeros(n),
-        fq=np.zeros(n),
+        y_stage=np.zeros(n),
+        f_stage=np.zeros(n),
         k=np.zeros((_N_EXT, n)),
         dense=np.zeros((_N_DENSE, n)),
         t_eval=te,
@@ -477,62 +467,137 @@ def dop853_interpolate(
         out[i] = acc + y_old[i]
 
 
-@numba.njit(cache=True, nogil=True)
-def _request_stage(w: Dop853Work, s: int, t0: float, y0: NDArray[np.float64], h: float) -> None:
-    w.fw[TQ] = dop853_stage_point(w.k, s, t0, y0, h, w.yq)
+#: A right-hand side rhs(t, y, p, out): writes f(t, y) into ``out`` (n,) with parameters ``p``.
+Rhs = Callable[[float, NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]], None]
 
 
-@numba.njit(cache=True, nogil=True)
-def _begin_step(w: Dop853Work) -> bool:
-    """Start a step from (t, y): returns True with the first stage requested, False at the end."""
-    t = w.fw[T]
-    t_bound = w.fw[T_BOUND]
-    if t >= t_bound:
-        w.iw[STATUS] = SUCCEEDED
-        w.iw[PHASE] = _P_DONE
-        return False
-    if w.iw[NSTEPS] + w.iw[NREJECT] >= w.iw[MAX_STEPS]:
-        w.iw[STATUS] = TOO_MANY_STEPS
-        w.iw[PHASE] = _P_DONE
-        return False
-    min_step = 10.0 * abs(np.nextafter(t, np.inf) - t)
-    h_abs = w.fw[H_ABS]
-    if h_abs > w.fw[MAX_STEP]:
-        h_abs = w.fw[MAX_STEP]
-    elif h_abs < min_step:
-        h_abs = min_step
-    w.fw[H_ABS] = h_abs
-    w.iw[REJECTED] = 0
-    return _try_step(w)
-
-
-@numba.njit(cache=True, nogil=True)
-def _try_step(w: Dop853Work) -> bool:
-    t = w.fw[T]
-    h_abs = w.fw[H_ABS]
-    min_step = 10.0 * abs(np.nextafter(t, np.inf) - t)
-    if h_abs < min_step:
-        w.iw[STATUS] = STEP_TOO_SMALL
-        w.iw[PHASE] = _P_DONE
-        return False
-    t_new = t + h_abs
-    if t_new > w.fw[T_BOUND]:
-        t_new = w.fw[T_BOUND]
-    h = t_new - t
-    w.fw[H] = h
-    w.fw[H_ABS] = abs(h)
-    w.fw[T_NEW] = t_new
-    w.k[0, :] = w.f
-    w.iw[STAGE] = 1
-    w.iw[PHASE] = _P_STAGE
-    _request_stage(w, 1, t, w.y, h)
+@numba.njit(nogil=True, inline="always")
+def _finite(x: NDArray[np.float64]) -> bool:  # pragma: no cover - compiled
+    for v in x:  # noqa: SIM110 - an explicit loop compiles to a tight machine loop
+        if not math.isfinite(v):
+            return False
     return True
 
 
+@numba.njit(nogil=True, inline="always")
+def dop853_step(
+    rhs: Rhs,
+    p: NDArray[np.float64],
+    t: float,
+    y: NDArray[np.float64],
+    f: NDArray[np.float64],
+    h_abs: float,
+    t_bound: float,
+    max_step: float,
+    rtol: float,
+    atol: NDArray[np.float64],
+    k: NDArray[np.float64],
+    y_new: NDArray[np.float64],
+    y_stage: NDArray[np.float64],
+    max_trials: int,
+    fail_on_nonfinite: bool,
+) -> tuple[int, float, float, float, int]:  # pragma: no cover - compiled
+    """One accepted step of DOP853 from (t, y), f = f(t, y), with SciPy's step-size control.
+
+    Trial steps of size ``h_abs`` (clipped to [10 ulp(t), ``max_step``] and to ``t_bound``)
+    are taken until one passes the error test; each rejection shrinks the step by
+    :func:`dop853_step_factor`. A trial step that goes non-finite ends the step with
+    NOT_FINITE if ``fail_on_nonfinite``, else it is rejected (factor 1/5), as SciPy's NaN
+    error norm is.
+
+    Parameters
+    ----------
+    rhs : compiled function
+        rhs(t, y, p, out), see :data:`Rhs`; specialised and inlined by numba.
+    k : ndarray, shape (16, n)
+        Stages; on acceptance k[0:13] hold those of the step, k[12] = f(t_new, y_new).
+    y_new : ndarray, shape (n,)
+        On acceptance, the state at t_new.
+    y_stage : ndarray, shape (n,)
+        Scratch.
+    max_trials : int
+        Trial steps allowed (accepted and rejected); more gives TOO_MANY_STEPS.
+
+    Returns
+    -------
+    status : int
+        ACCEPTED, STEP_TOO_SMALL, TOO_MANY_STEPS or NOT_FINITE.
+    t_new, h : float
+        End and size of the accepted step.
+    h_abs : float
+        The size proposed for the next step.
+    n_trials : int
+        Trial steps taken (each 12 evaluations of ``rhs``), the accepted one included.
+    """
+    min_step = 10.0 * abs(np.nextafter(t, np.inf) - t)
+    if h_abs > max_step:
+        h_abs = max_step
+    elif h_abs < min_step:
+        h_abs = min_step
+    rejected = False
+    n_trials = 0
+    t_new = t
+    h = 0.0
+    status = ACCEPTED
+    while True:
+        if n_trials >= max_trials:
+            status = TOO_MANY_STEPS
+            break
+        if h_abs < min_step:
+            status = STEP_TOO_SMALL
+            break
+        t_new = t + h_abs
+        if t_new > t_bound:
+            t_new = t_bound
+        h = t_new - t
+        h_abs = abs(h)
+        # The 12 stages of the 8th-order step; k[12] becomes f(t_new, y_new) (FSAL).
+        k[0, :] = f
+        for s in range(1, _N_STAGES):
+            rhs(dop853_stage_point(k, s, t, y, h, y_stage), y_stage, p, k[s])
+        dop853_solution(k, y, h, y_new)
+        rhs(t_new, y_new, p, k[_N_STAGES])
+        n_trials += 1
+        # Any non-finite stage reaches y_new (through b, or through later stages and b).
+        finite = True
+        for i in range(y.size):
+            if not math.isfinite(y_new[i]) or not math.isfinite(k[_N_STAGES, i]):
+                finite = False
+        if finite:
+            err = dop853_error_norm(k, y, y_new, h, rtol, atol)
+        elif fail_on_nonfinite:
+            status = NOT_FINITE
+            break
+        else:
+            err = math.inf
+        h_abs *= dop853_step_factor(err, rejected)
+        if err < 1.0:
+            break
+        rejected = True
+    return status, t_new, h, h_abs, n_trials
+
+
+@numba.njit(nogil=True, inline="always")
+def dop853_dense_stages(
+    rhs: Rhs,
+    p: NDArray[np.float64],
+    t: float,
+    y: NDArray[np.float64],
+    h: float,
+    k: NDArray[np.float64],
+    y_stage: NDArray[np.float64],
+) -> None:  # pragma: no cover - compiled
+    """The three extra stages k[13:16] of the continuous extension of the step (t, y, h).
+
+    ``k`` holds the step's 13 stages from :func:`dop853_step`; three evaluations of ``rhs``.
+    """
+    for s in range(_N_STAGES + 1, _N_EXT):
+        rhs(dop853_stage_point(k, s, t, y, h, y_stage), y_stage, p, k[s])
+
+
 @numba.njit(cache=True, nogil=True)
-def _emit_dense(w: Dop853Work) -> None:
+def _emit_dense(w: Dop853Work, h: float) -> None:  # pragma: no cover - compiled
     """Build the continuous extension of the last step and fill the outputs it covers."""
-    h = w.fw[T] - w.fw[T_OLD]
     dop853_dense_coefficients(w.k, w.y_old, w.y, w.f, h, w.dense)
     m = w.t_eval.size
     j = w.iw[EVAL_I]
@@ -542,109 +607,83 @@ def _emit_dense(w: Dop853Work) -> None:
     w.iw[EVAL_I] = j
 
 
-@numba.njit(cache=True, nogil=True)
-def _finite(x: NDArray[np.float64]) -> bool:
-    for v in x:  # noqa: SIM110 - an explicit loop compiles to a tight machine loop
-        if not math.isfinite(v):
-            return False
-    return True
+@numba.njit(nogil=True, inline="always")
+def dop853_integrate(
+    rhs: Rhs, w: Dop853Work, p: NDArray[np.float64], stop: NDArray[np.int64]
+) -> bool:  # pragma: no cover - compiled
+    """Integrate ``rhs`` over the workspace's interval, filling its outputs at ``t_eval``.
 
-
-@numba.njit(cache=True, nogil=True, inline="always")
-def dop853_advance(w: Dop853Work) -> bool:
-    """Advance the integration until the next right-hand-side value is needed.
-
-    Returns True after putting the evaluation point in ``w.fw[TQ]``, ``w.yq``; the caller
-    must then write f(TQ, yq) into ``w.fq`` and call again. Returns False when the
-    integration has ended; ``w.iw[STATUS]`` says how (SUCCEEDED or a failure code).
+    Returns False if ``stop[0]`` was set before the integration ended (checked before every
+    step; see :mod:`spinlab.physics.interruption`), else True; ``w.iw[STATUS]`` then says how
+    it ended (SUCCEEDED or a failure code), and a non-finite value of ``rhs`` is a failure.
     """
-    while True:
-        phase = w.iw[PHASE]
-        if phase == _P_START:
-            w.yq[:] = w.y
-            w.fw[TQ] = w.fw[T]
-            w.iw[PHASE] = _P_F0
-            return True
-        if phase != _P_DONE:
-            w.iw[NFEV] += 1
-            if not _finite(w.fq):
-                w.iw[STATUS] = NOT_FINITE
-                w.iw[PHASE] = _P_DONE
-                return False
-        if phase == _P_F0:
-            w.f[:] = w.fq
-            t0 = w.fw[T]
-            interval = w.fw[T_BOUND] - t0
-            if w.fw[FIRST_STEP] > 0.0:
-                w.fw[H_ABS] = min(w.fw[FIRST_STEP], interval)
-                return _begin_step(w)
-            h0, d1 = dop853_initial_trial(w.y, w.f, interval, w.fw[RTOL], w.atol, w.yq)
-            w.fw[H0] = h0
-            w.fw[H] = d1  # parked until the second evaluation comes back
-            w.fw[TQ] = t0 + h0
-            w.iw[PHASE] = _P_H1
-            return True
-        if phase == _P_H1:
-            w.fw[H_ABS] = dop853_initial_step(
-                w.y,
-                w.f,
-                w.fq,
-                w.fw[H0],
-                w.fw[H],
-                w.fw[T_BOUND] - w.fw[T],
-                w.fw[MAX_STEP],
-                w.fw[RTOL],
-                w.atol,
-            )
-            return _begin_step(w)
-        if phase == _P_STAGE:
-            s = w.iw[STAGE]
-            w.k[s, :] = w.fq
-            s += 1
-            h = w.fw[H]
-            if s < _N_STAGES:
-                w.iw[STAGE] = s
-                _request_stage(w, s, w.fw[T], w.y, h)
-                return True
-            dop853_solution(w.k, w.y, h, w.y_new)
-            w.yq[:] = w.y_new
-            w.fw[TQ] = w.fw[T_NEW]
-            w.iw[PHASE] = _P_FNEW
-            return True
-        if phase == _P_FNEW:
-            w.k[_N_STAGES, :] = w.fq
-            h = w.fw[H]
-            err = dop853_error_norm(w.k, w.y, w.y_new, h, w.fw[RTOL], w.atol)
-            w.fw[H_ABS] *= dop853_step_factor(err, w.iw[REJECTED] == 1)
-            if err < 1.0:
-                w.iw[NSTEPS] += 1
-                w.y_old[:] = w.y
-                w.fw[T_OLD] = w.fw[T]
-                w.fw[T] = w.fw[T_NEW]
-                w.y[:] = w.y_new
-                w.f[:] = w.fq
-                j = w.iw[EVAL_I]
-                if j < w.t_eval.size and w.t_eval[j] <= w.fw[T]:
-                    w.iw[STAGE] = _N_STAGES + 1
-                    w.iw[PHASE] = _P_DENSE
-                    _request_stage(w, _N_STAGES + 1, w.fw[T_OLD], w.y_old, h)
-                    return True
-                return _begin_step(w)
-            w.iw[REJECTED] = 1
-            w.iw[NREJECT] += 1
-            if w.iw[NSTEPS] + w.iw[NREJECT] >= w.iw[MAX_STEPS]:
-                w.iw[STATUS] = TOO_MANY_STEPS
-                w.iw[PHASE] = _P_DONE
-                return False
-            return _try_step(w)
-        if phase == _P_DENSE:
-            s = w.iw[STAGE]
-            w.k[s, :] = w.fq
-            s += 1
-            if s < _N_EXT:
-                w.iw[STAGE] = s
-                _request_stage(w, s, w.fw[T_OLD], w.y_old, w.fw[T] - w.fw[T_OLD])
-                return True
-            _emit_dense(w)
-            return _begin_step(w)
+    fw = w.fw
+    iw = w.iw
+    t_bound = fw[T_BOUND]
+    rtol = fw[RTOL]
+    max_step = fw[MAX_STEP]
+    n_ext = _N_EXT - _N_STAGES - 1
+    t = fw[T]
+    if stop[0] != 0:
         return False
+    rhs(t, w.y, p, w.f)
+    iw[NFEV] = 1
+    if not _finite(w.f):
+        iw[STATUS] = NOT_FINITE
+        return True
+    interval = t_bound - t
+    if fw[FIRST_STEP] > 0.0:
+        h_abs = min(fw[FIRST_STEP], interval)
+    else:
+        h0, d1 = dop853_initial_trial(w.y, w.f, interval, rtol, w.atol, w.y_stage)
+        rhs(t + h0, w.y_stage, p, w.f_stage)
+        iw[NFEV] += 1
+        if not _finite(w.f_stage):
+            iw[STATUS] = NOT_FINITE
+            return True
+        h_abs = dop853_initial_step(w.y, w.f, w.f_stage, h0, d1, interval, max_step, rtol, w.atol)
+    while t < t_bound:
+        if stop[0] != 0:
+            return False
+        status, t_new, h, h_abs, n_trials = dop853_step(
+            rhs,
+            p,
+            t,
+            w.y,
+            w.f,
+            h_abs,
+            t_bound,
+            max_step,
+            rtol,
+            w.atol,
+            w.k,
+            w.y_new,
+            w.y_stage,
+            iw[MAX_STEPS] - iw[NSTEPS] - iw[NREJECT],
+            True,
+        )
+        iw[NFEV] += _N_STAGES * n_trials
+        if status != ACCEPTED:
+            iw[NREJECT] += n_trials
+            iw[STATUS] = status
+            return True
+        iw[NSTEPS] += 1
+        iw[NREJECT] += n_trials - 1
+        w.y_old[:] = w.y
+        fw[T_OLD] = t
+        t = t_new
+        fw[T] = t
+        fw[H_ABS] = h_abs
+        w.y[:] = w.y_new
+        w.f[:] = w.k[_N_STAGES]
+        j = iw[EVAL_I]
+        if j < w.t_eval.size and w.t_eval[j] <= t:
+            dop853_dense_stages(rhs, p, fw[T_OLD], w.y_old, h, w.k, w.y_stage)
+            iw[NFEV] += n_ext
+            for s in range(_N_STAGES + 1, _N_EXT):
+                if not _finite(w.k[s]):
+                    iw[STATUS] = NOT_FINITE
+                    return True
+            _emit_dense(w, h)
+    iw[STATUS] = SUCCEEDED
+    return True

@@ -43,7 +43,7 @@ from spinlab.physics import motion_run
 from spinlab.physics.conical_precession import conical_precession
 from spinlab.physics.dampers import FlywheelDamper, flywheel_periodic_solution
 from spinlab.physics.external_moments import NO_MOMENT, ExternalMoment
-from spinlab.physics.rk_dop853 import TQ, Dop853Work, dop853_advance
+from spinlab.physics.rk_dop853 import Dop853Work, dop853_integrate
 
 __all__ = [
     "N_STATE",
@@ -216,11 +216,7 @@ def _drive(
     work: Dop853Work, p: NDArray[np.float64], stop: NDArray[np.int64]
 ) -> bool:  # pragma: no cover - compiled
     """Run the integration; False if ``stop[0]`` was set before it ended (see interruption)."""
-    while dop853_advance(work):
-        if stop[0] != 0:
-            return False
-        satellite_rhs(work.fw[TQ], work.yq, p, work.fq)
-    return True
+    return dop853_integrate(satellite_rhs, work, p, stop)
 
 
 def direction_cosines(
