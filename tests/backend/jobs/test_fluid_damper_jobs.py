@@ -5,17 +5,15 @@ and the dispersion of an entry of the cavity tensor R/A."""
 from __future__ import annotations
 
 import math
-import warnings
 from typing import Any
 
 import numpy as np
 import pytest
 
+from satellite_jobs import fitted_tau_days, run_inline
 from spinlab.api.schemas.orientation import OrientationSimulationOut, SimulationRequest
 from spinlab.errors import ParameterError
-from spinlab.fitting.spin_decay import fit_interval
 from spinlab.jobs import monte_carlo, satellite_simulation
-from spinlab.jobs.plan import JobPlan
 from spinlab.physics.dampers import fluid_cavity_damper
 from spinlab.physics.external_moments import external_moment
 from spinlab.physics.fluid_damper_motion import FluidSimulationResult, simulate_fluid
@@ -35,21 +33,13 @@ FLUID: dict[str, Any] = {
 }
 
 
-def _run_inline(plan: JobPlan) -> tuple[dict[int, Any], dict[str, Any]]:
-    done: dict[int, Any] = {}
-    while len(done) < plan.total:
-        for task in plan.ready(done):
-            done[task.position] = task.fn(*task.args)
-    return done, plan.combine(done)
-
-
 def test_fluid_segments_reproduce_one_long_run() -> None:
     params = satellite_simulation.SatelliteSimulationParams.model_validate(
         {**FLUID, "duration_days": 1.5, "n_points": 301, "segment_revolutions": 5}
     )
     plan = satellite_simulation.plan_satellite_simulation(params, None)  # type: ignore[arg-type]
     assert plan.total == math.ceil(1.5 * 86400.0 / (5 * 2 * math.pi / OMEGA0))
-    done, result = _run_inline(plan)
+    done, result = run_inline(plan)
     si = satellite_simulation.si_inputs(params)
     run = satellite_simulation.assemble_run(si, done, plan.total)
     assert isinstance(run, FluidSimulationResult)
@@ -105,7 +95,7 @@ def test_monte_carlo_disperses_an_entry_of_the_tensor_in_the_full_equations() ->
             ],
         }
     )
-    _, result = _run_inline(monte_carlo.plan_monte_carlo(raw, None))  # type: ignore[arg-type]
+    _, result = run_inline(monte_carlo.plan_monte_carlo(raw, None))  # type: ignore[arg-type]
     assert result["n_valid"] == 3
     r22 = result["parameters"]["damper.r_over_a_s.1"]
     k = result["parameters"]["external_moment.linear_per_day"]
@@ -119,9 +109,7 @@ def test_monte_carlo_disperses_an_entry_of_the_tensor_in_the_full_equations() ->
             omega_initial_rad_s=math.radians(0.42), n_samples=101,
             moment=external_moment(0.0, k[i] / 86400.0),
         )  # fmt: skip
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore")
-            tau = fit_interval(sim.t_s, sim.omega1_rad_s).tau_s / 86400.0
+        tau = fitted_tau_days(sim.t_s, sim.omega1_rad_s)
         assert result["values"][i] == pytest.approx(tau, rel=1e-12)
         assert 1.0 / (1.0 / 8.0 + k[i]) < tau
 

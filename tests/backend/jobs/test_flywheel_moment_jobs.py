@@ -5,16 +5,14 @@ the moment dispersed in the full equations."""
 from __future__ import annotations
 
 import math
-import warnings
 from typing import Any
 
 import numpy as np
 import pytest
 
+from satellite_jobs import fitted_tau_days, run_inline
 from spinlab.api.schemas.orientation import OrientationSimulationOut
-from spinlab.fitting.spin_decay import fit_interval
 from spinlab.jobs import monte_carlo, satellite_simulation
-from spinlab.jobs.plan import JobPlan
 from spinlab.physics.dampers import flywheel_damper
 from spinlab.physics.external_moments import external_moment
 from spinlab.physics.satellite_motion import SimulationResult, simulate
@@ -40,20 +38,12 @@ BASE: dict[str, Any] = {
 MOMENT = external_moment(math.radians(M_PER_DAY) / DAY, K_PER_DAY / DAY)
 
 
-def _run_inline(plan: JobPlan) -> tuple[dict[int, Any], dict[str, Any]]:
-    done: dict[int, Any] = {}
-    while len(done) < plan.total:
-        for task in plan.ready(done):
-            done[task.position] = task.fn(*task.args)
-    return done, plan.combine(done)
-
-
 def test_flywheel_segments_with_a_moment_reproduce_one_long_run() -> None:
     params = satellite_simulation.SatelliteSimulationParams.model_validate(
         {**BASE, "duration_days": 1.5, "n_points": 301, "segment_revolutions": 5}
     )
     plan = satellite_simulation.plan_satellite_simulation(params, None)  # type: ignore[arg-type]
-    done, result = _run_inline(plan)
+    done, result = run_inline(plan)
     si = satellite_simulation.si_inputs(params)
     run = satellite_simulation.assemble_run(si, done, plan.total)
     assert isinstance(run, SimulationResult) and run.moment == MOMENT
@@ -85,7 +75,7 @@ def test_monte_carlo_disperses_the_moment_in_the_flywheel_full_equations() -> No
             "dispersions": [{"parameter": "external_moment.linear_per_day", "scale": 0.01}],
         }
     )
-    _, result = _run_inline(monte_carlo.plan_monte_carlo(raw, None))  # type: ignore[arg-type]
+    _, result = run_inline(monte_carlo.plan_monte_carlo(raw, None))  # type: ignore[arg-type]
     assert result["n_valid"] == 3
     k = result["parameters"]["external_moment.linear_per_day"]
     assert len(set(k)) == 3
@@ -94,7 +84,5 @@ def test_monte_carlo_disperses_the_moment_in_the_flywheel_full_equations() -> No
             0.056, OMEGA0, DAMPER, DAY, omega_initial_rad_s=math.radians(0.42), n_samples=101,
             moment=external_moment(MOMENT.constant_over_a_rad_s2, k[i] / DAY),
         )  # fmt: skip
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore")
-            tau = fit_interval(sim.t_s, sim.omega1_rad_s).tau_s / DAY
+        tau = fitted_tau_days(sim.t_s, sim.omega1_rad_s)
         assert result["values"][i] == pytest.approx(tau, rel=1e-12)
