@@ -15,18 +15,12 @@ from hypothesis import HealthCheck, given
 from hypothesis import settings as hypothesis_settings
 from hypothesis import strategies as st
 
+from orientation_bodies import FLYWHEEL
 from spinlab.api.app import create_app
 from spinlab.settings import Settings
 
 API = "/api/v1/orientation"
 PAPER = {"lambda": 0.056, "omega0_deg_s": 0.067}
-FLYWHEEL = {
-    "type": "flywheel",
-    "j_over_a": 0.043,
-    "kappa1_per_s": 0.02,
-    "kappa2_per_s2": 0.0,
-    "axis": [0.0, 1.0, 0.0],
-}
 RUN = {**PAPER, "omega_initial_deg_s": 0.45, "duration_days": 10.0, "damper": FLYWHEEL}
 SHORT_RUN = {**RUN, "duration_days": 1.0, "n_points": 201}
 

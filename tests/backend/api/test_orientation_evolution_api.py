@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 from fastapi.testclient import TestClient
 
+from orientation_bodies import FLYWHEEL
 from spinlab import units
 from spinlab.physics.averaged_decay import decay_law, synchronous_limit_s
 from spinlab.physics.dampers import flywheel_damper
@@ -17,13 +18,6 @@ from spinlab.physics.resonances import resonances
 
 API = "/api/v1/orientation/decay-law"
 PAPER = {"lambda": 0.056, "omega0_deg_s": 0.067}
-FLYWHEEL = {
-    "type": "flywheel",
-    "j_over_a": 0.043,
-    "kappa1_per_s": 0.02,
-    "kappa2_per_s2": 0.0,
-    "axis": [0.0, 1.0, 0.0],
-}
 RUN = {**PAPER, "omega_initial_deg_s": 0.45, "damper": FLYWHEEL, "n_points": 401}
 OMEGA0 = units.deg_s_to_rad_s(0.067)
 DAMPER = flywheel_damper(j_over_a=0.043, kappa1_per_s=0.02, kappa2_per_s2=0.0, axis=(0, 1, 0))

@@ -11,6 +11,8 @@ import numpy as np
 import pytest
 from fastapi.testclient import TestClient
 
+from orientation_bodies import simulation_report_with_moment
+
 API = "/api/v1/orientation"
 LAM = 0.056
 OMEGA0 = math.radians(0.067)
@@ -135,17 +137,10 @@ def test_damper_and_linear_moment_add_their_rates(client: TestClient) -> None:
 
 
 def test_simulation_report_lists_the_tensor_and_the_moment(client: TestClient) -> None:
-    body = {
-        **RUN,
-        "duration_days": 0.5,
-        "n_points": 21,
-        "external_moment": {"linear_per_day": 0.05},
-    }
-    r = client.post(f"{API}/simulate/report.html", json=body)
-    assert r.status_code == 200, r.text
-    assert "[R₁₁, R₂₂, R₃₃, R₁₂, R₁₃, R₂₃]/A (s)" in r.text
-    assert "viscous-fluid damper" in r.text
-    assert "k/A of −kω₁ (1/day)" in r.text
+    page = simulation_report_with_moment(client, RUN)
+    assert "[R₁₁, R₂₂, R₃₃, R₁₂, R₁₃, R₂₃]/A (s)" in page
+    assert "viscous-fluid damper" in page
+    assert "k/A of −kω₁ (1/day)" in page
 
 
 def test_fluid_simulation_is_priced_by_its_spin(client: TestClient) -> None:

@@ -10,14 +10,9 @@ import numpy as np
 import pytest
 from fastapi.testclient import TestClient
 
+from orientation_bodies import FLYWHEEL, simulation_report_with_moment
+
 API = "/api/v1/orientation"
-FLYWHEEL = {
-    "type": "flywheel",
-    "j_over_a": 0.043,
-    "kappa1_per_s": 0.02,
-    "kappa2_per_s2": 0.0,
-    "axis": [0.0, 1.0, 0.0],
-}
 #: J/A = 0: the flywheel is decoupled, the carrier a rigid body.
 DECOUPLED = {**FLYWHEEL, "j_over_a": 0.0}
 RUN: dict[str, Any] = {
@@ -90,17 +85,10 @@ def test_no_moment_equals_the_moment_free_run(client: TestClient) -> None:
 
 
 def test_simulation_report_lists_the_flywheel_and_the_moment(client: TestClient) -> None:
-    body = {
-        **RUN,
-        "duration_days": 0.5,
-        "n_points": 21,
-        "external_moment": {"linear_per_day": 0.05},
-    }
-    r = client.post(f"{API}/simulate/report.html", json=body)
-    assert r.status_code == 200, r.text
-    assert "an external moment about Ox₁" in r.text
-    assert "k/A of −kω₁ (1/day)" in r.text
-    assert "closed form (2.9) at the end (deg/s)" in r.text
+    page = simulation_report_with_moment(client, RUN)
+    assert "an external moment about Ox₁" in page
+    assert "k/A of −kω₁ (1/day)" in page
+    assert "closed form (2.9) at the end (deg/s)" in page
 
 
 def test_negative_linear_moment_is_refused_naming_the_field(client: TestClient) -> None:

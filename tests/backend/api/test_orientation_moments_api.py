@@ -9,17 +9,12 @@ import numpy as np
 import pytest
 from fastapi.testclient import TestClient
 
+from orientation_bodies import FLYWHEEL
+
 API = "/api/v1/orientation"
 PAPER = {"lambda": 0.056, "omega0_deg_s": 0.067}
 NO_DAMPING = {"type": "fluid", "r22_plus_r33_over_a": 0.0}
 FLUID = {"type": "fluid", "r22_plus_r33_over_a": 2.0}
-FLYWHEEL = {
-    "type": "flywheel",
-    "j_over_a": 0.043,
-    "kappa1_per_s": 0.02,
-    "kappa2_per_s2": 0.0,
-    "axis": [0.0, 1.0, 0.0],
-}
 RUN = {**PAPER, "omega_initial_deg_s": 0.45, "duration_days": 10.0, "n_points": 101}
 
 

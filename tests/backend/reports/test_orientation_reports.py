@@ -10,14 +10,9 @@ import plotly.graph_objects as go
 import pytest
 from fastapi.testclient import TestClient
 
+from orientation_bodies import FLYWHEEL
+
 API = "/api/v1/orientation"
-FLYWHEEL = {
-    "type": "flywheel",
-    "j_over_a": 0.043,
-    "kappa1_per_s": 0.02,
-    "kappa2_per_s2": 0.0,
-    "axis": [0.0, 1.0, 0.0],
-}
 RUN = {
     "lambda": 0.056,
     "omega0_deg_s": 0.067,
