@@ -34,7 +34,6 @@ from pathlib import Path
 import numba as nb
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.integrate._ivp import dop853_coefficients as _dop
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "backend" / "src"))
 
@@ -51,6 +50,7 @@ from spinlab.physics.coaxial_presets import (
     PAPER_DELTA_C_RANGE,
     paper_example,
 )
+from spinlab.physics.rk_dop853 import N_STAGES, N_STAGES_EXTENDED, scipy_tableau
 
 MAX_STEPS = 1_000_000
 STATUS_OK = 0
@@ -66,14 +66,9 @@ _STATUS_TEXT = {
 
 # ---- the ensemble's own DOP853 loop before the shared stepper (baseline, verbatim) ----------
 
-_NS = _dop.N_STAGES  # 12 stages of the 8th-order step
-_NSE = _dop.N_STAGES_EXTENDED  # 16 with the 3 dense-output stages
-_A = np.ascontiguousarray(_dop.A, dtype=np.float64)
-_B = np.ascontiguousarray(_dop.B, dtype=np.float64)
-_C = np.ascontiguousarray(_dop.C, dtype=np.float64)
-_E3 = np.ascontiguousarray(_dop.E3, dtype=np.float64)
-_E5 = np.ascontiguousarray(_dop.E5, dtype=np.float64)
-_D = np.ascontiguousarray(_dop.D, dtype=np.float64)
+_NS = N_STAGES  # 12 stages of the 8th-order step
+_NSE = N_STAGES_EXTENDED  # 16 with the 3 dense-output stages
+_A, _B, _C, _E3, _E5, _D = scipy_tableau()
 
 _SAFETY = 0.9
 _MIN_FACTOR = 0.2

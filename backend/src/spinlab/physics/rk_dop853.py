@@ -47,7 +47,7 @@ from typing import NamedTuple
 import numba
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.integrate._ivp import dop853_coefficients as _coef
+from scipy.integrate import DOP853
 
 __all__ = [
     "ACCEPTED",
@@ -110,19 +110,57 @@ _MESSAGES = {
     NOT_FINITE: "The right-hand side returned a non-finite value.",
 }
 
-N_STAGES = _coef.N_STAGES  #: 12 stages of the 8th-order step (stage 12 is f at its end)
-N_STAGES_EXTENDED = _coef.N_STAGES_EXTENDED  #: 16 with the 3 stages of the dense output
-N_DENSE = _coef.INTERPOLATOR_POWER  #: 7 coefficients of the continuous extension
+
+class Tableau(NamedTuple):
+    """The Dormand–Prince 8(5,3) tableau with its dense-output extension, as SciPy uses it.
+
+    ``a`` (16, 16) holds the 12 stages of the step, the row of ``b`` (stage 12 is f at the
+    step's end) and the 3 extra stages of the continuous extension; ``c`` (16,) their nodes;
+    ``e3``/``e5`` (13,) the two error estimators; ``d`` (4, 16) the interpolant's upper
+    coefficients. Built from the public attributes of ``scipy.integrate.DOP853`` so the
+    numbers are SciPy's own, exactly.
+    """
+
+    a: NDArray[np.float64]
+    b: NDArray[np.float64]
+    c: NDArray[np.float64]
+    e3: NDArray[np.float64]
+    e5: NDArray[np.float64]
+    d: NDArray[np.float64]
+
+
+def scipy_tableau() -> Tableau:
+    """The tableau of ``scipy.integrate.DOP853``, with the dense-output stages appended."""
+    n = DOP853.n_stages
+    extra = DOP853.A_EXTRA.shape[0]
+    a = np.zeros((n + 1 + extra, n + 1 + extra))
+    a[:n, :n] = DOP853.A
+    a[n, :n] = DOP853.B
+    a[n + 1 :, :] = DOP853.A_EXTRA
+    c = np.concatenate([DOP853.C, [1.0], DOP853.C_EXTRA])
+
+    def contiguous(x: ArrayLike) -> NDArray[np.float64]:
+        return np.ascontiguousarray(x, dtype=np.float64)
+
+    return Tableau(
+        contiguous(a),
+        contiguous(DOP853.B),
+        contiguous(c),
+        contiguous(DOP853.E3),
+        contiguous(DOP853.E5),
+        contiguous(DOP853.D),
+    )
+
+
+_TABLEAU = scipy_tableau()
+N_STAGES = DOP853.n_stages  #: 12 stages of the 8th-order step (stage 12 is f at its end)
+N_STAGES_EXTENDED = _TABLEAU.a.shape[0]  #: 16 with the 3 stages of the dense output
+N_DENSE = _TABLEAU.d.shape[0] + 3  #: 7 coefficients of the continuous extension
 _N_STAGES = N_STAGES
 _N_EXT = N_STAGES_EXTENDED
 _N_DENSE = N_DENSE
 #: The tableau, SciPy's: shapes (16, 16), (12,), (16,), (13,), (13,), (4, 16).
-_A = np.ascontiguousarray(_coef.A, dtype=np.float64)
-_B = np.ascontiguousarray(_coef.B, dtype=np.float64)
-_C = np.ascontiguousarray(_coef.C, dtype=np.float64)
-_E3 = np.ascontiguousarray(_coef.E3, dtype=np.float64)
-_E5 = np.ascontiguousarray(_coef.E5, dtype=np.float64)
-_D = np.ascontiguousarray(_coef.D, dtype=np.float64)
+_A, _B, _C, _E3, _E5, _D = _TABLEAU
 _SAFETY = 0.9
 _MIN_FACTOR = 0.2
 _MAX_FACTOR = 10.0
