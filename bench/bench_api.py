@@ -28,7 +28,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import servers
-from spinlab.api.schemas.fits import FitOptions
+from spinlab.schemas.fits import FitOptions
 from spinlab.services.fit_series import SeriesInput
 from spinlab.services.fits import compute_fit
 

@@ -29,7 +29,7 @@ from typing import Any
 
 import httpx
 
-from spinlab.api.schemas.orientation import SimulationRequest
+from spinlab.schemas.orientation import SimulationRequest
 from spinlab.services.orientation import compute_simulation
 from spinlab.settings import Settings
 

@@ -29,13 +29,13 @@ from urllib.parse import quote
 import httpx
 from pydantic import BaseModel
 
-from spinlab.api.schemas.analyses import AnalysisList, AnalysisOut
-from spinlab.api.schemas.datasets import DatasetDetail, DatasetList, DatasetOut
-from spinlab.api.schemas.fits import FitList, FitOptions, FitOut, FitResultOut, StatelessFitRequest
-from spinlab.api.schemas.identification import IdentifyOut, IdentifyRequest
-from spinlab.api.schemas.jobs import JobAccepted, JobList, JobOut
-from spinlab.api.schemas.planning import RespinPlanOut, RespinPlanRequest
-from spinlab.api.schemas.tokens import Identity
+from spinlab.schemas.analyses import AnalysisList, AnalysisOut
+from spinlab.schemas.datasets import DatasetDetail, DatasetList, DatasetOut
+from spinlab.schemas.fits import FitList, FitOptions, FitOut, FitResultOut, StatelessFitRequest
+from spinlab.schemas.identification import IdentifyOut, IdentifyRequest
+from spinlab.schemas.jobs import JobAccepted, JobList, JobOut
+from spinlab.schemas.planning import RespinPlanOut, RespinPlanRequest
+from spinlab.schemas.tokens import Identity
 
 __all__ = ["OPERATIONS", "ApiError", "Client", "JobFailed"]
 

@@ -86,9 +86,9 @@ def _where(problem: dict[str, Any]) -> str:
 
 
 def _fit_locally(args: argparse.Namespace, options: dict[str, Any]) -> tuple[dict[str, Any], str]:
-    from spinlab.api.schemas.fits import FitOptions
     from spinlab.ingest import parse_log
     from spinlab.reports.html_report import render
+    from spinlab.schemas.fits import FitOptions
     from spinlab.services import fit_reports, fits
     from spinlab.services.fit_series import SeriesInput
     from spinlab.services.report_sources import FitSource

@@ -194,7 +194,7 @@ def test_bad_exclusions_are_422_naming_the_entry(
 
 def test_stored_fits_from_before_the_statistics_still_read(client: TestClient) -> None:
     # A result without the new fields (as stored before them) validates: they default to null.
-    from spinlab.api.schemas.fits import IntervalFitOut
+    from spinlab.schemas.fits import IntervalFitOut
 
     dataset = client.post("/api/v1/datasets/examples/salyut7").json()["id"]
     fit = client.post(f"/api/v1/datasets/{dataset}/fits", json={}).json()

@@ -16,8 +16,8 @@ from hypothesis import HealthCheck, given
 from hypothesis import settings as hypothesis_settings
 from hypothesis import strategies as st
 
-from spinlab.api.schemas.coaxial import CoaxialInputs
-from spinlab.api.schemas.orientation import FlywheelDamperIn, SimulationRequest
+from spinlab.schemas.coaxial import CoaxialInputs
+from spinlab.schemas.orientation import FlywheelDamperIn, SimulationRequest
 
 SIMULATE = "/api/v1/coaxial/simulate"
 ORIENTATION = "/api/v1/orientation/simulate"

@@ -19,9 +19,9 @@ import pytest
 
 from conftest import wait_healthy
 from live_servers import ADMIN_TOKEN, free_port
-from spinlab.api.schemas.jobs import JobOut
 from spinlab.cli import main
 from spinlab.client import OPERATIONS, ApiError, Client
+from spinlab.schemas.jobs import JobOut
 
 #: The paper's first two intervals, split at the spin-up on 7.10.1986 (README).
 LOG = (

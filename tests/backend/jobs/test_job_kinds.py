@@ -10,7 +10,6 @@ from typing import Any
 import numpy as np
 import pytest
 
-from spinlab.api.schemas.orientation import OrientationSimulationOut, SimulationRequest
 from spinlab.errors import ParameterError
 from spinlab.fitting.spin_decay import fit_interval
 from spinlab.jobs import design_map, monte_carlo, satellite_simulation
@@ -22,6 +21,7 @@ from spinlab.physics.coaxial_params import coaxial_parameters
 from spinlab.physics.coaxial_presets import PAPER_DELTA_A_RANGE, PAPER_DELTA_C_RANGE, paper_example
 from spinlab.physics.dampers import flywheel_damper
 from spinlab.physics.satellite_motion import simulate
+from spinlab.schemas.orientation import OrientationSimulationOut, SimulationRequest
 from spinlab.services.orientation import compute_simulation
 from spinlab.settings import Settings
 

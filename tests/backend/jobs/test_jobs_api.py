@@ -16,8 +16,8 @@ from fastapi.testclient import TestClient
 from pydantic import SecretStr
 
 from spinlab.api.app import create_app
-from spinlab.api.schemas.coaxial import DesignMapOut
-from spinlab.api.schemas.orientation import OrientationSimulationOut
+from spinlab.schemas.coaxial import DesignMapOut
+from spinlab.schemas.orientation import OrientationSimulationOut
 from spinlab.settings import Settings
 
 TOKEN = "jobs-api-admin-token-0123456789abcdefghijkl"

@@ -17,7 +17,7 @@ from typing import Any
 from fastapi import FastAPI
 
 from spinlab.api.problems import PROBLEM_JSON
-from spinlab.api.schemas.common import Problem
+from spinlab.schemas.common import Problem
 
 _PROBLEM_REF = {"$ref": "#/components/schemas/Problem"}
 _FASTAPI_VALIDATION = "#/components/schemas/HTTPValidationError"

@@ -16,8 +16,8 @@ from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
-from spinlab.api.schemas.orientation import DAMPER_TAGS
 from spinlab.errors import SpinlabError
+from spinlab.schemas.orientation import DAMPER_TAGS
 
 PROBLEM_JSON = "application/problem+json"
 _log = logging.getLogger("spinlab.api")

@@ -19,7 +19,6 @@ import numpy as np
 from pydantic import BaseModel, Field
 from sqlalchemy.orm import Session
 
-from spinlab.api.schemas.coaxial import METRIC_UNITS, CoaxialInputs, DesignMapGrid, Metric
 from spinlab.errors import ParameterError
 from spinlab.jobs.plan import (
     ChunkResult,
@@ -42,6 +41,7 @@ from spinlab.physics.coaxial_params import (
     centre_of_mass_shift,
     coaxial_parameters,
 )
+from spinlab.schemas.coaxial import METRIC_UNITS, CoaxialInputs, DesignMapGrid, Metric
 
 #: The ensemble kernel is parallel numba code, whose default threading layer must not be
 #: entered by two threads of one process at once; a worker with several threads takes turns.

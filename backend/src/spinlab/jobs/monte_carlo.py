@@ -23,8 +23,6 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_valida
 from sqlalchemy.orm import Session
 
 from spinlab import units
-from spinlab.api.schemas.coaxial import METRIC_UNITS, CoaxialInputs
-from spinlab.api.schemas.orientation import SimulationRequest
 from spinlab.errors import ParameterError, SpinlabError
 from spinlab.fitting.spin_decay import fit_interval
 from spinlab.jobs.design_map import KERNEL_LOCK, centre_of_mass, parameters
@@ -36,6 +34,8 @@ from spinlab.physics.averaged_decay import decay_law
 from spinlab.physics.averaged_evolution import averaged_evolution
 from spinlab.physics.coaxial_ensemble import integrate_ensemble
 from spinlab.physics.orientation_comparison import validate_orientation_inputs
+from spinlab.schemas.coaxial import METRIC_UNITS, CoaxialInputs
+from spinlab.schemas.orientation import SimulationRequest
 from spinlab.services.orientation import api_fields
 from spinlab.services.orientation_evolution import moment_from
 from spinlab.services.orientation_inputs import damper_from

@@ -19,9 +19,9 @@ from pydantic import BaseModel, ConfigDict, Field
 from sqlalchemy.orm import Session
 
 from spinlab import __version__
-from spinlab.api.schemas.fits import FitOptions
 from spinlab.errors import ParameterError, SpinlabError
 from spinlab.jobs.plan import ChunkResult, ChunkTask, IndependentChunks, JobKind
+from spinlab.schemas.fits import FitOptions
 from spinlab.services.fit_series import SeriesInput
 from spinlab.services.fits import compute_fit
 from spinlab.storage import repository

@@ -26,7 +26,6 @@ from pydantic import BaseModel, Field
 from sqlalchemy.orm import Session
 
 from spinlab import units
-from spinlab.api.schemas.orientation import SimulationRequest
 from spinlab.errors import ParameterError
 from spinlab.jobs.plan import ChainedChunks, ChunkResult, ChunkTask, JobKind
 from spinlab.json_numbers import json_floats
@@ -47,6 +46,7 @@ from spinlab.physics.satellite_motion import (
     pack_parameters,
     rigid_jacobi_integral,
 )
+from spinlab.schemas.orientation import SimulationRequest
 from spinlab.services.orientation import MIN_RUN_SAMPLES, api_fields, simulation_json
 from spinlab.services.orientation_inputs import averaged_damper_of
 from spinlab.services.orientation_simulation import FullResult, full_inputs, integrate

@@ -15,9 +15,9 @@ from typing import Any, TypeVar
 
 from pydantic import BaseModel, ValidationError
 
-from spinlab.api.schemas.orientation import DAMPER_TAGS
 from spinlab.errors import ComputationFailed, ParameterError
 from spinlab.physics.parameter_checks import ParameterValueError
+from spinlab.schemas.orientation import DAMPER_TAGS
 
 M = TypeVar("M", bound=BaseModel)
 

@@ -25,10 +25,10 @@ from pydantic import BaseModel, ConfigDict, Field
 from sqlalchemy import func, select
 from sqlalchemy.orm import Session
 
-from spinlab.api.schemas.watches import WatchRequest
 from spinlab.auth.tokens import Principal
 from spinlab.errors import ParameterError
 from spinlab.jobs.plan import ChunkResult, ChunkTask, IndependentChunks, JobKind
+from spinlab.schemas.watches import WatchRequest
 from spinlab.services import watches
 from spinlab.storage import jobs_repository
 from spinlab.storage.models import DatasetWatch, WatchForecast

@@ -16,16 +16,16 @@ from pydantic import BaseModel, ValidationError
 from sqlalchemy.orm import Session
 
 from spinlab import __version__
-from spinlab.api.schemas.analyses import (
+from spinlab.errors import InputError, NotFound
+from spinlab.schemas.analyses import (
     AnalysisCreate,
     AnalysisList,
     AnalysisListItem,
     AnalysisOut,
     EntryLinks,
 )
-from spinlab.api.schemas.coaxial import DesignMapRequest, SimulateRequest
-from spinlab.api.schemas.orientation import DecayLawRequest, SimulationRequest
-from spinlab.errors import InputError, NotFound
+from spinlab.schemas.coaxial import DesignMapRequest, SimulateRequest
+from spinlab.schemas.orientation import DecayLawRequest, SimulationRequest
 from spinlab.storage import analyses_repository as repo
 from spinlab.storage.models import Analysis, new_id, utcnow
 

@@ -15,12 +15,12 @@ from sqlalchemy import select
 from sqlalchemy.orm import Session
 
 from spinlab import units
-from spinlab.api.schemas.appends import AppendOut, RevisionList, RevisionOut
-from spinlab.api.schemas.datasets import DatasetDetail
 from spinlab.errors import InputError, NotFound
 from spinlab.ingest import DEFAULT_MAX_GAP_S, DEFAULT_SPINUP_THRESHOLD_RAD_S
 from spinlab.ingest.append import StoredTail, plan_append
 from spinlab.ingest.log_model import ParsedLog
+from spinlab.schemas.appends import AppendOut, RevisionList, RevisionOut
+from spinlab.schemas.datasets import DatasetDetail
 from spinlab.services import datasets
 from spinlab.settings import Settings
 from spinlab.storage.database import lock_for_write

@@ -21,16 +21,6 @@ from typing import Any
 import numpy as np
 
 from spinlab.api.limits import require_at_most
-from spinlab.api.schemas.coaxial import (
-    METRIC_UNITS,
-    CandidateIn,
-    CurvesOut,
-    CurvesRequest,
-    DesignMapOut,
-    DesignMapRequest,
-    SimulateRequest,
-    SimulationOut,
-)
 from spinlab.errors import ParameterError
 from spinlab.figures import coaxial as coaxial_figures
 from spinlab.jobs.design_map import KERNEL_LOCK, centre_of_mass, parameters
@@ -46,6 +36,16 @@ from spinlab.physics.coaxial_design_map import (
     compute_design_map,
 )
 from spinlab.physics.coaxial_params import CentreOfMassShift, CoaxialParameters
+from spinlab.schemas.coaxial import (
+    METRIC_UNITS,
+    CandidateIn,
+    CurvesOut,
+    CurvesRequest,
+    DesignMapOut,
+    DesignMapRequest,
+    SimulateRequest,
+    SimulationOut,
+)
 from spinlab.settings import Settings
 
 #: Cells of one synchronous map (a 64 × 64 map answers in about a second).

@@ -13,11 +13,6 @@ from typing import Any
 import numpy as np
 
 from spinlab.api.limits import require_at_most
-from spinlab.api.schemas.coaxial_errors import (
-    DEFAULT_VALUES,
-    ApproximationErrorScanOut,
-    ApproximationErrorsRequest,
-)
 from spinlab.errors import ParameterError
 from spinlab.figures import coaxial_errors as figures
 from spinlab.jobs.design_map import parameters
@@ -32,6 +27,11 @@ from spinlab.physics.coaxial_error_scaling import (
 from spinlab.physics.coaxial_params import ParameterValueError
 from spinlab.reports.html_report import Report, Table
 from spinlab.reports.number_text import significant
+from spinlab.schemas.coaxial_errors import (
+    DEFAULT_VALUES,
+    ApproximationErrorScanOut,
+    ApproximationErrorsRequest,
+)
 from spinlab.services.coaxial import MAX_SYNC_PERIODS, nutation_periods
 from spinlab.services.coaxial_reports import under_inputs
 from spinlab.settings import Settings, get_settings

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-from spinlab.api.schemas.coaxial import CandidateIn, CoaxialInputs, PresetOut
 from spinlab.physics.coaxial_presets import (
     PAPER_DELTA_A_RANGE,
     PAPER_DELTA_C_RANGE,
@@ -10,6 +9,7 @@ from spinlab.physics.coaxial_presets import (
     PAPER_L0_READING,
     illustrative_candidates,
 )
+from spinlab.schemas.coaxial import CandidateIn, CoaxialInputs, PresetOut
 
 
 def preset() -> PresetOut:

@@ -10,7 +10,12 @@ from __future__ import annotations
 from contextlib import AbstractContextManager
 from typing import Any
 
-from spinlab.api.schemas.coaxial import (
+from spinlab.errors import ParameterError, fields_under
+from spinlab.figures import coaxial as coaxial_figures
+from spinlab.physics.coaxial_analytic import REGION_MEANINGS, REGIONS_EXPLAINED
+from spinlab.reports.html_report import Report, Table
+from spinlab.reports.number_text import significant
+from spinlab.schemas.coaxial import (
     METRIC_UNITS,
     CoaxialInputs,
     CurvePointIn,
@@ -18,11 +23,6 @@ from spinlab.api.schemas.coaxial import (
     DesignMapRequest,
     SimulateRequest,
 )
-from spinlab.errors import ParameterError, fields_under
-from spinlab.figures import coaxial as coaxial_figures
-from spinlab.physics.coaxial_analytic import REGION_MEANINGS, REGIONS_EXPLAINED
-from spinlab.reports.html_report import Report, Table
-from spinlab.reports.number_text import significant
 from spinlab.services import coaxial
 from spinlab.settings import Settings, get_settings
 

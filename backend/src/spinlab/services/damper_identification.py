@@ -14,17 +14,17 @@ from typing import Any
 import numpy as np
 
 from spinlab import units
-from spinlab.api.schemas.identification import (
-    IdentifiedValueOut,
-    IdentifyDamperIn,
-    IdentifyOut,
-    IdentifyRequest,
-)
 from spinlab.errors import InputError, rename_field
 from spinlab.fitting.damper_fit import identify_damper_from_fit
 from spinlab.fitting.spin_decay import fit_interval
 from spinlab.physics.damper_identification import DamperIdentification, identify_damper
 from spinlab.physics.dampers import Damper, FluidDamper, fluid_damper, flywheel_damper
+from spinlab.schemas.identification import (
+    IdentifiedValueOut,
+    IdentifyDamperIn,
+    IdentifyOut,
+    IdentifyRequest,
+)
 from spinlab.services.orientation_inputs import api_fields
 
 #: API name of a free parameter → its name in the numerics.

@@ -10,7 +10,12 @@ from sqlalchemy.orm import Session
 from starlette.responses import Response
 
 from spinlab import units
-from spinlab.api.schemas.datasets import (
+from spinlab.errors import LimitExceeded, NotFound
+from spinlab.examples import salyut7
+from spinlab.ingest import parse_log
+from spinlab.ingest.diagnostics import UNPRINTABLE
+from spinlab.ingest.log_model import ParsedLog
+from spinlab.schemas.datasets import (
     DatasetDetail,
     DatasetList,
     DatasetOut,
@@ -18,11 +23,6 @@ from spinlab.api.schemas.datasets import (
     IntervalPoints,
     IntervalWithPoints,
 )
-from spinlab.errors import LimitExceeded, NotFound
-from spinlab.examples import salyut7
-from spinlab.ingest import parse_log
-from spinlab.ingest.diagnostics import UNPRINTABLE
-from spinlab.ingest.log_model import ParsedLog
 from spinlab.settings import Settings
 from spinlab.storage import repository
 from spinlab.storage.models import Dataset, Interval

@@ -18,7 +18,8 @@ from typing import Any
 
 from scipy.stats import norm
 
-from spinlab.api.schemas.fit_comparison import (
+from spinlab.figures.fit_comparison import comparison_figures
+from spinlab.schemas.fit_comparison import (
     ComparedFitOut,
     FitComparisonOut,
     IntervalComparisonOut,
@@ -26,7 +27,6 @@ from spinlab.api.schemas.fit_comparison import (
     SummaryDifferenceOut,
     TauDifferenceOut,
 )
-from spinlab.figures.fit_comparison import comparison_figures
 from spinlab.services.compared_fits import ComparedFit
 
 #: Two-sided 95 % quantile of the normal distribution.

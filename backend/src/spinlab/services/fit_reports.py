@@ -5,11 +5,11 @@ from __future__ import annotations
 import math
 from typing import Any
 
-from spinlab.api.schemas.fits import FitOptions, StatelessFitRequest
-from spinlab.api.schemas.planning import RespinPlanOut
 from spinlab.figures.plotly_json import interval_name
 from spinlab.reports.html_report import Report, Table
 from spinlab.reports.number_text import significant
+from spinlab.schemas.fits import FitOptions, StatelessFitRequest
+from spinlab.schemas.planning import RespinPlanOut
 from spinlab.services import fits, respin_planning
 from spinlab.services.report_sources import MAX_REPLAY_POINTS, FitSource
 

@@ -17,7 +17,6 @@ import numpy as np
 import pydantic_core
 
 from spinlab import units
-from spinlab.api.schemas.fits import FitOptions, FitResultOut, StatelessFitRequest
 from spinlab.errors import ComputationFailed, InputError
 from spinlab.examples import salyut7
 from spinlab.figures import spin_decay as spin_decay_figures
@@ -28,6 +27,7 @@ from spinlab.ingest import parse_log
 from spinlab.json_numbers import finite_or_none
 from spinlab.physics import interruption
 from spinlab.physics.applicability import applicability_domain
+from spinlab.schemas.fits import FitOptions, FitResultOut, StatelessFitRequest
 from spinlab.services.datasets import SALYUT7_EXAMPLE
 from spinlab.services.fit_series import SeriesInput
 

@@ -23,8 +23,6 @@ from pydantic import BaseModel
 
 from spinlab import units
 from spinlab.api.limits import check_time_budget, require_at_least, require_at_most
-from spinlab.api.schemas.coaxial import CoaxialInputs
-from spinlab.api.schemas.orientation import SimulationRequest
 from spinlab.errors import InputError, LimitExceeded, ParameterError, rename_field
 from spinlab.jobs import refit
 from spinlab.jobs.design_map import DesignMapParams, parameters
@@ -33,6 +31,8 @@ from spinlab.jobs.monte_carlo import MonteCarloParams
 from spinlab.jobs.plan import ChunkResult, JobPlan
 from spinlab.jobs.satellite_simulation import SatelliteSimulationParams, run_samples
 from spinlab.jobs.validation import parse_params
+from spinlab.schemas.coaxial import CoaxialInputs
+from spinlab.schemas.orientation import SimulationRequest
 from spinlab.services import coaxial, orientation_simulation
 from spinlab.services.fit_series import SeriesInput
 from spinlab.services.report_sources import MAX_REPLAY_POINTS

@@ -14,8 +14,6 @@ import dataclasses
 from datetime import UTC, datetime
 from typing import Any
 
-from spinlab.api.schemas.coaxial import METRIC_UNITS, CoaxialInputs, CurvePointIn, CurvesRequest
-from spinlab.api.schemas.orientation import SimulationRequest
 from spinlab.errors import Conflict, LimitExceeded
 from spinlab.figures import coaxial as coaxial_figures
 from spinlab.figures import monte_carlo as monte_carlo_figures
@@ -25,6 +23,8 @@ from spinlab.jobs.satellite_simulation import SatelliteSimulationParams
 from spinlab.physics.coaxial_analytic import REGIONS_EXPLAINED
 from spinlab.reports.html_report import Report, Table
 from spinlab.reports.number_text import significant
+from spinlab.schemas.coaxial import METRIC_UNITS, CoaxialInputs, CurvePointIn, CurvesRequest
+from spinlab.schemas.orientation import SimulationRequest
 from spinlab.services import coaxial, orientation
 from spinlab.services.coaxial_reports import input_rows as coaxial_input_rows
 from spinlab.services.orientation_evolution import moment_from

@@ -12,7 +12,12 @@ from typing import Any, cast
 from pydantic import BaseModel
 from sqlalchemy.orm import Session
 
-from spinlab.api.schemas.jobs import (
+from spinlab.auth.tokens import Principal
+from spinlab.errors import Conflict, LimitExceeded, NotFound
+from spinlab.jobs.design_map import DesignMapParams
+from spinlab.jobs.kinds import INTERNAL_KINDS, KINDS
+from spinlab.jobs.validation import parse_params
+from spinlab.schemas.jobs import (
     JobAccepted,
     JobCreate,
     JobKindList,
@@ -24,11 +29,6 @@ from spinlab.api.schemas.jobs import (
     JobStatus,
     SubmittedKindName,
 )
-from spinlab.auth.tokens import Principal
-from spinlab.errors import Conflict, LimitExceeded, NotFound
-from spinlab.jobs.design_map import DesignMapParams
-from spinlab.jobs.kinds import INTERNAL_KINDS, KINDS
-from spinlab.jobs.validation import parse_params
 from spinlab.settings import Settings
 from spinlab.storage import jobs_repository as repo
 from spinlab.storage.models import Job, utcnow

@@ -16,16 +16,6 @@ import numpy as np
 
 from spinlab import units
 from spinlab.api.limits import require_at_most, time_budget_remaining
-from spinlab.api.schemas.orientation import (
-    ApplicabilityOut,
-    ApplicabilityRequest,
-    DecayLawOut,
-    DecayLawRequest,
-    PrecessionOut,
-    PrecessionRequest,
-    ResonancesOut,
-    ResonancesRequest,
-)
 from spinlab.errors import ComputationFailed, ParameterError
 from spinlab.figures import orientation as orientation_figures
 from spinlab.json_numbers import series_json
@@ -40,6 +30,16 @@ from spinlab.physics.dampers import FluidDamper, FlywheelDamper, flywheel_damper
 from spinlab.physics.external_moments import fluid_with_moment_closed_form
 from spinlab.physics.resonances import MAX_HARMONIC, resonances
 from spinlab.physics.satellite_motion import simulate
+from spinlab.schemas.orientation import (
+    ApplicabilityOut,
+    ApplicabilityRequest,
+    DecayLawOut,
+    DecayLawRequest,
+    PrecessionOut,
+    PrecessionRequest,
+    ResonancesOut,
+    ResonancesRequest,
+)
 from spinlab.services.orientation_evolution import (
     evolution_series,
     evolution_warnings,

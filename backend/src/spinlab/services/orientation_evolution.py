@@ -18,7 +18,6 @@ import numpy as np
 from numpy.typing import NDArray
 
 from spinlab import units
-from spinlab.api.schemas.orientation import ExternalMomentIn
 from spinlab.physics.averaged_decay import synchronous_limit_s
 from spinlab.physics.averaged_evolution import (
     AveragedEvolution,
@@ -33,6 +32,7 @@ from spinlab.physics.external_moments import (
     averaged_rate_with_moment,
     external_moment,
 )
+from spinlab.schemas.orientation import ExternalMomentIn
 from spinlab.services.orientation_inputs import api_fields, days, deg, resonance_json
 
 

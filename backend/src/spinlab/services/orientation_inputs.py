@@ -18,15 +18,6 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from spinlab import units
-from spinlab.api.schemas.orientation import (
-    MAX_KAPPA1_PER_S,
-    MAX_KAPPA2_PER_S2,
-    MAX_R22_PLUS_R33_OVER_A_S,
-    DecayRequest,
-    FluidDamperIn,
-    FlywheelDamperIn,
-    SatelliteParameters,
-)
 from spinlab.errors import ComputationFailed, ParameterError
 from spinlab.json_numbers import finite_or_none
 from spinlab.physics.applicability import ApplicabilityDomain, applicability_domain
@@ -43,6 +34,15 @@ from spinlab.physics.dampers import (
 from spinlab.physics.orientation_comparison import validate_orientation_inputs
 from spinlab.physics.parameter_checks import ParameterValueError
 from spinlab.physics.resonances import Resonance
+from spinlab.schemas.orientation import (
+    MAX_KAPPA1_PER_S,
+    MAX_KAPPA2_PER_S2,
+    MAX_R22_PLUS_R33_OVER_A_S,
+    DecayRequest,
+    FluidDamperIn,
+    FlywheelDamperIn,
+    SatelliteParameters,
+)
 
 #: Request field of each keyword of the numerics.
 API_FIELDS: dict[str, str] = {

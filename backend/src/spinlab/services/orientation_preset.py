@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from spinlab import units
-from spinlab.api.schemas.orientation import FluidDamperIn, FlywheelDamperIn, OrientationPresetOut
+from spinlab.schemas.orientation import FluidDamperIn, FlywheelDamperIn, OrientationPresetOut
 
 # The paper's Salyut-7 / Kosmos-1686 complex (§4) and a flywheel damper that gives its τ.
 PRESET_LAMBDA = 0.056

@@ -11,17 +11,17 @@ from typing import Any
 
 from pydantic import BaseModel
 
-from spinlab.api.schemas.orientation import (
+from spinlab.errors import fields_under
+from spinlab.figures.orientation import closed_form_name
+from spinlab.reports.html_report import Report, Table
+from spinlab.reports.number_text import significant
+from spinlab.schemas.orientation import (
     DecayLawRequest,
     FluidDamperIn,
     FlywheelDamperIn,
     RequiredMomentsRequest,
     SimulationRequest,
 )
-from spinlab.errors import fields_under
-from spinlab.figures.orientation import closed_form_name
-from spinlab.reports.html_report import Report, Table
-from spinlab.reports.number_text import significant
 from spinlab.services import orientation
 from spinlab.services.orientation_evolution import moment_from
 from spinlab.services.required_moments import required_moments

@@ -18,7 +18,6 @@ import numpy as np
 
 from spinlab import units
 from spinlab.api.limits import require_at_least, require_at_most, time_budget_remaining
-from spinlab.api.schemas.orientation import OrientationSimulationOut, SimulationRequest
 from spinlab.errors import ComputationFailed, LimitExceeded, ParameterError, rename_field
 from spinlab.figures import orientation as orientation_figures
 from spinlab.fitting.spin_decay import fit_interval
@@ -37,6 +36,7 @@ from spinlab.physics.resonance_crossing import (
     compare_across_resonance,
 )
 from spinlab.physics.satellite_motion import SimulationResult, simulate
+from spinlab.schemas.orientation import OrientationSimulationOut, SimulationRequest
 from spinlab.services.orientation_evolution import (
     evolution_json,
     evolution_warnings,

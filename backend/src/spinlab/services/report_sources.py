@@ -12,8 +12,8 @@ from typing import Any
 
 from sqlalchemy.orm import Session
 
-from spinlab.api.schemas.planning import RespinPlanRequest
 from spinlab.errors import Conflict
+from spinlab.schemas.planning import RespinPlanRequest
 from spinlab.services import stored_fits
 from spinlab.services.datasets import require_dataset
 from spinlab.services.jobs import require_job

@@ -10,13 +10,13 @@ import math
 import numpy as np
 
 from spinlab import units
-from spinlab.api.schemas.orientation import RequiredMomentsOut, RequiredMomentsRequest
 from spinlab.errors import ParameterError
 from spinlab.figures.orientation import required_moments_figure
 from spinlab.physics.external_moments import (
     constant_moment_largest_gap,
     required_external_moments,
 )
+from spinlab.schemas.orientation import RequiredMomentsOut, RequiredMomentsRequest
 from spinlab.services.orientation_inputs import api_fields
 
 # Ω(t) of the figure: enough points that the exponential's curvature reads smooth.

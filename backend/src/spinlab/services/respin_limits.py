@@ -7,8 +7,8 @@ The work is counted in sample-steps, samples × (free intervals + forecast times
 
 from __future__ import annotations
 
-from spinlab.api.schemas.planning import RespinPlanRequest
 from spinlab.errors import LimitExceeded
+from spinlab.schemas.planning import RespinPlanRequest
 
 #: Sample-steps of one synchronous plan: ≈ 1–2 s of a worker.
 MAX_SYNC_SAMPLE_STEPS = 60_000_000

@@ -15,18 +15,18 @@ from typing import Any
 import numpy as np
 
 from spinlab import units
-from spinlab.api.schemas.planning import (
-    RespinEventOut,
-    RespinForecastOut,
-    RespinPlanOut,
-    RespinPlanRequest,
-)
 from spinlab.errors import InputError
 from spinlab.figures.respin import forecast_figure
 from spinlab.fitting.decay_forecast import tau_samples
 from spinlab.fitting.respin_plan import plan_respins
 from spinlab.physics.applicability import applicability_domain
 from spinlab.physics.parameter_checks import ParameterValueError
+from spinlab.schemas.planning import (
+    RespinEventOut,
+    RespinForecastOut,
+    RespinPlanOut,
+    RespinPlanRequest,
+)
 from spinlab.services.respin_limits import MAX_SYNC_SAMPLE_STEPS, over_limit, pre_check
 
 #: λ and ω₀ of the paper, when neither a fit nor the request gives them (FitOptions' defaults).

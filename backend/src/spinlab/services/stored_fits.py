@@ -16,8 +16,8 @@ from sqlalchemy.exc import IntegrityError
 from sqlalchemy.orm import Session
 
 from spinlab import __version__
-from spinlab.api.schemas.fits import FitList, FitOptions, FitOut
 from spinlab.errors import NotFound
+from spinlab.schemas.fits import FitList, FitOptions, FitOut
 from spinlab.services.datasets import require_dataset
 from spinlab.services.fit_series import SeriesInput, dataset_series
 from spinlab.storage import repository

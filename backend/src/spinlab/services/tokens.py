@@ -6,10 +6,10 @@ from datetime import UTC, datetime
 
 from sqlalchemy.orm import Session
 
-from spinlab.api.schemas.tokens import TokenCreate, TokenCreated, TokenList, TokenOut
 from spinlab.auth import store
 from spinlab.auth.tokens import Role
 from spinlab.errors import Conflict
+from spinlab.schemas.tokens import TokenCreate, TokenCreated, TokenList, TokenOut
 from spinlab.storage.models import ApiToken
 
 

@@ -19,13 +19,13 @@ from typing import Any
 import numpy as np
 
 from spinlab import units
-from spinlab.api.schemas.fits import FitOptions
 from spinlab.errors import InputError
 from spinlab.fitting.decay_forecast import decay_parameter_samples
 from spinlab.fitting.respin_plan import TAU_COMMON, plan_respins
 from spinlab.fitting.spin_decay import fit_interval
 from spinlab.json_numbers import finite_or_none
 from spinlab.physics.applicability import ApplicabilityDomain, applicability_domain
+from spinlab.schemas.fits import FitOptions
 from spinlab.services.fit_series import SeriesInput
 
 #: Monte Carlo samples of (Ω₀, τ): the 2.5 % quantile then rests on 500 of them.

@@ -18,7 +18,8 @@ from sqlalchemy import func, select
 from sqlalchemy.orm import Session, sessionmaker
 
 from spinlab import units
-from spinlab.api.schemas.watches import (
+from spinlab.errors import NotFound
+from spinlab.schemas.watches import (
     ForecastOut,
     TauTrendPoint,
     WatchList,
@@ -27,7 +28,6 @@ from spinlab.api.schemas.watches import (
     WatchStatus,
     WatchSummary,
 )
-from spinlab.errors import NotFound
 from spinlab.services.datasets import require_dataset
 from spinlab.services.fit_series import SeriesInput
 from spinlab.storage import repository

@@ -2,9 +2,9 @@
 
 from __future__ import annotations
 
-from spinlab.api.schemas.coaxial import CurvesRequest, DesignMapRequest, SimulateRequest
-from spinlab.api.schemas.coaxial_errors import ApproximationErrorsRequest
 from spinlab.reports.html_report import render
+from spinlab.schemas.coaxial import CurvesRequest, DesignMapRequest, SimulateRequest
+from spinlab.schemas.coaxial_errors import ApproximationErrorsRequest
 from spinlab.services import coaxial, coaxial_errors, coaxial_reports
 from spinlab.settings import Settings
 from spinlab.tasks.answers import json_bytes

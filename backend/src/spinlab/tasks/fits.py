@@ -6,7 +6,7 @@ from typing import Any
 
 import pydantic_core
 
-from spinlab.api.schemas.fits import FigureSet, FitOptions, FitOut, StatelessFitRequest
+from spinlab.schemas.fits import FigureSet, FitOptions, FitOut, StatelessFitRequest
 from spinlab.services import fit_comparison, fits
 from spinlab.services.compared_fits import ComparedFit
 from spinlab.services.fit_series import SeriesInput

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from spinlab.api.schemas.identification import IdentifyRequest
+from spinlab.schemas.identification import IdentifyRequest
 from spinlab.services import damper_identification
 from spinlab.tasks.answers import json_bytes
 

@@ -2,7 +2,8 @@
 
 from __future__ import annotations
 
-from spinlab.api.schemas.orientation import (
+from spinlab.reports.html_report import render
+from spinlab.schemas.orientation import (
     ApplicabilityRequest,
     DecayLawRequest,
     PrecessionRequest,
@@ -10,7 +11,6 @@ from spinlab.api.schemas.orientation import (
     ResonancesRequest,
     SimulationRequest,
 )
-from spinlab.reports.html_report import render
 from spinlab.services import orientation, orientation_reports, required_moments
 from spinlab.settings import Settings
 from spinlab.tasks.answers import json_bytes

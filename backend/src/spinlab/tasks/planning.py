@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from spinlab.api.schemas.planning import RespinPlanRequest
+from spinlab.schemas.planning import RespinPlanRequest
 from spinlab.services import respin_planning
 from spinlab.tasks.answers import json_bytes
 

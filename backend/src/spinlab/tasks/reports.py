@@ -4,9 +4,9 @@ from __future__ import annotations
 
 from typing import Any
 
-from spinlab.api.schemas.fits import FigureSet
-from spinlab.api.schemas.reports import ReplayResult
 from spinlab.reports.html_report import render
+from spinlab.schemas.fits import FigureSet
+from spinlab.schemas.reports import ReplayResult
 from spinlab.services import fit_reports, job_reports, replay
 from spinlab.services.report_sources import FitSource, JobSource
 from spinlab.settings import Settings

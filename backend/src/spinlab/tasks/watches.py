@@ -5,7 +5,7 @@ from __future__ import annotations
 from typing import Any
 
 from spinlab import units
-from spinlab.api.schemas.fits import FitOptions
+from spinlab.schemas.fits import FitOptions
 from spinlab.services import watch_forecast
 from spinlab.services.fit_series import SeriesInput
 

@@ -33,9 +33,9 @@ from pydantic import ValidationError
 from sqlalchemy import Column, Table, UniqueConstraint
 from sqlalchemy import types as sqltypes
 
-from spinlab.api.schemas.fits import FitResultOut
-from spinlab.api.schemas.jobs import JobKindName, JobStatus
 from spinlab.auth.tokens import Role
+from spinlab.schemas.fits import FitResultOut
+from spinlab.schemas.jobs import JobKindName, JobStatus
 
 _INTEGER_BITS = {sqltypes.BigInteger: 64, sqltypes.SmallInteger: 16}
 _SHA256_HEX = re.compile(r"[0-9a-f]{64}")

@@ -14,15 +14,15 @@ from spinlab.api.computations import run_task, worker_settings
 from spinlab.api.dependencies import SessionDep, SettingsDep
 from spinlab.api.reads import read_json
 from spinlab.api.routers.reports import report_response
-from spinlab.api.schemas.analyses import (
+from spinlab.auth.guard import PrincipalDep
+from spinlab.schemas.analyses import (
     AnalysisCreate,
     AnalysisKind,
     AnalysisList,
     AnalysisOut,
     JobEntryKind,
 )
-from spinlab.api.schemas.common import Offset
-from spinlab.auth.guard import PrincipalDep
+from spinlab.schemas.common import Offset
 from spinlab.services import analyses as service
 
 router = APIRouter(prefix="/analyses", tags=["analyses"])

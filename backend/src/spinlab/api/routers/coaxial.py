@@ -9,7 +9,7 @@ from fastapi import APIRouter, Body, Query, Request, Response
 from spinlab.api.computations import compute, worker_settings
 from spinlab.api.dependencies import SettingsDep
 from spinlab.api.problems import PROBLEM_RESPONSES
-from spinlab.api.schemas.coaxial import (
+from spinlab.schemas.coaxial import (
     CurvesOut,
     CurvesRequest,
     DesignMapOut,
@@ -18,7 +18,7 @@ from spinlab.api.schemas.coaxial import (
     SimulateRequest,
     SimulationOut,
 )
-from spinlab.api.schemas.coaxial_errors import ApproximationErrorScanOut, ApproximationErrorsRequest
+from spinlab.schemas.coaxial_errors import ApproximationErrorScanOut, ApproximationErrorsRequest
 from spinlab.services import coaxial_presets
 
 router = APIRouter(prefix="/coaxial", tags=["coaxial"])

@@ -11,9 +11,9 @@ from spinlab import ingest
 from spinlab.api.computations import run_task, worker_settings
 from spinlab.api.dependencies import SessionDep, SettingsDep
 from spinlab.api.reads import read, read_json
-from spinlab.api.schemas.common import MAX_PAGE, Limit, Offset
-from spinlab.api.schemas.datasets import DatasetDetail, DatasetList, DatasetOut
 from spinlab.auth.guard import PrincipalDep
+from spinlab.schemas.common import MAX_PAGE, Limit, Offset
+from spinlab.schemas.datasets import DatasetDetail, DatasetList, DatasetOut
 from spinlab.services import appends
 from spinlab.services import datasets as service
 

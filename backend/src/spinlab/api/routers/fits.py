@@ -11,9 +11,10 @@ from spinlab.api.computations import compute, run_task
 from spinlab.api.dependencies import SessionDep, SettingsDep
 from spinlab.api.problems import PROBLEM_JSON
 from spinlab.api.reads import read_json
-from spinlab.api.schemas.common import MAX_PAGE, Limit, Offset
-from spinlab.api.schemas.fit_comparison import FitComparisonOut, FitComparisonRequest
-from spinlab.api.schemas.fits import (
+from spinlab.auth.guard import PrincipalDep
+from spinlab.schemas.common import MAX_PAGE, Limit, Offset
+from spinlab.schemas.fit_comparison import FitComparisonOut, FitComparisonRequest
+from spinlab.schemas.fits import (
     FigureSet,
     FitList,
     FitOptions,
@@ -21,7 +22,6 @@ from spinlab.api.schemas.fits import (
     FitResultOut,
     StatelessFitRequest,
 )
-from spinlab.auth.guard import PrincipalDep
 from spinlab.services import compared_fits
 from spinlab.services import stored_fits as service
 

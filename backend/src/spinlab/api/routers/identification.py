@@ -10,8 +10,8 @@ from starlette.concurrency import run_in_threadpool
 from spinlab.api.computations import compute
 from spinlab.api.dependencies import SessionDep, SettingsDep
 from spinlab.api.problems import PROBLEM_JSON
-from spinlab.api.schemas.identification import IdentifyOut, IdentifyRequest
 from spinlab.errors import InputError
+from spinlab.schemas.identification import IdentifyOut, IdentifyRequest
 from spinlab.services import stored_fits
 
 #: A stored fit named in the body that does not exist.

@@ -11,9 +11,10 @@ from spinlab.api.computations import compute
 from spinlab.api.dependencies import SessionDep, SettingsDep
 from spinlab.api.problems import PROBLEM_JSON, PROBLEM_RESPONSES
 from spinlab.api.reads import read_json
-from spinlab.api.schemas.common import Offset
-from spinlab.api.schemas.fits import FigureSet
-from spinlab.api.schemas.jobs import (
+from spinlab.auth.guard import PrincipalDep
+from spinlab.schemas.common import Offset
+from spinlab.schemas.fits import FigureSet
+from spinlab.schemas.jobs import (
     JobAccepted,
     JobCreate,
     JobKindList,
@@ -22,7 +23,6 @@ from spinlab.api.schemas.jobs import (
     JobOut,
     JobStatus,
 )
-from spinlab.auth.guard import PrincipalDep
 from spinlab.services import jobs as service
 from spinlab.services import report_sources
 

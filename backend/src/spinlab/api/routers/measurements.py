@@ -11,12 +11,12 @@ from starlette.concurrency import run_in_threadpool
 from spinlab.api.computations import run_task, worker_settings
 from spinlab.api.dependencies import SettingsDep
 from spinlab.api.reads import read, read_json
-from spinlab.api.schemas.appends import AppendOut, RevisionList
-from spinlab.api.schemas.watches import WatchOut, WatchRequest
 from spinlab.auth.guard import PrincipalDep
 from spinlab.auth.tokens import Principal
 from spinlab.errors import InputError, LimitExceeded, SpinlabError
 from spinlab.jobs import watch_refit
+from spinlab.schemas.appends import AppendOut, RevisionList
+from spinlab.schemas.watches import WatchOut, WatchRequest
 from spinlab.services import appends, watches
 from spinlab.services.appends import MAX_REVISION
 from spinlab.settings import Settings

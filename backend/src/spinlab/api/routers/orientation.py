@@ -10,7 +10,7 @@ from fastapi import APIRouter, Query, Request, Response
 
 from spinlab.api.computations import compute, worker_settings
 from spinlab.api.dependencies import SettingsDep
-from spinlab.api.schemas.orientation import (
+from spinlab.schemas.orientation import (
     ApplicabilityOut,
     ApplicabilityRequest,
     DecayLawOut,

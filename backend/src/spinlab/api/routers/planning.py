@@ -10,8 +10,8 @@ from starlette.concurrency import run_in_threadpool
 from spinlab.api.computations import compute
 from spinlab.api.dependencies import SessionDep, SettingsDep
 from spinlab.api.problems import PROBLEM_JSON
-from spinlab.api.schemas.planning import RespinPlanOut, RespinPlanRequest
 from spinlab.errors import InputError
+from spinlab.schemas.planning import RespinPlanOut, RespinPlanRequest
 from spinlab.services import stored_fits
 from spinlab.services.respin_limits import pre_check
 

@@ -13,16 +13,16 @@ from spinlab.api.computations import compute, run_task, worker_settings
 from spinlab.api.dependencies import SessionDep, SettingsDep
 from spinlab.api.problems import PROBLEM_RESPONSES
 from spinlab.api.routers.jobs import NOT_SUCCEEDED_RESPONSES
-from spinlab.api.schemas.coaxial import DesignMapRequest, SimulateRequest
-from spinlab.api.schemas.coaxial_errors import ApproximationErrorsRequest
-from spinlab.api.schemas.orientation import (
+from spinlab.reports.html_report import content_security_policy
+from spinlab.schemas.coaxial import DesignMapRequest, SimulateRequest
+from spinlab.schemas.coaxial_errors import ApproximationErrorsRequest
+from spinlab.schemas.orientation import (
     DecayLawRequest,
     RequiredMomentsRequest,
     SimulationRequest,
 )
-from spinlab.api.schemas.planning import RespinPlanRequest
-from spinlab.api.schemas.reports import ReplayRequest, ReplayResult
-from spinlab.reports.html_report import content_security_policy
+from spinlab.schemas.planning import RespinPlanRequest
+from spinlab.schemas.reports import ReplayRequest, ReplayResult
 from spinlab.services import report_sources
 
 router = APIRouter(tags=["reports"])

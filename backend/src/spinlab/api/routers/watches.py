@@ -9,7 +9,7 @@ from fastapi import APIRouter, Query, Request, Response
 from spinlab.api.computations import run_task
 from spinlab.api.dependencies import SettingsDep
 from spinlab.api.reads import read
-from spinlab.api.schemas.watches import WatchList
+from spinlab.schemas.watches import WatchList
 from spinlab.services import watches
 
 router = APIRouter(tags=["datasets"])

@@ -7,7 +7,7 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field
 
-from spinlab.api.schemas.common import FigureJSON
+from spinlab.schemas.common import FigureJSON
 
 AnalysisKind = Literal["orientation-simulation", "decay-law", "coaxial-simulation", "design-map"]
 #: The kind of a succeeded job as an entry of the list of analyses: ``job:<job kind>``.

@@ -7,7 +7,7 @@ from typing import Any
 
 from pydantic import BaseModel, ConfigDict, Field
 
-from spinlab.api.schemas.common import FigureJSON
+from spinlab.schemas.common import FigureJSON
 
 
 class ExcludedPoint(BaseModel):

@@ -12,7 +12,7 @@ from typing import Annotated, Literal
 
 from pydantic import BaseModel, ConfigDict, Field
 
-from spinlab.api.schemas.common import FigureJSON
+from spinlab.schemas.common import FigureJSON
 
 Law = Literal["exact-average", "closed-form"]
 

@@ -13,9 +13,9 @@ from typing import Annotated, Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, field_validator
 
-from spinlab.api.schemas.coaxial import CoaxialInputs
-from spinlab.api.schemas.common import FigureJSON
 from spinlab.physics.coaxial_error_scaling import MAX_VALUES, MIN_VALUES
+from spinlab.schemas.coaxial import CoaxialInputs
+from spinlab.schemas.common import FigureJSON
 
 ScanParameter = Literal["g", "mu"]
 

@@ -10,7 +10,7 @@ from typing import Literal
 
 from pydantic import BaseModel, ConfigDict, Field
 
-from spinlab.api.schemas.orientation import Law
+from spinlab.schemas.orientation import Law
 
 FreeParameter = Literal["r22_plus_r33_over_a", "j_over_a", "kappa1_per_s", "kappa2_per_s2"]
 

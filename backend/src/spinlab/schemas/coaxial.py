@@ -11,7 +11,6 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
-from spinlab.api.schemas.common import FigureJSON
 from spinlab.physics.coaxial_analytic import LINE_RTOL, Region
 from spinlab.physics.coaxial_params import (
     GAMMA_LIMIT_RAD,
@@ -30,6 +29,7 @@ from spinlab.physics.coaxial_presets import (
     PAPER_EXAMPLE_INPUTS,
     PAPER_L0_READING,
 )
+from spinlab.schemas.common import FigureJSON
 
 Metric = Literal["mean_theta2", "final_theta", "max_theta"]
 REGION_DOC = (

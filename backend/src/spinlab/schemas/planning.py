@@ -7,7 +7,7 @@ from typing import Literal
 
 from pydantic import BaseModel, ConfigDict, Field
 
-from spinlab.api.schemas.common import FigureJSON
+from spinlab.schemas.common import FigureJSON
 
 #: Largest number of Monte Carlo samples of τ a plan may draw (the numerics' own bound).
 MAX_RESPIN_SAMPLES = 2_000_000

@@ -6,7 +6,7 @@ from datetime import datetime
 
 from pydantic import BaseModel, ConfigDict, Field
 
-from spinlab.api.schemas.common import FigureJSON
+from spinlab.schemas.common import FigureJSON
 
 #: Most fits one comparison puts side by side (a chart with more is unreadable).
 MAX_COMPARED_FITS = 12

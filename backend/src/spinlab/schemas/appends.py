@@ -6,7 +6,7 @@ from datetime import datetime
 
 from pydantic import BaseModel, Field
 
-from spinlab.api.schemas.datasets import IntervalOut
+from spinlab.schemas.datasets import IntervalOut
 
 
 class AppendOut(BaseModel):

@@ -7,7 +7,7 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, Field
 
-from spinlab.api.schemas.fits import FitOptions
+from spinlab.schemas.fits import FitOptions
 
 
 class WatchRequest(FitOptions):
