@@ -13,17 +13,16 @@ from fastapi.testclient import TestClient
 
 from event_loops import run_in_own_loop
 from spinlab.api.app import create_app
-from spinlab.api.limits import (
-    RequestLimitsMiddleware,
-    WriteAdmissionMiddleware,
+from spinlab.api.problems import install_problem_handlers
+from spinlab.api.request_limits import RequestLimitsMiddleware, WriteAdmissionMiddleware
+from spinlab.errors import LimitExceeded
+from spinlab.limits import (
     check_time_budget,
     require_at_least,
     require_at_most,
     time_budget,
     time_budget_remaining,
 )
-from spinlab.api.problems import install_problem_handlers
-from spinlab.errors import LimitExceeded
 from spinlab.settings import Settings
 
 

@@ -13,15 +13,15 @@ from spinlab import __version__
 from spinlab.api import docs_page
 from spinlab.api.dashboard_files import DashboardFiles
 from spinlab.api.form_text import MultipartTextMiddleware
-from spinlab.api.limits import (
-    COMPUTATION_PATHS,
-    RequestLimitsMiddleware,
-    WriteAdmissionMiddleware,
-)
 from spinlab.api.openapi_examples import install_openapi_examples
 from spinlab.api.openapi_problems import install_problem_openapi
 from spinlab.api.operation_ids import operation_id
 from spinlab.api.problems import install_problem_handlers
+from spinlab.api.request_limits import (
+    COMPUTATION_PATHS,
+    RequestLimitsMiddleware,
+    WriteAdmissionMiddleware,
+)
 from spinlab.api.routers import (
     analyses,
     coaxial,

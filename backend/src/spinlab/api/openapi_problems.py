@@ -5,8 +5,8 @@ documents its own ``HTTPValidationError`` as ``application/json`` for 422. This 
 generated document once: a ``Problem`` schema in the components, 422 as problem+json, and
 the statuses every guarded route can answer — 401 and 403 (token and role), 404 (a path
 parameter naming nothing), 400 and 413 (a request body that cannot be parsed, or is over
-its bound), and the retryable 503 (see :mod:`spinlab.api.limits`). Statuses a route documents
-itself are kept.
+its bound), and the retryable 503 (see :mod:`spinlab.api.request_limits`). Statuses a route
+documents itself are kept.
 """
 
 from __future__ import annotations

@@ -2,7 +2,7 @@
 
 :func:`run_call` resolves a :class:`~spinlab.execution.calls.Call`'s task by name, runs it
 with the request's time budget (so the services' cooperative checks,
-:func:`spinlab.api.limits.check_time_budget`, work as they do in a request) and turns a domain
+:func:`spinlab.limits.check_time_budget`, work as they do in a request) and turns a domain
 error into a :class:`~spinlab.execution.calls.Refusal`. It runs the same way in a process of the
 local pool, which terminates the process at the deadline, and in a Dask worker. A Dask worker
 runs tasks in threads that cannot be killed, so there a watchdog thread sets the task's stop
@@ -48,7 +48,7 @@ def resolve(task: str) -> Callable[..., Any]:
 
 def budget_exceeded(call: Call) -> LimitExceeded:
     """The refusal of a computation stopped at its budget (names the limit and the job)."""
-    from spinlab.api.limits import JOBS_ROUTE
+    from spinlab.limits import JOBS_ROUTE
 
     hint = (
         f'Run it as a job instead: POST {JOBS_ROUTE} with {{"kind": "{call.job_kind}", ...}} '
@@ -67,7 +67,7 @@ def budget_exceeded(call: Call) -> LimitExceeded:
 
 def run_call(call: Call, cancel_event: str | None = None) -> Any:
     """Run ``call`` here; its value, or a Refusal for a domain error."""
-    from spinlab.api.limits import time_budget
+    from spinlab.limits import time_budget
     from spinlab.physics import interruption
 
     fn = resolve(call.task)

@@ -20,12 +20,12 @@ from typing import Any
 
 import numpy as np
 
-from spinlab.api.limits import require_at_most
 from spinlab.errors import ParameterError
 from spinlab.figures import coaxial as coaxial_figures
 from spinlab.jobs.design_map import KERNEL_LOCK, centre_of_mass, parameters
 from spinlab.jobs.validation import physics_fields
 from spinlab.json_numbers import finite_or_none, json_floats, series_json
+from spinlab.limits import require_at_most
 from spinlab.physics import coaxial_ensemble
 from spinlab.physics.coaxial_analytic import design_criterion, point_region
 from spinlab.physics.coaxial_comparison import compare_with_approximations

@@ -12,12 +12,12 @@ from typing import Any
 
 import numpy as np
 
-from spinlab.api.limits import require_at_most
 from spinlab.errors import ParameterError
 from spinlab.figures import coaxial_errors as figures
 from spinlab.jobs.design_map import parameters
 from spinlab.jobs.validation import physics_fields
 from spinlab.json_numbers import series_json
+from spinlab.limits import require_at_most
 from spinlab.physics.coaxial_error_scaling import (
     CLOSED_FORMS,
     ScalingLaw,

@@ -22,7 +22,6 @@ import numpy as np
 from pydantic import BaseModel
 
 from spinlab import units
-from spinlab.api.limits import check_time_budget, require_at_least, require_at_most
 from spinlab.errors import InputError, LimitExceeded, ParameterError, rename_field
 from spinlab.jobs import refit
 from spinlab.jobs.design_map import DesignMapParams, parameters
@@ -31,6 +30,7 @@ from spinlab.jobs.monte_carlo import MonteCarloParams
 from spinlab.jobs.plan import ChunkResult, JobPlan
 from spinlab.jobs.satellite_simulation import SatelliteSimulationParams, run_samples
 from spinlab.jobs.validation import parse_params
+from spinlab.limits import check_time_budget, require_at_least, require_at_most
 from spinlab.schemas.coaxial import CoaxialInputs
 from spinlab.schemas.orientation import SimulationRequest
 from spinlab.services import coaxial, orientation_simulation

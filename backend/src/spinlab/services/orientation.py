@@ -15,10 +15,10 @@ from typing import Any, cast
 import numpy as np
 
 from spinlab import units
-from spinlab.api.limits import require_at_most, time_budget_remaining
 from spinlab.errors import ComputationFailed, ParameterError
 from spinlab.figures import orientation as orientation_figures
 from spinlab.json_numbers import series_json
+from spinlab.limits import require_at_most, time_budget_remaining
 from spinlab.physics.averaged_decay import decay_law, fluid_alpha_per_s, flywheel_coefficients
 from spinlab.physics.conical_precession import (
     beta0_rad,

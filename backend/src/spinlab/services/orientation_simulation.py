@@ -17,11 +17,11 @@ from typing import Any
 import numpy as np
 
 from spinlab import units
-from spinlab.api.limits import require_at_least, require_at_most, time_budget_remaining
 from spinlab.errors import ComputationFailed, LimitExceeded, ParameterError, rename_field
 from spinlab.figures import orientation as orientation_figures
 from spinlab.fitting.spin_decay import fit_interval
 from spinlab.json_numbers import finite_or_none, series_json
+from spinlab.limits import require_at_least, require_at_most, time_budget_remaining
 from spinlab.physics.applicability import ApplicabilityDomain
 from spinlab.physics.averaged_decay import decay_law
 from spinlab.physics.averaged_evolution import averaged_evolution
