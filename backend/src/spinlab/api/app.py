@@ -11,6 +11,8 @@ from fastapi.responses import HTMLResponse
 
 from spinlab import __version__
 from spinlab.api import docs_page
+from spinlab.api.auth_gate import AuthGateMiddleware
+from spinlab.api.auth_guard import install_auth_handlers, require_access
 from spinlab.api.dashboard_files import DashboardFiles
 from spinlab.api.form_text import MultipartTextMiddleware
 from spinlab.api.openapi_examples import install_openapi_examples
@@ -22,6 +24,7 @@ from spinlab.api.request_limits import (
     RequestLimitsMiddleware,
     WriteAdmissionMiddleware,
 )
+from spinlab.api.request_middleware import install_observability
 from spinlab.api.routers import (
     analyses,
     coaxial,
@@ -40,15 +43,13 @@ from spinlab.api.routers import (
 )
 from spinlab.api.security_headers import SecurityHeadersMiddleware, install_cors
 from spinlab.auth.bootstrap import ensure_configured_admin
-from spinlab.auth.gate import AuthGateMiddleware
-from spinlab.auth.guard import install_auth_handlers, require_access
 from spinlab.auth.principal_cache import PrincipalCache
 from spinlab.execution.engines import DaskEngine, Engine, LocalEngine
 from spinlab.execution.executor import Executor
 from spinlab.execution.scheduler import ComputeScheduler
 from spinlab.jobs.backends import default_local_workers
 from spinlab.jobs.lifecycle import start_job_runner
-from spinlab.observability import Metrics, configure_logging, install_observability
+from spinlab.observability import Metrics, configure_logging
 from spinlab.services.watches import read_watch_gauges
 from spinlab.settings import Settings, get_settings
 from spinlab.storage.database import make_engine, make_session_factory, migrate

@@ -10,11 +10,11 @@ from fastapi import APIRouter, Query, Request, Response, status
 from fastapi.responses import HTMLResponse
 from starlette.concurrency import run_in_threadpool
 
+from spinlab.api.auth_guard import PrincipalDep
 from spinlab.api.computations import run_task, worker_settings
 from spinlab.api.dependencies import SessionDep, SettingsDep
 from spinlab.api.reads import read_json
 from spinlab.api.routers.reports import report_response
-from spinlab.auth.guard import PrincipalDep
 from spinlab.schemas.analyses import (
     AnalysisCreate,
     AnalysisKind,

@@ -8,10 +8,10 @@ from fastapi import APIRouter, File, Form, Query, Request, Response, UploadFile,
 from starlette.concurrency import run_in_threadpool
 
 from spinlab import ingest
+from spinlab.api.auth_guard import PrincipalDep
 from spinlab.api.computations import run_task, worker_settings
 from spinlab.api.dependencies import SessionDep, SettingsDep
 from spinlab.api.reads import read, read_json
-from spinlab.auth.guard import PrincipalDep
 from spinlab.schemas.common import MAX_PAGE, Limit, Offset
 from spinlab.schemas.datasets import DatasetDetail, DatasetList, DatasetOut
 from spinlab.services import appends

@@ -7,11 +7,11 @@ from typing import Annotated, Any
 from fastapi import APIRouter, Body, Query, Request, Response, status
 from starlette.concurrency import run_in_threadpool
 
+from spinlab.api.auth_guard import PrincipalDep
 from spinlab.api.computations import compute, run_task
 from spinlab.api.dependencies import SessionDep, SettingsDep
 from spinlab.api.problems import PROBLEM_JSON
 from spinlab.api.reads import read_json
-from spinlab.auth.guard import PrincipalDep
 from spinlab.schemas.common import MAX_PAGE, Limit, Offset
 from spinlab.schemas.fit_comparison import FitComparisonOut, FitComparisonRequest
 from spinlab.schemas.fits import (

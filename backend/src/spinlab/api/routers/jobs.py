@@ -7,11 +7,11 @@ from typing import Annotated, Any
 from fastapi import APIRouter, Query, Request, Response, status
 from starlette.concurrency import run_in_threadpool
 
+from spinlab.api.auth_guard import PrincipalDep
 from spinlab.api.computations import compute
 from spinlab.api.dependencies import SessionDep, SettingsDep
 from spinlab.api.problems import PROBLEM_JSON, PROBLEM_RESPONSES
 from spinlab.api.reads import read_json
-from spinlab.auth.guard import PrincipalDep
 from spinlab.schemas.common import Offset
 from spinlab.schemas.fits import FigureSet
 from spinlab.schemas.jobs import (

@@ -8,10 +8,10 @@ from typing import Annotated, Any
 from fastapi import APIRouter, Body, Header, Path, Request, Response, status
 from starlette.concurrency import run_in_threadpool
 
+from spinlab.api.auth_guard import PrincipalDep
 from spinlab.api.computations import run_task, worker_settings
 from spinlab.api.dependencies import SettingsDep
 from spinlab.api.reads import read, read_json
-from spinlab.auth.guard import PrincipalDep
 from spinlab.auth.tokens import Principal
 from spinlab.errors import InputError, LimitExceeded, SpinlabError
 from spinlab.jobs import watch_refit

@@ -5,8 +5,8 @@ from __future__ import annotations
 
 from fastapi import APIRouter, Depends, Request, status
 
+from spinlab.api.auth_guard import PrincipalDep, require_admin
 from spinlab.api.dependencies import SessionDep
-from spinlab.auth.guard import PrincipalDep, require_admin
 from spinlab.schemas.common import MAX_PAGE, Limit, Offset
 from spinlab.schemas.tokens import Identity, TokenCreate, TokenCreated, TokenList, TokenOut
 from spinlab.services import tokens as service

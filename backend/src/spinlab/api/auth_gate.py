@@ -3,7 +3,7 @@
 FastAPI reads and parses a request body before it resolves dependencies, so a guard that is
 only a dependency would let anyone without a token make the server parse a 20 MB upload
 first. This middleware answers 401 (no, unknown or revoked token) and 403 (a viewer's write)
-from the headers alone; the dependencies in :mod:`spinlab.auth.guard` then reuse the
+from the headers alone; the dependencies in :mod:`spinlab.api.auth_guard` then reuse the
 principal it stored and add the finer checks (admin-only routes).
 """
 
@@ -16,7 +16,7 @@ import anyio.to_thread
 from starlette.datastructures import Headers
 from starlette.types import ASGIApp, Receive, Scope, Send
 
-from spinlab.auth.guard import (
+from spinlab.api.auth_guard import (
     AuthError,
     auth_error_response,
     bearer_token,

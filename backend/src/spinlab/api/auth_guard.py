@@ -96,7 +96,7 @@ def authenticate(
 ) -> Principal:
     """The principal of the request's bearer token; 401 without an active one.
 
-    Reuses the principal that :class:`spinlab.auth.gate.AuthGateMiddleware` resolved before
+    Reuses the principal that :class:`spinlab.api.auth_gate.AuthGateMiddleware` resolved before
     the body was read, if it ran.
     """
     known = getattr(request.state, "principal", None)
