@@ -33,7 +33,7 @@ from spinlab.json_numbers import finite_or_none
 from spinlab.physics.averaged_decay import decay_law
 from spinlab.physics.averaged_evolution import averaged_evolution
 from spinlab.physics.coaxial_ensemble import integrate_ensemble
-from spinlab.physics.orientation_comparison import validate_orientation_inputs
+from spinlab.physics.orientation_checks import validate_orientation_inputs
 from spinlab.schemas.coaxial import METRIC_UNITS, CoaxialInputs
 from spinlab.schemas.orientation import SimulationRequest
 from spinlab.services.orientation import api_fields

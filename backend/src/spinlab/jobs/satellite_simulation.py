@@ -38,7 +38,7 @@ from spinlab.physics.dampers import (
 )
 from spinlab.physics.external_moments import ExternalMoment, external_moment
 from spinlab.physics.fluid_damper_motion import FluidSimulationResult
-from spinlab.physics.orientation_comparison import validate_orientation_inputs
+from spinlab.physics.orientation_checks import validate_orientation_inputs
 from spinlab.physics.satellite_motion import (
     SimulationResult,
     initial_state_on_precession,

@@ -31,7 +31,7 @@ from spinlab.physics.dampers import (
     fluid_damper,
     flywheel_damper,
 )
-from spinlab.physics.orientation_comparison import validate_orientation_inputs
+from spinlab.physics.orientation_checks import validate_orientation_inputs
 from spinlab.physics.parameter_checks import ParameterValueError
 from spinlab.physics.resonances import Resonance
 from spinlab.schemas.orientation import (

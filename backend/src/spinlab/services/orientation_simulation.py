@@ -19,6 +19,7 @@ import numpy as np
 from spinlab import units
 from spinlab.errors import ComputationFailed, LimitExceeded, ParameterError, rename_field
 from spinlab.figures import orientation as orientation_figures
+from spinlab.fitting.orientation_comparison import AveragedComparison, compare_with_averaged
 from spinlab.fitting.spin_decay import fit_interval
 from spinlab.json_numbers import finite_or_none, series_json
 from spinlab.limits import require_at_least, require_at_most, time_budget_remaining
@@ -29,7 +30,6 @@ from spinlab.physics.conical_precession import beta0_rad, p0_rad_s
 from spinlab.physics.dampers import FluidCavityDamper, FlywheelDamper
 from spinlab.physics.external_moments import ExternalMoment, fluid_with_moment_closed_form
 from spinlab.physics.fluid_damper_motion import FluidSimulationResult, simulate_fluid
-from spinlab.physics.orientation_comparison import AveragedComparison, compare_with_averaged
 from spinlab.physics.resonance_crossing import (
     DeviationSegment,
     ResonanceCrossingComparison,

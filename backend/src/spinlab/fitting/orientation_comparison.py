@@ -1,4 +1,4 @@
-"""Full equations against the averaged theory, and input validation for the orientation regime.
+"""Full equations against the averaged theory and the fitted decay time.
 
 :func:`compare_with_averaged` sets the slow trend of a full simulation (per-revolution mean of
 ω₁) beside the averaged law (2.8)/(2.9) and the closed form (3.4), and the decay time τ that the
@@ -7,9 +7,8 @@ the local −Ω/Ω̇ of (3.3) and, for κ₂ = 0, the exponential limit 1/(εα)
 the viscous-fluid damper (:mod:`spinlab.physics.fluid_damper_motion`) is compared with its exact
 average (cos²β₀ kept, with the external moment's ⟨m₁⟩) and with (3.1).
 
-:func:`validate_orientation_inputs` runs every physical check of one request before any solver:
-it raises :class:`~spinlab.physics.parameter_checks.ParameterValueError` whose ``field`` names
-the offending parameter.
+It is a fitting module because it runs the fitter (4.2) on a simulation; the checks of the
+inputs of the orientation regime are :mod:`spinlab.physics.orientation_checks`.
 """
 
 from __future__ import annotations
@@ -26,24 +25,16 @@ from spinlab.physics.averaged_decay import (
     fluid_alpha_per_s,
     flywheel_coefficients,
     rate_33,
-    synchronous_limit_s,
 )
 from spinlab.physics.averaged_evolution import averaged_evolution
-from spinlab.physics.conical_precession import check_precession_exists
-from spinlab.physics.dampers import Damper, FlywheelDamper
 from spinlab.physics.external_moments import (
     averaged_rate_with_moment,
     fluid_with_moment_closed_form,
 )
 from spinlab.physics.fluid_damper_motion import FluidSimulationResult
-from spinlab.physics.parameter_checks import (
-    ParameterValueError,
-    check_inertia_ratio,
-    check_positive,
-)
 from spinlab.physics.satellite_motion import SimulationResult
 
-__all__ = ["AveragedComparison", "compare_with_averaged", "validate_orientation_inputs"]
+__all__ = ["AveragedComparison", "compare_with_averaged"]
 
 
 @dataclass(frozen=True)
@@ -211,68 +202,3 @@ def _compare_fluid(sim: FluidSimulationResult) -> AveragedComparison:
         tau_local_s=np.asarray(tau_local, dtype=np.float64),
         tau_exponential_s=tau_exp,
     )
-
-
-def validate_orientation_inputs(
-    lam: float,
-    omega0_rad_s: float,
-    *,
-    damper: Damper | None = None,
-    omega_initial_rad_s: float | None = None,
-    duration_s: float | None = None,
-    l_max: int = 8,
-) -> None:
-    """Check the inputs of an orientation-regime computation before any solver runs.
-
-    Dampers are validated when they are built (:func:`~spinlab.physics.dampers.flywheel_damper`
-    rejects a zero or non-unit axis, negative κ₁/κ₂ and J/A outside [0, 1);
-    :func:`~spinlab.physics.dampers.fluid_damper` negative damping); this checks the rest.
-
-    Parameters
-    ----------
-    lam : float
-        λ = A/C; must satisfy 0 < λ < 1 (field "lam").
-    omega0_rad_s : float
-        ω₀ > 0 (field "omega0_rad_s").
-    damper : FluidDamper or FlywheelDamper, optional
-    omega_initial_rad_s : float, optional
-        Initial Ω; the conical precession (2.3) must exist there, |λΩ| < ω₀|4 − 3λ|, and
-        (when a duration is given) |Ω| must lie above the largest resonance of (2.7)
-        (field "omega_initial_rad_s").
-    duration_s : float, optional
-        Must be > 0 and, with a damper and an initial Ω, within the synchronous limit
-        (:func:`~spinlab.physics.averaged_decay.synchronous_limit_s`): the time the averaged
-        law takes to bring |Ω| down to the largest resonance (field "duration_s").
-
-    Raises
-    ------
-    ParameterValueError
-        The first failed check; ``field`` names the parameter.
-    """
-    lam = check_inertia_ratio(lam)
-    omega0 = check_positive("omega0_rad_s", omega0_rad_s)
-    if omega_initial_rad_s is not None:
-        check_precession_exists(lam, omega0, omega_initial_rad_s, field="omega_initial_rad_s")
-        if omega_initial_rad_s == 0.0:
-            raise ParameterValueError("omega_initial_rad_s", "Ω = 0 is a resonance (P₀ ≠ 0, (2.7))")
-    if duration_s is None:
-        return
-    duration = check_positive("duration_s", duration_s)
-    if damper is None or omega_initial_rad_s is None:
-        return
-    if isinstance(damper, FlywheelDamper) and damper.j_over_a == 0.0:
-        return
-    limit = synchronous_limit_s(lam, omega0, damper, omega_initial_rad_s, l_max=l_max)
-    if limit == 0.0:
-        raise ParameterValueError(
-            "omega_initial_rad_s",
-            "|Ω| is at or below the largest resonance of (2.7): the quasi-stationary "
-            "rotation of the averaged theory does not exist there",
-        )
-    if duration > limit:
-        raise ParameterValueError(
-            "duration_s",
-            # In days, the unit an analyst gives durations in (the field is days in the API).
-            f"beyond the synchronous limit: the averaged law brings |Ω| down to the largest "
-            f"resonance of (2.7) after {limit / 86400.0:.4g} days",
-        )
