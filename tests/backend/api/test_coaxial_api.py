@@ -16,11 +16,11 @@ from fastapi.testclient import TestClient
 
 from inline_engine import InlineEngine
 from spinlab.api.app import create_app
-from spinlab.jobs.design_map import DesignMapParams
 from spinlab.physics.coaxial_comparison import compare_with_approximations
 from spinlab.physics.coaxial_design_map import DesignMap
 from spinlab.physics.coaxial_presets import PAPER_EXAMPLE_INPUTS, paper_example
 from spinlab.services import coaxial as coaxial_service
+from spinlab.services.design_map_job import DesignMapParams
 from spinlab.settings import Settings
 
 SIMULATE = "/api/v1/coaxial/simulate"

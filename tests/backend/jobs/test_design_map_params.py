@@ -2,8 +2,8 @@
 
 from __future__ import annotations
 
-from spinlab.jobs.design_map import DesignMapParams
 from spinlab.schemas.coaxial import DesignMapGrid, DesignMapRequest
+from spinlab.services.design_map_job import DesignMapParams
 
 
 def test_route_and_job_share_every_grid_field_with_its_bounds_and_description() -> None:

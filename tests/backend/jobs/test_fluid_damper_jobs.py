@@ -12,11 +12,12 @@ import pytest
 
 from satellite_jobs import fitted_tau_days, run_inline
 from spinlab.errors import ParameterError
-from spinlab.jobs import monte_carlo, satellite_simulation
 from spinlab.physics.dampers import fluid_cavity_damper
 from spinlab.physics.external_moments import external_moment
 from spinlab.physics.fluid_damper_motion import FluidSimulationResult, simulate_fluid
 from spinlab.schemas.orientation import OrientationSimulationOut, SimulationRequest
+from spinlab.services import monte_carlo_job as monte_carlo
+from spinlab.services import satellite_simulation_job as satellite_simulation
 from spinlab.services.orientation import compute_simulation
 from spinlab.settings import Settings
 

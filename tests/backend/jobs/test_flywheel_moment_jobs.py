@@ -11,11 +11,12 @@ import numpy as np
 import pytest
 
 from satellite_jobs import fitted_tau_days, run_inline
-from spinlab.jobs import monte_carlo, satellite_simulation
 from spinlab.physics.dampers import flywheel_damper
 from spinlab.physics.external_moments import external_moment
 from spinlab.physics.satellite_motion import SimulationResult, simulate
 from spinlab.schemas.orientation import OrientationSimulationOut
+from spinlab.services import monte_carlo_job as monte_carlo
+from spinlab.services import satellite_simulation_job as satellite_simulation
 
 OMEGA0 = math.radians(0.067)
 DAY = 86400.0

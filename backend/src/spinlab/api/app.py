@@ -50,6 +50,7 @@ from spinlab.execution.scheduler import ComputeScheduler
 from spinlab.jobs.backends import default_local_workers
 from spinlab.jobs.lifecycle import start_job_runner
 from spinlab.observability import Metrics, configure_logging
+from spinlab.services.job_kinds import job_kinds
 from spinlab.services.watches import read_watch_gauges
 from spinlab.settings import Settings, get_settings
 from spinlab.storage.database import make_engine, make_session_factory, migrate
@@ -103,7 +104,9 @@ def create_app(settings: Settings | None = None, *, engine: Engine | None = None
         app.state.executor = Executor(scheduler, queue_timeout_s=settings.compute_queue_timeout_s)
         metrics.count_compute_with(scheduler.stats)
         local = None if settings.dask_address else scheduler
-        app.state.job_runner = start_job_runner(settings, app.state.session_factory, metrics, local)
+        app.state.job_runner = start_job_runner(
+            settings, app.state.session_factory, metrics, local, job_kinds()
+        )
         try:
             yield
         finally:

@@ -37,7 +37,7 @@ PRELOAD = [
     "spinlab.tasks.fits",
     "spinlab.tasks.datasets",
     "spinlab.tasks.reports",
-    "spinlab.jobs.kinds",
+    "spinlab.services.job_kinds",
 ]
 
 

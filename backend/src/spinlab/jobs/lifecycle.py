@@ -9,6 +9,7 @@ from sqlalchemy.orm import Session, sessionmaker
 
 from spinlab.execution.scheduler import ComputeScheduler
 from spinlab.jobs.backends import ChunkBackend, make_backend
+from spinlab.jobs.registry import JobKinds
 from spinlab.jobs.runner import JobRunner, RunnerConfig
 from spinlab.observability.metrics import Metrics
 from spinlab.settings import Settings
@@ -32,8 +33,10 @@ def start_job_runner(
     session_factory: sessionmaker[Session],
     metrics: Metrics,
     scheduler: ComputeScheduler | None,
+    kinds: JobKinds,
 ) -> JobRunner | None:
-    """The started runner of this process (None when ``SPINLAB_JOB_RUNNER=false``).
+    """The started runner of this process (None when ``SPINLAB_JOB_RUNNER=false``), running
+    the jobs of ``kinds``.
 
     Its first step recovers the jobs that a previous process left running.
     """
@@ -47,7 +50,9 @@ def start_job_runner(
     def finished(job_id: str, status: str, duration_s: float | None) -> None:
         metrics.observe_job(_kind_of(session_factory, job_id), status, duration_s)
 
-    runner = JobRunner(session_factory, backend, runner_config(settings), on_finished=finished)
+    runner = JobRunner(
+        session_factory, backend, runner_config(settings), kinds=kinds, on_finished=finished
+    )
     runner.start()
     return runner
 

@@ -113,21 +113,24 @@ class JobKind:
     assemble_in_worker: bool = True
     """Whether the result is assembled by a worker (:func:`assemble_job`); a kind whose plan
     reads the database (refit) assembles in the runner, from small per-chunk summaries."""
+    internal: bool = False
+    """Whether the system queues jobs of this kind itself (``POST /api/v1/jobs`` refuses it)."""
 
 
 def assemble_job(
-    kind_name: str, params: dict[str, Any], completed: dict[int, ChunkResult]
+    params_model: type[BaseModel],
+    plan: Callable[[BaseModel, Session], JobPlan],
+    params: dict[str, Any],
+    completed: dict[int, ChunkResult],
 ) -> ChunkResult:
     """The result of a job from its chunks, on a worker, as JSON text (``{"json": ...}``) for
     the runner to store as it is.
 
-    The plan is made again here from the stored parameters (plans are deterministic in them),
-    so that nothing but plain data crosses to the worker.
+    The plan is made again here from the stored parameters (plans are deterministic in them)
+    with the kind's model and ``plan`` function, both passed by reference, so that nothing but
+    plain data and the names of module-level code cross to the worker.
     """
     import pydantic_core
 
-    from spinlab.jobs.kinds import KINDS
-
-    kind = KINDS[kind_name]
-    plan = kind.plan(kind.params_model.model_validate(params), None)  # type: ignore[arg-type]
-    return {"json": pydantic_core.to_json(plan.combine(completed)).decode("utf-8")}
+    job_plan = plan(params_model.model_validate(params), None)  # type: ignore[arg-type]
+    return {"json": pydantic_core.to_json(job_plan.combine(completed)).decode("utf-8")}

@@ -43,8 +43,8 @@ from sqlalchemy.orm import Session, sessionmaker
 
 from spinlab.errors import SpinlabError
 from spinlab.jobs.backends import ChunkBackend, ChunkFailed, Handle, WorkerLost, wait_any
-from spinlab.jobs.kinds import KINDS
 from spinlab.jobs.plan import ChunkResult, ChunkTask, JobKind, JobPlan, assemble_job
+from spinlab.jobs.registry import JOB_KINDS, JobKinds
 from spinlab.storage import jobs_repository as repo
 from spinlab.storage.database import EncodedJSON, transaction
 from spinlab.storage.models import Job, utcnow
@@ -105,7 +105,11 @@ JobFinished = Callable[[str, str, float | None], None]
 
 
 class JobRunner:
-    """Runs jobs in a background thread; ``start()`` at application start, ``stop()`` at exit."""
+    """Runs jobs in a background thread; ``start()`` at application start, ``stop()`` at exit.
+
+    ``kinds`` is the registry of the kinds it may run (:mod:`spinlab.jobs.registry`); it knows
+    nothing else of them.
+    """
 
     def __init__(
         self,
@@ -113,9 +117,11 @@ class JobRunner:
         backend_factory: Callable[[], ChunkBackend],
         config: RunnerConfig | None = None,
         *,
+        kinds: JobKinds = JOB_KINDS,
         on_finished: JobFinished | None = None,
     ) -> None:
         self.session_factory = session_factory
+        self.kinds = kinds
         self.backend_factory = backend_factory
         self.config = config or RunnerConfig()
         self.on_finished = on_finished
@@ -267,7 +273,7 @@ class JobRunner:
         with transaction(self.session_factory) as session:
             job = session.get(Job, job_id)
             assert job is not None
-            kind = KINDS.get(job.kind)
+            kind = self.kinds.get(job.kind)
             attempt = job.attempts
             try:
                 if kind is None:
@@ -388,7 +394,9 @@ class JobRunner:
             if not job.kind.assemble_in_worker:
                 result = job.plan.combine(job.completed)
             elif job.assembly is None:
-                task = ChunkTask(-1, assemble_job, (job.kind.name, job.params, job.completed))
+                kind = job.kind
+                args = (kind.params_model, kind.plan, job.params, job.completed)
+                task = ChunkTask(-1, assemble_job, args)
                 job.assembly = backend.submit(f"spinlab-{job.id}-a{job.attempt}-assemble", task)
                 return
             elif not job.assembly.done():

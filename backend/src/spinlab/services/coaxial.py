@@ -22,7 +22,6 @@ import numpy as np
 
 from spinlab.errors import ParameterError
 from spinlab.figures import coaxial as coaxial_figures
-from spinlab.jobs.design_map import KERNEL_LOCK, centre_of_mass, parameters
 from spinlab.jobs.validation import physics_fields
 from spinlab.json_numbers import finite_or_none, json_floats, series_json
 from spinlab.limits import require_at_most
@@ -46,6 +45,7 @@ from spinlab.schemas.coaxial import (
     SimulateRequest,
     SimulationOut,
 )
+from spinlab.services.design_map_job import KERNEL_LOCK, centre_of_mass, parameters
 from spinlab.settings import Settings
 
 #: Cells of one synchronous map (a 64 × 64 map answers in about a second).

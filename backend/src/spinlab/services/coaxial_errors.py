@@ -14,7 +14,6 @@ import numpy as np
 
 from spinlab.errors import ParameterError
 from spinlab.figures import coaxial_errors as figures
-from spinlab.jobs.design_map import parameters
 from spinlab.jobs.validation import physics_fields
 from spinlab.json_numbers import series_json
 from spinlab.limits import require_at_most
@@ -34,6 +33,7 @@ from spinlab.schemas.coaxial_errors import (
 )
 from spinlab.services.coaxial import MAX_SYNC_PERIODS, nutation_periods
 from spinlab.services.coaxial_reports import under_inputs
+from spinlab.services.design_map_job import parameters
 from spinlab.settings import Settings, get_settings
 
 KIND = "coaxial-approximation-errors"

@@ -23,19 +23,18 @@ from pydantic import BaseModel
 
 from spinlab import units
 from spinlab.errors import InputError, LimitExceeded, ParameterError, rename_field
-from spinlab.jobs import refit
-from spinlab.jobs.design_map import DesignMapParams, parameters
-from spinlab.jobs.kinds import KINDS
-from spinlab.jobs.monte_carlo import MonteCarloParams
 from spinlab.jobs.plan import ChunkResult, JobPlan
-from spinlab.jobs.satellite_simulation import SatelliteSimulationParams, run_samples
 from spinlab.jobs.validation import parse_params
 from spinlab.limits import check_time_budget, require_at_least, require_at_most
 from spinlab.schemas.coaxial import CoaxialInputs
 from spinlab.schemas.orientation import SimulationRequest
-from spinlab.services import coaxial, orientation_simulation
+from spinlab.services import coaxial, orientation_simulation, refit_job
+from spinlab.services.design_map_job import DesignMapParams, parameters
 from spinlab.services.fit_series import SeriesInput
+from spinlab.services.job_kinds import job_kinds
+from spinlab.services.monte_carlo_job import MonteCarloParams
 from spinlab.services.report_sources import MAX_REPLAY_POINTS
+from spinlab.services.satellite_simulation_job import SatelliteSimulationParams, run_samples
 from spinlab.settings import Settings, get_settings
 
 #: Coaxial Monte Carlo samples replayed in one request: each is the simulation of one cell of
@@ -146,7 +145,7 @@ def _series(interval: dict[str, Any], where: str) -> SeriesInput:
         raise InputError(f"{where}: not a series of a report ({exc})", field=where) from exc
 
 
-def _replay_refit(params: refit.RefitParams, payload: dict[str, Any]) -> dict[str, Any]:
+def _replay_refit(params: refit_job.RefitParams, payload: dict[str, Any]) -> dict[str, Any]:
     datasets = payload.get("datasets")
     if datasets is None and isinstance(payload.get("n_points"), int):
         raise LimitExceeded(
@@ -180,12 +179,12 @@ def _replay_refit(params: refit.RefitParams, payload: dict[str, Any]) -> dict[st
             )
         check_time_budget(f"replay of a refit job, dataset {i}", job_kind="refit")
         series = [_series(iv, f"datasets[{i}]") for iv in entry.get("intervals", [])]
-        chunk = refit.refit_dataset(dataset_id, series, options, entry.get("example"))
+        chunk = refit_job.refit_dataset(dataset_id, series, options, entry.get("example"))
         summary = chunk["fit"]["summary"] if chunk["fit"] is not None else None
-        # What the runner keeps of a chunk (refit.store_fit), without a stored fit.
+        # What the runner keeps of a chunk (refit_job.store_fit), without a stored fit.
         item = {"dataset_id": dataset_id, "fit_id": None, "error": chunk["error"]}
         if summary is not None:
-            item.update({k: summary.get(k) for k in refit.SUMMARY_FIELDS})
+            item.update({k: summary.get(k) for k in refit_job.SUMMARY_FIELDS})
         items.append(item)
     return {
         "options": options,
@@ -200,17 +199,17 @@ def replay(payload: dict[str, Any]) -> dict[str, Any]:
     """Recompute a job's result from the replay JSON of its report, within synchronous bounds."""
     inputs = payload["inputs"]
     name = inputs.get("kind")
-    kind = KINDS.get(str(name))
+    kind = job_kinds().get(str(name))
     if kind is None:
         raise InputError(
-            f"inputs.kind: unknown job kind {name!r}; one of {', '.join(sorted(KINDS))}",
+            f"inputs.kind: unknown job kind {name!r}; one of {', '.join(sorted(job_kinds()))}",
             field="inputs.kind",
         )
     settings = get_settings()
     try:
         parsed = parse_params(kind.params_model, inputs.get("params"), "inputs.params")
         params: BaseModel = kind.normalise(parsed)
-        if isinstance(params, refit.RefitParams):
+        if isinstance(params, refit_job.RefitParams):
             return _replay_refit(params, payload)
         if isinstance(params, DesignMapParams):
             _check_design_map(params)

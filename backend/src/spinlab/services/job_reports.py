@@ -19,7 +19,6 @@ from spinlab.figures import coaxial as coaxial_figures
 from spinlab.figures import monte_carlo as monte_carlo_figures
 from spinlab.figures import refit as refit_figures
 from spinlab.figures.orientation import closed_form_name
-from spinlab.jobs.satellite_simulation import SatelliteSimulationParams
 from spinlab.physics.coaxial_analytic import REGIONS_EXPLAINED
 from spinlab.reports.html_report import Report, Table
 from spinlab.reports.number_text import significant
@@ -36,6 +35,7 @@ from spinlab.services.orientation_reports import (
     first_last,
 )
 from spinlab.services.report_sources import JobSource
+from spinlab.services.satellite_simulation_job import SatelliteSimulationParams
 from spinlab.settings import Settings
 from spinlab.storage.models import Job
 

@@ -14,8 +14,6 @@ from sqlalchemy.orm import Session
 
 from spinlab.auth.tokens import Principal
 from spinlab.errors import Conflict, LimitExceeded, NotFound
-from spinlab.jobs.design_map import DesignMapParams
-from spinlab.jobs.kinds import INTERNAL_KINDS, KINDS
 from spinlab.jobs.validation import parse_params
 from spinlab.schemas.jobs import (
     JobAccepted,
@@ -29,6 +27,8 @@ from spinlab.schemas.jobs import (
     JobStatus,
     SubmittedKindName,
 )
+from spinlab.services.design_map_job import DesignMapParams
+from spinlab.services.job_kinds import job_kinds
 from spinlab.settings import Settings
 from spinlab.storage import jobs_repository as repo
 from spinlab.storage.models import Job, utcnow
@@ -136,7 +136,7 @@ def submit_job(
     The job records the ``submitter``'s name and token id. With ``settings`` (the API's), the
     caps on queued and running jobs and on the cells of one map apply.
     """
-    kind = KINDS[body.kind]
+    kind = job_kinds()[body.kind]
     params = kind.normalise(parse_params(kind.params_model, body.params))
     if settings is not None:
         _check_cells(params, settings)
@@ -215,7 +215,8 @@ def resubmit_job(
     job = require_job(session, job_id)
     if job.status in (repo.QUEUED, repo.RUNNING):
         raise Conflict(f"Job {job_id!r} is still {job.status}.", field="job_id")
-    if job.kind in INTERNAL_KINDS:
+    known = job_kinds().get(job.kind)
+    if known is not None and known.internal:
         raise Conflict(
             f"Job {job_id!r} is a {job.kind} job, queued by an append to a watched dataset: "
             "the next append refits again (PUT …/watch refits now).",
@@ -227,13 +228,11 @@ def resubmit_job(
 
 def list_kinds() -> JobKindList:
     items: list[JobKindOut] = []
-    for name, kind in KINDS.items():
-        if name in INTERNAL_KINDS:
-            continue
+    for kind in job_kinds().submitted_by_clients():
         schema: dict[str, Any] = kind.params_model.model_json_schema()
         items.append(
             JobKindOut(
-                kind=cast(SubmittedKindName, name), summary=kind.summary, params_schema=schema
+                kind=cast(SubmittedKindName, kind.name), summary=kind.summary, params_schema=schema
             )
         )
     return JobKindList(items=items)

@@ -14,10 +14,9 @@ from spinlab.api.dependencies import SettingsDep
 from spinlab.api.reads import read, read_json
 from spinlab.auth.tokens import Principal
 from spinlab.errors import InputError, LimitExceeded, SpinlabError
-from spinlab.jobs import watch_refit
 from spinlab.schemas.appends import AppendOut, RevisionList
 from spinlab.schemas.watches import WatchOut, WatchRequest
-from spinlab.services import appends, watches
+from spinlab.services import appends, watch_refit_job, watches
 from spinlab.services.appends import MAX_REVISION
 from spinlab.settings import Settings
 from spinlab.storage.database import transaction
@@ -93,7 +92,7 @@ async def refresh_watch(
 
         def queue() -> str:
             with transaction(factory) as session:
-                return watch_refit.queue(session, prepared, principal)
+                return watch_refit_job.queue(session, prepared, principal)
 
         return await run_in_threadpool(queue)
     result = await run_task(

@@ -29,10 +29,9 @@ from spinlab.auth.tokens import Principal
 from spinlab.errors import ParameterError
 from spinlab.jobs.plan import ChunkResult, ChunkTask, IndependentChunks, JobKind
 from spinlab.schemas.watches import WatchRequest
-from spinlab.services import watches
+from spinlab.services import watch_forecast, watches
 from spinlab.storage import jobs_repository
 from spinlab.storage.models import DatasetWatch, WatchForecast
-from spinlab.tasks.watches import refit_current_interval
 
 NAME = "watch-refit"
 
@@ -101,7 +100,7 @@ def plan_watch_refit(raw: BaseModel, session: Session) -> IndependentChunks:
     options = prepared.options
     task = ChunkTask(
         0,
-        refit_current_interval,
+        watch_forecast.refit_current_interval,
         (prepared.series, options, options.confidence, options.horizon_days),
     )
 
@@ -151,4 +150,5 @@ KIND = JobKind(
     plan=plan_watch_refit,
     on_chunk=store_forecast,
     assemble_in_worker=False,
+    internal=True,
 )

@@ -25,9 +25,7 @@ from sqlalchemy.orm import Session
 from spinlab import units
 from spinlab.errors import ParameterError, SpinlabError
 from spinlab.fitting.spin_decay import fit_interval
-from spinlab.jobs.design_map import KERNEL_LOCK, centre_of_mass, parameters
 from spinlab.jobs.plan import ChunkResult, ChunkTask, IndependentChunks, JobKind
-from spinlab.jobs.satellite_simulation import si_inputs
 from spinlab.jobs.validation import field_path, parse_params
 from spinlab.json_numbers import finite_or_none
 from spinlab.physics.averaged_decay import decay_law
@@ -36,10 +34,12 @@ from spinlab.physics.coaxial_ensemble import integrate_ensemble
 from spinlab.physics.orientation_checks import validate_orientation_inputs
 from spinlab.schemas.coaxial import METRIC_UNITS, CoaxialInputs
 from spinlab.schemas.orientation import SimulationRequest
+from spinlab.services.design_map_job import KERNEL_LOCK, centre_of_mass, parameters
 from spinlab.services.orientation import api_fields
 from spinlab.services.orientation_evolution import moment_from
 from spinlab.services.orientation_inputs import damper_from
 from spinlab.services.orientation_simulation import integrate
+from spinlab.services.satellite_simulation_job import si_inputs
 
 Model = Literal["coaxial", "satellite"]
 CoaxialMetric = Literal["final_theta", "max_theta", "mean_theta2"]

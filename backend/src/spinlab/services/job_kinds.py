@@ -1,0 +1,36 @@
+"""Every kind of job of the service, registered in the runner's registry.
+
+Each kind lives with the use cases of its domain: the coaxial design map
+(:mod:`~spinlab.services.design_map_job`), the satellite simulation
+(:mod:`~spinlab.services.satellite_simulation_job`), the Monte Carlo dispersion study of either
+model (:mod:`~spinlab.services.monte_carlo_job`), the refit of a dataset's intervals
+(:mod:`~spinlab.services.refit_job`) and the refit of a watched dataset's current interval
+(:mod:`~spinlab.services.watch_refit_job`, queued by an append, not by clients). Importing this
+module registers them, in this order, in :data:`spinlab.jobs.registry.JOB_KINDS`; a new kind is
+one module beside its domain's use cases and one line here.
+"""
+
+from __future__ import annotations
+
+from spinlab.jobs.registry import JOB_KINDS, JobKinds
+from spinlab.services import (
+    design_map_job,
+    monte_carlo_job,
+    refit_job,
+    satellite_simulation_job,
+    watch_refit_job,
+)
+
+for _kind in (
+    design_map_job.KIND,
+    satellite_simulation_job.KIND,
+    monte_carlo_job.KIND,
+    refit_job.KIND,
+    watch_refit_job.KIND,
+):
+    JOB_KINDS.register(_kind)
+
+
+def job_kinds() -> JobKinds:
+    """The registry with every kind of the service registered."""
+    return JOB_KINDS
