@@ -16,6 +16,7 @@ from numpy.typing import NDArray
 
 from spinlab.fitting.damper_fit import identify_damper_from_fit
 from spinlab.fitting.spin_decay import IntervalFit, fit_interval
+from spinlab.parameter_checks import ParameterValueError
 from spinlab.physics.averaged_decay import decay_law
 from spinlab.physics.damper_identification import identify_damper
 from spinlab.physics.dampers import (
@@ -25,7 +26,6 @@ from spinlab.physics.dampers import (
     flywheel_damper,
 )
 from spinlab.physics.fluid_damper_motion import simulate_fluid
-from spinlab.physics.parameter_checks import ParameterValueError
 from spinlab.physics.satellite_motion import simulate
 
 LAM = 0.056

@@ -18,7 +18,7 @@ from spinlab.fitting.decay_forecast import (
     tau_samples,
 )
 from spinlab.fitting.spin_decay import fit_interval
-from spinlab.physics.parameter_checks import ParameterValueError
+from spinlab.parameter_checks import ParameterValueError
 
 DAY = 86_400.0
 DEG = math.pi / 180.0

@@ -12,7 +12,7 @@ from numpy.typing import NDArray
 
 from spinlab.examples import salyut7
 from spinlab.fitting.spin_decay import fit_interval
-from spinlab.physics.parameter_checks import ParameterValueError
+from spinlab.parameter_checks import ParameterValueError
 
 DAY = 86_400.0
 DEG = math.pi / 180.0

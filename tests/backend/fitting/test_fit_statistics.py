@@ -29,7 +29,7 @@ from spinlab.fitting.fit_statistics import (
     fit_statistics,
 )
 from spinlab.fitting.spin_decay import IntervalFit, fit_interval
-from spinlab.physics.parameter_checks import ParameterValueError
+from spinlab.parameter_checks import ParameterValueError
 
 DAY = 86_400.0
 DEG = math.pi / 180.0

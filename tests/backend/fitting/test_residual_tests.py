@@ -11,7 +11,7 @@ from statsmodels.sandbox.stats.runs import runstest_1samp
 from statsmodels.stats.stattools import durbin_watson as sm_durbin_watson
 
 from spinlab.fitting.residual_tests import durbin_watson, runs_test
-from spinlab.physics.parameter_checks import ParameterValueError
+from spinlab.parameter_checks import ParameterValueError
 
 
 def _runs(signs: tuple[int, ...]) -> int:

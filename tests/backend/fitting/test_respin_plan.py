@@ -23,8 +23,8 @@ from spinlab.fitting.respin_plan import (
 )
 from spinlab.fitting.spin_decay import fit_interval
 from spinlab.fitting.tau_summary import summarize_taus
+from spinlab.parameter_checks import ParameterValueError
 from spinlab.physics.applicability import applicability_domain
-from spinlab.physics.parameter_checks import ParameterValueError
 
 DAY = 86_400.0
 DEG = math.pi / 180.0

@@ -19,7 +19,7 @@ from spinlab.fitting.spin_decay import (
     CI_PROFILE_F,
     fit_interval,
 )
-from spinlab.physics.parameter_checks import ParameterValueError
+from spinlab.parameter_checks import ParameterValueError
 
 DAY = 86_400.0
 DEG = math.pi / 180.0

@@ -9,7 +9,7 @@ import pytest
 from scipy.stats import chi2 as chi2_dist
 
 from spinlab.fitting.tau_summary import summarize_taus
-from spinlab.physics.parameter_checks import ParameterValueError
+from spinlab.parameter_checks import ParameterValueError
 
 TAUS = [5.0, 8.0, 9.5, 7.0]
 ERRS = [0.5, 1.0, 2.0, 0.8]

@@ -6,9 +6,9 @@ import math
 
 import pytest
 
+from spinlab.parameter_checks import ParameterValueError
 from spinlab.physics.applicability import applicability_domain, cos2_bound_rad_s
 from spinlab.physics.conical_precession import beta0_rad
-from spinlab.physics.parameter_checks import ParameterValueError
 from spinlab.physics.resonances import condition_27
 
 

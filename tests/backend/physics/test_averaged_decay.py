@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
+from spinlab.parameter_checks import ParameterValueError
 from spinlab.physics.averaged_decay import (
     FlywheelCoefficients,
     averaged_rate,
@@ -24,7 +25,6 @@ from spinlab.physics.averaged_decay import (
     synchronous_limit_s,
 )
 from spinlab.physics.dampers import fluid_damper, flywheel_damper
-from spinlab.physics.parameter_checks import ParameterValueError
 from spinlab.physics.resonances import largest_resonance
 
 LAM = 0.056

@@ -8,6 +8,7 @@ import math
 import numpy as np
 import pytest
 
+from spinlab.parameter_checks import ParameterValueError
 from spinlab.physics.averaged_decay import (
     decay_law,
     fluid_alpha_per_s,
@@ -17,7 +18,6 @@ from spinlab.physics.averaged_evolution import averaged_evolution, resonant_inte
 from spinlab.physics.conical_precession import existence_limit_rad_s
 from spinlab.physics.dampers import FluidDamper, flywheel_damper
 from spinlab.physics.external_moments import external_moment
-from spinlab.physics.parameter_checks import ParameterValueError
 from spinlab.physics.resonances import largest_resonance, resonances
 
 LAM = 0.056

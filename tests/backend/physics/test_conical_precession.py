@@ -7,6 +7,7 @@ import math
 import numpy as np
 import pytest
 
+from spinlab.parameter_checks import ParameterValueError
 from spinlab.physics.conical_precession import (
     beta0_curve_rad,
     beta0_rad,
@@ -16,7 +17,6 @@ from spinlab.physics.conical_precession import (
     p0_rad_s,
     precession_exists,
 )
-from spinlab.physics.parameter_checks import ParameterValueError
 
 OMEGA0 = math.radians(0.067)
 

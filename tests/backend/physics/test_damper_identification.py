@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 from scipy.integrate import quad
 
+from spinlab.parameter_checks import ParameterValueError
 from spinlab.physics.averaged_decay import (
     averaged_rate,
     fluid_alpha_per_s,
@@ -20,7 +21,6 @@ from spinlab.physics.damper_identification import (
     with_parameter,
 )
 from spinlab.physics.dampers import Damper, FlywheelDamper, fluid_damper, flywheel_damper
-from spinlab.physics.parameter_checks import ParameterValueError
 
 LAM = 0.056
 OMEGA0 = math.radians(0.067)

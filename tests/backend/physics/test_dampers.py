@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 from scipy.integrate import quad, solve_ivp
 
+from spinlab.parameter_checks import ParameterValueError
 from spinlab.physics.averaged_decay import averaged_rate
 from spinlab.physics.conical_precession import conical_precession
 from spinlab.physics.dampers import (
@@ -15,7 +16,6 @@ from spinlab.physics.dampers import (
     flywheel_damper,
     flywheel_periodic_solution,
 )
-from spinlab.physics.parameter_checks import ParameterValueError
 
 LAM = 0.056
 OMEGA0 = math.radians(0.067)

@@ -10,6 +10,7 @@ from numpy.typing import NDArray
 from scipy.integrate import solve_ivp
 
 from spinlab.fitting.spin_decay import fit_interval
+from spinlab.parameter_checks import ParameterValueError
 from spinlab.physics.dampers import FluidDamper, fluid_cavity_damper
 from spinlab.physics.external_moments import (
     averaged_rate_with_moment,
@@ -22,7 +23,6 @@ from spinlab.physics.external_moments import (
     required_external_moments,
 )
 from spinlab.physics.fluid_damper_motion import simulate_fluid
-from spinlab.physics.parameter_checks import ParameterValueError
 from spinlab.physics.revolution_means import revolution_means_of
 
 LAM = 0.056

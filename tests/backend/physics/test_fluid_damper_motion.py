@@ -9,6 +9,7 @@ import pytest
 from numpy.typing import NDArray
 
 from spinlab.fitting.orientation_comparison import compare_with_averaged
+from spinlab.parameter_checks import ParameterValueError
 from spinlab.physics.averaged_decay import (
     averaged_rate,
     fluid_alpha_per_s,
@@ -26,7 +27,6 @@ from spinlab.physics.fluid_damper_motion import (
     pack_fluid_parameters,
     simulate_fluid,
 )
-from spinlab.physics.parameter_checks import ParameterValueError
 from spinlab.physics.revolution_means import revolution_means_of
 from spinlab.physics.satellite_motion import pack_parameters, satellite_rhs
 

@@ -8,9 +8,9 @@ import numpy as np
 import pytest
 
 from spinlab.fitting.orientation_comparison import compare_with_averaged
+from spinlab.parameter_checks import ParameterValueError
 from spinlab.physics.dampers import fluid_damper, flywheel_damper
 from spinlab.physics.orientation_checks import validate_orientation_inputs
-from spinlab.physics.parameter_checks import ParameterValueError
 from spinlab.physics.resonances import largest_resonance
 from spinlab.physics.satellite_motion import simulate
 

@@ -9,11 +9,11 @@ from decimal import Decimal, localcontext
 import numpy as np
 import pytest
 
+from spinlab.parameter_checks import ParameterValueError
 from spinlab.physics.external_moments import (
     constant_moment_for_tau,
     constant_moment_largest_gap,
 )
-from spinlab.physics.parameter_checks import ParameterValueError
 
 DAY = 86400.0
 OMEGA_START = math.radians(0.45)

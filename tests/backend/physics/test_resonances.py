@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 from scipy.optimize import brentq
 
+from spinlab.parameter_checks import ParameterValueError
 from spinlab.physics.conical_precession import existence_limit_rad_s
-from spinlab.physics.parameter_checks import ParameterValueError
 from spinlab.physics.resonances import (
     condition_26,
     condition_27,

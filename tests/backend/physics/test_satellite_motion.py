@@ -8,10 +8,10 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
+from spinlab.parameter_checks import ParameterValueError
 from spinlab.physics.averaged_decay import decay_law
 from spinlab.physics.conical_precession import conical_precession
 from spinlab.physics.dampers import flywheel_damper
-from spinlab.physics.parameter_checks import ParameterValueError
 from spinlab.physics.satellite_motion import (
     default_atol,
     initial_state_on_precession,

@@ -42,6 +42,7 @@ from scipy.optimize import brentq, minimize_scalar
 
 from spinlab.fitting.fit_inputs import checked_sigma, checked_vector
 from spinlab.fitting.spin_decay import IntervalFit, fit_interval
+from spinlab.parameter_checks import ParameterValueError
 from spinlab.physics.averaged_decay import decay_law
 from spinlab.physics.damper_identification import (
     DamperIdentification,
@@ -51,7 +52,6 @@ from spinlab.physics.damper_identification import (
     with_parameter,
 )
 from spinlab.physics.dampers import Damper
-from spinlab.physics.parameter_checks import ParameterValueError
 
 __all__ = ["MAX_FITS_PER_VALUE", "identify_damper_from_fit"]
 

@@ -43,7 +43,7 @@ from scipy.special import ndtr, ndtri
 
 from spinlab.fitting.decay_profile import decay_factor, inner, profile_objective
 from spinlab.fitting.fit_inputs import checked_sigma, checked_vector
-from spinlab.physics.parameter_checks import ParameterValueError, check_finite, check_positive
+from spinlab.parameter_checks import ParameterValueError, check_finite, check_positive
 
 if TYPE_CHECKING:
     from spinlab.fitting.spin_decay import IntervalFit

@@ -1,6 +1,6 @@
 """Checks of the inputs of the spin-decay fit (4.2), run before any solver.
 
-Every check raises :class:`~spinlab.physics.parameter_checks.ParameterValueError` (a
+Every check raises :class:`~spinlab.parameter_checks.ParameterValueError` (a
 ``ValueError``) whose ``field`` is the keyword name of the argument of
 :func:`spinlab.fitting.spin_decay.fit_interval`, so the web layer can say which input is wrong.
 """
@@ -14,7 +14,7 @@ from typing import NamedTuple
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from spinlab.physics.parameter_checks import ParameterValueError, check_positive
+from spinlab.parameter_checks import ParameterValueError, check_positive
 
 __all__ = [
     "FitInputs",

@@ -45,7 +45,7 @@ from scipy.stats import t as student_t
 
 from spinlab.fitting.fit_inputs import checked_sigma, checked_vector
 from spinlab.fitting.residual_tests import RunsTest, durbin_watson, runs_test
-from spinlab.physics.parameter_checks import ParameterValueError
+from spinlab.parameter_checks import ParameterValueError
 from spinlab.units import DAY, DEG
 
 if TYPE_CHECKING:

@@ -60,7 +60,7 @@ from spinlab.fitting.decay_forecast import (
     checked_tau_samples,
 )
 from spinlab.fitting.fit_inputs import checked_domain
-from spinlab.physics.parameter_checks import ParameterValueError, check_positive
+from spinlab.parameter_checks import ParameterValueError, check_positive
 
 __all__ = [
     "MAX_FORECAST_TIMES",

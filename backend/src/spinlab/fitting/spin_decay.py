@@ -47,7 +47,7 @@ from spinlab.fitting.decay_profile import (
 )
 from spinlab.fitting.fit_inputs import checked_excluded, checked_fit_inputs
 from spinlab.fitting.fit_statistics import FitStatistics, fit_statistics
-from spinlab.physics.parameter_checks import ParameterValueError
+from spinlab.parameter_checks import ParameterValueError
 
 __all__ = [
     "CHI2_REJECT_LEVEL",

@@ -16,7 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.stats import chi2 as chi2_dist
 
-from spinlab.physics.parameter_checks import ParameterValueError
+from spinlab.parameter_checks import ParameterValueError
 
 __all__ = ["TauSummary", "summarize_taus"]
 

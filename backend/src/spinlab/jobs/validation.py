@@ -2,7 +2,7 @@
 
 Parameters are checked twice before a job is queued: by the kind's Pydantic model (types,
 bounds) and by the numerics themselves (physical ranges, which raise
-:class:`~spinlab.physics.parameter_checks.ParameterValueError` with the parameter's name). Both
+:class:`~spinlab.parameter_checks.ParameterValueError` with the parameter's name). Both
 become :class:`spinlab.errors.ParameterError` whose ``field`` is the path inside the request
 body, e.g. ``params.base.a1`` or ``params.dispersions[0].scale``.
 """
@@ -16,7 +16,7 @@ from typing import Any, TypeVar
 from pydantic import BaseModel, ValidationError
 
 from spinlab.errors import ComputationFailed, ParameterError
-from spinlab.physics.parameter_checks import ParameterValueError
+from spinlab.parameter_checks import ParameterValueError
 from spinlab.schemas.orientation import DAMPER_TAGS
 
 M = TypeVar("M", bound=BaseModel)

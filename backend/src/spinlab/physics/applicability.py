@@ -17,13 +17,13 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from spinlab.physics.conical_precession import existence_limit_rad_s
-from spinlab.physics.parameter_checks import (
+from spinlab.parameter_checks import (
     ParameterValueError,
     check_finite,
     check_inertia_ratio,
     check_positive,
 )
+from spinlab.physics.conical_precession import existence_limit_rad_s
 from spinlab.physics.resonances import MAX_HARMONIC, Resonance, resonances
 
 __all__ = ["ApplicabilityDomain", "applicability_domain", "cos2_bound_rad_s"]

@@ -32,14 +32,14 @@ from numpy.typing import ArrayLike, NDArray
 from scipy.integrate import quad, solve_ivp
 from scipy.optimize import brentq
 
-from spinlab.physics.conical_precession import check_precession_exists
-from spinlab.physics.dampers import Damper, FluidDamper, FlywheelDamper
-from spinlab.physics.parameter_checks import (
+from spinlab.parameter_checks import (
     ParameterValueError,
     check_finite,
     check_inertia_ratio,
     check_positive,
 )
+from spinlab.physics.conical_precession import check_precession_exists
+from spinlab.physics.dampers import Damper, FluidDamper, FlywheelDamper
 from spinlab.physics.resonances import largest_resonance
 
 __all__ = [

@@ -38,17 +38,17 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.integrate import solve_ivp
 
+from spinlab.parameter_checks import (
+    ParameterValueError,
+    check_inertia_ratio,
+    check_positive,
+)
 from spinlab.physics.conical_precession import check_precession_exists, existence_limit_rad_s
 from spinlab.physics.dampers import Damper
 from spinlab.physics.external_moments import (
     NO_MOMENT,
     ExternalMoment,
     averaged_rate_with_moment,
-)
-from spinlab.physics.parameter_checks import (
-    ParameterValueError,
-    check_inertia_ratio,
-    check_positive,
 )
 from spinlab.physics.resonances import Resonance, resonances
 

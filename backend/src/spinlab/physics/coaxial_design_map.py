@@ -19,6 +19,7 @@ from typing import Literal, get_args
 import numpy as np
 from numpy.typing import NDArray
 
+from spinlab.parameter_checks import check_finite
 from spinlab.physics.coaxial_analytic import (
     Region,
     averaged_angles,
@@ -37,7 +38,6 @@ from spinlab.physics.coaxial_params import (
     CoaxialParameters,
     ParameterValueError,
 )
-from spinlab.physics.parameter_checks import check_finite
 
 __all__ = [
     "METRICS",

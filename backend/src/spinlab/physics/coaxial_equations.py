@@ -24,12 +24,12 @@ import numpy as np
 from numpy.typing import NDArray
 from scipy.integrate import solve_ivp
 
+from spinlab.parameter_checks import check_positive
 from spinlab.physics.coaxial_params import (
     CentreOfMassShift,
     CoaxialParameters,
     ParameterValueError,
 )
-from spinlab.physics.parameter_checks import check_positive
 
 __all__ = [
     "STATE_NAMES",

@@ -4,7 +4,7 @@ Body 1 (a spinning solid-rocket motor) loses mass during the burn, body 2 keeps 
 All numerics of the coaxial paper take a :class:`CoaxialParameters`; it is validated once, when
 it is built, so that every later function can trust it. The names of the fields are the names
 the web layer uses (``a1``, ``delta_a``, ``sigma0_rad_s``, ...), and every rejection is a
-:class:`~spinlab.physics.parameter_checks.ParameterValueError` whose ``field`` is one of them.
+:class:`~spinlab.parameter_checks.ParameterValueError` whose ``field`` is one of them.
 
 The initial transverse motion is given either as the dimensionless amplitude ``g0`` = G(0) of
 (3.2) or as the initial transverse rate √(p₂² + q₂²) in rad/s; the paper's example
@@ -23,7 +23,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from spinlab.physics.parameter_checks import (
+from spinlab.parameter_checks import (
     ParameterValueError,
     check_finite,
     check_nonnegative,

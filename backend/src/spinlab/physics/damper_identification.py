@@ -48,15 +48,15 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from spinlab.physics.averaged_decay import LAWS, omega_over_p0, sin_beta0_per_omega
-from spinlab.physics.conical_precession import check_precession_exists
-from spinlab.physics.dampers import Damper, FluidDamper, FlywheelDamper
-from spinlab.physics.parameter_checks import (
+from spinlab.parameter_checks import (
     ParameterValueError,
     check_finite,
     check_inertia_ratio,
     check_positive,
 )
+from spinlab.physics.averaged_decay import LAWS, omega_over_p0, sin_beta0_per_omega
+from spinlab.physics.conical_precession import check_precession_exists
+from spinlab.physics.dampers import Damper, FluidDamper, FlywheelDamper
 
 __all__ = [
     "FLUID_PARAMETERS",

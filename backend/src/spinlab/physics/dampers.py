@@ -25,7 +25,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from spinlab.physics.parameter_checks import (
+from spinlab.parameter_checks import (
     ParameterValueError,
     check_nonnegative,
     check_positive,

@@ -33,16 +33,16 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from spinlab.physics.averaged_decay import averaged_rate, fluid_alpha_per_s
-from spinlab.physics.conical_precession import check_precession_exists
-from spinlab.physics.dampers import Damper, FluidDamper
-from spinlab.physics.parameter_checks import (
+from spinlab.parameter_checks import (
     ParameterValueError,
     check_finite,
     check_inertia_ratio,
     check_nonnegative,
     check_positive,
 )
+from spinlab.physics.averaged_decay import averaged_rate, fluid_alpha_per_s
+from spinlab.physics.conical_precession import check_precession_exists
+from spinlab.physics.dampers import Damper, FluidDamper
 
 __all__ = [
     "NO_MOMENT",

@@ -22,14 +22,14 @@ from typing import Any, TypeVar
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from spinlab.physics import interruption
-from spinlab.physics.external_moments import ExternalMoment
-from spinlab.physics.parameter_checks import (
+from spinlab.parameter_checks import (
     ParameterValueError,
     check_finite,
     check_inertia_ratio,
     check_positive,
 )
+from spinlab.physics import interruption
+from spinlab.physics.external_moments import ExternalMoment
 from spinlab.physics.revolution_means import RevolutionTrend, output_grid, revolution_trend
 from spinlab.physics.rk_dop853 import Dop853Result, Dop853Work, dop853_result, dop853_workspace
 

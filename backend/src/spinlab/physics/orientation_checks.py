@@ -1,20 +1,20 @@
 """Input validation for the orientation regime.
 
 :func:`validate_orientation_inputs` runs every physical check of one request before any solver:
-it raises :class:`~spinlab.physics.parameter_checks.ParameterValueError` whose ``field`` names
+it raises :class:`~spinlab.parameter_checks.ParameterValueError` whose ``field`` names
 the offending parameter.
 """
 
 from __future__ import annotations
 
-from spinlab.physics.averaged_decay import synchronous_limit_s
-from spinlab.physics.conical_precession import check_precession_exists
-from spinlab.physics.dampers import Damper, FlywheelDamper
-from spinlab.physics.parameter_checks import (
+from spinlab.parameter_checks import (
     ParameterValueError,
     check_inertia_ratio,
     check_positive,
 )
+from spinlab.physics.averaged_decay import synchronous_limit_s
+from spinlab.physics.conical_precession import check_precession_exists
+from spinlab.physics.dampers import Damper, FlywheelDamper
 
 __all__ = ["validate_orientation_inputs"]
 

@@ -26,7 +26,7 @@ from dataclasses import dataclass
 
 from numpy.polynomial import Polynomial
 
-from spinlab.physics.parameter_checks import (
+from spinlab.parameter_checks import (
     ParameterValueError,
     check_finite,
     check_inertia_ratio,

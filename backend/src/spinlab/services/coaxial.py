@@ -3,7 +3,7 @@
 Requests and results are in SI units already (kg·m², rad/s, rad, s), the units of
 ``spinlab.physics``; what is converted here is the shape: validated parameters in, JSON-ready
 bodies out (NaN, from a cell whose integration failed, becomes null). Every rejection of the
-numerics (:class:`~spinlab.physics.parameter_checks.ParameterValueError`) becomes a 422 naming
+numerics (:class:`~spinlab.parameter_checks.ParameterValueError`) becomes a 422 naming
 the field of the request body.
 
 Synchronous requests are bounded before any work starts, by the number of cells of a map

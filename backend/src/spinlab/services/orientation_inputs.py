@@ -2,7 +2,7 @@
 
 Requests speak deg, deg/s and days (damper constants in SI); :mod:`spinlab.physics` works in
 rad, rad/s and seconds: the conversions here happen once, at the boundary. The numerics reject
-impossible inputs with :class:`~spinlab.physics.parameter_checks.ParameterValueError` naming
+impossible inputs with :class:`~spinlab.parameter_checks.ParameterValueError` naming
 their own keyword (``lam``, ``axis``, ...); :func:`api_fields` renames it to the request field
 (``lambda``, ``damper.axis``, ...) of the 422 answer.
 """
@@ -20,6 +20,7 @@ from numpy.typing import ArrayLike, NDArray
 from spinlab import units
 from spinlab.errors import ComputationFailed, ParameterError
 from spinlab.json_numbers import finite_or_none
+from spinlab.parameter_checks import ParameterValueError
 from spinlab.physics.applicability import ApplicabilityDomain, applicability_domain
 from spinlab.physics.averaged_decay import synchronous_limit_s
 from spinlab.physics.conical_precession import existence_limit_rad_s
@@ -32,7 +33,6 @@ from spinlab.physics.dampers import (
     flywheel_damper,
 )
 from spinlab.physics.orientation_checks import validate_orientation_inputs
-from spinlab.physics.parameter_checks import ParameterValueError
 from spinlab.physics.resonances import Resonance
 from spinlab.schemas.orientation import (
     MAX_KAPPA1_PER_S,

@@ -19,8 +19,8 @@ from spinlab.errors import InputError
 from spinlab.figures.respin import forecast_figure
 from spinlab.fitting.decay_forecast import tau_samples
 from spinlab.fitting.respin_plan import plan_respins
+from spinlab.parameter_checks import ParameterValueError
 from spinlab.physics.applicability import applicability_domain
-from spinlab.physics.parameter_checks import ParameterValueError
 from spinlab.schemas.planning import (
     RespinEventOut,
     RespinForecastOut,

@@ -1,4 +1,4 @@
-"""Input checks shared by the orientation-regime numerics.
+"""Input checks shared by the numerics (physics and fitting) and the job parameters.
 
 Every check raises :class:`ParameterValueError`, a ``ValueError`` that also carries the name
 of the offending parameter in ``field``, so that a caller can tell the user which input is
