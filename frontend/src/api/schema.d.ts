@@ -2290,6 +2290,68 @@ export interface components {
              */
             omega0_deg_s: number;
         };
+        /**
+         * DesignMapJobResult
+         * @description A design-map job: the answer of ``POST /coaxial/design-map``, without curves.
+         */
+        DesignMapJobResult: {
+            /**
+             * Candidates
+             * @description Sorted by rank
+             */
+            candidates: components["schemas"]["RankedCandidateOut"][];
+            constant_inertia: components["schemas"]["ReferenceOut"];
+            /**
+             * Curves
+             * @description θ(t) of the candidates named in curve_labels
+             * @default null
+             */
+            curves: components["schemas"]["CurveOut"][] | null;
+            /**
+             * Figures
+             * @default null
+             */
+            figures: {
+                [key: string]: {
+                    [key: string]: unknown;
+                };
+            } | null;
+            grid: components["schemas"]["GridOut"];
+            /**
+             * Inputs
+             * @description The request as validated (defaults filled in)
+             */
+            inputs: {
+                [key: string]: unknown;
+            };
+            /**
+             * K
+             * @description Slope A/C₁ of the line (4.10)
+             */
+            k: number;
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            kind: "design-map";
+            line: components["schemas"]["LineOut"];
+            /** Message */
+            message: string;
+            /**
+             * Metric
+             * @enum {string}
+             */
+            metric: "mean_theta2" | "final_theta" | "max_theta";
+            /** Metric Unit */
+            metric_unit: string;
+            /** N Failed Cells */
+            n_failed_cells: number;
+            /**
+             * Success
+             * @description Whether every cell's integration reached T
+             */
+            success: boolean;
+        };
         /** DesignMapOut */
         DesignMapOut: {
             /**
@@ -2859,6 +2921,13 @@ export interface components {
              */
             region: ("D" | "N" | "L")[][];
         };
+        /** Histogram */
+        Histogram: {
+            /** Counts */
+            counts: number[];
+            /** Edges */
+            edges: number[];
+        };
         /** IdentifiedValueOut */
         IdentifiedValueOut: {
             /**
@@ -3276,6 +3345,16 @@ export interface components {
              */
             t0: string | null;
         };
+        /** InvalidSample */
+        InvalidSample: {
+            /** Reason */
+            reason: string;
+            /**
+             * Sample
+             * @description Index of the sample in the study
+             */
+            sample: number;
+        };
         /**
          * JobAccepted
          * @description The queued job; poll ``GET /api/v1/jobs/{id}`` for its progress.
@@ -3406,9 +3485,7 @@ export interface components {
              * Result
              * @description The kind's result; null unless succeeded (or omitted with ?result=false)
              */
-            result: {
-                [key: string]: unknown;
-            } | null;
+            result: (components["schemas"]["DesignMapJobResult"] | components["schemas"]["SatelliteSimulationJobResult"] | components["schemas"]["MonteCarloJobResult"] | components["schemas"]["RefitJobResult"] | components["schemas"]["WatchRefitJobResult"]) | null;
             /** Started At */
             started_at: string | null;
             /**
@@ -3458,6 +3535,78 @@ export interface components {
              * @description kg·m²
              */
             delta_c: number[];
+        };
+        /**
+         * MonteCarloJobResult
+         * @description A Monte Carlo study: the distribution of τ (satellite) or of the nutation metric.
+         */
+        MonteCarloJobResult: {
+            histogram: components["schemas"]["Histogram"] | null;
+            /**
+             * Invalid
+             * @description The first invalid samples, with why
+             */
+            invalid: components["schemas"]["InvalidSample"][];
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            kind: "monte-carlo";
+            /**
+             * Max
+             * @description Absent when no sample is valid
+             * @default null
+             */
+            max: number | null;
+            /** Mean */
+            mean: number | null;
+            /**
+             * Min
+             * @description Absent when no sample is valid
+             * @default null
+             */
+            min: number | null;
+            /**
+             * Model
+             * @enum {string}
+             */
+            model: "satellite" | "coaxial";
+            /** N Invalid */
+            n_invalid: number;
+            /** N Samples */
+            n_samples: number;
+            /** N Valid */
+            n_valid: number;
+            /**
+             * Parameters
+             * @description The drawn value of each dispersed parameter, one per sample
+             */
+            parameters: {
+                [key: string]: unknown[];
+            };
+            /**
+             * Percentiles
+             * @description By percentile, as text (e.g. "50")
+             */
+            percentiles: {
+                [key: string]: number;
+            };
+            /**
+             * Quantity
+             * @description "tau", or the coaxial nutation metric
+             */
+            quantity: string;
+            /** Seed */
+            seed: number;
+            /** Std */
+            std: number | null;
+            /** Unit */
+            unit: string;
+            /**
+             * Values
+             * @description One per sample; null where it failed
+             */
+            values: (number | null)[];
         };
         /**
          * OrientationPresetOut
@@ -3788,6 +3937,90 @@ export interface components {
             metric_averaged: number;
             /** Metric Full */
             metric_full: number | null;
+        };
+        /**
+         * RefitItem
+         * @description One dataset of a refit: its new fit's id and summary, or why it was not fitted.
+         */
+        RefitItem: {
+            /**
+             * Chi2
+             * @default null
+             */
+            chi2: number | null;
+            /** Dataset Id */
+            dataset_id: string;
+            /**
+             * Dataset Name
+             * @description The dataset's name when the job ran (absent in early results)
+             * @default null
+             */
+            dataset_name: string | null;
+            /**
+             * Dof
+             * @default null
+             */
+            dof: number | null;
+            /** Error */
+            error: string | null;
+            /** Fit Id */
+            fit_id: string | null;
+            /**
+             * N Intervals
+             * @default null
+             */
+            n_intervals: number | null;
+            /**
+             * P Value
+             * @default null
+             */
+            p_value: number | null;
+            /**
+             * Tau Mean Days
+             * @default null
+             */
+            tau_mean_days: number | null;
+            /**
+             * Tau Std Days
+             * @default null
+             */
+            tau_std_days: number | null;
+            /**
+             * Tau Weighted Days
+             * @default null
+             */
+            tau_weighted_days: number | null;
+            /**
+             * Tau Weighted Stderr Days
+             * @default null
+             */
+            tau_weighted_stderr_days: number | null;
+        };
+        /**
+         * RefitJobResult
+         * @description A refit of many stored datasets with one set of fit options.
+         */
+        RefitJobResult: {
+            /** Items */
+            items: components["schemas"]["RefitItem"][];
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            kind: "refit";
+            /** N Datasets */
+            n_datasets: number;
+            /** N Fitted */
+            n_fitted: number;
+            /** N Rejected */
+            n_rejected: number;
+            /**
+             * Options
+             * @description The fit options, as the fit route takes them
+             */
+            options: {
+                [key: string]: unknown;
+            };
         };
         /**
          * ReplayRequest
@@ -4302,6 +4535,136 @@ export interface components {
          * @enum {string}
          */
         Role: "viewer" | "analyst" | "admin";
+        /**
+         * SatelliteSimulationJobResult
+         * @description A satellite-simulation job: the answer of ``POST /orientation/simulate``.
+         */
+        SatelliteSimulationJobResult: {
+            /**
+             * @description With evolution: the full equations beside (2.8) per orbital revolution, and their deviation on each stretch between passages
+             * @default null
+             */
+            across_resonance: components["schemas"]["AcrossResonanceOut"] | null;
+            applicability: components["schemas"]["ApplicabilityOut"];
+            /**
+             * Averaged Deg S
+             * @description Ω(t) of the exact averaged law (2.8)/(2.9), the external moment's ⟨m₁⟩ included; across resonances integrated through them (null after a singular point where it stops)
+             */
+            averaged_deg_s: (number | null)[];
+            /** Beta Deg */
+            beta_deg: number[];
+            /** Beta0 Initial Deg */
+            beta0_initial_deg: number;
+            /**
+             * Closed Form Deg S
+             * @description Ω(t) of the closed form: (3.4) for the flywheel ((2.9) with cos²β₀ ≈ 1 when an external moment is given), (3.1) with the moment for the fluid damper
+             */
+            closed_form_deg_s: number[];
+            /**
+             * Damper Type
+             * @description Flywheel: the damper's own equation; fluid: the moment m = Rω̈ + ω×(Rω̇)
+             * @enum {string}
+             */
+            damper_type: "flywheel" | "fluid";
+            /** Delta Deg */
+            delta_deg: number[];
+            /**
+             * @description When the run starts below the largest resonance or reaches it: (2.8) between and through the resonances (null: the run stays above them)
+             * @default null
+             */
+            evolution: components["schemas"]["AveragedEvolutionOut"] | null;
+            /**
+             * Figures
+             * @description With ?figures=true: omega, orientation_error, residuals, beta0, and across_resonance when the run meets a resonance
+             * @default null
+             */
+            figures: {
+                [key: string]: {
+                    [key: string]: unknown;
+                };
+            } | null;
+            /**
+             * Fitted Tau Averaged Days
+             * @description τ of the same fit to the averaged law on the same samples
+             */
+            fitted_tau_averaged_days: number | null;
+            /**
+             * Fitted Tau Days
+             * @description τ of the spin-decay fit (4.2) to the simulated ω₁ (every sample of the run)
+             */
+            fitted_tau_days: number | null;
+            /**
+             * Invariant Drift
+             * @description max |h + E_d − W − h(0)| / max(|h(0)|, ω₀²): drift of the Jacobi integral plus the energy the damper dissipated minus the work W of the external moment, a check of the integration
+             */
+            invariant_drift: number | null;
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            kind: "satellite-simulation";
+            /**
+             * Max Relative Deviation
+             * @description max |trend − averaged| / |averaged| where the trend exists (O(ε) over times ~1/ε by the averaging theorem)
+             */
+            max_relative_deviation: number | null;
+            /** Message */
+            message: string;
+            /**
+             * N Samples Run
+             * @description Samples of the run the series were decimated from
+             */
+            n_samples_run: number;
+            /** Nfev */
+            nfev: number;
+            /** Nsteps */
+            nsteps: number;
+            /**
+             * Omega1 Deg S
+             * @description ω₁ of the full solution
+             */
+            omega1_deg_s: number[];
+            /**
+             * Omega1 Trend Deg S
+             * @description Slow trend of ω₁: the means over consecutive orbital revolutions, interpolated to the samples between the first and the last mid-revolution time (null within half a revolution of either end)
+             */
+            omega1_trend_deg_s: (number | null)[];
+            /**
+             * Orientation Error Deg
+             * @description Angle between the symmetry axis Ox₁ and the local vertical −OX₃
+             */
+            orientation_error_deg: number[];
+            /** P0 Initial Deg S */
+            p0_initial_deg_s: number;
+            /**
+             * Residual Deg S
+             * @description trend − averaged
+             */
+            residual_deg_s: (number | null)[];
+            /**
+             * Segments
+             * @description Integration segments the run was split into
+             */
+            segments: number;
+            /** Success */
+            success: boolean;
+            /** Synchronous Limit Days */
+            synchronous_limit_days: number | null;
+            /** T Days */
+            t_days: number[];
+            /**
+             * Tau Exponential Days
+             * @description b²/(εa), the κ₂ = 0 exponential limit of (3.4); null if κ₂ > 0
+             */
+            tau_exponential_days: number | null;
+            /**
+             * Tau Local Days
+             * @description −Ω/Ω̇ of (3.3) along the averaged law, days
+             */
+            tau_local_days: (number | null)[];
+            /** Warnings */
+            warnings: string[];
+        };
         /**
          * ScalingLawOut
          * @description error ≈ floor + prefactor · x^exponent, fitted over [x_min, x_max].
@@ -4927,6 +5290,36 @@ export interface components {
             options: components["schemas"]["WatchRequest"];
         };
         /**
+         * WatchRefitJobResult
+         * @description A watch refit (queued by an append): the forecast of one dataset's current interval.
+         */
+        WatchRefitJobResult: {
+            /** Dataset Id */
+            dataset_id: string;
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            kind: "watch-refit";
+            /** N Points */
+            n_points: number;
+            /** Reason */
+            reason: string | null;
+            /** Respin Due After Last Days */
+            respin_due_after_last_days: number | null;
+            /** Revision */
+            revision: number;
+            /**
+             * Stored
+             * @description Whether the forecast was stored; reason says why not
+             */
+            stored: boolean;
+            /** Tau Days */
+            tau_days: number | null;
+            /** Warnings */
+            warnings: string[];
+        };
+        /**
          * WatchRequest
          * @description The fit options of the refits, the re-spin threshold (``threshold_deg_s``; null: the
          *     applicability domain's lower bound), the confidence and the horizon of the forecast.
@@ -5048,43 +5441,43 @@ export interface operations {
                      * @example {
                      *       "items": [
                      *         {
-                     *           "created_at": "2026-12-18T16:25:59.607076Z",
+                     *           "created_at": "2026-12-18T17:01:52.585193Z",
                      *           "created_by": "initial-admin",
-                     *           "id": "c0af6fbd0e5145778639a9d630a55d94",
-                     *           "job_id": "c0af6fbd0e5145778639a9d630a55d94",
+                     *           "id": "6b46cf7d43f147dcbeab8ea48f7c5223",
+                     *           "job_id": "6b46cf7d43f147dcbeab8ea48f7c5223",
                      *           "kind": "job:design-map",
                      *           "links": {
-                     *             "api": "/api/v1/jobs/c0af6fbd0e5145778639a9d630a55d94",
-                     *             "dashboard": "#/design-space/job/c0af6fbd0e5145778639a9d630a55d94",
-                     *             "report": "/api/v1/jobs/c0af6fbd0e5145778639a9d630a55d94/report.html"
+                     *             "api": "/api/v1/jobs/6b46cf7d43f147dcbeab8ea48f7c5223",
+                     *             "dashboard": "#/design-space/job/6b46cf7d43f147dcbeab8ea48f7c5223",
+                     *             "report": "/api/v1/jobs/6b46cf7d43f147dcbeab8ea48f7c5223/report.html"
                      *           },
                      *           "name": "design-map job",
                      *           "spinlab_version": null
                      *         },
                      *         {
-                     *           "created_at": "2026-12-18T16:25:29.855058Z",
+                     *           "created_at": "2026-12-18T17:00:16.708228Z",
                      *           "created_by": "initial-admin",
-                     *           "id": "8762aa2502334c32b17263137df60cef",
+                     *           "id": "ff98936ddbc44bf788312e3353c6769a",
                      *           "job_id": null,
                      *           "kind": "decay-law",
                      *           "links": {
-                     *             "api": "/api/v1/analyses/8762aa2502334c32b17263137df60cef",
-                     *             "dashboard": "#/orientation/8762aa2502334c32b17263137df60cef",
-                     *             "report": "/api/v1/analyses/8762aa2502334c32b17263137df60cef/report.html"
+                     *             "api": "/api/v1/analyses/ff98936ddbc44bf788312e3353c6769a",
+                     *             "dashboard": "#/orientation/ff98936ddbc44bf788312e3353c6769a",
+                     *             "report": "/api/v1/analyses/ff98936ddbc44bf788312e3353c6769a/report.html"
                      *           },
                      *           "name": "fluid damper, 10 days",
                      *           "spinlab_version": "0.1.0"
                      *         },
                      *         {
-                     *           "created_at": "2026-12-18T16:25:28.804819Z",
+                     *           "created_at": "2026-12-18T17:00:09.024734Z",
                      *           "created_by": "initial-admin",
-                     *           "id": "6a5477824559429bb0de00a2a451606e",
-                     *           "job_id": "6a5477824559429bb0de00a2a451606e",
+                     *           "id": "96c626b081034144b9bf04879fa12aaf",
+                     *           "job_id": "96c626b081034144b9bf04879fa12aaf",
                      *           "kind": "job:design-map",
                      *           "links": {
-                     *             "api": "/api/v1/jobs/6a5477824559429bb0de00a2a451606e",
-                     *             "dashboard": "#/design-space/job/6a5477824559429bb0de00a2a451606e",
-                     *             "report": "/api/v1/jobs/6a5477824559429bb0de00a2a451606e/report.html"
+                     *             "api": "/api/v1/jobs/96c626b081034144b9bf04879fa12aaf",
+                     *             "dashboard": "#/design-space/job/96c626b081034144b9bf04879fa12aaf",
+                     *             "report": "/api/v1/jobs/96c626b081034144b9bf04879fa12aaf/report.html"
                      *           },
                      *           "name": "design-map job",
                      *           "spinlab_version": null
@@ -5175,9 +5568,9 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T16:25:29.855058Z",
+                     *       "created_at": "2026-12-18T17:00:16.708228Z",
                      *       "created_by": "initial-admin",
-                     *       "id": "8762aa2502334c32b17263137df60cef",
+                     *       "id": "ff98936ddbc44bf788312e3353c6769a",
                      *       "inputs": {
                      *         "damper": {
                      *           "r22_plus_r33_over_a": 1.7,
@@ -5367,9 +5760,9 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T16:25:29.855058Z",
+                     *       "created_at": "2026-12-18T17:00:16.708228Z",
                      *       "created_by": "initial-admin",
-                     *       "id": "8762aa2502334c32b17263137df60cef",
+                     *       "id": "ff98936ddbc44bf788312e3353c6769a",
                      *       "inputs": {
                      *         "damper": {
                      *           "r22_plus_r33_over_a": 1.7,
@@ -6099,13 +6492,13 @@ export interface operations {
                      *           "theta_rad": [
                      *             0.1413032986961242,
                      *             0.4769290953806466,
-                     *             0.44102815603398593,
+                     *             0.4410281560339862,
                      *             0.08728520519880721
                      *           ],
                      *           "theta_small_angle_rad": [
                      *             0.1414213562373095,
                      *             0.48146906093438274,
-                     *             0.4415507772029566,
+                     *             0.4415507772029569,
                      *             0.0873068919548057
                      *           ]
                      *         },
@@ -6139,13 +6532,13 @@ export interface operations {
                      *           "theta_rad": [
                      *             0.1413032986961242,
                      *             0.4769290953806466,
-                     *             0.44102815603398593,
+                     *             0.4410281560339862,
                      *             0.08728520519880721
                      *           ],
                      *           "theta_small_angle_rad": [
                      *             0.1414213562373095,
                      *             0.48146906093438274,
-                     *             0.4415507772029566,
+                     *             0.4415507772029569,
                      *             0.0873068919548057
                      *           ]
                      *         }
@@ -6277,7 +6670,7 @@ export interface operations {
                      *       "candidates": [],
                      *       "constant_inertia": {
                      *         "metric_averaged": 0.14561728395061732,
-                     *         "metric_full": 0.1356110419494551
+                     *         "metric_full": 0.1356110419494555
                      *       },
                      *       "curves": null,
                      *       "grid": {
@@ -6338,24 +6731,24 @@ export interface operations {
                      *         ],
                      *         "metric_full": [
                      *           [
-                     *             0.1356110419494551,
-                     *             0.15308785300910505,
-                     *             0.17799117011849702
+                     *             0.1356110419494555,
+                     *             0.1530878530091049,
+                     *             0.1779911701184977
                      *           ],
                      *           [
-                     *             0.13095746450610063,
-                     *             0.14408979601374616,
-                     *             0.16472940433977748
+                     *             0.1309574645061002,
+                     *             0.1440897960137451,
+                     *             0.16472940433977631
                      *           ],
                      *           [
-                     *             0.1251743745393067,
-                     *             0.14056550068149806,
-                     *             0.15956712612178972
+                     *             0.12517437453930746,
+                     *             0.1405655006814974,
+                     *             0.15956712612178994
                      *           ],
                      *           [
-                     *             0.12134126312739536,
-                     *             0.13185176645991795,
-                     *             0.15083297799653791
+                     *             0.12134126312739602,
+                     *             0.13185176645991883,
+                     *             0.15083297799653586
                      *           ]
                      *         ],
                      *         "region": [
@@ -7062,10 +7455,10 @@ export interface operations {
                      * @example {
                      *       "items": [
                      *         {
-                     *           "created_at": "2026-12-18T16:25:28.547006Z",
+                     *           "created_at": "2026-12-18T17:00:07.691164Z",
                      *           "filename": "salyut7-kosmos1686-1986.json",
                      *           "format": "json",
-                     *           "id": "d056dcb191884ae9b989704eb6bae804",
+                     *           "id": "55e738b76ee34caf8aa80bb987e23350",
                      *           "intervals": [
                      *             {
                      *               "label": "interval 1",
@@ -7098,10 +7491,10 @@ export interface operations {
                      *           "sha256": "3ddee606fa6ee606af7b8770edc353f771182f5d361d1b9f2c46f4d38d62e947"
                      *         },
                      *         {
-                     *           "created_at": "2026-12-18T16:25:28.536313Z",
+                     *           "created_at": "2026-12-18T17:00:06.548589Z",
                      *           "filename": "log.csv",
                      *           "format": "csv",
-                     *           "id": "7724f8c4dc064a879623ebc7d4813a79",
+                     *           "id": "535c00caf63c46d6bf29ca42f03219b2",
                      *           "intervals": [
                      *             {
                      *               "label": "1",
@@ -7116,10 +7509,10 @@ export interface operations {
                      *           "sha256": "3be97b345faecc07f57d4a637b1b8c853091dcf7dff636f75302cfef68755dc7"
                      *         },
                      *         {
-                     *           "created_at": "2026-12-18T16:25:28.477078Z",
+                     *           "created_at": "2026-12-18T17:00:06.427753Z",
                      *           "filename": "log.csv",
                      *           "format": "csv",
-                     *           "id": "0f56b50271464be0a1f19d76216b8f4d",
+                     *           "id": "3f54015b7f364b84ac321194beaa2e59",
                      *           "intervals": [
                      *             {
                      *               "label": "1",
@@ -7205,10 +7598,10 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T16:25:28.477078Z",
+                     *       "created_at": "2026-12-18T17:00:06.427753Z",
                      *       "filename": "log.csv",
                      *       "format": "csv",
-                     *       "id": "0f56b50271464be0a1f19d76216b8f4d",
+                     *       "id": "3f54015b7f364b84ac321194beaa2e59",
                      *       "intervals": [
                      *         {
                      *           "label": "1",
@@ -7304,10 +7697,10 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T16:25:28.477078Z",
+                     *       "created_at": "2026-12-18T17:00:06.427753Z",
                      *       "filename": "log.csv",
                      *       "format": "csv",
-                     *       "id": "0f56b50271464be0a1f19d76216b8f4d",
+                     *       "id": "3f54015b7f364b84ac321194beaa2e59",
                      *       "intervals": [
                      *         {
                      *           "label": "1",
@@ -7477,15 +7870,15 @@ export interface operations {
                      * @example {
                      *       "items": [
                      *         {
-                     *           "created_at": "2026-12-18T16:25:28.576262Z",
-                     *           "dataset_id": "0f56b50271464be0a1f19d76216b8f4d",
+                     *           "created_at": "2026-12-18T17:00:07.947979Z",
+                     *           "dataset_id": "3f54015b7f364b84ac321194beaa2e59",
                      *           "domain": {
                      *             "limited_by_max": "cos²β₀ ≥ 0.99",
                      *             "limited_by_min": "resonance l=1 (2.7)",
                      *             "omega_max_deg_s": 0.45847142857142875,
                      *             "omega_min_deg_s": 0.13323223427420655
                      *           },
-                     *           "id": "f4558e17e2bd4a4e8d78b74b7064c543",
+                     *           "id": "a1ff639e7a6f4fe5b79bea695a2dbaf8",
                      *           "intervals": [
                      *             {
                      *               "aic": 8.089857388677956,
@@ -7620,15 +8013,15 @@ export interface operations {
                      *           }
                      *         },
                      *         {
-                     *           "created_at": "2026-12-18T16:25:28.606875Z",
-                     *           "dataset_id": "0f56b50271464be0a1f19d76216b8f4d",
+                     *           "created_at": "2026-12-18T17:00:08.122278Z",
+                     *           "dataset_id": "3f54015b7f364b84ac321194beaa2e59",
                      *           "domain": {
                      *             "limited_by_max": "cos²β₀ ≥ 0.99",
                      *             "limited_by_min": "resonance l=1 (2.7)",
                      *             "omega_max_deg_s": 0.45847142857142875,
                      *             "omega_min_deg_s": 0.13323223427420655
                      *           },
-                     *           "id": "ce92322cdc984840ac7823451e9b206e",
+                     *           "id": "0fcdf21410fa4a75a93cc74b2f911986",
                      *           "intervals": [
                      *             {
                      *               "aic": -34.29668154370632,
@@ -7841,15 +8234,15 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T16:25:28.576262Z",
-                     *       "dataset_id": "0f56b50271464be0a1f19d76216b8f4d",
+                     *       "created_at": "2026-12-18T17:00:07.947979Z",
+                     *       "dataset_id": "3f54015b7f364b84ac321194beaa2e59",
                      *       "domain": {
                      *         "limited_by_max": "cos²β₀ ≥ 0.99",
                      *         "limited_by_min": "resonance l=1 (2.7)",
                      *         "omega_max_deg_s": 0.45847142857142875,
                      *         "omega_min_deg_s": 0.13323223427420655
                      *       },
-                     *       "id": "f4558e17e2bd4a4e8d78b74b7064c543",
+                     *       "id": "a1ff639e7a6f4fe5b79bea695a2dbaf8",
                      *       "intervals": [
                      *         {
                      *           "aic": 8.089857388677956,
@@ -8075,15 +8468,15 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T16:25:28.576262Z",
-                     *       "dataset_id": "0f56b50271464be0a1f19d76216b8f4d",
+                     *       "created_at": "2026-12-18T17:00:07.947979Z",
+                     *       "dataset_id": "3f54015b7f364b84ac321194beaa2e59",
                      *       "domain": {
                      *         "limited_by_max": "cos²β₀ ≥ 0.99",
                      *         "limited_by_min": "resonance l=1 (2.7)",
                      *         "omega_max_deg_s": 0.45847142857142875,
                      *         "omega_min_deg_s": 0.13323223427420655
                      *       },
-                     *       "id": "f4558e17e2bd4a4e8d78b74b7064c543",
+                     *       "id": "a1ff639e7a6f4fe5b79bea695a2dbaf8",
                      *       "intervals": [
                      *         {
                      *           "aic": 8.089857388677956,
@@ -8457,7 +8850,7 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "dataset_id": "0f56b50271464be0a1f19d76216b8f4d",
+                     *       "dataset_id": "3f54015b7f364b84ac321194beaa2e59",
                      *       "extended_interval": "1",
                      *       "format": "csv",
                      *       "intervals": [
@@ -8639,7 +9032,7 @@ export interface operations {
                      * @example {
                      *       "items": [
                      *         {
-                     *           "created_at": "2026-12-18T16:25:28.477078Z",
+                     *           "created_at": "2026-12-18T17:00:06.427753Z",
                      *           "created_by": "initial-admin",
                      *           "format": "csv",
                      *           "n_intervals": 1,
@@ -8649,7 +9042,7 @@ export interface operations {
                      *           "sha256": "3be97b345faecc07f57d4a637b1b8c853091dcf7dff636f75302cfef68755dc7"
                      *         },
                      *         {
-                     *           "created_at": "2026-12-18T16:25:29.786329Z",
+                     *           "created_at": "2026-12-18T17:00:15.584560Z",
                      *           "created_by": "initial-admin",
                      *           "format": "csv",
                      *           "n_intervals": 1,
@@ -8804,11 +9197,11 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T16:25:29.721789Z",
-                     *       "dataset_id": "0f56b50271464be0a1f19d76216b8f4d",
+                     *       "created_at": "2026-12-18T17:00:15.177877Z",
+                     *       "dataset_id": "3f54015b7f364b84ac321194beaa2e59",
                      *       "history": [
                      *         {
-                     *           "computed_at": "2026-12-18T16:25:29.748195Z",
+                     *           "computed_at": "2026-12-18T17:00:15.385413Z",
                      *           "confidence": 0.9,
                      *           "interval_label": "1",
                      *           "last_measurement_at": "1986-10-05T00:00:00Z",
@@ -8834,7 +9227,7 @@ export interface operations {
                      *           "warnings": []
                      *         },
                      *         {
-                     *           "computed_at": "2026-12-18T16:25:29.803612Z",
+                     *           "computed_at": "2026-12-18T17:00:15.829654Z",
                      *           "confidence": 0.9,
                      *           "interval_label": "1",
                      *           "last_measurement_at": "1986-10-07T00:00:00Z",
@@ -8861,7 +9254,7 @@ export interface operations {
                      *         }
                      *       ],
                      *       "latest": {
-                     *         "computed_at": "2026-12-18T16:25:29.803612Z",
+                     *         "computed_at": "2026-12-18T17:00:15.829654Z",
                      *         "confidence": 0.9,
                      *         "interval_label": "1",
                      *         "last_measurement_at": "1986-10-07T00:00:00Z",
@@ -8977,11 +9370,11 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T16:25:29.721789Z",
-                     *       "dataset_id": "0f56b50271464be0a1f19d76216b8f4d",
+                     *       "created_at": "2026-12-18T17:00:15.177877Z",
+                     *       "dataset_id": "3f54015b7f364b84ac321194beaa2e59",
                      *       "history": [
                      *         {
-                     *           "computed_at": "2026-12-18T16:25:29.748195Z",
+                     *           "computed_at": "2026-12-18T17:00:15.385413Z",
                      *           "confidence": 0.9,
                      *           "interval_label": "1",
                      *           "last_measurement_at": "1986-10-05T00:00:00Z",
@@ -9008,7 +9401,7 @@ export interface operations {
                      *         }
                      *       ],
                      *       "latest": {
-                     *         "computed_at": "2026-12-18T16:25:29.748195Z",
+                     *         "computed_at": "2026-12-18T17:00:15.385413Z",
                      *         "confidence": 0.9,
                      *         "interval_label": "1",
                      *         "last_measurement_at": "1986-10-05T00:00:00Z",
@@ -9195,10 +9588,10 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "created_at": "2026-12-18T16:25:28.547006Z",
+                     *       "created_at": "2026-12-18T17:00:07.691164Z",
                      *       "filename": "salyut7-kosmos1686-1986.json",
                      *       "format": "json",
-                     *       "id": "d056dcb191884ae9b989704eb6bae804",
+                     *       "id": "55e738b76ee34caf8aa80bb987e23350",
                      *       "intervals": [
                      *         {
                      *           "label": "interval 1",
@@ -9288,11 +9681,11 @@ export interface operations {
                     /**
                      * @example id: 1
                      *     event: job-finished
-                     *     data: {"job_id":"6a5477824559429bb0de00a2a451606e","status":"succeeded"}
+                     *     data: {"job_id":"96c626b081034144b9bf04879fa12aaf","status":"succeeded"}
                      *
                      *     id: 2
                      *     event: refit
-                     *     data: {"dataset_id":"0f56b50271464be0a1f19d76216b8f4d","revision":1,"interval_label":"1","tau_days":6.039046290174009,"omega1_deg_s":0.21472770178076328,"respin_due_at":"1986-10-07T07:35:57.499957+00:00"}
+                     *     data: {"dataset_id":"3f54015b7f364b84ac321194beaa2e59","revision":1,"interval_label":"1","tau_days":6.039046290174009,"omega1_deg_s":0.21472770178076328,"respin_due_at":"1986-10-07T07:35:57.499957+00:00"}
                      */
                     "text/event-stream": string;
                 };
@@ -9350,8 +9743,8 @@ export interface operations {
                 /**
                  * @example {
                  *       "fit_ids": [
-                 *         "f4558e17e2bd4a4e8d78b74b7064c543",
-                 *         "ce92322cdc984840ac7823451e9b206e"
+                 *         "a1ff639e7a6f4fe5b79bea695a2dbaf8",
+                 *         "0fcdf21410fa4a75a93cc74b2f911986"
                  *       ]
                  *     }
                  */
@@ -9369,10 +9762,10 @@ export interface operations {
                      * @example {
                      *       "fits": [
                      *         {
-                     *           "created_at": "2026-12-18T16:25:28.576262Z",
-                     *           "dataset_id": "0f56b50271464be0a1f19d76216b8f4d",
+                     *           "created_at": "2026-12-18T17:00:07.947979Z",
+                     *           "dataset_id": "3f54015b7f364b84ac321194beaa2e59",
                      *           "dataset_name": "first interval",
-                     *           "fit_id": "f4558e17e2bd4a4e8d78b74b7064c543",
+                     *           "fit_id": "a1ff639e7a6f4fe5b79bea695a2dbaf8",
                      *           "n_intervals": 1,
                      *           "options_text": "weighted, σ = 0.005 deg/s, λ = 0.056, ω₀ = 0.067 deg/s, no point excluded",
                      *           "tau_mean_days": 6.039046290174009,
@@ -9381,10 +9774,10 @@ export interface operations {
                      *           "tau_weighted_stderr_days": 0.20089568641718175
                      *         },
                      *         {
-                     *           "created_at": "2026-12-18T16:25:28.606875Z",
-                     *           "dataset_id": "0f56b50271464be0a1f19d76216b8f4d",
+                     *           "created_at": "2026-12-18T17:00:08.122278Z",
+                     *           "dataset_id": "3f54015b7f364b84ac321194beaa2e59",
                      *           "dataset_name": "first interval",
-                     *           "fit_id": "ce92322cdc984840ac7823451e9b206e",
+                     *           "fit_id": "0fcdf21410fa4a75a93cc74b2f911986",
                      *           "n_intervals": 1,
                      *           "options_text": "unweighted, λ = 0.056, ω₀ = 0.067 deg/s, no point excluded",
                      *           "tau_mean_days": 6.039046290174009,
@@ -9403,14 +9796,14 @@ export interface operations {
                      *               ],
                      *               "delta_tau_days": 0,
                      *               "delta_tau_stderr_days": 0.5145469417333455,
-                     *               "fit_id": "ce92322cdc984840ac7823451e9b206e",
+                     *               "fit_id": "0fcdf21410fa4a75a93cc74b2f911986",
                      *               "p_value": 1,
                      *               "z": 0
                      *             }
                      *           ],
                      *           "fits": [
                      *             {
-                     *               "fit_id": "f4558e17e2bd4a4e8d78b74b7064c543",
+                     *               "fit_id": "a1ff639e7a6f4fe5b79bea695a2dbaf8",
                      *               "n_fitted": 4,
                      *               "present": true,
                      *               "tau_ci95_days": [
@@ -9421,7 +9814,7 @@ export interface operations {
                      *               "tau_stderr_days": 0.20089568641718175
                      *             },
                      *             {
-                     *               "fit_id": "ce92322cdc984840ac7823451e9b206e",
+                     *               "fit_id": "0fcdf21410fa4a75a93cc74b2f911986",
                      *               "n_fitted": 4,
                      *               "present": true,
                      *               "tau_ci95_days": [
@@ -9435,14 +9828,14 @@ export interface operations {
                      *           "label": "1"
                      *         }
                      *       ],
-                     *       "reference_fit_id": "f4558e17e2bd4a4e8d78b74b7064c543",
+                     *       "reference_fit_id": "a1ff639e7a6f4fe5b79bea695a2dbaf8",
                      *       "summary_differences": [
                      *         {
                      *           "delta_tau_mean_days": 0,
                      *           "delta_tau_mean_stderr_days": null,
                      *           "delta_tau_weighted_days": 0,
                      *           "delta_tau_weighted_stderr_days": 0.5145469417333455,
-                     *           "fit_id": "ce92322cdc984840ac7823451e9b206e"
+                     *           "fit_id": "0fcdf21410fa4a75a93cc74b2f911986"
                      *         }
                      *       ],
                      *       "warnings": [
@@ -9775,12 +10168,12 @@ export interface operations {
                      *         {
                      *           "attempts": 1,
                      *           "cancel_requested": false,
-                     *           "created_at": "2026-12-18T16:25:29.870248Z",
+                     *           "created_at": "2026-12-18T17:00:17.147329Z",
                      *           "created_by": "initial-admin",
                      *           "error": null,
-                     *           "eta_s": 44.0441508,
+                     *           "eta_s": 134.902012,
                      *           "finished_at": null,
-                     *           "id": "ab2830f0232a4d599708fecfb698361e",
+                     *           "id": "ba04adc118824c4c97d14832141c47c8",
                      *           "kind": "design-map",
                      *           "name": null,
                      *           "params": {
@@ -9820,22 +10213,22 @@ export interface operations {
                      *             "n_c": 256
                      *           },
                      *           "progress": {
-                     *             "done": 5,
+                     *             "done": 6,
                      *             "total": 18
                      *           },
                      *           "result": null,
-                     *           "started_at": "2026-12-18T16:25:30.077355Z",
+                     *           "started_at": "2026-12-18T17:00:17.475957Z",
                      *           "status": "running"
                      *         },
                      *         {
                      *           "attempts": 1,
                      *           "cancel_requested": false,
-                     *           "created_at": "2026-12-18T16:25:28.653068Z",
+                     *           "created_at": "2026-12-18T17:00:08.565148Z",
                      *           "created_by": "initial-admin",
                      *           "error": null,
                      *           "eta_s": null,
-                     *           "finished_at": "2026-12-18T16:25:28.804819Z",
-                     *           "id": "6a5477824559429bb0de00a2a451606e",
+                     *           "finished_at": "2026-12-18T17:00:09.024734Z",
+                     *           "id": "96c626b081034144b9bf04879fa12aaf",
                      *           "kind": "design-map",
                      *           "name": null,
                      *           "params": {
@@ -9879,7 +10272,7 @@ export interface operations {
                      *             "total": 2
                      *           },
                      *           "result": null,
-                     *           "started_at": "2026-12-18T16:25:28.729609Z",
+                     *           "started_at": "2026-12-18T17:00:08.800710Z",
                      *           "status": "succeeded"
                      *         }
                      *       ],
@@ -9957,7 +10350,7 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "id": "6a5477824559429bb0de00a2a451606e",
+                     *       "id": "96c626b081034144b9bf04879fa12aaf",
                      *       "kind": "design-map",
                      *       "name": null,
                      *       "status": "queued"
@@ -10046,12 +10439,12 @@ export interface operations {
                      * @example {
                      *       "attempts": 1,
                      *       "cancel_requested": false,
-                     *       "created_at": "2026-12-18T16:25:28.653068Z",
+                     *       "created_at": "2026-12-18T17:00:08.565148Z",
                      *       "created_by": "initial-admin",
                      *       "error": null,
                      *       "eta_s": null,
-                     *       "finished_at": "2026-12-18T16:25:28.804819Z",
-                     *       "id": "6a5477824559429bb0de00a2a451606e",
+                     *       "finished_at": "2026-12-18T17:00:09.024734Z",
+                     *       "id": "96c626b081034144b9bf04879fa12aaf",
                      *       "kind": "design-map",
                      *       "name": null,
                      *       "params": {
@@ -10098,7 +10491,7 @@ export interface operations {
                      *         "candidates": [],
                      *         "constant_inertia": {
                      *           "metric_averaged": 0.14561728395061732,
-                     *           "metric_full": 0.1356110419494551
+                     *           "metric_full": 0.1356110419494555
                      *         },
                      *         "curves": null,
                      *         "grid": {
@@ -10159,24 +10552,24 @@ export interface operations {
                      *           ],
                      *           "metric_full": [
                      *             [
-                     *               0.1356110419494551,
-                     *               0.15308785300910505,
-                     *               0.17799117011849702
+                     *               0.1356110419494555,
+                     *               0.1530878530091049,
+                     *               0.1779911701184977
                      *             ],
                      *             [
-                     *               0.13095746450610063,
-                     *               0.14408979601374616,
-                     *               0.16472940433977748
+                     *               0.1309574645061002,
+                     *               0.1440897960137451,
+                     *               0.16472940433977631
                      *             ],
                      *             [
-                     *               0.1251743745393067,
-                     *               0.14056550068149806,
-                     *               0.15956712612178972
+                     *               0.12517437453930746,
+                     *               0.1405655006814974,
+                     *               0.15956712612178994
                      *             ],
                      *             [
-                     *               0.12134126312739536,
-                     *               0.13185176645991795,
-                     *               0.15083297799653791
+                     *               0.12134126312739602,
+                     *               0.13185176645991883,
+                     *               0.15083297799653586
                      *             ]
                      *           ],
                      *           "region": [
@@ -10239,6 +10632,7 @@ export interface operations {
                      *           "n_c": 3
                      *         },
                      *         "k": 5.555555555555555,
+                     *         "kind": "design-map",
                      *         "line": {
                      *           "delta_a": [
                      *             0,
@@ -10255,7 +10649,7 @@ export interface operations {
                      *         "n_failed_cells": 0,
                      *         "success": true
                      *       },
-                     *       "started_at": "2026-12-18T16:25:28.729609Z",
+                     *       "started_at": "2026-12-18T17:00:08.800710Z",
                      *       "status": "succeeded"
                      *     }
                      */
@@ -10330,12 +10724,12 @@ export interface operations {
                      * @example {
                      *       "attempts": 1,
                      *       "cancel_requested": true,
-                     *       "created_at": "2026-12-18T16:25:29.870248Z",
+                     *       "created_at": "2026-12-18T17:00:17.147329Z",
                      *       "created_by": "initial-admin",
                      *       "error": null,
-                     *       "eta_s": 40.79537942857143,
+                     *       "eta_s": 102.1572725,
                      *       "finished_at": null,
-                     *       "id": "ab2830f0232a4d599708fecfb698361e",
+                     *       "id": "ba04adc118824c4c97d14832141c47c8",
                      *       "kind": "design-map",
                      *       "name": null,
                      *       "params": {
@@ -10375,11 +10769,11 @@ export interface operations {
                      *         "n_c": 256
                      *       },
                      *       "progress": {
-                     *         "done": 7,
+                     *         "done": 8,
                      *         "total": 18
                      *       },
                      *       "result": null,
-                     *       "started_at": "2026-12-18T16:25:30.077355Z",
+                     *       "started_at": "2026-12-18T17:00:17.475957Z",
                      *       "status": "running"
                      *     }
                      */
@@ -10613,7 +11007,7 @@ export interface operations {
                 content: {
                     /**
                      * @example {
-                     *       "id": "c0af6fbd0e5145778639a9d630a55d94",
+                     *       "id": "6b46cf7d43f147dcbeab8ea48f7c5223",
                      *       "kind": "design-map",
                      *       "name": null,
                      *       "status": "queued"
@@ -12643,17 +13037,17 @@ export interface operations {
                      *       "items": [
                      *         {
                      *           "active": true,
-                     *           "created_at": "2026-12-18T16:25:22.334971Z",
-                     *           "id": "b450f5d14f3843a7b5b305b4c364feb9",
-                     *           "last_used_at": "2026-12-18T16:25:27.574323Z",
+                     *           "created_at": "2026-12-18T16:59:25.898174Z",
+                     *           "id": "47699db5f098466bad035f3426f68370",
+                     *           "last_used_at": "2026-12-18T17:02:02.524573Z",
                      *           "name": "initial-admin",
                      *           "revoked_at": null,
                      *           "role": "admin"
                      *         },
                      *         {
                      *           "active": true,
-                     *           "created_at": "2026-12-18T16:25:29.808758Z",
-                     *           "id": "98d2dc2efcea4df1a21d7fb26903f1a1",
+                     *           "created_at": "2026-12-18T17:00:15.861321Z",
+                     *           "id": "23beae5a187e4fa9acabfd03d08ea822",
                      *           "last_used_at": null,
                      *           "name": "spare",
                      *           "revoked_at": null,
@@ -12731,8 +13125,8 @@ export interface operations {
                     /**
                      * @example {
                      *       "active": true,
-                     *       "created_at": "2026-12-18T16:26:02.349785Z",
-                     *       "id": "a05324c6be1341d2bab6013e6776dc49",
+                     *       "created_at": "2026-12-18T17:02:05.556254Z",
+                     *       "id": "1e28b657c03f43e291336157d2fd63c4",
                      *       "last_used_at": null,
                      *       "name": "pipeline",
                      *       "revoked_at": null,
@@ -12819,11 +13213,11 @@ export interface operations {
                     /**
                      * @example {
                      *       "active": false,
-                     *       "created_at": "2026-12-18T16:25:29.808758Z",
-                     *       "id": "98d2dc2efcea4df1a21d7fb26903f1a1",
+                     *       "created_at": "2026-12-18T17:00:15.861321Z",
+                     *       "id": "23beae5a187e4fa9acabfd03d08ea822",
                      *       "last_used_at": null,
                      *       "name": "spare",
-                     *       "revoked_at": "2026-12-18T16:26:02.356457Z",
+                     *       "revoked_at": "2026-12-18T17:02:05.585250Z",
                      *       "role": "viewer"
                      *     }
                      */
@@ -12898,12 +13292,12 @@ export interface operations {
                     /**
                      * @example {
                      *       "alert_horizon_days": 2,
-                     *       "computed_at": "2026-12-18T16:26:02.063573Z",
+                     *       "computed_at": "2026-12-18T17:02:02.602806Z",
                      *       "items": [
                      *         {
-                     *           "dataset_id": "0f56b50271464be0a1f19d76216b8f4d",
+                     *           "dataset_id": "3f54015b7f364b84ac321194beaa2e59",
                      *           "latest": {
-                     *             "computed_at": "2026-12-18T16:25:29.803612Z",
+                     *             "computed_at": "2026-12-18T17:00:15.829654Z",
                      *             "confidence": 0.9,
                      *             "interval_label": "1",
                      *             "last_measurement_at": "1986-10-07T00:00:00Z",
@@ -12930,10 +13324,10 @@ export interface operations {
                      *           },
                      *           "n_refits": 2,
                      *           "name": "first interval",
-                     *           "respin_due_in_days": -14681.396067210138,
+                     *           "respin_due_in_days": -14681.421073451264,
                      *           "respin_interval_in_days": [
-                     *             -14681.608747928587,
-                     *             -14679.496722054293
+                     *             -14681.633754169712,
+                     *             -14679.521728295416
                      *           ],
                      *           "status": "overdue",
                      *           "tau_trend": [
@@ -13014,7 +13408,7 @@ export interface operations {
                      * @example {
                      *       "name": "initial-admin",
                      *       "role": "admin",
-                     *       "token_id": "b450f5d14f3843a7b5b305b4c364feb9"
+                     *       "token_id": "47699db5f098466bad035f3426f68370"
                      *     }
                      */
                     "application/json": components["schemas"]["Identity"];

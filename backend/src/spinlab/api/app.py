@@ -16,6 +16,7 @@ from spinlab.api.auth_guard import install_auth_handlers, require_access
 from spinlab.api.dashboard_files import DashboardFiles
 from spinlab.api.form_text import MultipartTextMiddleware
 from spinlab.api.openapi_examples import install_openapi_examples
+from spinlab.api.openapi_job_results import install_job_result_openapi
 from spinlab.api.openapi_problems import install_problem_openapi
 from spinlab.api.operation_ids import operation_id
 from spinlab.api.problems import install_problem_handlers
@@ -152,6 +153,7 @@ def create_app(settings: Settings | None = None, *, engine: Engine | None = None
     app.include_router(api)
     docs_page.install_docs(app, OPENAPI_URL)
     install_problem_openapi(app, API_PREFIX)
+    install_job_result_openapi(app)
     install_openapi_examples(app)
     _install_security_middleware(app, settings)
     install_observability(app, metrics)  # outermost: times and tags every answer

@@ -57,6 +57,14 @@ def eta_seconds(job: Job, now: datetime) -> float | None:
     return remaining * elapsed / done_now
 
 
+def _tagged(job: Job) -> dict[str, Any] | None:
+    """The stored result with its kind as the discriminator of ``JobOut.result`` (a result
+    is stored without it; see :mod:`spinlab.schemas.job_results`)."""
+    if not isinstance(job.result, dict):
+        return None
+    return {"kind": job.kind, **job.result}
+
+
 def job_out(job: Job, *, with_result: bool = True, now: datetime | None = None) -> JobOut:
     return JobOut(
         id=job.id,
@@ -66,7 +74,7 @@ def job_out(job: Job, *, with_result: bool = True, now: datetime | None = None) 
         progress=JobProgress(done=job.progress_done, total=job.progress_total),
         eta_s=eta_seconds(job, now or utcnow()),
         error=job.error,
-        result=job.result if with_result else None,
+        result=_tagged(job) if with_result else None,
         params=job.params,
         cancel_requested=job.cancel_requested,
         attempts=job.attempts,

@@ -8,7 +8,7 @@ import type { ApiError } from "../../api/client";
 import { type Figure, parseFigure } from "../../charts/figure";
 import { JobProgressView } from "../../components/JobProgress";
 import { ProblemMessage } from "../../components/ProblemMessage";
-import { type Job, type JobResult, jobsApi } from "../../job-tracking/jobs-api";
+import { type JobResult, jobsApi } from "../../job-tracking/jobs-api";
 import { asApiError } from "../../job-tracking/submit";
 import { useJob } from "../../job-tracking/useJob";
 import { ResultSummary } from "../jobs/ResultSummary";
@@ -33,8 +33,8 @@ type FigureState =
   | { readonly state: "idle" | "loading" | "ready" }
   | { readonly state: "failed"; readonly error: ApiError };
 
-function FallbackSummary({ job, result }: { readonly job: Job; readonly result: JobResult }) {
-  const summary = useMemo(() => summarizeResult(job.kind, result), [job.kind, result]);
+function FallbackSummary({ result }: { readonly result: JobResult }) {
+  const summary = useMemo(() => summarizeResult(result), [result]);
   return <ResultSummary summary={summary} />;
 }
 
@@ -46,19 +46,19 @@ export function MapJob({ jobId, onMap, onDismiss }: MapJobProps) {
   const view = useJob(jobId, {
     withResult: true,
     onSettled: (settled) => {
-      if (settled.status !== "succeeded" || settled.result === null) return;
+      if (settled.status !== "succeeded" || settled.result?.kind !== "design-map") return;
       const result = settled.result;
       setFigure({ state: "loading" });
       jobsApi.figures(settled.id).then(
         (answer) => {
           try {
             const map = parseFigure(answer.figures["map"], "figures.map");
-            // The job's result has the shape of the synchronous answer (the kind's contract),
-            // and its stored params are the synchronous body without curves.
+            // The job's result has the shape of the synchronous answer (its schema extends
+            // DesignMapOut), and its stored params are the synchronous body without curves.
             onMapRef.current(
               settled.id,
               requestOfJobInputs(settled.params as DesignMapJobParams),
-              result as unknown as DesignMapResult,
+              result,
               map,
             );
             setFigure({ state: "ready" });
@@ -124,7 +124,7 @@ export function MapJob({ jobId, onMap, onDismiss }: MapJobProps) {
           {figure.state === "failed" && (
             <>
               <ProblemMessage error={figure.error} context="map figure" testId="map-job-error" />
-              {view.result && <FallbackSummary job={job} result={view.result} />}
+              {view.result && <FallbackSummary result={view.result} />}
             </>
           )}
         </>

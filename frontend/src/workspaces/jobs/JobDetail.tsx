@@ -67,7 +67,7 @@ function useJobFigures(jobId: string): Figures {
 }
 
 function Result({ job, result }: { readonly job: Job; readonly result: JobResult }) {
-  const summary = useMemo(() => summarizeResult(job.kind, result), [job.kind, result]);
+  const summary = useMemo(() => summarizeResult(result), [result]);
   const figures = useJobFigures(job.id);
   return (
     <>

@@ -1,32 +1,15 @@
 // What the Jobs workspace shows of a succeeded job: the headline numbers of each kind's result.
-// The result arrives as untyped JSON (its shape is the kind's, not part of the OpenAPI schema),
-// so every member is read through a guard: a missing or malformed member shows as missing
-// rather than breaking the view.
+// The result is typed by the OpenAPI document, one schema per kind told apart by `kind`
+// (`spinlab.schemas.job_results`). Results stored by earlier versions may lack a field added
+// since: such a field reads as missing (null), never as a broken view.
 
-import type { JobKindName, JobResult } from "../../job-tracking/jobs-api";
+import type { JobResult } from "../../job-tracking/jobs-api";
 
-type Json = Readonly<Record<string, unknown>>;
+type ResultOf<K extends JobResult["kind"]> = Extract<JobResult, { readonly kind: K }>;
 
-function record(value: unknown): Json | null {
-  return typeof value === "object" && value !== null && !Array.isArray(value)
-    ? (value as Json)
-    : null;
-}
-
-function num(value: unknown): number | null {
+/** A number the result may lack (an older result) or hold as null (not estimable). */
+function num(value: number | null | undefined): number | null {
   return typeof value === "number" && Number.isFinite(value) ? value : null;
-}
-
-function int(value: unknown): number {
-  return typeof value === "number" && Number.isInteger(value) ? value : 0;
-}
-
-function text(value: unknown): string | null {
-  return typeof value === "string" ? value : null;
-}
-
-function list(value: unknown): readonly unknown[] {
-  return Array.isArray(value) ? value : [];
 }
 
 export interface Percentile {
@@ -137,18 +120,20 @@ export interface WatchRefitSummary {
 export type ResultSummary =
   MonteCarloSummary | DesignMapSummary | RefitSummary | SatelliteSummary | WatchRefitSummary;
 
-function range(values: unknown): readonly [number | null, number | null] {
-  const items = list(values);
-  return [num(items[0]), num(items.at(-1))];
+/** The first and last of a grid axis. */
+function ends(values: readonly number[]): readonly [number | null, number | null] {
+  return [num(values[0]), num(values.at(-1))];
 }
 
 /** Smallest and largest finite value of a nested list (null cells are failed cells). */
-export function extent(rows: unknown): readonly [number | null, number | null] {
+export function extent(
+  rows: readonly (readonly (number | null)[])[],
+): readonly [number | null, number | null] {
   let lo = Infinity;
   let hi = -Infinity;
-  for (const row of list(rows)) {
-    for (const value of list(row)) {
-      if (typeof value === "number" && Number.isFinite(value)) {
+  for (const row of rows) {
+    for (const value of row) {
+      if (value !== null && Number.isFinite(value)) {
         if (value < lo) lo = value;
         if (value > hi) hi = value;
       }
@@ -157,134 +142,116 @@ export function extent(rows: unknown): readonly [number | null, number | null] {
   return lo <= hi ? [lo, hi] : [null, null];
 }
 
-function monteCarlo(result: Json): MonteCarloSummary {
-  const percentiles = Object.entries(record(result["percentiles"]) ?? {})
+function monteCarlo(result: ResultOf<"monte-carlo">): MonteCarloSummary {
+  const percentiles = Object.entries(result.percentiles)
     .map(([p, value]) => ({ p: Number(p), value: num(value) }))
     .filter((entry) => Number.isFinite(entry.p))
     .sort((a, b) => a.p - b.p);
-  const invalid = list(result["invalid"]).flatMap((entry) => {
-    const item = record(entry);
-    const reason = item ? text(item["reason"]) : null;
-    return item && reason !== null ? [{ sample: int(item["sample"]), reason }] : [];
-  });
   return {
     kind: "monte-carlo",
-    model: text(result["model"]) ?? "",
-    quantity: text(result["quantity"]) ?? "",
-    unit: text(result["unit"]) ?? "",
-    seed: num(result["seed"]),
-    nSamples: int(result["n_samples"]),
-    nValid: int(result["n_valid"]),
-    nInvalid: int(result["n_invalid"]),
-    mean: num(result["mean"]),
-    std: num(result["std"]),
-    min: num(result["min"]),
-    max: num(result["max"]),
+    model: result.model,
+    quantity: result.quantity,
+    unit: result.unit,
+    seed: num(result.seed),
+    nSamples: result.n_samples,
+    nValid: result.n_valid,
+    nInvalid: result.n_invalid,
+    mean: num(result.mean),
+    std: num(result.std),
+    min: num(result.min),
+    max: num(result.max),
     percentiles,
-    invalid,
+    invalid: result.invalid,
   };
 }
 
 /** A design-map job's result has the shape of the synchronous `POST /coaxial/design-map`. */
-function designMap(result: Json): DesignMapSummary {
-  const grid = record(result["grid"]) ?? {};
-  const reference = record(result["constant_inertia"]) ?? {};
-  const candidates = list(result["candidates"]).flatMap((entry) => {
-    const c = record(entry);
-    if (c === null) return [];
-    return [
-      {
-        rank: int(c["rank"]),
-        label: text(c["label"]) ?? "",
-        deltaA: num(c["delta_a"]),
-        deltaC: num(c["delta_c"]),
-        region: text(c["region"]) ?? "",
-        metricFull: num(c["metric_full"]),
-        metricAveraged: num(c["metric_averaged"]),
-      },
-    ];
-  });
+function designMap(result: ResultOf<"design-map">): DesignMapSummary {
+  const { grid, constant_inertia: reference } = result;
+  const candidates = result.candidates.map((c) => ({
+    rank: c.rank,
+    label: c.label,
+    deltaA: num(c.delta_a),
+    deltaC: num(c.delta_c),
+    region: c.region,
+    metricFull: num(c.metric_full),
+    metricAveraged: num(c.metric_averaged),
+  }));
   return {
     kind: "design-map",
-    metric: text(result["metric"]) ?? "",
-    unit: text(result["metric_unit"]) ?? "",
-    nA: list(grid["delta_a"]).length,
-    nC: list(grid["delta_c"]).length,
-    deltaARange: range(grid["delta_a"]),
-    deltaCRange: range(grid["delta_c"]),
-    k: num(result["k"]),
-    metricRange: extent(grid["metric_full"]),
-    nFailedCells: int(result["n_failed_cells"]),
-    success: result["success"] === true,
-    message: text(result["message"]) ?? "",
-    constantInertiaFull: num(reference["metric_full"]),
-    constantInertiaAveraged: num(reference["metric_averaged"]),
+    metric: result.metric,
+    unit: result.metric_unit,
+    nA: grid.delta_a.length,
+    nC: grid.delta_c.length,
+    deltaARange: ends(grid.delta_a),
+    deltaCRange: ends(grid.delta_c),
+    k: num(result.k),
+    metricRange: extent(grid.metric_full),
+    nFailedCells: result.n_failed_cells,
+    success: result.success,
+    message: result.message,
+    constantInertiaFull: num(reference.metric_full),
+    constantInertiaAveraged: num(reference.metric_averaged),
     candidates: [...candidates].sort((a, b) => a.rank - b.rank),
   };
 }
 
-function refit(result: Json): RefitSummary {
-  const items = list(result["items"]).flatMap((entry) => {
-    const item = record(entry);
-    if (item === null) return [];
-    return [
-      {
-        datasetId: text(item["dataset_id"]) ?? "",
-        datasetName: text(item["dataset_name"]),
-        fitId: text(item["fit_id"]),
-        error: text(item["error"]),
-        nIntervals: num(item["n_intervals"]),
-        tauWeightedDays: num(item["tau_weighted_days"]),
-        tauWeightedStderrDays: num(item["tau_weighted_stderr_days"]),
-        tauMeanDays: num(item["tau_mean_days"]),
-      },
-    ];
-  });
+function refit(result: ResultOf<"refit">): RefitSummary {
   return {
     kind: "refit",
-    nDatasets: int(result["n_datasets"]),
-    nFitted: int(result["n_fitted"]),
-    nRejected: int(result["n_rejected"]),
-    items,
+    nDatasets: result.n_datasets,
+    nFitted: result.n_fitted,
+    nRejected: result.n_rejected,
+    items: result.items.map((item) => ({
+      datasetId: item.dataset_id,
+      // Absent from results stored before the names were kept.
+      datasetName: item.dataset_name ?? null,
+      fitId: item.fit_id,
+      error: item.error,
+      nIntervals: num(item.n_intervals),
+      tauWeightedDays: num(item.tau_weighted_days),
+      tauWeightedStderrDays: num(item.tau_weighted_stderr_days),
+      tauMeanDays: num(item.tau_mean_days),
+    })),
   };
 }
 
-function watchRefit(result: Json): WatchRefitSummary {
+function watchRefit(result: ResultOf<"watch-refit">): WatchRefitSummary {
   return {
     kind: "watch-refit",
-    datasetId: text(result["dataset_id"]) ?? "",
-    revision: int(result["revision"]),
-    nPoints: int(result["n_points"]),
-    tauDays: num(result["tau_days"]),
-    respinDueAfterLastDays: num(result["respin_due_after_last_days"]),
-    stored: result["stored"] === true,
-    reason: text(result["reason"]),
-    warnings: list(result["warnings"]).flatMap((w) => (typeof w === "string" ? [w] : [])),
+    datasetId: result.dataset_id,
+    revision: result.revision,
+    nPoints: result.n_points,
+    tauDays: num(result.tau_days),
+    respinDueAfterLastDays: num(result.respin_due_after_last_days),
+    stored: result.stored,
+    reason: result.reason,
+    warnings: result.warnings,
   };
 }
 
 /** A satellite-simulation job's result has the shape of `POST /orientation/simulate`. */
-function satellite(result: Json): SatelliteSummary {
-  const t = list(result["t_days"]);
+function satellite(result: ResultOf<"satellite-simulation">): SatelliteSummary {
+  const t = result.t_days;
   return {
     kind: "satellite-simulation",
-    segments: int(result["segments"]),
+    segments: result.segments,
     durationDays: num(t.at(-1)),
     samples: t.length,
-    tauFitDays: num(result["fitted_tau_days"]),
-    tauFitAveragedDays: num(result["fitted_tau_averaged_days"]),
-    invariantDrift: num(result["invariant_drift"]),
-    finalOmega1DegS: num(list(result["omega1_deg_s"]).at(-1)),
-    nfev: int(result["nfev"]),
-    success: result["success"] !== false,
-    message: text(result["message"]) ?? "",
-    warnings: list(result["warnings"]).flatMap((w) => (typeof w === "string" ? [w] : [])),
+    tauFitDays: num(result.fitted_tau_days),
+    tauFitAveragedDays: num(result.fitted_tau_averaged_days),
+    invariantDrift: num(result.invariant_drift),
+    finalOmega1DegS: num(result.omega1_deg_s.at(-1)),
+    nfev: result.nfev,
+    success: result.success,
+    message: result.message,
+    warnings: result.warnings,
   };
 }
 
 /** The summary of a succeeded job's result, by its kind. */
-export function summarizeResult(kind: JobKindName, result: JobResult): ResultSummary {
-  switch (kind) {
+export function summarizeResult(result: JobResult): ResultSummary {
+  switch (result.kind) {
     case "monte-carlo":
       return monteCarlo(result);
     case "design-map":
