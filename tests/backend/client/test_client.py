@@ -76,7 +76,9 @@ def test_every_client_operation_is_in_the_servers_openapi_document(
     gives, and parses the model that the document's success answer refers to."""
     import httpx
 
-    document = httpx.get(f"{server}/api/v1/openapi.json").json()
+    # The first request builds the document (0.7 s idle here): httpx's 5 s default timed out
+    # once on a loaded machine.
+    document = httpx.get(f"{server}/api/v1/openapi.json", timeout=60).json()
     by_id = {
         op["operationId"]: (method.upper(), path, op)
         for path, item in document["paths"].items()
