@@ -6,7 +6,7 @@ Starts ``uvicorn`` on a free loopback port with a throw-away SQLite database, th
 < 1 s on a quiet machine), (3) a dataset list of one dataset, sequentially: the round trip and
 the server's own time from its ``Server-Timing`` header (target < 3 ms), (4) stateless
 ``POST /api/v1/fits/spin-decay`` requests of one 6-point interval per second, and (5) the same
-fit in-process (``spinlab.services.fits.compute_fit``) per second, which shows the HTTP
+fit in-process (``spinlab.services.spin_decay.fits.compute_fit``) per second, which shows the HTTP
 overhead. Medians of 3 to 300 repetitions. ``--baseline-commit REV`` measures REV's code the
 same way in the same run (see ``servers.py``).
 """
@@ -29,8 +29,8 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import servers
 from spinlab.schemas.fits import FitOptions
-from spinlab.services.fit_series import SeriesInput
-from spinlab.services.fits import compute_fit
+from spinlab.services.spin_decay.fit_series import SeriesInput
+from spinlab.services.spin_decay.fits import compute_fit
 
 SIX_POINTS = {
     "t_days": [0, 2, 4, 6, 8, 10],

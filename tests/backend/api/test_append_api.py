@@ -20,7 +20,7 @@ from live_servers import ADMIN_TOKEN
 from spinlab.api.app import create_app
 from spinlab.errors import InputError
 from spinlab.execution.engines import Engine
-from spinlab.services import appends
+from spinlab.services.spin_decay import appends
 from spinlab.settings import Settings
 from spinlab.storage.database import transaction
 from spinlab.storage.events import add_event, events_after, publish_committed

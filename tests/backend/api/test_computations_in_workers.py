@@ -32,7 +32,8 @@ def numerics_removed(monkeypatch: pytest.MonkeyPatch) -> None:
     from spinlab.ingest import log_reader
     from spinlab.physics import coaxial_ensemble, satellite_motion
     from spinlab.reports import html_report
-    from spinlab.services import damper_identification, datasets, fits, respin_planning
+    from spinlab.services import damper_identification
+    from spinlab.services.spin_decay import datasets, fits, respin_planning
 
     for module, name in [
         (coaxial_ensemble, "_integrate_cells"),

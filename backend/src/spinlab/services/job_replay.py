@@ -28,13 +28,14 @@ from spinlab.jobs.validation import parse_params
 from spinlab.limits import check_time_budget, require_at_least, require_at_most
 from spinlab.schemas.coaxial import CoaxialInputs
 from spinlab.schemas.orientation import SimulationRequest
-from spinlab.services import coaxial, orientation_simulation, refit_job
+from spinlab.services import coaxial, orientation_simulation
 from spinlab.services.design_map_job import DesignMapParams, parameters
-from spinlab.services.fit_series import SeriesInput
 from spinlab.services.job_kinds import job_kinds
 from spinlab.services.monte_carlo_job import MonteCarloParams
 from spinlab.services.report_sources import MAX_REPLAY_POINTS
 from spinlab.services.satellite_simulation_job import SatelliteSimulationParams, run_samples
+from spinlab.services.spin_decay import refit_job
+from spinlab.services.spin_decay.fit_series import SeriesInput
 from spinlab.settings import Settings, get_settings
 
 #: Coaxial Monte Carlo samples replayed in one request: each is the simulation of one cell of

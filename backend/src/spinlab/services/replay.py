@@ -15,11 +15,11 @@ from spinlab.errors import InputError
 from spinlab.services import (
     coaxial_errors,
     coaxial_reports,
-    fit_reports,
     job_replay,
     orientation_reports,
     report_sources,
 )
+from spinlab.services.spin_decay import fit_reports
 
 Replayer = Callable[[dict[str, Any]], dict[str, Any]]
 

@@ -14,9 +14,9 @@ from sqlalchemy.orm import Session
 
 from spinlab.errors import Conflict
 from spinlab.schemas.planning import RespinPlanRequest
-from spinlab.services import stored_fits
-from spinlab.services.datasets import require_dataset
 from spinlab.services.jobs import require_job
+from spinlab.services.spin_decay import stored_fits
+from spinlab.services.spin_decay.datasets import require_dataset
 from spinlab.storage import jobs_repository as jobs_repo
 from spinlab.storage import repository
 from spinlab.storage.models import Job

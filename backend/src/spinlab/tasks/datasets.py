@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from spinlab.ingest.log_model import ParsedLog
-from spinlab.services import datasets
+from spinlab.services.spin_decay import datasets
 from spinlab.settings import Settings
 
 

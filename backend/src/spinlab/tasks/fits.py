@@ -7,9 +7,9 @@ from typing import Any
 import pydantic_core
 
 from spinlab.schemas.fits import FigureSet, FitOptions, FitOut, StatelessFitRequest
-from spinlab.services import fit_comparison, fits
-from spinlab.services.compared_fits import ComparedFit
-from spinlab.services.fit_series import SeriesInput
+from spinlab.services.spin_decay import fit_comparison, fits
+from spinlab.services.spin_decay.compared_fits import ComparedFit
+from spinlab.services.spin_decay.fit_series import SeriesInput
 from spinlab.tasks.answers import json_bytes
 
 

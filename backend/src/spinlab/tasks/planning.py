@@ -5,7 +5,7 @@ from __future__ import annotations
 from typing import Any
 
 from spinlab.schemas.planning import RespinPlanRequest
-from spinlab.services import respin_planning
+from spinlab.services.spin_decay import respin_planning
 from spinlab.tasks.answers import json_bytes
 
 

@@ -6,8 +6,8 @@ from typing import Any
 
 from spinlab import units
 from spinlab.schemas.fits import FitOptions
-from spinlab.services import watch_forecast
-from spinlab.services.fit_series import SeriesInput
+from spinlab.services.spin_decay import watch_forecast
+from spinlab.services.spin_decay.fit_series import SeriesInput
 
 
 def refit_current_interval(

@@ -14,8 +14,8 @@ from spinlab.api.dependencies import SessionDep, SettingsDep
 from spinlab.api.reads import read, read_json
 from spinlab.schemas.common import MAX_PAGE, Limit, Offset
 from spinlab.schemas.datasets import DatasetDetail, DatasetList, DatasetOut
-from spinlab.services import appends
-from spinlab.services import datasets as service
+from spinlab.services.spin_decay import appends
+from spinlab.services.spin_decay import datasets as service
 
 router = APIRouter(prefix="/datasets", tags=["datasets"])
 

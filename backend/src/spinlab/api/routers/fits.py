@@ -22,8 +22,8 @@ from spinlab.schemas.fits import (
     FitResultOut,
     StatelessFitRequest,
 )
-from spinlab.services import compared_fits
-from spinlab.services import stored_fits as service
+from spinlab.services.spin_decay import compared_fits
+from spinlab.services.spin_decay import stored_fits as service
 
 router = APIRouter(tags=["fits"])
 

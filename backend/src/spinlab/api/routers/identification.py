@@ -12,7 +12,7 @@ from spinlab.api.dependencies import SessionDep, SettingsDep
 from spinlab.api.problems import PROBLEM_JSON
 from spinlab.errors import InputError
 from spinlab.schemas.identification import IdentifyOut, IdentifyRequest
-from spinlab.services import stored_fits
+from spinlab.services.spin_decay import stored_fits
 
 #: A stored fit named in the body that does not exist.
 FIT_NOT_FOUND: dict[int | str, dict[str, Any]] = {

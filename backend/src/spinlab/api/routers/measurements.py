@@ -16,8 +16,8 @@ from spinlab.auth.tokens import Principal
 from spinlab.errors import InputError, LimitExceeded, SpinlabError
 from spinlab.schemas.appends import AppendOut, RevisionList
 from spinlab.schemas.watches import WatchOut, WatchRequest
-from spinlab.services import appends, watch_refit_job, watches
-from spinlab.services.appends import MAX_REVISION
+from spinlab.services.spin_decay import appends, watch_refit_job, watches
+from spinlab.services.spin_decay.appends import MAX_REVISION
 from spinlab.settings import Settings
 from spinlab.storage.database import transaction
 

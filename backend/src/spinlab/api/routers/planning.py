@@ -12,8 +12,8 @@ from spinlab.api.dependencies import SessionDep, SettingsDep
 from spinlab.api.problems import PROBLEM_JSON
 from spinlab.errors import InputError
 from spinlab.schemas.planning import RespinPlanOut, RespinPlanRequest
-from spinlab.services import stored_fits
-from spinlab.services.respin_limits import pre_check
+from spinlab.services.spin_decay import stored_fits
+from spinlab.services.spin_decay.respin_limits import pre_check
 
 #: A stored fit named in the body that does not exist.
 FIT_NOT_FOUND: dict[int | str, dict[str, Any]] = {

@@ -10,7 +10,7 @@ from spinlab.api.computations import run_task
 from spinlab.api.dependencies import SettingsDep
 from spinlab.api.reads import read
 from spinlab.schemas.watches import WatchList
-from spinlab.services import watches
+from spinlab.services.spin_decay import watches
 
 router = APIRouter(tags=["datasets"])
 

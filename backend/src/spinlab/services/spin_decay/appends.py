@@ -21,7 +21,7 @@ from spinlab.ingest.append import StoredTail, plan_append
 from spinlab.ingest.log_model import ParsedLog
 from spinlab.schemas.appends import AppendOut, RevisionList, RevisionOut
 from spinlab.schemas.datasets import DatasetDetail
-from spinlab.services import datasets
+from spinlab.services.spin_decay import datasets
 from spinlab.settings import Settings
 from spinlab.storage.database import lock_for_write
 from spinlab.storage.events import add_event

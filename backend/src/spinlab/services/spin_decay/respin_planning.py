@@ -27,7 +27,7 @@ from spinlab.schemas.planning import (
     RespinPlanOut,
     RespinPlanRequest,
 )
-from spinlab.services.respin_limits import MAX_SYNC_SAMPLE_STEPS, over_limit, pre_check
+from spinlab.services.spin_decay.respin_limits import MAX_SYNC_SAMPLE_STEPS, over_limit, pre_check
 
 #: λ and ω₀ of the paper, when neither a fit nor the request gives them (FitOptions' defaults).
 DEFAULT_LAMBDA = 0.056

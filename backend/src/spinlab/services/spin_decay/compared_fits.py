@@ -1,5 +1,6 @@
 """The stored fits a comparison (``POST /api/v1/fits/compare``) reads, in the API process;
-the comparison itself is computed in a worker (:mod:`spinlab.services.fit_comparison`)."""
+the comparison itself is computed in a worker
+(:mod:`spinlab.services.spin_decay.fit_comparison`)."""
 
 from __future__ import annotations
 

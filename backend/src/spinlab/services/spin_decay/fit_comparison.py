@@ -8,7 +8,7 @@ options, an excluded point) the errors are positively correlated and the stated 
 the difference is larger than the true one (the test is conservative), which the answer says.
 
 Computed in a worker (:func:`spinlab.tasks.fits.compare_fits`); the fits are read by
-:mod:`spinlab.services.compared_fits` in the API process.
+:mod:`spinlab.services.spin_decay.compared_fits` in the API process.
 """
 
 from __future__ import annotations
@@ -27,7 +27,7 @@ from spinlab.schemas.fit_comparison import (
     SummaryDifferenceOut,
     TauDifferenceOut,
 )
-from spinlab.services.compared_fits import ComparedFit
+from spinlab.services.spin_decay.compared_fits import ComparedFit
 
 #: Two-sided 95 % quantile of the normal distribution.
 Z95 = float(norm.ppf(0.975))

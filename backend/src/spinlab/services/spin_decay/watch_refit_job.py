@@ -7,8 +7,8 @@ it); from that size on the refit is queued as this job, so the append answers at
 the job's id, and the forecast is stored when the job's one chunk is. The job names the
 revision, the interval and its number of points, and carries the watch's options: its plan
 reads the same points whatever has been appended since (a prefix of the stored series), and
-the chunk runs :func:`spinlab.services.watch_forecast.refit_current_interval`, the code of the
-refit before the answer.
+the chunk runs :func:`spinlab.services.spin_decay.watch_forecast.refit_current_interval`, the
+code of the refit before the answer.
 
 The forecast is stored in the transaction of the chunk (:func:`store_forecast`) unless the
 dataset is no longer watched or a forecast of a later revision is stored already (a later
@@ -29,7 +29,7 @@ from spinlab.auth.tokens import Principal
 from spinlab.errors import ParameterError
 from spinlab.jobs.plan import ChunkResult, ChunkTask, IndependentChunks, JobKind
 from spinlab.schemas.watches import WatchRequest
-from spinlab.services import watch_forecast, watches
+from spinlab.services.spin_decay import watch_forecast, watches
 from spinlab.storage import jobs_repository
 from spinlab.storage.models import DatasetWatch, WatchForecast
 

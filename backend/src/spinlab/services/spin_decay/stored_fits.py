@@ -18,8 +18,8 @@ from sqlalchemy.orm import Session
 from spinlab import __version__
 from spinlab.errors import NotFound
 from spinlab.schemas.fits import FitList, FitOptions, FitOut
-from spinlab.services.datasets import require_dataset
-from spinlab.services.fit_series import SeriesInput, dataset_series
+from spinlab.services.spin_decay.datasets import require_dataset
+from spinlab.services.spin_decay.fit_series import SeriesInput, dataset_series
 from spinlab.storage import repository
 from spinlab.storage.database import EncodedJSON
 from spinlab.storage.models import Fit, new_id, utcnow

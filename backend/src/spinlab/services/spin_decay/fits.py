@@ -2,7 +2,7 @@
 
 Units are converted here, at the boundary: requests and stored results speak deg/s and days,
 ``spinlab.fitting`` works in rad/s and seconds. These run in worker processes; what the API
-process does around a stored fit is in :mod:`spinlab.services.stored_fits`.
+process does around a stored fit is in :mod:`spinlab.services.spin_decay.stored_fits`.
 """
 
 from __future__ import annotations
@@ -28,8 +28,8 @@ from spinlab.json_numbers import finite_or_none
 from spinlab.physics import interruption
 from spinlab.physics.applicability import applicability_domain
 from spinlab.schemas.fits import FitOptions, FitResultOut, StatelessFitRequest
-from spinlab.services.datasets import SALYUT7_EXAMPLE
-from spinlab.services.fit_series import SeriesInput
+from spinlab.services.spin_decay.datasets import SALYUT7_EXAMPLE
+from spinlab.services.spin_decay.fit_series import SeriesInput
 
 #: Intervals one figure of a fit draws (two traces each): a fit of 10,000 intervals made
 #: figures of 50–60 s and half a gigabyte. The rest is in the fit's JSON and its CSV export.

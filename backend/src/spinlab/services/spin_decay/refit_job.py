@@ -2,10 +2,11 @@
 
 One chunk per dataset. The series are read from the database by the runner and shipped to the
 worker with the chunk, so workers need no database access; the worker runs
-:func:`spinlab.services.fits.compute_fit`, the same code as ``POST /datasets/{id}/fits``, and
-the runner stores the fit in the ``fits`` table in the same transaction as the chunk, so each
-refitted dataset has its fit listed beside those made one by one. A dataset whose fit is
-rejected (too few points, no convergence) is reported in the result, not a job failure.
+:func:`spinlab.services.spin_decay.fits.compute_fit`, the same code as
+``POST /datasets/{id}/fits``, and the runner stores the fit in the ``fits`` table in the same
+transaction as the chunk, so each refitted dataset has its fit listed beside those made one by
+one. A dataset whose fit is rejected (too few points, no convergence) is reported in the
+result, not a job failure.
 """
 
 from __future__ import annotations
@@ -22,8 +23,8 @@ from spinlab import __version__
 from spinlab.errors import ParameterError, SpinlabError
 from spinlab.jobs.plan import ChunkResult, ChunkTask, IndependentChunks, JobKind
 from spinlab.schemas.fits import FitOptions
-from spinlab.services.fit_series import SeriesInput
-from spinlab.services.fits import compute_fit
+from spinlab.services.spin_decay.fit_series import SeriesInput
+from spinlab.services.spin_decay.fits import compute_fit
 from spinlab.storage import repository
 
 SUMMARY_FIELDS = ("n_intervals", "tau_mean_days", "tau_std_days", "tau_weighted_days",

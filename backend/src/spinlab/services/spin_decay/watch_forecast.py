@@ -26,7 +26,7 @@ from spinlab.fitting.spin_decay import fit_interval
 from spinlab.json_numbers import finite_or_none
 from spinlab.physics.applicability import ApplicabilityDomain, applicability_domain
 from spinlab.schemas.fits import FitOptions
-from spinlab.services.fit_series import SeriesInput
+from spinlab.services.spin_decay.fit_series import SeriesInput
 
 #: Monte Carlo samples of (Ω₀, τ): the 2.5 % quantile then rests on 500 of them.
 N_SAMPLES = 20_000

@@ -5,7 +5,7 @@ current interval is read here (:func:`prepare_refit`), refitted and forecast by
 :func:`spinlab.tasks.watches.refit_current_interval`, and the forecast stored here
 (:func:`store_forecast`) as one more row of the watch's history. The refit runs before the
 answer while the interval is small, and as a ``watch-refit`` job
-(:mod:`spinlab.services.watch_refit_job`) from ``watch_refit_job_min_points`` points on.
+(:mod:`spinlab.services.spin_decay.watch_refit_job`) from ``watch_refit_job_min_points`` points on.
 """
 
 from __future__ import annotations
@@ -28,8 +28,8 @@ from spinlab.schemas.watches import (
     WatchStatus,
     WatchSummary,
 )
-from spinlab.services.datasets import require_dataset
-from spinlab.services.fit_series import SeriesInput
+from spinlab.services.spin_decay.datasets import require_dataset
+from spinlab.services.spin_decay.fit_series import SeriesInput
 from spinlab.storage import repository
 from spinlab.storage.database import transaction
 from spinlab.storage.events import add_event
