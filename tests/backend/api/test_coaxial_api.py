@@ -19,8 +19,8 @@ from spinlab.api.app import create_app
 from spinlab.physics.coaxial_comparison import compare_with_approximations
 from spinlab.physics.coaxial_design_map import DesignMap
 from spinlab.physics.coaxial_presets import PAPER_EXAMPLE_INPUTS, paper_example
-from spinlab.services import coaxial as coaxial_service
-from spinlab.services.design_map_job import DesignMapParams
+from spinlab.services.coaxial import simulation as coaxial_service
+from spinlab.services.coaxial.design_map_job import DesignMapParams
 from spinlab.settings import Settings
 
 SIMULATE = "/api/v1/coaxial/simulate"

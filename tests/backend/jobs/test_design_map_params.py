@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from spinlab.schemas.coaxial import DesignMapGrid, DesignMapRequest
-from spinlab.services.design_map_job import DesignMapParams
+from spinlab.services.coaxial.design_map_job import DesignMapParams
 
 
 def test_route_and_job_share_every_grid_field_with_its_bounds_and_description() -> None:

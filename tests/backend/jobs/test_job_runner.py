@@ -120,7 +120,7 @@ def test_job_resumes_from_its_stored_chunks(factory: sessionmaker[Session]) -> N
     with transaction(factory) as session:
         assert repo.claim_job(session, job_id, "dead-runner", now=utcnow())
     params = job(factory, job_id).params
-    from spinlab.services.design_map_job import DesignMapParams, plan_design_map
+    from spinlab.services.coaxial.design_map_job import DesignMapParams, plan_design_map
 
     plan = plan_design_map(DesignMapParams.model_validate(params), None)  # type: ignore[arg-type]
     done = {t.position: t.fn(*t.args) for t in plan.ready({})[:2]}

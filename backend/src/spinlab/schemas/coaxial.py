@@ -244,9 +244,9 @@ class DesignMapGrid(BaseModel):
     """The Fig. 3 map over an n_a × n_c grid of {Δ_A, Δ_C}: what the route and the job share.
 
     The synchronous route (:class:`DesignMapRequest`) adds the θ(t) curves; the
-    ``design-map`` job (``spinlab.services.design_map_job.DesignMapParams``) adds its chunking. The
-    number of cells is bounded apart: ``max_sync_cells`` for the route, 2²⁰ (1024 × 1024)
-    for a job.
+    ``design-map`` job (``spinlab.services.coaxial.design_map_job.DesignMapParams``) adds its
+    chunking. The number of cells is bounded apart: ``max_sync_cells`` for the route, 2²⁰
+    (1024 × 1024) for a job.
     """
 
     model_config = ConfigDict(extra="forbid", allow_inf_nan=False)

@@ -1,7 +1,7 @@
 """Every kind of job of the service, registered in the runner's registry.
 
 Each kind lives with the use cases of its domain: the coaxial design map
-(:mod:`~spinlab.services.design_map_job`), the satellite simulation
+(:mod:`~spinlab.services.coaxial.design_map_job`), the satellite simulation
 (:mod:`~spinlab.services.satellite_simulation_job`), the Monte Carlo dispersion study of either
 model (:mod:`~spinlab.services.monte_carlo_job`), the refit of a dataset's intervals
 (:mod:`~spinlab.services.spin_decay.refit_job`) and the refit of a watched dataset's current
@@ -14,7 +14,8 @@ and one line here.
 from __future__ import annotations
 
 from spinlab.jobs.registry import JOB_KINDS, JobKinds
-from spinlab.services import design_map_job, monte_carlo_job, satellite_simulation_job
+from spinlab.services import monte_carlo_job, satellite_simulation_job
+from spinlab.services.coaxial import design_map_job
 from spinlab.services.spin_decay import refit_job, watch_refit_job
 
 for _kind in (

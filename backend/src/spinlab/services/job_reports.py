@@ -24,8 +24,9 @@ from spinlab.reports.html_report import Report, Table
 from spinlab.reports.number_text import significant
 from spinlab.schemas.coaxial import METRIC_UNITS, CoaxialInputs, CurvePointIn, CurvesRequest
 from spinlab.schemas.orientation import SimulationRequest
-from spinlab.services import coaxial, orientation
-from spinlab.services.coaxial_reports import input_rows as coaxial_input_rows
+from spinlab.services import orientation
+from spinlab.services.coaxial import simulation as coaxial
+from spinlab.services.coaxial.reports import input_rows as coaxial_input_rows
 from spinlab.services.orientation_evolution import moment_from
 from spinlab.services.orientation_reports import common_inputs as orientation_inputs
 from spinlab.services.orientation_reports import (

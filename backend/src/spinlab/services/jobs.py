@@ -27,7 +27,7 @@ from spinlab.schemas.jobs import (
     JobStatus,
     SubmittedKindName,
 )
-from spinlab.services.design_map_job import DesignMapParams
+from spinlab.services.coaxial.design_map_job import DesignMapParams
 from spinlab.services.job_kinds import job_kinds
 from spinlab.settings import Settings
 from spinlab.storage import jobs_repository as repo

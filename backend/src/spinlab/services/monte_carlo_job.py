@@ -34,7 +34,7 @@ from spinlab.physics.coaxial_ensemble import integrate_ensemble
 from spinlab.physics.orientation_checks import validate_orientation_inputs
 from spinlab.schemas.coaxial import METRIC_UNITS, CoaxialInputs
 from spinlab.schemas.orientation import SimulationRequest
-from spinlab.services.design_map_job import KERNEL_LOCK, centre_of_mass, parameters
+from spinlab.services.coaxial.design_map_job import KERNEL_LOCK, centre_of_mass, parameters
 from spinlab.services.orientation import api_fields
 from spinlab.services.orientation_evolution import moment_from
 from spinlab.services.orientation_inputs import damper_from

@@ -5,7 +5,9 @@ from __future__ import annotations
 from spinlab.reports.html_report import render
 from spinlab.schemas.coaxial import CurvesRequest, DesignMapRequest, SimulateRequest
 from spinlab.schemas.coaxial_errors import ApproximationErrorsRequest
-from spinlab.services import coaxial, coaxial_errors, coaxial_reports
+from spinlab.services.coaxial import approximation_errors as coaxial_errors
+from spinlab.services.coaxial import reports as coaxial_reports
+from spinlab.services.coaxial import simulation as coaxial
 from spinlab.settings import Settings
 from spinlab.tasks.answers import json_bytes
 

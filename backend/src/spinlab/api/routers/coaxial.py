@@ -19,7 +19,7 @@ from spinlab.schemas.coaxial import (
     SimulationOut,
 )
 from spinlab.schemas.coaxial_errors import ApproximationErrorScanOut, ApproximationErrorsRequest
-from spinlab.services import coaxial_presets
+from spinlab.services.coaxial import preset as coaxial_preset
 
 router = APIRouter(prefix="/coaxial", tags=["coaxial"])
 
@@ -85,4 +85,4 @@ async def approximation_errors(
 @router.get("/preset", response_model=PresetOut)
 def preset() -> PresetOut:
     """The §4 example of the coaxial paper and seven illustrative candidate points."""
-    return coaxial_presets.preset()
+    return coaxial_preset.preset()

@@ -31,9 +31,9 @@ from spinlab.schemas.coaxial_errors import (
     ApproximationErrorScanOut,
     ApproximationErrorsRequest,
 )
-from spinlab.services.coaxial import MAX_SYNC_PERIODS, nutation_periods
-from spinlab.services.coaxial_reports import under_inputs
-from spinlab.services.design_map_job import parameters
+from spinlab.services.coaxial.design_map_job import parameters
+from spinlab.services.coaxial.reports import under_inputs
+from spinlab.services.coaxial.simulation import MAX_SYNC_PERIODS, nutation_periods
 from spinlab.settings import Settings, get_settings
 
 KIND = "coaxial-approximation-errors"

@@ -45,7 +45,7 @@ from spinlab.schemas.coaxial import (
     SimulateRequest,
     SimulationOut,
 )
-from spinlab.services.design_map_job import KERNEL_LOCK, centre_of_mass, parameters
+from spinlab.services.coaxial.design_map_job import KERNEL_LOCK, centre_of_mass, parameters
 from spinlab.settings import Settings
 
 #: Cells of one synchronous map (a 64 × 64 map answers in about a second).

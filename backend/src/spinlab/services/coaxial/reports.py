@@ -23,7 +23,7 @@ from spinlab.schemas.coaxial import (
     DesignMapRequest,
     SimulateRequest,
 )
-from spinlab.services import coaxial
+from spinlab.services.coaxial import simulation as coaxial
 from spinlab.settings import Settings, get_settings
 
 SIMULATION_KIND = "coaxial-simulation"
