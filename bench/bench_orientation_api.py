@@ -8,8 +8,9 @@ and times
 (1) the request over HTTP, without and with ``?figures=true`` (best of ``--repeats``), after one
     short warm-up request (the server compiles the integrator in the background at start-up;
     the time until that is done is printed as well);
-(2) the same computation in-process (``spinlab.services.orientation.compute_simulation``), the
-    baseline that shows what HTTP, validation and JSON add.
+(2) the same computation in-process
+    (``spinlab.services.orientation.simulation.compute_simulation``), the baseline that shows
+    what HTTP, validation and JSON add.
 """
 
 from __future__ import annotations
@@ -30,7 +31,7 @@ from typing import Any
 import httpx
 
 from spinlab.schemas.orientation import SimulationRequest
-from spinlab.services.orientation import compute_simulation
+from spinlab.services.orientation.simulation import compute_simulation
 from spinlab.settings import Settings
 
 TARGET_S = 1.0

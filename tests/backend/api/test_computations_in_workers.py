@@ -32,7 +32,7 @@ def numerics_removed(monkeypatch: pytest.MonkeyPatch) -> None:
     from spinlab.ingest import log_reader
     from spinlab.physics import coaxial_ensemble, satellite_motion
     from spinlab.reports import html_report
-    from spinlab.services import damper_identification
+    from spinlab.services.orientation import damper_identification
     from spinlab.services.spin_decay import datasets, fits, respin_planning
 
     for module, name in [

@@ -22,9 +22,9 @@ from spinlab.physics.dampers import flywheel_damper
 from spinlab.physics.satellite_motion import simulate
 from spinlab.schemas.orientation import OrientationSimulationOut, SimulationRequest
 from spinlab.services import monte_carlo_job as monte_carlo
-from spinlab.services import satellite_simulation_job as satellite_simulation
 from spinlab.services.coaxial import design_map_job as design_map
-from spinlab.services.orientation import compute_simulation
+from spinlab.services.orientation import satellite_simulation_job as satellite_simulation
+from spinlab.services.orientation.decay_law import compute_simulation
 from spinlab.settings import Settings
 
 SATELLITE: dict[str, Any] = {

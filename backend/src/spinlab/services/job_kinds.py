@@ -2,8 +2,8 @@
 
 Each kind lives with the use cases of its domain: the coaxial design map
 (:mod:`~spinlab.services.coaxial.design_map_job`), the satellite simulation
-(:mod:`~spinlab.services.satellite_simulation_job`), the Monte Carlo dispersion study of either
-model (:mod:`~spinlab.services.monte_carlo_job`), the refit of a dataset's intervals
+(:mod:`~spinlab.services.orientation.satellite_simulation_job`), the Monte Carlo dispersion
+study of either model (:mod:`~spinlab.services.monte_carlo_job`), the refit of a dataset's intervals
 (:mod:`~spinlab.services.spin_decay.refit_job`) and the refit of a watched dataset's current
 interval (:mod:`~spinlab.services.spin_decay.watch_refit_job`, queued by an append, not by
 clients). Importing this module registers them, in this order, in
@@ -14,8 +14,9 @@ and one line here.
 from __future__ import annotations
 
 from spinlab.jobs.registry import JOB_KINDS, JobKinds
-from spinlab.services import monte_carlo_job, satellite_simulation_job
+from spinlab.services import monte_carlo_job
 from spinlab.services.coaxial import design_map_job
+from spinlab.services.orientation import satellite_simulation_job
 from spinlab.services.spin_decay import refit_job, watch_refit_job
 
 for _kind in (

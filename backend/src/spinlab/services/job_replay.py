@@ -28,13 +28,16 @@ from spinlab.jobs.validation import parse_params
 from spinlab.limits import check_time_budget, require_at_least, require_at_most
 from spinlab.schemas.coaxial import CoaxialInputs
 from spinlab.schemas.orientation import SimulationRequest
-from spinlab.services import orientation_simulation
 from spinlab.services.coaxial import simulation as coaxial
 from spinlab.services.coaxial.design_map_job import DesignMapParams, parameters
 from spinlab.services.job_kinds import job_kinds
 from spinlab.services.monte_carlo_job import MonteCarloParams
+from spinlab.services.orientation import simulation as orientation_simulation
+from spinlab.services.orientation.satellite_simulation_job import (
+    SatelliteSimulationParams,
+    run_samples,
+)
 from spinlab.services.report_sources import MAX_REPLAY_POINTS
-from spinlab.services.satellite_simulation_job import SatelliteSimulationParams, run_samples
 from spinlab.services.spin_decay import refit_job
 from spinlab.services.spin_decay.fit_series import SeriesInput
 from spinlab.settings import Settings, get_settings

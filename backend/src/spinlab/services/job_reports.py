@@ -24,19 +24,19 @@ from spinlab.reports.html_report import Report, Table
 from spinlab.reports.number_text import significant
 from spinlab.schemas.coaxial import METRIC_UNITS, CoaxialInputs, CurvePointIn, CurvesRequest
 from spinlab.schemas.orientation import SimulationRequest
-from spinlab.services import orientation
 from spinlab.services.coaxial import simulation as coaxial
 from spinlab.services.coaxial.reports import input_rows as coaxial_input_rows
-from spinlab.services.orientation_evolution import moment_from
-from spinlab.services.orientation_reports import common_inputs as orientation_inputs
-from spinlab.services.orientation_reports import (
+from spinlab.services.orientation import decay_law as orientation
+from spinlab.services.orientation.evolution import moment_from
+from spinlab.services.orientation.reports import common_inputs as orientation_inputs
+from spinlab.services.orientation.reports import (
     crossing_table,
     damper_name,
     domain_table,
     first_last,
 )
+from spinlab.services.orientation.satellite_simulation_job import SatelliteSimulationParams
 from spinlab.services.report_sources import JobSource
-from spinlab.services.satellite_simulation_job import SatelliteSimulationParams
 from spinlab.settings import Settings
 from spinlab.storage.models import Job
 

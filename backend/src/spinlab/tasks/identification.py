@@ -5,7 +5,7 @@ from __future__ import annotations
 from typing import Any
 
 from spinlab.schemas.identification import IdentifyRequest
-from spinlab.services import damper_identification
+from spinlab.services.orientation import damper_identification
 from spinlab.tasks.answers import json_bytes
 
 

@@ -11,7 +11,9 @@ from spinlab.schemas.orientation import (
     ResonancesRequest,
     SimulationRequest,
 )
-from spinlab.services import orientation, orientation_reports, required_moments
+from spinlab.services.orientation import decay_law as orientation
+from spinlab.services.orientation import reports as orientation_reports
+from spinlab.services.orientation import required_moments
 from spinlab.settings import Settings
 from spinlab.tasks.answers import json_bytes
 

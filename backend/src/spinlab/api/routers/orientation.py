@@ -25,7 +25,7 @@ from spinlab.schemas.orientation import (
     ResonancesRequest,
     SimulationRequest,
 )
-from spinlab.services import orientation_preset
+from spinlab.services.orientation import preset as orientation_preset
 
 router = APIRouter(prefix="/orientation", tags=["orientation"])
 

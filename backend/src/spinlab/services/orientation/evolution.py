@@ -33,7 +33,7 @@ from spinlab.physics.external_moments import (
     external_moment,
 )
 from spinlab.schemas.orientation import ExternalMomentIn
-from spinlab.services.orientation_inputs import api_fields, days, deg, resonance_json
+from spinlab.services.orientation.inputs import api_fields, days, deg, resonance_json
 
 
 def needs_evolution(

@@ -37,13 +37,13 @@ from spinlab.physics.resonance_crossing import (
 )
 from spinlab.physics.satellite_motion import SimulationResult, simulate
 from spinlab.schemas.orientation import OrientationSimulationOut, SimulationRequest
-from spinlab.services.orientation_evolution import (
+from spinlab.services.orientation.evolution import (
     evolution_json,
     evolution_warnings,
     moment_from,
     needs_evolution,
 )
-from spinlab.services.orientation_inputs import (
+from spinlab.services.orientation.inputs import (
     api_fields,
     applicability_json,
     averaged_damper_of,

@@ -47,9 +47,9 @@ from spinlab.physics.satellite_motion import (
     rigid_jacobi_integral,
 )
 from spinlab.schemas.orientation import SimulationRequest
-from spinlab.services.orientation import MIN_RUN_SAMPLES, api_fields, simulation_json
-from spinlab.services.orientation_inputs import averaged_damper_of
-from spinlab.services.orientation_simulation import FullResult, full_inputs, integrate
+from spinlab.services.orientation.decay_law import MIN_RUN_SAMPLES, api_fields, simulation_json
+from spinlab.services.orientation.inputs import averaged_damper_of
+from spinlab.services.orientation.simulation import FullResult, full_inputs, integrate
 
 #: Default number of segments of a run (each of whole revolutions).
 DEFAULT_SEGMENTS = 50

@@ -1,8 +1,8 @@
 """Orientation-regime use cases: conical precession, resonances, applicability domain, averaged
 decay laws and the full equations of motion, as stateless computations.
 
-The inputs and their units live in :mod:`spinlab.services.orientation_inputs`, the full
-equations in :mod:`spinlab.services.orientation_simulation`; this module is what the routes,
+The inputs and their units live in :mod:`spinlab.services.orientation.inputs`, the full
+equations in :mod:`spinlab.services.orientation.simulation`; this module is what the routes,
 the reports and the jobs call.
 """
 
@@ -40,14 +40,14 @@ from spinlab.schemas.orientation import (
     ResonancesOut,
     ResonancesRequest,
 )
-from spinlab.services.orientation_evolution import (
+from spinlab.services.orientation.evolution import (
     evolution_series,
     evolution_warnings,
     moment_from,
     needs_evolution,
     tau_local,
 )
-from spinlab.services.orientation_inputs import (
+from spinlab.services.orientation.inputs import (
     api_fields,
     applicability_json,
     check_satellite,
@@ -62,7 +62,7 @@ from spinlab.services.orientation_inputs import (
     resonance_json,
     synchronous_limit_days,
 )
-from spinlab.services.orientation_preset import (
+from spinlab.services.orientation.preset import (
     PRESET_AXIS,
     PRESET_FLYWHEEL,
     PRESET_LAMBDA,
@@ -70,7 +70,7 @@ from spinlab.services.orientation_preset import (
     PRESET_OMEGA_INITIAL_DEG_S,
     preset,
 )
-from spinlab.services.orientation_simulation import (
+from spinlab.services.orientation.simulation import (
     MIN_RUN_SAMPLES,
     SIMULATION_JOB,
     compute_simulation,

@@ -22,9 +22,9 @@ from spinlab.schemas.orientation import (
     RequiredMomentsRequest,
     SimulationRequest,
 )
-from spinlab.services import orientation
-from spinlab.services.orientation_evolution import moment_from
-from spinlab.services.required_moments import required_moments
+from spinlab.services.orientation import decay_law as orientation
+from spinlab.services.orientation.evolution import moment_from
+from spinlab.services.orientation.required_moments import required_moments
 from spinlab.settings import Settings, get_settings
 
 SIMULATION_KIND = "orientation-simulation"
