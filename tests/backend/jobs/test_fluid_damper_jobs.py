@@ -18,7 +18,7 @@ from spinlab.physics.fluid_damper_motion import FluidSimulationResult, simulate_
 from spinlab.schemas.orientation import OrientationSimulationOut, SimulationRequest
 from spinlab.services import monte_carlo_job as monte_carlo
 from spinlab.services.orientation import satellite_simulation_job as satellite_simulation
-from spinlab.services.orientation.decay_law import compute_simulation
+from spinlab.services.orientation.simulation import compute_simulation
 from spinlab.settings import Settings
 
 OMEGA0 = math.radians(0.067)

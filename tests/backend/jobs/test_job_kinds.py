@@ -24,7 +24,7 @@ from spinlab.schemas.orientation import OrientationSimulationOut, SimulationRequ
 from spinlab.services import monte_carlo_job as monte_carlo
 from spinlab.services.coaxial import design_map_job as design_map
 from spinlab.services.orientation import satellite_simulation_job as satellite_simulation
-from spinlab.services.orientation.decay_law import compute_simulation
+from spinlab.services.orientation.simulation import compute_simulation
 from spinlab.settings import Settings
 
 SATELLITE: dict[str, Any] = {

@@ -35,7 +35,7 @@ STOP_GRACE_S = 1.0
 #: Kernels compiled (or loaded from numba's cache) when a worker process starts.
 WARM_UP_TASKS = (
     "spinlab.services.coaxial.simulation:warm_up",
-    "spinlab.services.orientation.decay_law:warm_up",
+    "spinlab.services.orientation.simulation:warm_up",
 )
 
 

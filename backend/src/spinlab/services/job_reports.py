@@ -26,7 +26,6 @@ from spinlab.schemas.coaxial import METRIC_UNITS, CoaxialInputs, CurvePointIn, C
 from spinlab.schemas.orientation import SimulationRequest
 from spinlab.services.coaxial import simulation as coaxial
 from spinlab.services.coaxial.reports import input_rows as coaxial_input_rows
-from spinlab.services.orientation import decay_law as orientation
 from spinlab.services.orientation.evolution import moment_from
 from spinlab.services.orientation.reports import common_inputs as orientation_inputs
 from spinlab.services.orientation.reports import (
@@ -36,6 +35,7 @@ from spinlab.services.orientation.reports import (
     first_last,
 )
 from spinlab.services.orientation.satellite_simulation_job import SatelliteSimulationParams
+from spinlab.services.orientation.simulation import simulation_figures
 from spinlab.services.report_sources import JobSource
 from spinlab.settings import Settings
 from spinlab.storage.models import Job
@@ -59,9 +59,7 @@ def figures_of(source: JobSource) -> dict[str, dict[str, Any]]:
     if job.kind == "design-map":
         return coaxial_figures.design_map_figures(result)
     if job.kind == "satellite-simulation":
-        figures: dict[str, dict[str, Any]] = orientation.simulation_figures(
-            _satellite_request(job), result
-        )
+        figures: dict[str, dict[str, Any]] = simulation_figures(_satellite_request(job), result)
         return figures
     if job.kind == "monte-carlo":
         return monte_carlo_figures.monte_carlo_figures(result, job.params)
@@ -266,7 +264,7 @@ def _satellite_report(job: Job) -> Report:
             ),
             domain_table(result["applicability"]),
         ],
-        figures=orientation.simulation_figures(request, result),
+        figures=simulation_figures(request, result),
         replay={},
         warnings=list(result["warnings"]),
     )

@@ -35,9 +35,9 @@ from spinlab.physics.orientation_checks import validate_orientation_inputs
 from spinlab.schemas.coaxial import METRIC_UNITS, CoaxialInputs
 from spinlab.schemas.orientation import SimulationRequest
 from spinlab.services.coaxial.design_map_job import KERNEL_LOCK, centre_of_mass, parameters
-from spinlab.services.orientation.decay_law import api_fields
+from spinlab.services.orientation.dampers import damper_from
 from spinlab.services.orientation.evolution import moment_from
-from spinlab.services.orientation.inputs import damper_from
+from spinlab.services.orientation.field_errors import api_fields
 from spinlab.services.orientation.satellite_simulation_job import si_inputs
 from spinlab.services.orientation.simulation import integrate
 

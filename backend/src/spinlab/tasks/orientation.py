@@ -11,31 +11,34 @@ from spinlab.schemas.orientation import (
     ResonancesRequest,
     SimulationRequest,
 )
-from spinlab.services.orientation import decay_law as orientation
+from spinlab.services.orientation import applicability as applicability_domain
+from spinlab.services.orientation import decay_law as decay_laws
+from spinlab.services.orientation import precession as conical_precession
 from spinlab.services.orientation import reports as orientation_reports
 from spinlab.services.orientation import required_moments
+from spinlab.services.orientation import simulation as full_equations
 from spinlab.settings import Settings
 from spinlab.tasks.answers import json_bytes
 
 
 def precession(request: PrecessionRequest) -> bytes:
-    return json_bytes(orientation.precession(request))
+    return json_bytes(conical_precession.precession(request))
 
 
 def resonances(request: ResonancesRequest) -> bytes:
-    return json_bytes(orientation.find_resonances(request))
+    return json_bytes(conical_precession.find_resonances(request))
 
 
 def applicability(request: ApplicabilityRequest, figures: bool) -> bytes:
-    return json_bytes(orientation.applicability(request, figures=figures))
+    return json_bytes(applicability_domain.applicability(request, figures=figures))
 
 
 def decay_law(request: DecayLawRequest, settings: Settings, figures: bool) -> bytes:
-    return json_bytes(orientation.decay_law_result(request, settings, figures=figures))
+    return json_bytes(decay_laws.decay_law_result(request, settings, figures=figures))
 
 
 def simulate(request: SimulationRequest, settings: Settings, figures: bool) -> bytes:
-    return json_bytes(orientation.simulation_result(request, settings, figures=figures))
+    return json_bytes(full_equations.simulation_result(request, settings, figures=figures))
 
 
 def simulation_report(request: SimulationRequest, settings: Settings) -> bytes:

@@ -25,7 +25,7 @@ from spinlab.schemas.identification import (
     IdentifyOut,
     IdentifyRequest,
 )
-from spinlab.services.orientation.inputs import api_fields
+from spinlab.services.orientation.field_errors import api_fields
 
 #: API name of a free parameter → its name in the numerics.
 _NUMERICS = {

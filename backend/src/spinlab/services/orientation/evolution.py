@@ -33,7 +33,9 @@ from spinlab.physics.external_moments import (
     external_moment,
 )
 from spinlab.schemas.orientation import ExternalMomentIn
-from spinlab.services.orientation.inputs import api_fields, days, deg, resonance_json
+from spinlab.services.orientation.applicability import resonance_json
+from spinlab.services.orientation.field_errors import api_fields
+from spinlab.services.orientation.inputs import days, deg
 
 
 def needs_evolution(

@@ -22,9 +22,10 @@ from spinlab.schemas.orientation import (
     RequiredMomentsRequest,
     SimulationRequest,
 )
-from spinlab.services.orientation import decay_law as orientation
+from spinlab.services.orientation.decay_law import compute_decay_law, decay_law_figures
 from spinlab.services.orientation.evolution import moment_from
 from spinlab.services.orientation.required_moments import required_moments
+from spinlab.services.orientation.simulation import compute_simulation, simulation_figures
 from spinlab.settings import Settings, get_settings
 
 SIMULATION_KIND = "orientation-simulation"
@@ -40,14 +41,14 @@ def replay_simulation(payload: dict[str, Any]) -> dict[str, Any]:
     """Recompute a simulation from the replay JSON of its report."""
     request = SimulationRequest.model_validate(payload["inputs"])
     with fields_under("inputs."):
-        return orientation.compute_simulation(request, get_settings())
+        return compute_simulation(request, get_settings())
 
 
 def replay_decay_law(payload: dict[str, Any]) -> dict[str, Any]:
     """Recompute an averaged decay law from the replay JSON of its report."""
     request = DecayLawRequest.model_validate(payload["inputs"])
     with fields_under("inputs."):
-        return orientation.compute_decay_law(request, get_settings())
+        return compute_decay_law(request, get_settings())
 
 
 def replay_required_moments(payload: dict[str, Any]) -> dict[str, Any]:
@@ -162,7 +163,7 @@ def first_last(values: list[float | None]) -> str:
 
 def simulation_report(request: SimulationRequest, settings: Settings) -> Report:
     """The report of one run of the full equations beside the averaged theory."""
-    result = orientation.compute_simulation(request, settings)
+    result = compute_simulation(request, settings)
     decay = Table(
         "Decay time τ",
         ["quantity", "value (days)"],
@@ -230,7 +231,7 @@ def simulation_report(request: SimulationRequest, settings: Settings) -> Report:
         f"averaged law (2.8) and the closed form {closed}",
         inputs=inputs,
         tables=[*tables, domain_table(result["applicability"])],
-        figures=orientation.simulation_figures(request, result),
+        figures=simulation_figures(request, result),
         replay=_replay(SIMULATION_KIND, request),
         warnings=list(result["warnings"]),
     )
@@ -238,7 +239,7 @@ def simulation_report(request: SimulationRequest, settings: Settings) -> Report:
 
 def decay_law_report(request: DecayLawRequest, settings: Settings) -> Report:
     """The report of one averaged decay law Ω(t)."""
-    result = orientation.compute_decay_law(request, settings)
+    result = compute_decay_law(request, settings)
     omega = result["omega_deg_s"]
     rows = [
         ["Ω at start → end (deg/s)", f"{significant(omega[0], 5)} → {significant(omega[-1], 5)}"],
@@ -271,7 +272,7 @@ def decay_law_report(request: DecayLawRequest, settings: Settings) -> Report:
             Table("Decay", ["quantity", "value"], rows),
             domain_table(result["applicability"]),
         ],
-        figures=orientation.decay_law_figures(request, result),
+        figures=decay_law_figures(request, result),
         replay=_replay(DECAY_LAW_KIND, request),
         warnings=list(result["warnings"]),
     )

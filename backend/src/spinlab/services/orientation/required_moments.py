@@ -17,7 +17,7 @@ from spinlab.physics.external_moments import (
     required_external_moments,
 )
 from spinlab.schemas.orientation import RequiredMomentsOut, RequiredMomentsRequest
-from spinlab.services.orientation.inputs import api_fields
+from spinlab.services.orientation.field_errors import api_fields
 
 # Ω(t) of the figure: enough points that the exponential's curvature reads smooth.
 FIGURE_SAMPLES = 201

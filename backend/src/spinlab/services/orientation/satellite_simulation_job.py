@@ -47,9 +47,15 @@ from spinlab.physics.satellite_motion import (
     rigid_jacobi_integral,
 )
 from spinlab.schemas.orientation import SimulationRequest
-from spinlab.services.orientation.decay_law import MIN_RUN_SAMPLES, api_fields, simulation_json
-from spinlab.services.orientation.inputs import averaged_damper_of
-from spinlab.services.orientation.simulation import FullResult, full_inputs, integrate
+from spinlab.services.orientation.dampers import averaged_damper_of
+from spinlab.services.orientation.field_errors import api_fields
+from spinlab.services.orientation.simulation import (
+    MIN_RUN_SAMPLES,
+    FullResult,
+    full_inputs,
+    integrate,
+    simulation_json,
+)
 
 #: Default number of segments of a run (each of whole revolutions).
 DEFAULT_SEGMENTS = 50

@@ -11,6 +11,7 @@ passages: what the full equations actually do there.
 from __future__ import annotations
 
 import dataclasses
+import logging
 import math
 from typing import Any
 
@@ -27,7 +28,7 @@ from spinlab.physics.applicability import ApplicabilityDomain
 from spinlab.physics.averaged_decay import decay_law
 from spinlab.physics.averaged_evolution import averaged_evolution
 from spinlab.physics.conical_precession import beta0_rad, p0_rad_s
-from spinlab.physics.dampers import FluidCavityDamper, FlywheelDamper
+from spinlab.physics.dampers import FluidCavityDamper, FlywheelDamper, flywheel_damper
 from spinlab.physics.external_moments import ExternalMoment, fluid_with_moment_closed_form
 from spinlab.physics.fluid_damper_motion import FluidSimulationResult, simulate_fluid
 from spinlab.physics.resonance_crossing import (
@@ -37,28 +38,37 @@ from spinlab.physics.resonance_crossing import (
 )
 from spinlab.physics.satellite_motion import SimulationResult, simulate
 from spinlab.schemas.orientation import OrientationSimulationOut, SimulationRequest
+from spinlab.services.orientation.applicability import (
+    applicability_json,
+    domain_of,
+    domain_warnings,
+    resonance_json,
+)
+from spinlab.services.orientation.dampers import averaged_damper_of, full_damper_from
 from spinlab.services.orientation.evolution import (
     evolution_json,
     evolution_warnings,
     moment_from,
     needs_evolution,
 )
+from spinlab.services.orientation.field_errors import api_fields, guarded
 from spinlab.services.orientation.inputs import (
-    api_fields,
-    applicability_json,
-    averaged_damper_of,
     checked_inputs,
     days,
     deg,
-    domain_of,
-    domain_warnings,
     finite_series_json,
-    full_damper_from,
-    guarded,
-    resonance_json,
     synchronous_limit_days,
 )
+from spinlab.services.orientation.preset import (
+    PRESET_AXIS,
+    PRESET_FLYWHEEL,
+    PRESET_LAMBDA,
+    PRESET_OMEGA0_DEG_S,
+    PRESET_OMEGA_INITIAL_DEG_S,
+)
 from spinlab.settings import Settings
+
+_log = logging.getLogger("spinlab.orientation")
 
 SIMULATION_JOB = "satellite-simulation"
 """The job kind that takes a simulation too large for one request."""
@@ -488,3 +498,20 @@ def simulation_result(
     if figures:
         result["figures"] = simulation_figures(request, result)
     return OrientationSimulationOut.model_validate(result)
+
+
+def warm_up() -> None:
+    """Compile (or load from numba's cache) the satellite integrator; run by each worker."""
+    try:
+        damper = flywheel_damper(axis=PRESET_AXIS, **PRESET_FLYWHEEL)
+        simulate(
+            PRESET_LAMBDA,
+            units.deg_s_to_rad_s(PRESET_OMEGA0_DEG_S),
+            damper,
+            600.0,
+            omega_initial_rad_s=units.deg_s_to_rad_s(PRESET_OMEGA_INITIAL_DEG_S),
+            n_samples=3,
+        )
+        _log.info("orientation integrator compiled")
+    except Exception:  # a failed warm-up only means the first request compiles instead
+        _log.exception("warm-up of the orientation integrator failed")
