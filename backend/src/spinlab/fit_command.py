@@ -89,9 +89,9 @@ def _fit_locally(args: argparse.Namespace, options: dict[str, Any]) -> tuple[dic
     from spinlab.ingest import parse_log
     from spinlab.reports.html_report import render
     from spinlab.schemas.fits import FitOptions
-    from spinlab.services.report_sources import FitSource
     from spinlab.services.spin_decay import fit_reports, fits
     from spinlab.services.spin_decay.fit_series import SeriesInput
+    from spinlab.services.spin_decay.report_sources import FitSource
 
     data = args.log.read_bytes()
     parsed = parse_log(data, filename=args.log.name)

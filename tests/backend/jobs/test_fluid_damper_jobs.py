@@ -16,7 +16,7 @@ from spinlab.physics.dampers import fluid_cavity_damper
 from spinlab.physics.external_moments import external_moment
 from spinlab.physics.fluid_damper_motion import FluidSimulationResult, simulate_fluid
 from spinlab.schemas.orientation import OrientationSimulationOut, SimulationRequest
-from spinlab.services import monte_carlo_job as monte_carlo
+from spinlab.services.jobs import monte_carlo_job as monte_carlo
 from spinlab.services.orientation import satellite_simulation_job as satellite_simulation
 from spinlab.services.orientation.simulation import compute_simulation
 from spinlab.settings import Settings

@@ -15,7 +15,7 @@ from spinlab.physics.dampers import flywheel_damper
 from spinlab.physics.external_moments import external_moment
 from spinlab.physics.satellite_motion import SimulationResult, simulate
 from spinlab.schemas.orientation import OrientationSimulationOut
-from spinlab.services import monte_carlo_job as monte_carlo
+from spinlab.services.jobs import monte_carlo_job as monte_carlo
 from spinlab.services.orientation import satellite_simulation_job as satellite_simulation
 
 OMEGA0 = math.radians(0.067)

@@ -21,8 +21,8 @@ from spinlab.physics.coaxial_presets import PAPER_DELTA_A_RANGE, PAPER_DELTA_C_R
 from spinlab.physics.dampers import flywheel_damper
 from spinlab.physics.satellite_motion import simulate
 from spinlab.schemas.orientation import OrientationSimulationOut, SimulationRequest
-from spinlab.services import monte_carlo_job as monte_carlo
 from spinlab.services.coaxial import design_map_job as design_map
+from spinlab.services.jobs import monte_carlo_job as monte_carlo
 from spinlab.services.orientation import satellite_simulation_job as satellite_simulation
 from spinlab.services.orientation.simulation import compute_simulation
 from spinlab.settings import Settings

@@ -20,7 +20,7 @@ from spinlab.jobs.backends import ChunkFailed, Handle, WorkerLost
 from spinlab.jobs.plan import ChunkResult, ChunkTask
 from spinlab.jobs.runner import Backoff, JobRunner, RunnerConfig
 from spinlab.schemas.jobs import JobCreate
-from spinlab.services import jobs as service
+from spinlab.services.jobs import submissions as service
 from spinlab.storage import jobs_repository as repo
 from spinlab.storage.database import make_engine, make_session_factory, migrate, transaction
 from spinlab.storage.models import Job, utcnow

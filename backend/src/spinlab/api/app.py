@@ -51,7 +51,7 @@ from spinlab.execution.scheduler import ComputeScheduler
 from spinlab.jobs.backends import default_local_workers
 from spinlab.jobs.lifecycle import start_job_runner
 from spinlab.observability import Metrics, configure_logging
-from spinlab.services.job_kinds import job_kinds
+from spinlab.services.jobs.kinds import job_kinds
 from spinlab.services.spin_decay.watches import read_watch_gauges
 from spinlab.settings import Settings, get_settings
 from spinlab.storage.database import make_engine, make_session_factory, migrate

@@ -37,7 +37,7 @@ PRELOAD = [
     "spinlab.tasks.fits",
     "spinlab.tasks.datasets",
     "spinlab.tasks.reports",
-    "spinlab.services.job_kinds",
+    "spinlab.services.jobs.kinds",
 ]
 
 

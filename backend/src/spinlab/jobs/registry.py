@@ -2,7 +2,7 @@
 
 The machinery of :mod:`spinlab.jobs` knows no kind: each kind (a :class:`~spinlab.jobs.plan.
 JobKind`) lives with its domain's use cases in :mod:`spinlab.services`, and
-:mod:`spinlab.services.job_kinds` registers them all in :data:`JOB_KINDS`, the registry the
+:mod:`spinlab.services.jobs.kinds` registers them all in :data:`JOB_KINDS`, the registry the
 application hands to its runner (and that submissions, listings and replays read).
 """
 
@@ -42,5 +42,5 @@ class JobKinds(Mapping[str, JobKind]):
         return len(self._kinds)
 
 
-#: The kinds of this process, filled by :mod:`spinlab.services.job_kinds` when it is imported.
+#: The kinds of this process, filled by :mod:`spinlab.services.jobs.kinds` when it is imported.
 JOB_KINDS = JobKinds()

@@ -12,9 +12,10 @@ from typing import Any
 from pydantic import ValidationError
 
 from spinlab.errors import InputError
-from spinlab.services import job_replay, report_sources
 from spinlab.services.coaxial import approximation_errors as coaxial_errors
 from spinlab.services.coaxial import reports as coaxial_reports
+from spinlab.services.jobs import replay as job_replay
+from spinlab.services.jobs import report_sources
 from spinlab.services.orientation import reports as orientation_reports
 from spinlab.services.spin_decay import fit_reports
 

@@ -7,9 +7,11 @@ from typing import Any
 from spinlab.reports.html_report import render
 from spinlab.schemas.fits import FigureSet
 from spinlab.schemas.reports import ReplayResult
-from spinlab.services import job_reports, replay
-from spinlab.services.report_sources import FitSource, JobSource
+from spinlab.services import replay
+from spinlab.services.jobs import reports as job_reports
+from spinlab.services.jobs.report_sources import JobSource
 from spinlab.services.spin_decay import fit_reports
+from spinlab.services.spin_decay.report_sources import FitSource
 from spinlab.settings import Settings
 from spinlab.tasks.answers import json_bytes
 

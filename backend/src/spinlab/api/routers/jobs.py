@@ -23,8 +23,8 @@ from spinlab.schemas.jobs import (
     JobOut,
     JobStatus,
 )
-from spinlab.services import jobs as service
-from spinlab.services import report_sources
+from spinlab.services.jobs import report_sources
+from spinlab.services.jobs import submissions as service
 
 router = APIRouter(tags=["jobs"])
 

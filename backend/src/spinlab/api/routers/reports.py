@@ -23,7 +23,8 @@ from spinlab.schemas.orientation import (
 )
 from spinlab.schemas.planning import RespinPlanRequest
 from spinlab.schemas.reports import ReplayRequest, ReplayResult
-from spinlab.services import report_sources
+from spinlab.services.jobs import report_sources as job_sources
+from spinlab.services.spin_decay import report_sources as fit_sources
 
 router = APIRouter(tags=["reports"])
 
@@ -62,7 +63,7 @@ async def fit_report(
 ) -> HTMLResponse:
     """A self-contained HTML report of a stored fit (opens with no network access); with
     ``respin=true`` it includes the re-spin schedule and the forecast of |Ω| from the fit."""
-    source = await run_in_threadpool(report_sources.fit_source, session, dataset_id, fit_id)
+    source = await run_in_threadpool(fit_sources.fit_source, session, dataset_id, fit_id)
     if respin:
         plan = RespinPlanRequest(
             dataset_id=dataset_id,
@@ -179,7 +180,7 @@ async def job_report(
     download: DownloadQuery = False,
 ) -> HTMLResponse:
     """A self-contained HTML report of a succeeded job (409 until it has succeeded)."""
-    source = await run_in_threadpool(report_sources.job_source, session, job_id)
+    source = await run_in_threadpool(job_sources.job_source, session, job_id)
     task = "spinlab.tasks.reports:job_report"
     html = await run_task(http, settings, task, source, worker_settings(settings))
     return report_response(html, f"spinlab-job-{job_id}.html", download)

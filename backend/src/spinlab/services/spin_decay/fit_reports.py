@@ -10,8 +10,8 @@ from spinlab.reports.html_report import Report, Table
 from spinlab.reports.number_text import significant
 from spinlab.schemas.fits import FitOptions, StatelessFitRequest
 from spinlab.schemas.planning import RespinPlanOut
-from spinlab.services.report_sources import MAX_REPLAY_POINTS, FitSource
 from spinlab.services.spin_decay import fits, respin_planning
+from spinlab.services.spin_decay.report_sources import MAX_REPLAY_POINTS, FitSource
 
 KIND = "spin-decay-fit"
 #: Rows of the per-interval table and interval warnings a report lists; beyond, the report

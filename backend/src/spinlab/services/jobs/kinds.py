@@ -2,20 +2,20 @@
 
 Each kind lives with the use cases of its domain: the coaxial design map
 (:mod:`~spinlab.services.coaxial.design_map_job`), the satellite simulation
-(:mod:`~spinlab.services.orientation.satellite_simulation_job`), the Monte Carlo dispersion
-study of either model (:mod:`~spinlab.services.monte_carlo_job`), the refit of a dataset's intervals
-(:mod:`~spinlab.services.spin_decay.refit_job`) and the refit of a watched dataset's current
-interval (:mod:`~spinlab.services.spin_decay.watch_refit_job`, queued by an append, not by
-clients). Importing this module registers them, in this order, in
-:data:`spinlab.jobs.registry.JOB_KINDS`; a new kind is one module beside its domain's use cases
-and one line here.
+(:mod:`~spinlab.services.orientation.satellite_simulation_job`), the refit of a dataset's
+intervals (:mod:`~spinlab.services.spin_decay.refit_job`) and the refit of a watched dataset's
+current interval (:mod:`~spinlab.services.spin_decay.watch_refit_job`, queued by an append, not
+by clients); the Monte Carlo dispersion study of either model
+(:mod:`~spinlab.services.jobs.monte_carlo_job`) lives here, with the jobs. Importing this
+module registers them, in this order, in :data:`spinlab.jobs.registry.JOB_KINDS`; a new kind is
+one module beside its domain's use cases and one line here.
 """
 
 from __future__ import annotations
 
 from spinlab.jobs.registry import JOB_KINDS, JobKinds
-from spinlab.services import monte_carlo_job
 from spinlab.services.coaxial import design_map_job
+from spinlab.services.jobs import monte_carlo_job
 from spinlab.services.orientation import satellite_simulation_job
 from spinlab.services.spin_decay import refit_job, watch_refit_job
 

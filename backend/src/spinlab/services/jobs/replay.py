@@ -30,16 +30,16 @@ from spinlab.schemas.coaxial import CoaxialInputs
 from spinlab.schemas.orientation import SimulationRequest
 from spinlab.services.coaxial import simulation as coaxial
 from spinlab.services.coaxial.design_map_job import DesignMapParams, parameters
-from spinlab.services.job_kinds import job_kinds
-from spinlab.services.monte_carlo_job import MonteCarloParams
+from spinlab.services.jobs.kinds import job_kinds
+from spinlab.services.jobs.monte_carlo_job import MonteCarloParams
 from spinlab.services.orientation import simulation as orientation_simulation
 from spinlab.services.orientation.satellite_simulation_job import (
     SatelliteSimulationParams,
     run_samples,
 )
-from spinlab.services.report_sources import MAX_REPLAY_POINTS
 from spinlab.services.spin_decay import refit_job
 from spinlab.services.spin_decay.fit_series import SeriesInput
+from spinlab.services.spin_decay.report_sources import MAX_REPLAY_POINTS
 from spinlab.settings import Settings, get_settings
 
 #: Coaxial Monte Carlo samples replayed in one request: each is the simulation of one cell of

@@ -1,8 +1,7 @@
-"""What reports and figures of stored results are made of, read in the API process.
+"""What the figures and report of a finished job are made of, read in the API process.
 
-A report or figure of a stored fit or job is built in a worker
-(:mod:`spinlab.tasks.reports`); the database is read here first, into the plain objects below,
-so that workers need no database.
+A job's figures and report are built in a worker (:mod:`spinlab.tasks.reports`); the database
+is read here first, into :class:`JobSource`, so that workers need no database.
 """
 
 from __future__ import annotations
@@ -13,44 +12,13 @@ from typing import Any
 from sqlalchemy.orm import Session
 
 from spinlab.errors import Conflict
-from spinlab.schemas.planning import RespinPlanRequest
-from spinlab.services.jobs import require_job
-from spinlab.services.spin_decay import stored_fits
-from spinlab.services.spin_decay.datasets import require_dataset
+from spinlab.services.jobs.submissions import require_job
+from spinlab.services.spin_decay.report_sources import MAX_REPLAY_POINTS
 from spinlab.storage import jobs_repository as jobs_repo
 from spinlab.storage import repository
 from spinlab.storage.models import Job
 
 KIND = "job"
-#: Points of all datasets a refit report embeds for its replay: about 40 bytes a point in
-#: JSON, so the replay body stays well inside ``max_json_bytes`` (8 MiB).
-MAX_REPLAY_POINTS = 100_000
-
-
-@dataclass(frozen=True)
-class FitSource:
-    """What a fit's report is made of: the stored fit and the labels of its dataset."""
-
-    dataset_name: str
-    filename: str | None
-    sha256: str
-    example: str | None
-    result: dict[str, Any]
-    #: A re-spin plan to include (``report.html?respin=true``), from this fit.
-    respin: RespinPlanRequest | None = None
-
-
-def fit_source(session: Session, dataset_id: str, fit_id: str) -> FitSource:
-    """Read a stored fit and its dataset (in the API process; the report is built elsewhere)."""
-    dataset = require_dataset(session, dataset_id)
-    fit = stored_fits.require_fit(session, dataset_id, fit_id)
-    return FitSource(
-        dataset.name,
-        dataset.filename,
-        dataset.sha256,
-        dataset.ingest_options.get("example"),
-        fit.result,
-    )
 
 
 @dataclass(frozen=True)

@@ -5,7 +5,7 @@ answers in the shape of ``POST /coaxial/design-map``, a satellite simulation in 
 ``POST /orientation/simulate`` — and from :mod:`spinlab.figures.monte_carlo` and
 :mod:`spinlab.figures.refit` for the two kinds without a synchronous twin. A report holds the
 job's inputs with their units, its result tables, those figures, its warnings and the replay
-JSON of :mod:`spinlab.services.job_replay`.
+JSON of :mod:`spinlab.services.jobs.replay`.
 """
 
 from __future__ import annotations
@@ -26,6 +26,7 @@ from spinlab.schemas.coaxial import METRIC_UNITS, CoaxialInputs, CurvePointIn, C
 from spinlab.schemas.orientation import SimulationRequest
 from spinlab.services.coaxial import simulation as coaxial
 from spinlab.services.coaxial.reports import input_rows as coaxial_input_rows
+from spinlab.services.jobs.report_sources import JobSource
 from spinlab.services.orientation.evolution import moment_from
 from spinlab.services.orientation.reports import common_inputs as orientation_inputs
 from spinlab.services.orientation.reports import (
@@ -36,7 +37,6 @@ from spinlab.services.orientation.reports import (
 )
 from spinlab.services.orientation.satellite_simulation_job import SatelliteSimulationParams
 from spinlab.services.orientation.simulation import simulation_figures
-from spinlab.services.report_sources import JobSource
 from spinlab.settings import Settings
 from spinlab.storage.models import Job
 

@@ -28,7 +28,7 @@ from spinlab.schemas.jobs import (
     SubmittedKindName,
 )
 from spinlab.services.coaxial.design_map_job import DesignMapParams
-from spinlab.services.job_kinds import job_kinds
+from spinlab.services.jobs.kinds import job_kinds
 from spinlab.settings import Settings
 from spinlab.storage import jobs_repository as repo
 from spinlab.storage.models import Job, utcnow
