@@ -1,6 +1,6 @@
 """The result of a succeeded job, one model per kind, told apart by ``kind``.
 
-A job's result is written by its kind (``spinlab.services.*_job``) and stored as JSON; the
+A job's result is written by its kind (``spinlab.services.<domain>.*_job``) and stored as JSON; the
 read routes send it back as stored, with the job's ``kind`` added as the discriminator, and
 do not validate it again (a 512 × 512 map is millions of numbers). These models say what the
 kinds write — tests validate every kind's real result against them, strictly — and they are
