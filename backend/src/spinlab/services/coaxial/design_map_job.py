@@ -26,6 +26,7 @@ from spinlab.jobs.plan import (
     IndependentChunks,
     JobKind,
 )
+from spinlab.jobs.registry import JOB_KINDS
 from spinlab.jobs.validation import field_path, physics_fields
 from spinlab.json_numbers import finite_or_none, json_floats
 from spinlab.physics.coaxial_analytic import design_criterion, design_region
@@ -274,9 +275,11 @@ def plan_design_map(raw: BaseModel, _session: Session) -> IndependentChunks:
     return IndependentChunks(tasks=tasks, assemble=assemble)
 
 
-KIND = JobKind(
-    name="design-map",
-    summary="Fig. 3 design map of the coaxial bodies on an n_a × n_c grid (up to 2^20 cells)",
-    params_model=DesignMapParams,
-    plan=plan_design_map,
+KIND = JOB_KINDS.register(
+    JobKind(
+        name="design-map",
+        summary="Fig. 3 design map of the coaxial bodies on an n_a × n_c grid (up to 2^20 cells)",
+        params_model=DesignMapParams,
+        plan=plan_design_map,
+    )
 )

@@ -7,26 +7,25 @@ intervals (:mod:`~spinlab.services.spin_decay.refit_job`) and the refit of a wat
 current interval (:mod:`~spinlab.services.spin_decay.watch_refit_job`, queued by an append, not
 by clients); the Monte Carlo dispersion study of either model
 (:mod:`~spinlab.services.jobs.monte_carlo_job`) lives here, with the jobs. Importing this
-module registers them, in this order, in :data:`spinlab.jobs.registry.JOB_KINDS`; a new kind is
-one module beside its domain's use cases and one line here.
+module imports them, and each registers its kind in :data:`spinlab.jobs.registry.JOB_KINDS` as
+it is imported; a new kind is one module beside its domain's use cases (ending with
+``KIND = JOB_KINDS.register(JobKind(...))``) and its import here.
 """
 
 from __future__ import annotations
 
 from spinlab.jobs.registry import JOB_KINDS, JobKinds
+
+# Each module registers its kind when it is imported: importing them here is what fills the
+# registry, and GET /jobs/kinds lists the kinds in the order they registered.
 from spinlab.services.coaxial import design_map_job
 from spinlab.services.jobs import monte_carlo_job
 from spinlab.services.orientation import satellite_simulation_job
 from spinlab.services.spin_decay import refit_job, watch_refit_job
 
-for _kind in (
-    design_map_job.KIND,
-    satellite_simulation_job.KIND,
-    monte_carlo_job.KIND,
-    refit_job.KIND,
-    watch_refit_job.KIND,
-):
-    JOB_KINDS.register(_kind)
+#: The modules whose kinds are the service's, as registered.
+KIND_MODULES = (design_map_job, satellite_simulation_job, monte_carlo_job, refit_job,
+                watch_refit_job)  # fmt: skip
 
 
 def job_kinds() -> JobKinds:

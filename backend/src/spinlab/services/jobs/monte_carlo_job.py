@@ -26,6 +26,7 @@ from spinlab import units
 from spinlab.errors import ParameterError, SpinlabError
 from spinlab.fitting.spin_decay import fit_interval
 from spinlab.jobs.plan import ChunkResult, ChunkTask, IndependentChunks, JobKind
+from spinlab.jobs.registry import JOB_KINDS
 from spinlab.jobs.validation import field_path, parse_params
 from spinlab.json_numbers import finite_or_none
 from spinlab.physics.averaged_decay import decay_law
@@ -368,10 +369,13 @@ def plan_monte_carlo(raw: BaseModel, _session: Session) -> IndependentChunks:
     return IndependentChunks(tasks=tasks, assemble=assemble)
 
 
-KIND = JobKind(
-    name="monte-carlo",
-    summary="Dispersion study: distribution of the nutation angle (coaxial) or of τ (satellite)",
-    params_model=MonteCarloParams,
-    plan=plan_monte_carlo,
-    normalise=normalise_monte_carlo,
+KIND = JOB_KINDS.register(
+    JobKind(
+        name="monte-carlo",
+        summary="Dispersion study: distribution of the nutation angle (coaxial) "
+        "or of τ (satellite)",
+        params_model=MonteCarloParams,
+        plan=plan_monte_carlo,
+        normalise=normalise_monte_carlo,
+    )
 )

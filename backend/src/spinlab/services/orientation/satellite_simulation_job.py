@@ -28,6 +28,7 @@ from sqlalchemy.orm import Session
 from spinlab import units
 from spinlab.errors import ParameterError
 from spinlab.jobs.plan import ChainedChunks, ChunkResult, ChunkTask, JobKind
+from spinlab.jobs.registry import JOB_KINDS
 from spinlab.json_numbers import json_floats
 from spinlab.physics.applicability import applicability_domain
 from spinlab.physics.dampers import (
@@ -314,10 +315,12 @@ def plan_satellite_simulation(raw: BaseModel, _session: Session) -> ChainedChunk
     return ChainedChunks(n_chunks=len(spans), make=make, assemble=assemble)
 
 
-KIND = JobKind(
-    name="satellite-simulation",
-    summary="Full equations (1.1)-(1.2) of the satellite with the flywheel or the viscous-fluid "
-    "damper, long runs (the body and answer of POST /orientation/simulate)",
-    params_model=SatelliteSimulationParams,
-    plan=plan_satellite_simulation,
+KIND = JOB_KINDS.register(
+    JobKind(
+        name="satellite-simulation",
+        summary="Full equations (1.1)-(1.2) of the satellite with the flywheel or the "
+        "viscous-fluid damper, long runs (the body and answer of POST /orientation/simulate)",
+        params_model=SatelliteSimulationParams,
+        plan=plan_satellite_simulation,
+    )
 )

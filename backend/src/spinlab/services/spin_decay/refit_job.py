@@ -22,6 +22,7 @@ from sqlalchemy.orm import Session
 from spinlab import __version__
 from spinlab.errors import ParameterError, SpinlabError
 from spinlab.jobs.plan import ChunkResult, ChunkTask, IndependentChunks, JobKind
+from spinlab.jobs.registry import JOB_KINDS
 from spinlab.schemas.fits import FitOptions
 from spinlab.services.spin_decay.fit_series import SeriesInput
 from spinlab.services.spin_decay.fits import compute_fit
@@ -126,11 +127,13 @@ def plan_refit(raw: BaseModel, session: Session) -> IndependentChunks:
     return IndependentChunks(tasks=tasks, assemble=assemble)
 
 
-KIND = JobKind(
-    name="refit",
-    summary="Spin-decay fit (4.2) of many stored datasets with one set of options",
-    params_model=RefitParams,
-    plan=plan_refit,
-    on_chunk=store_fit,
-    assemble_in_worker=False,
+KIND = JOB_KINDS.register(
+    JobKind(
+        name="refit",
+        summary="Spin-decay fit (4.2) of many stored datasets with one set of options",
+        params_model=RefitParams,
+        plan=plan_refit,
+        on_chunk=store_fit,
+        assemble_in_worker=False,
+    )
 )

@@ -28,6 +28,7 @@ from sqlalchemy.orm import Session
 from spinlab.auth.tokens import Principal
 from spinlab.errors import ParameterError
 from spinlab.jobs.plan import ChunkResult, ChunkTask, IndependentChunks, JobKind
+from spinlab.jobs.registry import JOB_KINDS
 from spinlab.schemas.watches import WatchRequest
 from spinlab.services.spin_decay import watch_forecast, watches
 from spinlab.storage import jobs_repository
@@ -142,13 +143,15 @@ def store_forecast(
     return {**summary, "stored": True, "reason": None}
 
 
-KIND = JobKind(
-    name=NAME,
-    summary="Refit and re-spin forecast of a watched dataset's large current interval "
-    "(queued by an append)",
-    params_model=WatchRefitParams,
-    plan=plan_watch_refit,
-    on_chunk=store_forecast,
-    assemble_in_worker=False,
-    internal=True,
+KIND = JOB_KINDS.register(
+    JobKind(
+        name=NAME,
+        summary="Refit and re-spin forecast of a watched dataset's large current interval "
+        "(queued by an append)",
+        params_model=WatchRefitParams,
+        plan=plan_watch_refit,
+        on_chunk=store_forecast,
+        assemble_in_worker=False,
+        internal=True,
+    )
 )
