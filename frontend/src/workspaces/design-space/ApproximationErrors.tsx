@@ -5,6 +5,7 @@ import { downloadText } from "../../browser/download";
 import { PlotlyChart } from "../../charts/PlotlyChart";
 import { parseFigure } from "../../charts/figure";
 import { ProblemMessage } from "../../components/ProblemMessage";
+import { ReportButton } from "../../components/ReportButton";
 import { formatFixed, formatSignificant } from "../../format/numbers";
 import {
   type ApproximationErrorsRequest,
@@ -196,15 +197,13 @@ export function ApproximationErrors({ example }: { readonly example: CoaxialInpu
           >
             {status.state === "loading" ? "Integrating…" : "Compute the errors"}
           </button>
-          <button
-            type="button"
-            class="button secondary"
-            data-testid="approximations-report"
+          <ReportButton
+            busy={false}
             disabled={values === null}
+            testId="approximations-report"
+            label="Report (HTML)"
             onClick={() => void report()}
-          >
-            Report (HTML)
-          </button>
+          />
         </div>
       </form>
       {status.state === "failed" && (

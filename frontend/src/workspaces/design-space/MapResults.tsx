@@ -14,6 +14,7 @@ import type { CurvePoint, RankedCandidate } from "./coaxial-api";
 import { coaxialApi, REGION_TEXT } from "./coaxial-api";
 import { curvesToCsv, mapBaseName, mapToCsv } from "./design-export";
 import { type DesignSpaceState, type ShownMap, asApiError } from "./useDesignSpace";
+import { ReportButton } from "../../components/ReportButton";
 
 const NO_GROUPS: ReadonlySet<string> = new Set();
 
@@ -197,15 +198,11 @@ export function MapResults({ state, shown }: MapResultsProps) {
         </div>
         <div class="results-actions">
           {shown.address && <CopyLink hash={designSpaceHash(shown.address)} />}
-          <button
-            type="button"
-            class="button secondary"
-            disabled={report.action.state === "busy"}
-            data-testid="download-report"
+          <ReportButton
+            busy={report.action.state === "busy"}
+            testId="download-report"
             onClick={() => void downloadReport()}
-          >
-            {report.action.state === "busy" ? "Preparing report…" : "Download report"}
-          </button>
+          />
           <button
             type="button"
             class="button secondary"

@@ -21,6 +21,7 @@ import { type JobView, useJob } from "../../job-tracking/useJob";
 import { ResultSummary } from "./ResultSummary";
 import { summarizeResult } from "./result-summary";
 import type { JobListState } from "./useJobList";
+import { ReportButton } from "../../components/ReportButton";
 
 const NO_HIDDEN_GROUPS: ReadonlySet<string> = new Set();
 
@@ -103,7 +104,7 @@ type ReportState =
   { readonly state: "idle" | "busy" } | { readonly state: "failed"; readonly error: ApiError };
 
 /** "Download report": the server's self-contained HTML report of a succeeded job. */
-function ReportButton({ job }: { readonly job: Job }) {
+function JobReport({ job }: { readonly job: Job }) {
   const [report, setReport] = useState<ReportState>({ state: "idle" });
   const download = async () => {
     setReport({ state: "busy" });
@@ -117,15 +118,11 @@ function ReportButton({ job }: { readonly job: Job }) {
   };
   return (
     <>
-      <button
-        type="button"
-        class="button secondary"
-        data-testid="job-report"
-        disabled={report.state === "busy"}
+      <ReportButton
+        busy={report.state === "busy"}
+        testId="job-report"
         onClick={() => void download()}
-      >
-        {report.state === "busy" ? "Preparing report…" : "Download report"}
-      </button>
+      />
       {report.state === "failed" && (
         <ProblemMessage
           error={report.error}
@@ -247,7 +244,7 @@ function JobCard({
               Open in Design space
             </a>
           )}
-          {job.status === "succeeded" && <ReportButton job={job} />}
+          {job.status === "succeeded" && <JobReport job={job} />}
           {!isActive(job.status) && (
             <button
               type="button"

@@ -9,6 +9,7 @@ import { formatFixed, formatSignificant } from "../../format/numbers";
 import type { DecayLaw, Simulation } from "./orientation-api";
 import type { OrientationState, Shown } from "./useOrientation";
 import { Stat } from "./Stat";
+import { ReportButton } from "../../components/ReportButton";
 
 const NO_GROUPS: ReadonlySet<string> = new Set();
 
@@ -185,15 +186,12 @@ export function OrientationResults({ state, shown }: ResultsProps) {
               {state.busy === "send" ? "Sending…" : "Send ω₁ to Spin decay"}
             </button>
           )}
-          <button
-            type="button"
-            class="button secondary"
+          <ReportButton
+            busy={state.busy === "report"}
             disabled={state.busy !== null}
-            data-testid="download-report"
+            testId="download-report"
             onClick={state.downloadReport}
-          >
-            {state.busy === "report" ? "Preparing report…" : "Download report"}
-          </button>
+          />
           <button
             type="button"
             class="button secondary"

@@ -27,6 +27,7 @@ import {
 } from "./required-moments-form";
 import { Stat } from "./Stat";
 import { asApiError } from "./useOrientation";
+import { ReportButton } from "../../components/ReportButton";
 
 const NO_GROUPS: ReadonlySet<string> = new Set();
 
@@ -232,15 +233,12 @@ function MomentsAnswer({
         }}
       />
       <div class="results-actions">
-        <button
-          type="button"
-          class="button secondary"
-          data-testid="moments-report"
+        <ReportButton
+          busy={reportBusy}
           disabled={disabled}
+          testId="moments-report"
           onClick={onReport}
-        >
-          {reportBusy ? "Preparing report…" : "Download report"}
-        </button>
+        />
       </div>
     </div>
   );

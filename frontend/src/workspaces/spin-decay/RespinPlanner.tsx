@@ -18,6 +18,7 @@ import {
   respinRequest,
 } from "./respin-plan";
 import { type Fit, spinDecayApi } from "./spin-decay-api";
+import { ReportButton } from "../../components/ReportButton";
 
 /** The forecast has no legend groups to hide; one set, so that a render does not redraw it. */
 const NO_HIDDEN: ReadonlySet<string> = new Set();
@@ -183,15 +184,12 @@ export function RespinPlanner({ fit, baseName }: RespinPlannerProps) {
           {plan.state === "loading" ? "Planning…" : "Plan re-spins"}
         </button>
         {shown && (
-          <button
-            type="button"
-            class="button secondary"
-            disabled={report === "loading"}
-            data-testid="respin-report"
+          <ReportButton
+            busy={report === "loading"}
+            testId="respin-report"
+            label="Report with this plan"
             onClick={() => void downloadReport()}
-          >
-            {report === "loading" ? "Preparing report…" : "Report with this plan"}
-          </button>
+          />
         )}
       </form>
       {plan.state === "failed" && (

@@ -23,6 +23,7 @@ import { type ExcludedPoint, clickedMeasurement, exclusionsOf } from "./outliers
 import { SummaryCard } from "./SummaryCard";
 import { UploadPanel } from "./UploadPanel";
 import { type ShownFit, type SpinDecayState, useSpinDecay } from "./useSpinDecay";
+import { ReportButton } from "../../components/ReportButton";
 
 function EmptyState() {
   return (
@@ -162,15 +163,11 @@ function Results({ state, shown, datasetName }: ResultsProps) {
           >
             Identify damper
           </a>
-          <button
-            type="button"
-            class="button secondary"
-            disabled={report.state === "loading"}
-            data-testid="download-report"
+          <ReportButton
+            busy={report.state === "loading"}
+            testId="download-report"
             onClick={() => void downloadReport()}
-          >
-            {report.state === "loading" ? "Preparing report…" : "Download report"}
-          </button>
+          />
           <button
             type="button"
             class="button secondary"
