@@ -4,6 +4,7 @@ import { ApiError } from "../api/client";
 import { DatasetsApi } from "../api/datasets-api";
 import type { Rejection, TokenStore } from "../api/auth";
 import { ProblemMessage } from "../components/ProblemMessage";
+import { SubmitForm } from "../components/SubmitForm";
 
 interface SignInProps {
   readonly store: TokenStore;
@@ -45,13 +46,7 @@ export function SignIn({ store, rejection }: SignInProps) {
           directly; an administrator creates further tokens with{" "}
           <code>spinlab token create --role analyst --name NAME</code>.
         </p>
-        <form
-          data-testid="sign-in-form"
-          onSubmit={(event) => {
-            event.preventDefault();
-            void submit();
-          }}
-        >
+        <SubmitForm testId="sign-in-form" onSubmit={() => void submit()}>
           <div class="field">
             <label for="api-token">API token</label>
             <input
@@ -74,7 +69,7 @@ export function SignIn({ store, rejection }: SignInProps) {
               {checking ? "Checking…" : "Sign in"}
             </button>
           </div>
-        </form>
+        </SubmitForm>
         {error && <ProblemMessage error={error} testId="sign-in-error" />}
         <p class="muted small">
           The token is kept for this browser tab only and is forgotten when the tab closes.

@@ -15,6 +15,7 @@ import {
   coaxialApi,
 } from "./coaxial-api";
 import { asApiError } from "./useDesignSpace";
+import { SubmitForm } from "../../components/SubmitForm";
 
 type Family = "g" | "mu";
 
@@ -149,13 +150,7 @@ export function ApproximationErrors({ example }: { readonly example: CoaxialInpu
         equations (2.14)–(2.15), along one small parameter. One full integration per value; the
         fitted law error ≈ C·x^p is printed beside the exponent the theory predicts.
       </p>
-      <form
-        class="ds-approximations-form"
-        onSubmit={(event) => {
-          event.preventDefault();
-          void run();
-        }}
-      >
+      <SubmitForm class="ds-approximations-form" onSubmit={() => void run()}>
         <label class="field">
           <span>Family</span>
           <select
@@ -205,7 +200,7 @@ export function ApproximationErrors({ example }: { readonly example: CoaxialInpu
             onClick={() => void report()}
           />
         </div>
-      </form>
+      </SubmitForm>
       {status.state === "failed" && (
         <ProblemMessage
           error={status.error}

@@ -8,8 +8,8 @@ import {
   type SystemDraft,
   type TransverseSign,
 } from "./design-form";
-import { useWriteAccess } from "../../app/identity";
 import { NumberField } from "../../components/NumberField";
+import { SubmitButton, SubmitForm } from "../../components/SubmitForm";
 
 /** The input's id and test ids from the request field path the value fills. */
 function fieldOf(name: string) {
@@ -170,18 +170,10 @@ interface MapFormProps {
 
 /** Ranges and grid of the map over {Δ_A, Δ_C}, the metric, and the button that computes it. */
 export function MapForm({ draft, errors, computing, disabled, onChange, onSubmit }: MapFormProps) {
-  const write = useWriteAccess();
   return (
     <section class="card" aria-labelledby="ds-map-heading">
       <h2 id="ds-map-heading">Design map</h2>
-      <form
-        data-testid="map-form"
-        noValidate
-        onSubmit={(event) => {
-          event.preventDefault();
-          onSubmit();
-        }}
-      >
+      <SubmitForm testId="map-form" onSubmit={onSubmit}>
         <div class="ds-field-grid">
           <NumberField
             {...fieldOf("delta_a_range.lo")}
@@ -252,17 +244,15 @@ export function MapForm({ draft, errors, computing, disabled, onChange, onSubmit
           simulation of (2.14)–(2.15).
         </p>
         <div class="form-actions">
-          <button
-            type="submit"
-            class="button primary"
-            disabled={disabled || computing || !write.allowed}
-            title={write.title}
-            data-testid="compute-map"
-          >
-            {computing ? "Computing…" : "Compute map"}
-          </button>
+          <SubmitButton
+            label="Compute map"
+            busy={computing}
+            busyLabel="Computing…"
+            disabled={disabled}
+            testId="compute-map"
+          />
         </div>
-      </form>
+      </SubmitForm>
     </section>
   );
 }

@@ -21,8 +21,8 @@ import {
   type TauMethod,
 } from "./job-forms";
 import type { SubmitHandler } from "./SubmitPanel";
-import { useWriteAccess } from "../../app/identity";
 import { detailForField } from "../../api/field-labels";
+import { SubmitButton, SubmitForm } from "../../components/SubmitForm";
 
 const METRICS: readonly { value: CoaxialMetric; label: string }[] = [
   { value: "max_theta", label: "Largest θ over the burn (rad)" },
@@ -196,17 +196,8 @@ export function MonteCarloForm({ onSubmit }: MonteCarloFormProps) {
       setErrors({ [outcome.formField]: detailForField(outcome.error.detail, outcome.error.field) });
     }
   };
-
-  const write = useWriteAccess();
   return (
-    <form
-      data-testid="monte-carlo-form"
-      noValidate
-      onSubmit={(event) => {
-        event.preventDefault();
-        void submit();
-      }}
-    >
+    <SubmitForm testId="monte-carlo-form" onSubmit={() => void submit()}>
       <SelectField<Model>
         id="mc-model"
         label="Model"
@@ -301,17 +292,13 @@ export function MonteCarloForm({ onSubmit }: MonteCarloFormProps) {
         </p>
       )}
       <div class="form-actions">
-        <button
-          type="submit"
-          class="button primary"
-          disabled={
-            busy || (draft.model === "satellite" && base.state !== "ready") || !write.allowed
-          }
-          title={write.title}
-          data-testid="mc-submit"
-        >
-          {busy ? "Submitting…" : "Run Monte Carlo"}
-        </button>
+        <SubmitButton
+          label="Run Monte Carlo"
+          busy={busy}
+          busyLabel="Submitting…"
+          disabled={draft.model === "satellite" && base.state !== "ready"}
+          testId="mc-submit"
+        />
         <button
           type="button"
           class="button secondary"
@@ -324,6 +311,6 @@ export function MonteCarloForm({ onSubmit }: MonteCarloFormProps) {
           Defaults
         </button>
       </div>
-    </form>
+    </SubmitForm>
   );
 }

@@ -8,8 +8,8 @@ import type { FitOptionsDraft } from "../spin-decay/fit-options";
 import { NumberField } from "../../components/NumberField";
 import { DEFAULT_REFIT_DRAFT, type FormErrors, parseRefit, type RefitDraft } from "./job-forms";
 import type { SubmitHandler } from "./SubmitPanel";
-import { useWriteAccess } from "../../app/identity";
 import { detailForField } from "../../api/field-labels";
+import { SubmitButton, SubmitForm } from "../../components/SubmitForm";
 
 type Datasets =
   | { readonly state: "loading" }
@@ -71,17 +71,8 @@ export function RefitForm({ onSubmit }: RefitFormProps) {
     if (outcome.formField !== null)
       setErrors({ [outcome.formField]: detailForField(outcome.error.detail, outcome.error.field) });
   };
-
-  const write = useWriteAccess();
   return (
-    <form
-      data-testid="refit-form"
-      noValidate
-      onSubmit={(event) => {
-        event.preventDefault();
-        void submit();
-      }}
-    >
+    <SubmitForm testId="refit-form" onSubmit={() => void submit()}>
       <div class="field">
         <span class="field-label">Datasets</span>
         {datasets.state === "loading" && <p class="hint">Reading the datasets…</p>}
@@ -184,15 +175,7 @@ export function RefitForm({ onSubmit }: RefitFormProps) {
         </p>
       )}
       <div class="form-actions">
-        <button
-          type="submit"
-          class="button primary"
-          disabled={busy || !write.allowed}
-          title={write.title}
-          data-testid="refit-submit"
-        >
-          {busy ? "Submitting…" : "Refit"}
-        </button>
+        <SubmitButton label="Refit" busy={busy} busyLabel="Submitting…" testId="refit-submit" />
         <button
           type="button"
           class="button secondary"
@@ -205,6 +188,6 @@ export function RefitForm({ onSubmit }: RefitFormProps) {
           Defaults
         </button>
       </div>
-    </form>
+    </SubmitForm>
   );
 }

@@ -6,7 +6,6 @@ import { useState } from "preact/hooks";
 
 import type { ApiError } from "../../api/client";
 import { type IdentifyFrom, orientationHash, replaceHash } from "../../app/routing";
-import { useWriteAccess } from "../../app/identity";
 import { NumberField } from "../../components/NumberField";
 import { ProblemMessage } from "../../components/ProblemMessage";
 import { formatSignificant } from "../../format/numbers";
@@ -24,6 +23,7 @@ import {
 import { type Damper, type Identification, orientationApi } from "./orientation-api";
 import type { Law, ParamsDraft } from "./orientation-params";
 import { asApiError } from "./useOrientation";
+import { SubmitButton, SubmitForm } from "../../components/SubmitForm";
 
 /** [lo, hi] to `digits` significant digits (κ₂ is of order 1e-5), "open" for a missing end. */
 function range(bounds: readonly (number | null)[], digits = 4): string {
@@ -57,7 +57,6 @@ export function IdentifyPanel({ params, from, open, onSimulate }: IdentifyPanelP
   const [busy, setBusy] = useState(false);
   const [error, setError] = useState<ApiError | null>(null);
   const [answer, setAnswer] = useState<Identification | null>(null);
-  const write = useWriteAccess();
   const model = params.damperType;
   const frees = FREE_PARAMETERS[model];
   const free = frees.includes(draft.free) ? draft.free : frees[0];
@@ -106,14 +105,7 @@ export function IdentifyPanel({ params, from, open, onSimulate }: IdentifyPanelP
         The {model} damper parameter that gives a fitted τ through the averaged law, with λ, ω₀ and
         the other damper constants of the form above.
       </p>
-      <form
-        noValidate
-        data-testid="identify-form"
-        onSubmit={(event) => {
-          event.preventDefault();
-          void identify();
-        }}
-      >
+      <SubmitForm testId="identify-form" onSubmit={() => void identify()}>
         <div class="field">
           <label for="identify-source">τ from</label>
           <select
@@ -172,16 +164,8 @@ export function IdentifyPanel({ params, from, open, onSimulate }: IdentifyPanelP
           </select>
         </div>
         {errors.form && <p class="field-error">{errors.form}</p>}
-        <button
-          type="submit"
-          class="button primary"
-          data-testid="identify-run"
-          disabled={busy || !write.allowed}
-          title={write.title}
-        >
-          {busy ? "Identifying…" : "Identify"}
-        </button>
-      </form>
+        <SubmitButton label="Identify" busy={busy} busyLabel="Identifying…" testId="identify-run" />
+      </SubmitForm>
       {error && (
         <ProblemMessage
           error={error}

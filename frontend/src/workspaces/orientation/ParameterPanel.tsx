@@ -10,8 +10,8 @@ import {
   type ParamsDraft,
   type TensorField,
 } from "./orientation-params";
-import { useWriteAccess } from "../../app/identity";
 import { NumberField } from "../../components/NumberField";
+import { SubmitButton, SubmitForm } from "../../components/SubmitForm";
 
 /** The input's id and test ids of a parameter field. */
 function paramOf(field: ParamField) {
@@ -108,18 +108,10 @@ export function ParameterPanel(props: ParameterPanelProps) {
   const axisError = errors.axis ?? errors.axis1 ?? errors.axis2 ?? errors.axis3;
   const tensorError =
     errors.tensor ?? TENSOR_FIELDS.map((field) => errors[field]).find((e) => e !== undefined);
-  const write = useWriteAccess();
   return (
     <section class="card" aria-labelledby="orientation-params-heading">
       <h2 id="orientation-params-heading">Satellite and damper</h2>
-      <form
-        data-testid="orientation-form"
-        noValidate
-        onSubmit={(event) => {
-          event.preventDefault();
-          onRun();
-        }}
-      >
+      <SubmitForm testId="orientation-form" onSubmit={onRun}>
         <NumberField
           {...paramOf("lambda")}
           label="λ = A/C"
@@ -312,15 +304,13 @@ export function ParameterPanel(props: ParameterPanelProps) {
           />
         </details>
         <div class="form-actions">
-          <button
-            type="submit"
-            class="button primary"
-            disabled={busy === "run" || busy === "preset" || !write.allowed}
-            title={write.title}
-            data-testid="orientation-run"
-          >
-            {busy === "run" ? "Running…" : full ? "Simulate" : "Compute law"}
-          </button>
+          <SubmitButton
+            label={full ? "Simulate" : "Compute law"}
+            busy={busy === "run"}
+            busyLabel="Running…"
+            disabled={busy === "preset"}
+            testId="orientation-run"
+          />
           <button
             type="button"
             class="button secondary"
@@ -339,7 +329,7 @@ export function ParameterPanel(props: ParameterPanelProps) {
             </p>
           </details>
         )}
-      </form>
+      </SubmitForm>
     </section>
   );
 }

@@ -11,7 +11,6 @@ import { type Figure, parseFigure } from "../../charts/figure";
 import { PlotlyChart } from "../../charts/PlotlyChart";
 import { NumberField } from "../../components/NumberField";
 import { ProblemMessage } from "../../components/ProblemMessage";
-import { useWriteAccess } from "../../app/identity";
 import { formatSignificant } from "../../format/numbers";
 import {
   type RequiredMoments,
@@ -28,6 +27,7 @@ import {
 import { Stat } from "./Stat";
 import { asApiError } from "./useOrientation";
 import { ReportButton } from "../../components/ReportButton";
+import { SubmitButton, SubmitForm } from "../../components/SubmitForm";
 
 const NO_GROUPS: ReadonlySet<string> = new Set();
 
@@ -51,7 +51,6 @@ export function RequiredMomentsCard() {
   const [busy, setBusy] = useState<"compute" | "report" | null>(null);
   const [error, setError] = useState<ApiError | null>(null);
   const [shown, setShown] = useState<Answered | null>(null);
-  const write = useWriteAccess();
   const fieldOf = (field: RequiredMomentsField) => ({
     id: `moments-${field}`,
     testId: `moments-${field}`,
@@ -111,15 +110,7 @@ export function RequiredMomentsCard() {
         would have to be, alone and with no damper: a linear moment −kω₁ or a constant one about the
         symmetry axis.
       </p>
-      <form
-        noValidate
-        class="moments-form"
-        data-testid="moments-form"
-        onSubmit={(event) => {
-          event.preventDefault();
-          void compute();
-        }}
-      >
+      <SubmitForm testId="moments-form" class="moments-form" onSubmit={() => void compute()}>
         <NumberField {...fieldOf("tau")} label="Observed τ" unit="days" />
         <NumberField {...fieldOf("omegaInitial")} label="Ω₀ at the start" unit="deg/s" />
         <NumberField {...fieldOf("interval")} label="Interval T" unit="days" />
@@ -131,17 +122,15 @@ export function RequiredMomentsCard() {
           placeholder="optional"
         />
         <div class="moments-actions">
-          <button
-            type="submit"
-            class="button primary"
-            data-testid="moments-run"
-            disabled={busy !== null || !write.allowed}
-            title={write.title}
-          >
-            {busy === "compute" ? "Computing…" : "Compute moments"}
-          </button>
+          <SubmitButton
+            label="Compute moments"
+            busy={busy === "compute"}
+            busyLabel="Computing…"
+            disabled={busy !== null}
+            testId="moments-run"
+          />
         </div>
-      </form>
+      </SubmitForm>
       {error && (
         <ProblemMessage
           error={error}

@@ -1,8 +1,8 @@
 import type { ApplicabilityDomain } from "./spin-decay-api";
 import { formatFixed } from "../../format/numbers";
 import type { FieldErrors, FitOptionsDraft } from "./fit-options";
-import { useWriteAccess } from "../../app/identity";
 import { NumberField } from "../../components/NumberField";
+import { SubmitButton, SubmitForm } from "../../components/SubmitForm";
 
 interface FitOptionsFormProps {
   readonly draft: FitOptionsDraft;
@@ -18,18 +18,10 @@ interface FitOptionsFormProps {
 /** Options of the fit (4.2): weighting, and the parameters of the applicability domain. */
 export function FitOptionsForm(props: FitOptionsFormProps) {
   const { draft, errors, domain, disabled, fitting, onChange, onSubmit, onReset } = props;
-  const write = useWriteAccess();
   return (
     <section class="card" aria-labelledby="fit-options-heading">
       <h2 id="fit-options-heading">Fit options</h2>
-      <form
-        data-testid="fit-options-form"
-        noValidate
-        onSubmit={(event) => {
-          event.preventDefault();
-          onSubmit();
-        }}
-      >
+      <SubmitForm testId="fit-options-form" onSubmit={onSubmit}>
         <label class="checkbox">
           <input
             type="checkbox"
@@ -88,20 +80,18 @@ export function FitOptionsForm(props: FitOptionsFormProps) {
           onInput={(threshold) => onChange({ threshold })}
         />
         <div class="form-actions">
-          <button
-            type="submit"
-            class="button primary"
-            disabled={disabled || !write.allowed}
-            title={write.title}
-            data-testid="fit-submit"
-          >
-            {fitting ? "Fitting…" : "Fit"}
-          </button>
+          <SubmitButton
+            label="Fit"
+            busy={fitting}
+            busyLabel="Fitting…"
+            disabled={disabled}
+            testId="fit-submit"
+          />
           <button type="button" class="button secondary" onClick={onReset}>
             Defaults
           </button>
         </div>
-      </form>
+      </SubmitForm>
     </section>
   );
 }

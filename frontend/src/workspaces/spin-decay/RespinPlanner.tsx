@@ -19,6 +19,7 @@ import {
 } from "./respin-plan";
 import { type Fit, spinDecayApi } from "./spin-decay-api";
 import { ReportButton } from "../../components/ReportButton";
+import { SubmitForm } from "../../components/SubmitForm";
 
 /** The forecast has no legend groups to hide; one set, so that a render does not redraw it. */
 const NO_HIDDEN: ReadonlySet<string> = new Set();
@@ -143,13 +144,7 @@ export function RespinPlanner({ fit, baseName }: RespinPlannerProps) {
         free interval, by Monte Carlo over τ (the mean and spread of this fit's intervals), from the
         last interval's fitted rate.
       </p>
-      <form
-        class="planner-form"
-        onSubmit={(event) => {
-          event.preventDefault();
-          void run();
-        }}
-      >
+      <SubmitForm class="planner-form" onSubmit={() => void run()}>
         <NumberField
           id="respin-horizon"
           testId="respin-horizon"
@@ -191,7 +186,7 @@ export function RespinPlanner({ fit, baseName }: RespinPlannerProps) {
             onClick={() => void downloadReport()}
           />
         )}
-      </form>
+      </SubmitForm>
       {plan.state === "failed" && (
         <ProblemMessage
           error={plan.error}
