@@ -20,8 +20,7 @@ import {
   satelliteBaseFromPreset,
   type TauMethod,
 } from "./job-forms";
-import type { SubmitHandler } from "./SubmitPanel";
-import { detailForField } from "../../api/field-labels";
+import { type SubmitHandler, SubmitRefusal, useJobSubmission } from "./job-submission";
 import { SubmitButton, SubmitForm } from "../../components/SubmitForm";
 
 const METRICS: readonly { value: CoaxialMetric; label: string }[] = [
@@ -152,9 +151,7 @@ interface MonteCarloFormProps {
 /** A dispersion study of either model: parameters, distributions, samples, the quantity. */
 export function MonteCarloForm({ onSubmit }: MonteCarloFormProps) {
   const [draft, setDraft] = useState<MonteCarloDraft>(() => defaultMonteCarloDraft());
-  const [errors, setErrors] = useState<FormErrors>({});
-  const [busy, setBusy] = useState(false);
-  const [failure, setFailure] = useState<ApiError | null>(null);
+  const { errors, busy, failure, submit, clear } = useJobSubmission(onSubmit);
   const base = useSatelliteBase(draft.model === "satellite");
 
   const update = (patch: Partial<MonteCarloDraft>) => setDraft((d) => ({ ...d, ...patch }));
@@ -177,27 +174,17 @@ export function MonteCarloForm({ onSubmit }: MonteCarloFormProps) {
       return { ...d, dispersions: [...d.dispersions, added] };
     });
 
-  const submit = async () => {
-    const parsed = parseMonteCarlo(draft, base.state === "ready" ? base.base : null);
-    setFailure(null);
-    if (!parsed.ok) {
-      setErrors(parsed.errors);
-      return;
-    }
-    setErrors({});
-    setBusy(true);
+  const label = () => {
     const samples = Number(draft.nSamples.trim());
-    const label = `${draft.model === "coaxial" ? "coaxial" : "satellite"}, ${samples.toLocaleString("en-US")} samples`;
-    const outcome = await onSubmit(parsed.value, label);
-    setBusy(false);
-    if (outcome.ok) return;
-    setFailure(outcome.error);
-    if (outcome.formField !== null) {
-      setErrors({ [outcome.formField]: detailForField(outcome.error.detail, outcome.error.field) });
-    }
+    return `${draft.model === "coaxial" ? "coaxial" : "satellite"}, ${samples.toLocaleString("en-US")} samples`;
   };
   return (
-    <SubmitForm testId="monte-carlo-form" onSubmit={() => void submit()}>
+    <SubmitForm
+      testId="monte-carlo-form"
+      onSubmit={() =>
+        void submit(parseMonteCarlo(draft, base.state === "ready" ? base.base : null), label)
+      }
+    >
       <SelectField<Model>
         id="mc-model"
         label="Model"
@@ -209,7 +196,7 @@ export function MonteCarloForm({ onSubmit }: MonteCarloFormProps) {
         ]}
         onChange={(model) => {
           setDraft(defaultMonteCarloDraft(model));
-          setErrors({});
+          clear();
         }}
       />
       <p class="hint">
@@ -286,11 +273,7 @@ export function MonteCarloForm({ onSubmit }: MonteCarloFormProps) {
         testId="mc-seed"
         onInput={(seed) => update({ seed })}
       />
-      {failure && (
-        <p class="field-error" role="alert" data-testid="submit-error">
-          {failure.status === 422 ? failure.detail : `${failure.title}: ${failure.detail}`}
-        </p>
-      )}
+      <SubmitRefusal failure={failure} />
       <div class="form-actions">
         <SubmitButton
           label="Run Monte Carlo"
@@ -304,8 +287,7 @@ export function MonteCarloForm({ onSubmit }: MonteCarloFormProps) {
           class="button secondary"
           onClick={() => {
             setDraft(defaultMonteCarloDraft(draft.model));
-            setErrors({});
-            setFailure(null);
+            clear();
           }}
         >
           Defaults

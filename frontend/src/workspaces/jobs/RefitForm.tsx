@@ -6,9 +6,8 @@ import { formatCount, formatDate } from "../../format/numbers";
 import { asApiError } from "../../job-tracking/submit";
 import type { FitOptionsDraft } from "../spin-decay/fit-options";
 import { NumberField } from "../../components/NumberField";
-import { DEFAULT_REFIT_DRAFT, type FormErrors, parseRefit, type RefitDraft } from "./job-forms";
-import type { SubmitHandler } from "./SubmitPanel";
-import { detailForField } from "../../api/field-labels";
+import { DEFAULT_REFIT_DRAFT, parseRefit, type RefitDraft } from "./job-forms";
+import { type SubmitHandler, SubmitRefusal, useJobSubmission } from "./job-submission";
 import { SubmitButton, SubmitForm } from "../../components/SubmitForm";
 
 type Datasets =
@@ -41,9 +40,7 @@ interface RefitFormProps {
 export function RefitForm({ onSubmit }: RefitFormProps) {
   const datasets = useDatasets();
   const [draft, setDraft] = useState<RefitDraft>(DEFAULT_REFIT_DRAFT);
-  const [errors, setErrors] = useState<FormErrors>({});
-  const [busy, setBusy] = useState(false);
-  const [failure, setFailure] = useState<ApiError | null>(null);
+  const { errors, busy, failure, submit, clear } = useJobSubmission(onSubmit);
   const chosen = new Set(draft.datasetIds);
 
   const toggle = (id: string, on: boolean) =>
@@ -54,25 +51,12 @@ export function RefitForm({ onSubmit }: RefitFormProps) {
   const updateOptions = (patch: Partial<FitOptionsDraft>) =>
     setDraft((d) => ({ ...d, options: { ...d.options, ...patch } }));
 
-  const submit = async () => {
-    const parsed = parseRefit(draft);
-    setFailure(null);
-    if (!parsed.ok) {
-      setErrors(parsed.errors);
-      return;
-    }
-    setErrors({});
-    setBusy(true);
+  const label = () => {
     const n = draft.datasetIds.length;
-    const outcome = await onSubmit(parsed.value, `${n} ${n === 1 ? "dataset" : "datasets"}`);
-    setBusy(false);
-    if (outcome.ok) return;
-    setFailure(outcome.error);
-    if (outcome.formField !== null)
-      setErrors({ [outcome.formField]: detailForField(outcome.error.detail, outcome.error.field) });
+    return `${n} ${n === 1 ? "dataset" : "datasets"}`;
   };
   return (
-    <SubmitForm testId="refit-form" onSubmit={() => void submit()}>
+    <SubmitForm testId="refit-form" onSubmit={() => void submit(parseRefit(draft), label)}>
       <div class="field">
         <span class="field-label">Datasets</span>
         {datasets.state === "loading" && <p class="hint">Reading the datasets…</p>}
@@ -169,11 +153,7 @@ export function RefitForm({ onSubmit }: RefitFormProps) {
         testId="refit-threshold"
         onInput={(threshold) => updateOptions({ threshold })}
       />
-      {failure && (
-        <p class="field-error" role="alert" data-testid="submit-error">
-          {failure.status === 422 ? failure.detail : `${failure.title}: ${failure.detail}`}
-        </p>
-      )}
+      <SubmitRefusal failure={failure} />
       <div class="form-actions">
         <SubmitButton label="Refit" busy={busy} busyLabel="Submitting…" testId="refit-submit" />
         <button
@@ -181,8 +161,7 @@ export function RefitForm({ onSubmit }: RefitFormProps) {
           class="button secondary"
           onClick={() => {
             setDraft((d) => ({ ...DEFAULT_REFIT_DRAFT, datasetIds: d.datasetIds }));
-            setErrors({});
-            setFailure(null);
+            clear();
           }}
         >
           Defaults

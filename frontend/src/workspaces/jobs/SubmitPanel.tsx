@@ -1,18 +1,11 @@
 import { useState } from "preact/hooks";
 
-import type { ApiError } from "../../api/client";
 import type { JobCreate } from "../../job-tracking/jobs-api";
 import { asApiError } from "../../job-tracking/submit";
 import { formFieldOf } from "./job-forms";
+import type { SubmitHandler } from "./job-submission";
 import { MonteCarloForm } from "./MonteCarloForm";
 import { RefitForm } from "./RefitForm";
-
-export type SubmitOutcome =
-  | { readonly ok: true }
-  | { readonly ok: false; readonly error: ApiError; readonly formField: string | null };
-
-/** Submits a job; a refusal comes back with the form field the server named, if any. */
-export type SubmitHandler = (body: JobCreate, label: string) => Promise<SubmitOutcome>;
 
 type FormKind = "monte-carlo" | "refit";
 
