@@ -5,7 +5,7 @@ import { type DatasetSummary, datasetsApi } from "../../api/datasets-api";
 import { formatCount, formatDate } from "../../format/numbers";
 import { asApiError } from "../../job-tracking/submit";
 import type { FitOptionsDraft } from "../spin-decay/fit-options";
-import { NumberField } from "../../components/NumberField";
+import { FitOptionFields } from "../spin-decay/FitOptionFields";
 import { DEFAULT_REFIT_DRAFT, parseRefit, type RefitDraft } from "./job-forms";
 import { type SubmitHandler, SubmitRefusal, useJobSubmission } from "./job-submission";
 import { SubmitButton, SubmitForm } from "../../components/SubmitForm";
@@ -108,50 +108,17 @@ export function RefitForm({ onSubmit }: RefitFormProps) {
         )}
         {errors["datasets"] && <p class="field-error">{errors["datasets"]}</p>}
       </div>
-      <label class="checkbox">
-        <input
-          type="checkbox"
-          checked={draft.options.weighted}
-          onChange={(event) => updateOptions({ weighted: event.currentTarget.checked })}
-        />
-        Weighted fit with measurement σ
-      </label>
-      <NumberField
-        id="refit-sigma"
-        label="Measurement σ"
-        unit="deg/s"
-        value={draft.options.sigma}
-        disabled={!draft.options.weighted}
-        error={errors["options.sigma"]}
-        testId="refit-sigma"
-        onInput={(sigma) => updateOptions({ sigma })}
-      />
-      <NumberField
-        id="refit-lambda"
-        label="λ = A/C"
-        value={draft.options.lambda}
-        error={errors["options.lambda"]}
-        testId="refit-lambda"
-        onInput={(lambda) => updateOptions({ lambda })}
-      />
-      <NumberField
-        id="refit-omega0"
-        label="Orbital rate ω₀"
-        unit="deg/s"
-        value={draft.options.omega0}
-        error={errors["options.omega0"]}
-        testId="refit-omega0"
-        onInput={(omega0) => updateOptions({ omega0 })}
-      />
-      <NumberField
-        id="refit-threshold"
-        label="Re-spin threshold"
-        unit="deg/s"
-        value={draft.options.threshold}
-        placeholder="domain lower bound"
-        error={errors["options.threshold"]}
-        testId="refit-threshold"
-        onInput={(threshold) => updateOptions({ threshold })}
+      <FitOptionFields
+        draft={draft.options}
+        errors={{
+          sigma: errors["options.sigma"],
+          lambda: errors["options.lambda"],
+          omega0: errors["options.omega0"],
+          threshold: errors["options.threshold"],
+        }}
+        idPrefix="refit"
+        testIdPrefix="refit"
+        onChange={updateOptions}
       />
       <SubmitRefusal failure={failure} />
       <div class="form-actions">
