@@ -7,7 +7,7 @@ import { useCallback, useEffect, useRef, useState } from "preact/hooks";
 
 import { ApiError } from "../../api/client";
 import { datasetsApi } from "../../api/datasets-api";
-import { analysesApi } from "../../api/analyses-api";
+import { type AnalysisKind, analysesApi } from "../../api/analyses-api";
 import { orientationHash, orientationRoute, replaceHash, spinDecayHash } from "../../app/routing";
 import { downloadText } from "../../browser/download";
 import { type Figure, type XRange, parseFigure } from "../../charts/figure";
@@ -22,6 +22,7 @@ import {
 import {
   FALLBACK_DRAFT,
   type ParamErrors,
+  type Parsed,
   type ParamsDraft,
   applicabilityRequest,
   damperDraft,
@@ -100,6 +101,30 @@ function decayLawShown(
   const figures = figureSet(raw, ["decay", "beta0"]);
   return { kind: "decay-law", request, result, figures, analysisId };
 }
+
+/** One kind of result of the form: its request, the route computing it, what is shown of it. */
+interface Computation<Q, R> {
+  /** The stored analysis's kind, when an analyst computes it. */
+  readonly kind: AnalysisKind;
+  readonly parse: (draft: ParamsDraft) => Parsed<Q>;
+  /** The synchronous route, for a viewer (who cannot store). */
+  readonly compute: (request: Q) => Promise<R>;
+  readonly shown: (request: Q, result: R, raw: FigureMap, analysisId: string | null) => Shown;
+}
+
+const SIMULATION: Computation<SimulationRequest, Simulation> = {
+  kind: "orientation-simulation",
+  parse: simulationRequest,
+  compute: (request) => orientationApi.simulate(request),
+  shown: simulationShown,
+};
+
+const DECAY_LAW: Computation<DecayLawRequest, DecayLaw> = {
+  kind: "decay-law",
+  parse: decayLawRequest,
+  compute: (request) => orientationApi.decayLaw(request),
+  shown: decayLawShown,
+};
 
 export type Busy = "preset" | "run" | "report" | "send" | null;
 
@@ -201,43 +226,28 @@ export function useOrientation(canStore: boolean) {
   );
 
   const run = useCallback(
-    async (formDraft: ParamsDraft) => {
+    async <
+      Q extends SimulationRequest | DecayLawRequest,
+      R extends { readonly figures?: FigureMap },
+    >(
+      computation: Computation<Q, R>,
+      formDraft: ParamsDraft,
+    ) => {
       const token = ++generation.current;
-      if (simulates(formDraft)) {
-        const parsed = simulationRequest(formDraft);
-        if (!parsed.ok) {
-          setFieldErrors(parsed.errors);
-          return;
-        }
-        const request = parsed.request;
-        await show(token, async () => {
-          if (!storing.current) {
-            const result = await orientationApi.simulate(request);
-            return simulationShown(request, result, result.figures, null);
-          }
-          const stored = await analysesApi.create(
-            "orientation-simulation",
-            runName(request),
-            request,
-          );
-          return simulationShown(request, stored.result as Simulation, stored.figures, stored.id);
-        });
-      } else {
-        const parsed = decayLawRequest(formDraft);
-        if (!parsed.ok) {
-          setFieldErrors(parsed.errors);
-          return;
-        }
-        const request = parsed.request;
-        await show(token, async () => {
-          if (!storing.current) {
-            const result = await orientationApi.decayLaw(request);
-            return decayLawShown(request, result, result.figures, null);
-          }
-          const stored = await analysesApi.create("decay-law", runName(request), request);
-          return decayLawShown(request, stored.result as DecayLaw, stored.figures, stored.id);
-        });
+      const parsed = computation.parse(formDraft);
+      if (!parsed.ok) {
+        setFieldErrors(parsed.errors);
+        return;
       }
+      const request = parsed.request;
+      await show(token, async () => {
+        if (!storing.current) {
+          const result = await computation.compute(request);
+          return computation.shown(request, result, result.figures, null);
+        }
+        const stored = await analysesApi.create(computation.kind, runName(request), request);
+        return computation.shown(request, stored.result as R, stored.figures, stored.id);
+      });
     },
     [show],
   );
@@ -407,7 +417,10 @@ export function useOrientation(canStore: boolean) {
     setXRange,
     updateDraft,
     resetToPreset,
-    run: () => void run(latestDraft.current),
+    run: () => {
+      const formDraft = latestDraft.current;
+      void (simulates(formDraft) ? run(SIMULATION, formDraft) : run(DECAY_LAW, formDraft));
+    },
     fillDamper,
     exportCsv,
     downloadReport: () => void downloadReport(),
