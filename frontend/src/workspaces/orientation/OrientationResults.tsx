@@ -7,7 +7,7 @@ import { CopyLink } from "../../components/CopyLink";
 import { ProblemMessage } from "../../components/ProblemMessage";
 import { formatFixed, formatSignificant } from "../../format/numbers";
 import type { DecayLaw, Simulation } from "./orientation-api";
-import type { OrientationState, Shown } from "./useOrientation";
+import type { OrientationState, Shown, SimulationFigures } from "./useOrientation";
 import { Stat } from "./Stat";
 import { ReportButton } from "../../components/ReportButton";
 
@@ -36,6 +36,41 @@ function ChartCard({ title, figure, testId, label, revision, xRange, events }: C
       />
     </section>
   );
+}
+
+type ChartOfRun = Pick<ChartProps, "title" | "figure" | "testId" | "label">;
+
+/** The time charts of a simulation, their x ranges linked. */
+function simulationCharts(figures: SimulationFigures): readonly ChartOfRun[] {
+  const charts: ChartOfRun[] = [
+    {
+      title: "Spin rate",
+      figure: figures.omega,
+      testId: "omega-chart",
+      label: "ω₁ of the full equations and its trend over the averaged and closed-form laws",
+    },
+    {
+      title: "Orientation error",
+      figure: figures.orientationError,
+      testId: "orientation-error-chart",
+      label: "Angle between the symmetry axis and the local vertical over time",
+    },
+    {
+      title: "Residuals",
+      figure: figures.residuals,
+      testId: "residuals-chart",
+      label: "Full solution minus the averaged law",
+    },
+  ];
+  if (figures.acrossResonance)
+    charts.push({
+      title: "Across the resonances",
+      figure: figures.acrossResonance,
+      testId: "across-resonance-chart",
+      label:
+        "Per-revolution means of the full equations beside the averaged law (2.8) through the resonances, and their relative deviation",
+    });
+  return charts;
 }
 
 function SimulationSummary({ result }: { readonly result: Simulation }) {
@@ -233,49 +268,18 @@ export function OrientationResults({ state, shown }: ResultsProps) {
         )}
       </section>
 
-      {shown.kind === "simulation" ? (
-        <div class="chart-grid orientation-charts">
-          <ChartCard
-            title="Spin rate"
-            figure={shown.figures.omega}
-            testId="omega-chart"
-            label="ω₁ of the full equations and its trend over the averaged and closed-form laws"
-            revision={revision}
-            xRange={state.xRange}
-            events={linked}
-          />
-          <ChartCard
-            title="Orientation error"
-            figure={shown.figures.orientationError}
-            testId="orientation-error-chart"
-            label="Angle between the symmetry axis and the local vertical over time"
-            revision={revision}
-            xRange={state.xRange}
-            events={linked}
-          />
-          <ChartCard
-            title="Residuals"
-            figure={shown.figures.residuals}
-            testId="residuals-chart"
-            label="Full solution minus the averaged law"
-            revision={revision}
-            xRange={state.xRange}
-            events={linked}
-          />
-          {shown.figures.acrossResonance && (
+      <div class="chart-grid orientation-charts">
+        {shown.kind === "simulation" ? (
+          simulationCharts(shown.figures).map((chart) => (
             <ChartCard
-              title="Across the resonances"
-              figure={shown.figures.acrossResonance}
-              testId="across-resonance-chart"
-              label="Per-revolution means of the full equations beside the averaged law (2.8) through the resonances, and their relative deviation"
+              key={chart.testId}
+              {...chart}
               revision={revision}
               xRange={state.xRange}
               events={linked}
             />
-          )}
-        </div>
-      ) : (
-        <div class="chart-grid orientation-charts">
+          ))
+        ) : (
           <ChartCard
             title="Averaged spin decay"
             figure={shown.figures.decay}
@@ -284,8 +288,8 @@ export function OrientationResults({ state, shown }: ResultsProps) {
             revision={revision}
             xRange={null}
           />
-        </div>
-      )}
+        )}
+      </div>
     </div>
   );
 }
