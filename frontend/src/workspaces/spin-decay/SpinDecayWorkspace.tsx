@@ -100,6 +100,24 @@ function Results({ state, shown, datasetName }: ResultsProps) {
       else state.setHighlighted(point.group);
     },
   });
+  // The decay and the residuals share the legend's hidden intervals and the x range.
+  const linkedChart = (figure: Figure | undefined, testId: string, label: string, name: string) =>
+    figure ? (
+      <PlotlyChart
+        figure={figure}
+        testId={testId}
+        label={label}
+        view={{
+          revision: fit.id,
+          hiddenGroups: state.hiddenGroups,
+          xRange: state.xRange,
+          imageName: `${baseName}-${name}`,
+        }}
+        events={eventsOf(figure)}
+      />
+    ) : (
+      <p class="chart-placeholder muted">{figuresError ?? "Loading chart…"}</p>
+    );
   const excluded = exclusionsOf(fit.options);
   const weighted = typeof fit.options["sigma_deg_s"] === "number";
   const [report, setReport] = useState<ReportState>({ state: "idle" });
@@ -206,21 +224,11 @@ function Results({ state, shown, datasetName }: ResultsProps) {
       <div class="chart-grid">
         <section class="card chart-card" aria-labelledby="decay-heading">
           <h2 id="decay-heading">Decay of ω₁</h2>
-          {figures ? (
-            <PlotlyChart
-              figure={figures.decay}
-              testId="decay-chart"
-              label="Measured ω₁ and fitted decay curves of every interval"
-              view={{
-                revision: fit.id,
-                hiddenGroups: state.hiddenGroups,
-                xRange: state.xRange,
-                imageName: `${baseName}-decay`,
-              }}
-              events={eventsOf(figures.decay)}
-            />
-          ) : (
-            <p class="chart-placeholder muted">{figuresError ?? "Loading chart…"}</p>
+          {linkedChart(
+            figures?.decay,
+            "decay-chart",
+            "Measured ω₁ and fitted decay curves of every interval",
+            "decay",
           )}
           <p class="chart-hint">
             Click a measured point to leave it out and refit (a new fit; this one is kept); a cross
@@ -229,21 +237,11 @@ function Results({ state, shown, datasetName }: ResultsProps) {
         </section>
         <section class="card chart-card" aria-labelledby="residuals-heading">
           <h2 id="residuals-heading">Residuals</h2>
-          {figures ? (
-            <PlotlyChart
-              figure={figures.residuals}
-              testId="residuals-chart"
-              label="Residuals of the fit, per interval"
-              view={{
-                revision: fit.id,
-                hiddenGroups: state.hiddenGroups,
-                xRange: state.xRange,
-                imageName: `${baseName}-residuals`,
-              }}
-              events={eventsOf(figures.residuals)}
-            />
-          ) : (
-            <p class="chart-placeholder muted">{figuresError ?? "Loading chart…"}</p>
+          {linkedChart(
+            figures?.residuals,
+            "residuals-chart",
+            "Residuals of the fit, per interval",
+            "residuals",
           )}
         </section>
       </div>
