@@ -59,6 +59,7 @@ function TensorFields({ draft, error, onChange }: TensorFieldsProps) {
           <label key={field} class="tensor-entry">
             <span>{TENSOR_LABELS[field]}</span>
             <input
+              class="control"
               type="text"
               inputMode="decimal"
               autoComplete="off"
@@ -182,6 +183,7 @@ export function ParameterPanel(props: ParameterPanelProps) {
                 {(["axis1", "axis2", "axis3"] as const).map((field, index) => (
                   <input
                     key={field}
+                    class="control"
                     type="text"
                     inputMode="decimal"
                     autoComplete="off"

@@ -139,6 +139,7 @@ export function CompareFits({ fit, fits, datasetName, datasets }: CompareFitsPro
           <label class="inline-field">
             <span>Fits of another dataset</span>
             <select
+              class="control"
               value={otherDataset}
               data-testid="compare-dataset"
               onChange={(event) => void loadDataset(event.currentTarget.value)}

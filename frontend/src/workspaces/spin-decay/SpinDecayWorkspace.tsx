@@ -156,6 +156,7 @@ function Results({ state, shown, datasetName }: ResultsProps) {
             <label class="inline-field">
               <span>Stored fit</span>
               <select
+                class="control"
                 value={fit.id}
                 data-testid="fit-history"
                 onChange={(event) => void state.showStoredFit(event.currentTarget.value)}
