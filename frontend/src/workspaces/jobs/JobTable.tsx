@@ -22,7 +22,7 @@ export function JobTable({ state }: { readonly state: JobListState }) {
       )}
       {jobs.length > 0 && (
         <div class="table-scroll">
-          <table class="job-table" data-testid="job-table">
+          <table class="interval-table job-table" data-testid="job-table">
             <thead>
               <tr>
                 <th scope="col">Job</th>
