@@ -4,7 +4,7 @@ import type { ApiError } from "../../api/client";
 import { asApiError } from "../../job-tracking/submit";
 import { orientationApi } from "../orientation/orientation-api";
 import { NumberField } from "../../components/NumberField";
-import { SelectField } from "./SelectField";
+import { SelectField } from "../../components/SelectField";
 import {
   type CoaxialMetric,
   type DispersionDraft,

@@ -24,6 +24,7 @@ import { type Damper, type Identification, orientationApi } from "./orientation-
 import type { Law, ParamsDraft } from "./orientation-params";
 import { asApiError } from "./useOrientation";
 import { SubmitButton, SubmitForm } from "../../components/SubmitForm";
+import { SelectField } from "../../components/SelectField";
 
 /** [lo, hi] to `digits` significant digits (κ₂ is of order 1e-5), "open" for a missing end. */
 function range(bounds: readonly (number | null)[], digits = 4): string {
@@ -106,24 +107,24 @@ export function IdentifyPanel({ params, from, open, onSimulate }: IdentifyPanelP
         the other damper constants of the form above.
       </p>
       <SubmitForm testId="identify-form" onSubmit={() => void identify()}>
-        <div class="field">
-          <label for="identify-source">τ from</label>
-          <select
-            id="identify-source"
-            value={draft.source}
-            data-testid="identify-source"
-            onChange={(event) =>
-              update({ source: event.currentTarget.value as IdentifyDraft["source"] })
-            }
-          >
-            <option value="fit" disabled={from === null}>
-              {from === null
-                ? "a stored fit (open one from Spin decay)"
-                : `fit ${from.fit.slice(0, 8)}`}
-            </option>
-            <option value="given">the values below</option>
-          </select>
-        </div>
+        <SelectField<IdentifyDraft["source"]>
+          id="identify-source"
+          label="τ from"
+          value={draft.source}
+          testId="identify-source"
+          options={[
+            {
+              value: "fit",
+              label:
+                from === null
+                  ? "a stored fit (open one from Spin decay)"
+                  : `fit ${from.fit.slice(0, 8)}`,
+              disabled: from === null,
+            },
+            { value: "given", label: "the values below" },
+          ]}
+          onChange={(source) => update({ source })}
+        />
         {draft.source === "given" && (
           <>
             <NumberField {...fieldOf("tau")} label="Fitted τ" unit="days" />
@@ -137,32 +138,24 @@ export function IdentifyPanel({ params, from, open, onSimulate }: IdentifyPanelP
             </div>
           </>
         )}
-        <div class="field">
-          <label for="identify-free">Free parameter</label>
-          <select
-            id="identify-free"
-            value={free}
-            data-testid="identify-free"
-            onChange={(event) => update({ free: event.currentTarget.value as FreeParameter })}
-          >
-            {frees.map((name) => (
-              <option key={name} value={name}>
-                {FREE_LABELS[name]}
-              </option>
-            ))}
-          </select>
-        </div>
-        <div class="field">
-          <label for="identify-law">Averaged law</label>
-          <select
-            id="identify-law"
-            value={draft.law}
-            onChange={(event) => update({ law: event.currentTarget.value as Law })}
-          >
-            <option value="exact-average">Exact average (2.8)</option>
-            <option value="closed-form">Exponential (3.1)/(3.3)</option>
-          </select>
-        </div>
+        <SelectField<FreeParameter>
+          id="identify-free"
+          label="Free parameter"
+          value={free}
+          testId="identify-free"
+          options={frees.map((name) => ({ value: name, label: FREE_LABELS[name] }))}
+          onChange={(free) => update({ free })}
+        />
+        <SelectField<Law>
+          id="identify-law"
+          label="Averaged law"
+          value={draft.law}
+          options={[
+            { value: "exact-average", label: "Exact average (2.8)" },
+            { value: "closed-form", label: "Exponential (3.1)/(3.3)" },
+          ]}
+          onChange={(law) => update({ law })}
+        />
         {errors.form && <p class="field-error">{errors.form}</p>}
         <SubmitButton label="Identify" busy={busy} busyLabel="Identifying…" testId="identify-run" />
       </SubmitForm>

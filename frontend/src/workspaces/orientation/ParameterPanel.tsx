@@ -12,6 +12,7 @@ import {
 } from "./orientation-params";
 import { NumberField } from "../../components/NumberField";
 import { SubmitButton, SubmitForm } from "../../components/SubmitForm";
+import { SelectField } from "../../components/SelectField";
 
 /** The input's id and test ids of a parameter field. */
 function paramOf(field: ParamField) {
@@ -130,24 +131,19 @@ export function ParameterPanel(props: ParameterPanelProps) {
           error={errors.omega0}
           onInput={(omega0) => onChange({ omega0 })}
         />
-        <div class="field">
-          <label for="orientation-damper-type">Damper</label>
-          <select
-            id="orientation-damper-type"
-            value={draft.damperType}
-            data-testid="orientation-param-damperType"
-            aria-invalid={errors.damperType !== undefined}
-            onChange={(event) => onChange({ damperType: event.currentTarget.value as DamperType })}
-          >
-            <option value="flywheel">Flywheel</option>
-            <option value="fluid">Viscous fluid in a cavity</option>
-          </select>
-          {errors.damperType && (
-            <p class="field-error" data-testid="orientation-error-damperType">
-              {errors.damperType}
-            </p>
-          )}
-        </div>
+        <SelectField<DamperType>
+          id="orientation-damper-type"
+          label="Damper"
+          value={draft.damperType}
+          testId="orientation-param-damperType"
+          options={[
+            { value: "flywheel", label: "Flywheel" },
+            { value: "fluid", label: "Viscous fluid in a cavity" },
+          ]}
+          error={errors.damperType}
+          errorTestId="orientation-error-damperType"
+          onChange={(damperType) => onChange({ damperType })}
+        />
         {flywheel ? (
           <>
             <NumberField
@@ -204,20 +200,17 @@ export function ParameterPanel(props: ParameterPanelProps) {
           </>
         ) : (
           <>
-            <div class="field">
-              <label for="orientation-fluid-model">Model</label>
-              <select
-                id="orientation-fluid-model"
-                value={draft.fluidModel}
-                data-testid="orientation-param-fluidModel"
-                onChange={(event) =>
-                  onChange({ fluidModel: event.currentTarget.value as FluidModel })
-                }
-              >
-                <option value="full">Full equations, tensor R</option>
-                <option value="averaged">Averaged law, R₂₂ + R₃₃</option>
-              </select>
-            </div>
+            <SelectField<FluidModel>
+              id="orientation-fluid-model"
+              label="Model"
+              value={draft.fluidModel}
+              testId="orientation-param-fluidModel"
+              options={[
+                { value: "full", label: "Full equations, tensor R" },
+                { value: "averaged", label: "Averaged law, R₂₂ + R₃₃" },
+              ]}
+              onChange={(fluidModel) => onChange({ fluidModel })}
+            />
             {draft.fluidModel === "full" ? (
               <TensorFields draft={draft} error={tensorError} onChange={onChange} />
             ) : (
@@ -231,18 +224,17 @@ export function ParameterPanel(props: ParameterPanelProps) {
                   hint="Chernousko's damping matrix over A"
                   onInput={(r22r33) => onChange({ r22r33 })}
                 />
-                <div class="field">
-                  <label for="orientation-law">Averaged law</label>
-                  <select
-                    id="orientation-law"
-                    value={draft.law}
-                    data-testid="orientation-param-law"
-                    onChange={(event) => onChange({ law: event.currentTarget.value as Law })}
-                  >
-                    <option value="exact-average">Exact average (2.8), cos²β₀ kept</option>
-                    <option value="closed-form">Exponential (3.1), cos²β₀ ≈ 1</option>
-                  </select>
-                </div>
+                <SelectField<Law>
+                  id="orientation-law"
+                  label="Averaged law"
+                  value={draft.law}
+                  testId="orientation-param-law"
+                  options={[
+                    { value: "exact-average", label: "Exact average (2.8), cos²β₀ kept" },
+                    { value: "closed-form", label: "Exponential (3.1), cos²β₀ ≈ 1" },
+                  ]}
+                  onChange={(law) => onChange({ law })}
+                />
               </>
             )}
           </>
