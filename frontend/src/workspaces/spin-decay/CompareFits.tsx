@@ -3,6 +3,7 @@ import { useState } from "preact/hooks";
 import { ApiError } from "../../api/client";
 import type { DatasetSummary } from "../../api/datasets-api";
 import { type Figure, parseFigure } from "../../charts/figure";
+import type { PlotView } from "../../charts/plot";
 import { PlotlyChart } from "../../charts/PlotlyChart";
 import { ProblemMessage } from "../../components/ProblemMessage";
 import { formatDate } from "../../format/numbers";
@@ -37,6 +38,16 @@ type CompareState =
 function asApiError(error: unknown): ApiError {
   if (error instanceof ApiError) return error;
   return new ApiError({ status: 0, title: "Comparison failed", detail: String(error) });
+}
+
+/** The view of a chart of `comparison`: drawn again for another set of fits. */
+function comparisonView(comparison: FitComparison, chart: string): PlotView {
+  return {
+    revision: comparison.fits.map((f) => f.fit_id).join(","),
+    hiddenGroups: NO_HIDDEN,
+    xRange: null,
+    imageName: `spinlab-fit-comparison-${chart}`,
+  };
 }
 
 function candidateOf(fit: Fit, index: number, datasetName: string): Candidate {
@@ -187,23 +198,13 @@ export function CompareFits({ fit, fits, datasetName, datasets }: CompareFitsPro
               figure={ready.tau}
               testId="compare-tau-chart"
               label="τ with its 95% interval per interval, one colour per fit"
-              view={{
-                revision: ready.comparison.fits.map((f) => f.fit_id).join(","),
-                hiddenGroups: NO_HIDDEN,
-                xRange: null,
-                imageName: "spinlab-fit-comparison-tau",
-              }}
+              view={comparisonView(ready.comparison, "tau")}
             />
             <PlotlyChart
               figure={ready.differences}
               testId="compare-differences-chart"
               label="Differences of τ from the reference fit with their 95% intervals"
-              view={{
-                revision: ready.comparison.fits.map((f) => f.fit_id).join(","),
-                hiddenGroups: NO_HIDDEN,
-                xRange: null,
-                imageName: "spinlab-fit-comparison-differences",
-              }}
+              view={comparisonView(ready.comparison, "differences")}
             />
           </div>
           <div class="table-scroll">
