@@ -1,7 +1,6 @@
 // Submitting a job from a workspace: queue it, and remember it in this browser so that the page
 // finds it again after a reload or a visit elsewhere.
 
-import { ApiError } from "../api/client";
 import { type JobAccepted, type JobCreate, type JobsApi, jobsApi } from "./jobs-api";
 import { type TrackedJobStore, trackedJobs } from "./tracked-jobs";
 
@@ -35,14 +34,4 @@ export async function submitTrackedJob(
     ...(options.label !== undefined ? { label: options.label } : {}),
   });
   return accepted;
-}
-
-/** Any rejection as the ApiError the views show. */
-export function asApiError(error: unknown, title = "Request failed"): ApiError {
-  if (error instanceof ApiError) return error;
-  return new ApiError({
-    status: 0,
-    title,
-    detail: error instanceof Error ? error.message : String(error),
-  });
 }

@@ -7,7 +7,7 @@ import type { ApiError } from "../api/client";
 import { ProgressHistory, type TimeLeft } from "./eta";
 import { isActive, type Job, type JobResult, type JobsApi, jobsApi } from "./jobs-api";
 import { type BackoffOptions, type PollOutcome, Poller, type Visibility } from "./polling";
-import { asApiError } from "./submit";
+import { asApiError } from "../app/api-error";
 import { type TrackedJob, type TrackedJobStore, trackedJobs } from "./tracked-jobs";
 
 /** How a polled job compares with the previous answer (for the backoff). */
@@ -111,7 +111,7 @@ export function useJob(jobId: string | null, options: UseJobOptions = {}): JobVi
         if (!isActive(answer.status)) void settle(answer);
       },
       onError: (cause) => {
-        const apiError = asApiError(cause);
+        const apiError = asApiError(cause, "Request failed");
         if (apiError.status === 404) {
           instance.stop();
           store.forget(jobId);

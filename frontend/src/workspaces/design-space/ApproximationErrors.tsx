@@ -14,8 +14,9 @@ import {
   type CoaxialInputs,
   coaxialApi,
 } from "./coaxial-api";
-import { asApiError } from "./useDesignSpace";
+
 import { SubmitForm } from "../../components/SubmitForm";
+import { asApiError } from "../../app/api-error";
 
 type Family = "g" | "mu";
 

@@ -9,7 +9,7 @@ import { type Figure, parseFigure } from "../../charts/figure";
 import { JobProgressView } from "../../components/JobProgress";
 import { ProblemMessage } from "../../components/ProblemMessage";
 import { type JobResult, jobsApi } from "../../job-tracking/jobs-api";
-import { asApiError } from "../../job-tracking/submit";
+import { asApiError } from "../../app/api-error";
 import { useJob } from "../../job-tracking/useJob";
 import { ResultSummary } from "../jobs/ResultSummary";
 import { summarizeResult } from "../jobs/result-summary";

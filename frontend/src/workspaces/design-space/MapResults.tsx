@@ -13,8 +13,9 @@ import { rankedToCsv } from "./candidates-csv";
 import type { CurvePoint, RankedCandidate } from "./coaxial-api";
 import { coaxialApi, REGION_TEXT } from "./coaxial-api";
 import { curvesToCsv, mapBaseName, mapToCsv } from "./design-export";
-import { type DesignSpaceState, type ShownMap, asApiError } from "./useDesignSpace";
+import { type DesignSpaceState, type ShownMap } from "./useDesignSpace";
 import { ReportButton } from "../../components/ReportButton";
+import { asApiError } from "../../app/api-error";
 
 const NO_GROUPS: ReadonlySet<string> = new Set();
 

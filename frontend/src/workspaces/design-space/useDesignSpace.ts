@@ -45,6 +45,7 @@ import {
   rowsFromCandidates,
 } from "./design-form";
 import { detailForField } from "../../api/field-labels";
+import { asApiError } from "../../app/api-error";
 
 /** θ(t) curves shown at once (besides the constant-inertia reference). */
 export const MAX_CURVES = 8;
@@ -71,12 +72,6 @@ type Loadable<T> =
   | { readonly state: "loading" }
   | { readonly state: "ready"; readonly value: T }
   | { readonly state: "failed"; readonly error: ApiError };
-
-export function asApiError(error: unknown): ApiError {
-  if (error instanceof ApiError) return error;
-  const detail = error instanceof Error ? error.message : String(error);
-  return new ApiError({ status: 0, title: "Unexpected error", detail });
-}
 
 /** The map's state: computing, refused as too large for one answer (offered as a job), failed. */
 export type MapStatus =

@@ -16,7 +16,7 @@ import {
   jobsApi,
   KIND_TITLES,
 } from "../../job-tracking/jobs-api";
-import { asApiError } from "../../job-tracking/submit";
+import { asApiError } from "../../app/api-error";
 import { type JobView, useJob } from "../../job-tracking/useJob";
 import { ResultSummary } from "./ResultSummary";
 import { summarizeResult } from "./result-summary";

@@ -1,7 +1,7 @@
 import { useEffect, useState } from "preact/hooks";
 
 import type { ApiError } from "../../api/client";
-import { asApiError } from "../../job-tracking/submit";
+import { asApiError } from "../../app/api-error";
 import { orientationApi } from "../orientation/orientation-api";
 import { NumberField } from "../../components/NumberField";
 import { SelectField } from "../../components/SelectField";

@@ -3,7 +3,7 @@ import { useEffect, useState } from "preact/hooks";
 import type { ApiError } from "../../api/client";
 import { type DatasetSummary, datasetsApi } from "../../api/datasets-api";
 import { formatCount, formatDate } from "../../format/numbers";
-import { asApiError } from "../../job-tracking/submit";
+import { asApiError } from "../../app/api-error";
 import type { FitOptionsDraft } from "../spin-decay/fit-options";
 import { FitOptionFields } from "../spin-decay/FitOptionFields";
 import { DEFAULT_REFIT_DRAFT, parseRefit, type RefitDraft } from "./job-forms";

@@ -1,7 +1,7 @@
 import { useState } from "preact/hooks";
 
 import type { JobCreate } from "../../job-tracking/jobs-api";
-import { asApiError } from "../../job-tracking/submit";
+import { asApiError } from "../../app/api-error";
 import { formFieldOf } from "./job-forms";
 import type { SubmitHandler } from "./job-submission";
 import { MonteCarloForm } from "./MonteCarloForm";

@@ -16,7 +16,8 @@ import {
   jobsApi,
 } from "../../job-tracking/jobs-api";
 import { Poller } from "../../job-tracking/polling";
-import { asApiError, submitTrackedJob } from "../../job-tracking/submit";
+import { asApiError } from "../../app/api-error";
+import { submitTrackedJob } from "../../job-tracking/submit";
 import { type TrackedJob, trackedJobs } from "../../job-tracking/tracked-jobs";
 import { useClock, useTrackedJobs } from "../../job-tracking/useJob";
 

@@ -22,9 +22,10 @@ import {
 } from "./identify-form";
 import { type Damper, type Identification, orientationApi } from "./orientation-api";
 import type { Law, ParamsDraft } from "./orientation-params";
-import { asApiError } from "./useOrientation";
+
 import { SubmitButton, SubmitForm } from "../../components/SubmitForm";
 import { SelectField } from "../../components/SelectField";
+import { asApiError } from "../../app/api-error";
 
 /** [lo, hi] to `digits` significant digits (κ₂ is of order 1e-5), "open" for a missing end. */
 function range(bounds: readonly (number | null)[], digits = 4): string {

@@ -25,9 +25,10 @@ import {
   requiredMomentsRequest,
 } from "./required-moments-form";
 import { Stat } from "./Stat";
-import { asApiError } from "./useOrientation";
+
 import { ReportButton } from "../../components/ReportButton";
 import { SubmitButton, SubmitForm } from "../../components/SubmitForm";
+import { asApiError } from "../../app/api-error";
 
 const NO_GROUPS: ReadonlySet<string> = new Set();
 

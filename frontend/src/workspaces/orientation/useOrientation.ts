@@ -41,6 +41,7 @@ import {
   simulationToCsv,
 } from "./series-export";
 import { detailForField } from "../../api/field-labels";
+import { asApiError } from "../../app/api-error";
 
 export interface SimulationFigures {
   readonly omega: Figure;
@@ -127,12 +128,6 @@ const DECAY_LAW: Computation<DecayLawRequest, DecayLaw> = {
 };
 
 export type Busy = "preset" | "run" | "report" | "send" | null;
-
-export function asApiError(error: unknown): ApiError {
-  if (error instanceof ApiError) return error;
-  const detail = error instanceof Error ? error.message : String(error);
-  return new ApiError({ status: 0, title: "Unexpected error", detail });
-}
 
 /** The named figures of an answer, each checked to have the shape of a plotly figure. */
 function figureSet<K extends string>(

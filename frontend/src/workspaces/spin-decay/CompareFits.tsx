@@ -16,6 +16,7 @@ import {
   summaryDifference,
 } from "./compare";
 import { type Fit, spinDecayApi } from "./spin-decay-api";
+import { asApiError } from "../../app/api-error";
 
 /** No legend group of the comparison figures is hidden from outside. */
 const NO_HIDDEN: ReadonlySet<string> = new Set();
@@ -34,11 +35,6 @@ type CompareState =
       readonly differences: Figure;
     }
   | { readonly state: "failed"; readonly error: ApiError };
-
-function asApiError(error: unknown): ApiError {
-  if (error instanceof ApiError) return error;
-  return new ApiError({ status: 0, title: "Comparison failed", detail: String(error) });
-}
 
 /** The view of a chart of `comparison`: drawn again for another set of fits. */
 function comparisonView(comparison: FitComparison, chart: string): PlotView {
@@ -97,7 +93,7 @@ export function CompareFits({ fit, fits, datasetName, datasets }: CompareFitsPro
         ...list.items.map((candidate, index) => candidateOf(candidate, index, name)),
       ]);
     } catch (error) {
-      setResult({ state: "failed", error: asApiError(error) });
+      setResult({ state: "failed", error: asApiError(error, "Comparison failed") });
     }
   };
 
@@ -112,7 +108,7 @@ export function CompareFits({ fit, fits, datasetName, datasets }: CompareFitsPro
         differences: parseFigure(comparison.figures?.["differences"], "figures.differences"),
       });
     } catch (error) {
-      setResult({ state: "failed", error: asApiError(error) });
+      setResult({ state: "failed", error: asApiError(error, "Comparison failed") });
     }
   };
 

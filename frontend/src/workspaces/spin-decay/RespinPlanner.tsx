@@ -20,6 +20,7 @@ import {
 import { type Fit, spinDecayApi } from "./spin-decay-api";
 import { ReportButton } from "../../components/ReportButton";
 import { SubmitForm } from "../../components/SubmitForm";
+import { asApiError } from "../../app/api-error";
 
 /** The forecast has no legend groups to hide; one set, so that a render does not redraw it. */
 const NO_HIDDEN: ReadonlySet<string> = new Set();
@@ -28,11 +29,6 @@ type PlanState =
   | { readonly state: "idle" | "loading" }
   | { readonly state: "ready"; readonly plan: RespinPlan; readonly figure: Figure }
   | { readonly state: "failed"; readonly error: ApiError };
-
-function asApiError(error: unknown): ApiError {
-  if (error instanceof ApiError) return error;
-  return new ApiError({ status: 0, title: "Re-spin plan failed", detail: String(error) });
-}
 
 function Schedule({ plan }: { readonly plan: RespinPlan }) {
   if (plan.schedule.length === 0) {
@@ -114,7 +110,7 @@ export function RespinPlanner({ fit, baseName }: RespinPlannerProps) {
       const figure = parseFigure(answer.figures?.["forecast"], "figures.forecast");
       setPlan({ state: "ready", plan: answer, figure });
     } catch (error) {
-      const apiError = asApiError(error);
+      const apiError = asApiError(error, "Re-spin plan failed");
       const field = plannerFieldOf(apiError.field);
       if (field !== null) setErrors({ [field]: apiError.detail || apiError.title });
       setPlan({ state: "failed", error: apiError });
@@ -129,7 +125,7 @@ export function RespinPlanner({ fit, baseName }: RespinPlannerProps) {
       const html = await spinDecayApi.getFitReport(fit.dataset_id, fit.id, reportQuery(parsed));
       downloadText(`${baseName}-respin-report.html`, "text/html", html);
     } catch (error) {
-      setPlan({ state: "failed", error: asApiError(error) });
+      setPlan({ state: "failed", error: asApiError(error, "Re-spin plan failed") });
     } finally {
       setReport("idle");
     }

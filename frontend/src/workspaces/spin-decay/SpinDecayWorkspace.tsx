@@ -24,6 +24,7 @@ import { SummaryCard } from "./SummaryCard";
 import { UploadPanel } from "./UploadPanel";
 import { type ShownFit, type SpinDecayState, useSpinDecay } from "./useSpinDecay";
 import { ReportButton } from "../../components/ReportButton";
+import { asApiError } from "../../app/api-error";
 
 function EmptyState() {
   return (
@@ -129,11 +130,7 @@ function Results({ state, shown, datasetName }: ResultsProps) {
       downloadText(`${baseName}-report.html`, "text/html", html);
       setReport({ state: "idle" });
     } catch (error) {
-      const apiError =
-        error instanceof ApiError
-          ? error
-          : new ApiError({ status: 0, title: "Report failed", detail: String(error) });
-      setReport({ state: "failed", error: apiError });
+      setReport({ state: "failed", error: asApiError(error, "Report failed") });
     }
   };
 

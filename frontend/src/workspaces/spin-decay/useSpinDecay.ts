@@ -19,6 +19,7 @@ import {
 import { detailForField } from "../../api/field-labels";
 import { type ExcludedPoint, exclusionsOf, toggledExclusion } from "./outliers";
 import { type Fit, spinDecayApi } from "./spin-decay-api";
+import { asApiError } from "../../app/api-error";
 
 export interface FitFigures {
   readonly decay: Figure;
@@ -41,12 +42,6 @@ export interface UploadFailure {
 export type Busy = "upload" | "example" | "fit" | "delete" | "load" | null;
 
 type Loadable = "loading" | "ready" | "failed";
-
-function asApiError(error: unknown): ApiError {
-  if (error instanceof ApiError) return error;
-  const detail = error instanceof Error ? error.message : String(error);
-  return new ApiError({ status: 0, title: "Unexpected error", detail });
-}
 
 function parseFigures(raw: Readonly<Record<string, unknown>>): FitFigures {
   return {
