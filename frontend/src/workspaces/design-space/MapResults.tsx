@@ -1,6 +1,5 @@
 import { useMemo, useRef, useState } from "preact/hooks";
 
-import { ApiError } from "../../api/client";
 import { designSpaceHash } from "../../app/routing";
 import { downloadText } from "../../browser/download";
 import { CopyLink } from "../../components/CopyLink";
@@ -15,26 +14,9 @@ import { coaxialApi, REGION_TEXT } from "./coaxial-api";
 import { curvesToCsv, mapBaseName, mapToCsv } from "./design-export";
 import { type DesignSpaceState, type ShownMap } from "./useDesignSpace";
 import { ReportButton } from "../../components/ReportButton";
-import { asApiError } from "../../app/api-error";
+import { useAction } from "../../app/useAction";
 
 const NO_GROUPS: ReadonlySet<string> = new Set();
-
-type Action =
-  { readonly state: "idle" | "busy" } | { readonly state: "failed"; readonly error: ApiError };
-
-function useAction() {
-  const [action, setAction] = useState<Action>({ state: "idle" });
-  const run = async (work: () => Promise<void>) => {
-    setAction({ state: "busy" });
-    try {
-      await work();
-      setAction({ state: "idle" });
-    } catch (error) {
-      setAction({ state: "failed", error: asApiError(error) });
-    }
-  };
-  return { action, run, dismiss: () => setAction({ state: "idle" }) };
-}
 
 function markerColours(shown: ShownMap): Map<string, string> {
   const colours = new Map<string, string>();

@@ -17,6 +17,7 @@ import {
   KIND_TITLES,
 } from "../../job-tracking/jobs-api";
 import { asApiError } from "../../app/api-error";
+import { useAction } from "../../app/useAction";
 import { type JobView, useJob } from "../../job-tracking/useJob";
 import { ResultSummary } from "./ResultSummary";
 import { summarizeResult } from "./result-summary";
@@ -100,22 +101,14 @@ function Result({ job, result }: { readonly job: Job; readonly result: JobResult
   );
 }
 
-type ReportState =
-  { readonly state: "idle" | "busy" } | { readonly state: "failed"; readonly error: ApiError };
-
 /** "Download report": the server's self-contained HTML report of a succeeded job. */
 function JobReport({ job }: { readonly job: Job }) {
-  const [report, setReport] = useState<ReportState>({ state: "idle" });
-  const download = async () => {
-    setReport({ state: "busy" });
-    try {
+  const { action: report, run, dismiss } = useAction("The report could not be read");
+  const download = () =>
+    run(async () => {
       const html = await jobsApi.report(job.id);
       downloadText(`spinlab-${job.kind}-${job.id.slice(0, 8)}-report.html`, "text/html", html);
-      setReport({ state: "idle" });
-    } catch (error) {
-      setReport({ state: "failed", error: asApiError(error, "The report could not be read") });
-    }
-  };
+    });
   return (
     <>
       <ReportButton
@@ -128,7 +121,7 @@ function JobReport({ job }: { readonly job: Job }) {
           error={report.error}
           context="job report"
           testId="job-report-error"
-          onDismiss={() => setReport({ state: "idle" })}
+          onDismiss={dismiss}
         />
       )}
     </>

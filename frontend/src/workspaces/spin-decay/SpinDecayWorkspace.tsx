@@ -1,8 +1,7 @@
-import { useMemo, useState } from "preact/hooks";
+import { useMemo } from "preact/hooks";
 
 import "./spin-decay.css";
 
-import { ApiError } from "../../api/client";
 import { orientationHash, spinDecayHash } from "../../app/routing";
 import { CopyLink } from "../../components/CopyLink";
 import { ProblemMessage } from "../../components/ProblemMessage";
@@ -24,7 +23,7 @@ import { SummaryCard } from "./SummaryCard";
 import { UploadPanel } from "./UploadPanel";
 import { type ShownFit, type SpinDecayState, useSpinDecay } from "./useSpinDecay";
 import { ReportButton } from "../../components/ReportButton";
-import { asApiError } from "../../app/api-error";
+import { useAction } from "../../app/useAction";
 
 function EmptyState() {
   return (
@@ -72,9 +71,6 @@ function ExclusionBar({ excluded, disabled, onIncludeAll }: ExclusionBarProps) {
   );
 }
 
-type ReportState =
-  { readonly state: "idle" | "loading" } | { readonly state: "failed"; readonly error: ApiError };
-
 interface ResultsProps {
   readonly state: SpinDecayState;
   readonly shown: ShownFit;
@@ -121,18 +117,13 @@ function Results({ state, shown, datasetName }: ResultsProps) {
     );
   const excluded = exclusionsOf(fit.options);
   const weighted = typeof fit.options["sigma_deg_s"] === "number";
-  const [report, setReport] = useState<ReportState>({ state: "idle" });
+  const { action: report, run: runReport, dismiss: dismissReport } = useAction("Report failed");
 
-  const downloadReport = async () => {
-    setReport({ state: "loading" });
-    try {
+  const downloadReport = () =>
+    runReport(async () => {
       const html = await spinDecayApi.getFitReport(fit.dataset_id, fit.id);
       downloadText(`${baseName}-report.html`, "text/html", html);
-      setReport({ state: "idle" });
-    } catch (error) {
-      setReport({ state: "failed", error: asApiError(error, "Report failed") });
-    }
-  };
+    });
 
   return (
     <div
@@ -180,7 +171,7 @@ function Results({ state, shown, datasetName }: ResultsProps) {
             Identify damper
           </a>
           <ReportButton
-            busy={report.state === "loading"}
+            busy={report.state === "busy"}
             testId="download-report"
             onClick={() => void downloadReport()}
           />
@@ -208,7 +199,7 @@ function Results({ state, shown, datasetName }: ResultsProps) {
           error={report.error}
           context="fit report"
           testId="report-error"
-          onDismiss={() => setReport({ state: "idle" })}
+          onDismiss={dismissReport}
         />
       )}
 
