@@ -1,7 +1,7 @@
 import { describe, expect, it } from "vitest";
 
 import { ApiError } from "../../src/api/client";
-import { asApiError } from "../../src/app/api-error";
+import { asApiError, fieldErrorOf } from "../../src/app/api-error";
 
 describe("asApiError", () => {
   it("keeps the client's ApiError as it is", () => {
@@ -25,5 +25,39 @@ describe("asApiError", () => {
   it("calls an unexpected failure that by default, whatever was thrown", () => {
     const error = asApiError("boom");
     expect([error.title, error.detail]).toEqual(["Unexpected error", "boom"]);
+  });
+});
+
+describe("fieldErrorOf", () => {
+  const fieldOf = (field: string | null) => (field === "body.lambda" ? "lambda" : null);
+
+  it("puts the message next to the form's field, without the server's field name", () => {
+    const error = new ApiError({
+      status: 422,
+      title: "Unprocessable",
+      detail: "lambda: must be less than 1",
+      field: "body.lambda",
+    });
+    expect(fieldErrorOf(error, fieldOf)).toEqual({ lambda: "Must be less than 1" });
+  });
+
+  it("falls back to the title when the refusal has no detail", () => {
+    const error = new ApiError({
+      status: 422,
+      title: "Out of range",
+      detail: "",
+      field: "body.lambda",
+    });
+    expect(fieldErrorOf(error, fieldOf)).toEqual({ lambda: "Out of range" });
+  });
+
+  it("is null when the form has no such field", () => {
+    const error = new ApiError({
+      status: 422,
+      title: "Unprocessable",
+      detail: "x",
+      field: "body.x",
+    });
+    expect(fieldErrorOf(error, fieldOf)).toBeNull();
   });
 });

@@ -44,8 +44,7 @@ import {
   presetOfRequest,
   rowsFromCandidates,
 } from "./design-form";
-import { detailForField } from "../../api/field-labels";
-import { asApiError } from "../../app/api-error";
+import { asApiError, fieldErrorOf } from "../../app/api-error";
 
 /** θ(t) curves shown at once (besides the constant-inertia reference). */
 export const MAX_CURVES = 8;
@@ -280,9 +279,8 @@ export function useDesignSpace(canStore: boolean) {
         });
         return;
       }
-      const key = errorKey(apiError.field, system.transverseMode);
-      if (key !== null)
-        setErrors({ [key]: detailForField(apiError.detail, apiError.field) || apiError.title });
+      const named = fieldErrorOf(apiError, (field) => errorKey(field, system.transverseMode));
+      if (named !== null) setErrors(named);
       setMapStatus({ state: "failed", error: apiError });
     }
   }, [system, mapDraft, rows]);

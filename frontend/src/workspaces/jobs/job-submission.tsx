@@ -5,7 +5,7 @@
 import { useState } from "preact/hooks";
 
 import type { ApiError } from "../../api/client";
-import { detailForField } from "../../api/field-labels";
+import { fieldErrorOf } from "../../app/api-error";
 import type { JobCreate } from "../../job-tracking/jobs-api";
 import type { FormErrors, Parsed } from "./job-forms";
 
@@ -18,8 +18,8 @@ export type SubmitHandler = (body: JobCreate, label: string) => Promise<SubmitOu
 
 /** The message a refusal puts next to a field of the form: the one the server named, if any. */
 export function refusalErrors(outcome: SubmitOutcome): FormErrors {
-  if (outcome.ok || outcome.formField === null) return {};
-  return { [outcome.formField]: detailForField(outcome.error.detail, outcome.error.field) };
+  if (outcome.ok) return {};
+  return fieldErrorOf(outcome.error, () => outcome.formField) ?? {};
 }
 
 /** A job form's submission: `submit` sends a parsed draft, or shows why it was not parsed. */

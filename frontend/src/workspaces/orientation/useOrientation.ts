@@ -40,8 +40,7 @@ import {
   simulatedLog,
   simulationToCsv,
 } from "./series-export";
-import { detailForField } from "../../api/field-labels";
-import { asApiError } from "../../app/api-error";
+import { asApiError, fieldErrorOf } from "../../app/api-error";
 
 export interface SimulationFigures {
   readonly omega: Figure;
@@ -174,11 +173,8 @@ export function useOrientation(canStore: boolean) {
 
   const fail = useCallback((raw: unknown) => {
     const apiError = asApiError(raw);
-    const field = paramFieldOf(apiError.field);
-    if (field !== null)
-      setFieldErrors({
-        [field]: detailForField(apiError.detail, apiError.field) || apiError.title,
-      });
+    const named = fieldErrorOf(apiError, paramFieldOf);
+    if (named !== null) setFieldErrors(named);
     setError(apiError);
   }, []);
 

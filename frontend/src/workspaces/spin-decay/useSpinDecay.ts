@@ -16,10 +16,9 @@ import {
   draftFromOptions,
   parseFitOptions,
 } from "./fit-options";
-import { detailForField } from "../../api/field-labels";
 import { type ExcludedPoint, exclusionsOf, toggledExclusion } from "./outliers";
 import { type Fit, spinDecayApi } from "./spin-decay-api";
-import { asApiError } from "../../app/api-error";
+import { asApiError, fieldErrorOf } from "../../app/api-error";
 
 export interface FitFigures {
   readonly decay: Figure;
@@ -125,11 +124,8 @@ export function useSpinDecay() {
       } catch (error) {
         if (token !== selection.current) return;
         const apiError = asApiError(error);
-        const field = draftFieldOf(apiError.field);
-        if (field !== null)
-          setFieldErrors({
-            [field]: detailForField(apiError.detail, apiError.field) || apiError.title,
-          });
+        const named = fieldErrorOf(apiError, draftFieldOf);
+        if (named !== null) setFieldErrors(named);
         setResultsError(apiError);
       } finally {
         if (token === selection.current) setBusy(null);
