@@ -149,6 +149,13 @@ export function useDesignSpace(canStore: boolean) {
   const [curves, setCurves] = useState<Loadable<ShownCurves>>({ state: "idle" });
   const computation = useRef(0);
 
+  /** Shows `shown` as the current map, with no θ(t) points chosen on it yet. */
+  const showMap = useCallback((shown: ShownMap) => {
+    setMap(shown);
+    setPoints([]);
+    setMapStatus({ state: "idle" });
+  }, []);
+
   const applyPreset = useCallback((value: Preset) => {
     const drafts = draftsFromPreset(value);
     setSystem(drafts.system);
@@ -177,21 +184,19 @@ export function useDesignSpace(canStore: boolean) {
         applyPreset(presetOfRequest(request, base));
         const figure = parseFigure(stored.figures?.["map"], "figures.map");
         const result = stored.result as unknown as DesignMapResult;
-        setMap({
+        showMap({
           request,
           result,
           figure,
           revision: `analysis-${id}`,
           address: { view: "analysis", analysis: id },
         });
-        setPoints([]);
-        setMapStatus({ state: "idle" });
       } catch (error) {
         if (!isAbort(error) && token === computation.current)
           setMapStatus({ state: "failed", error: asApiError(error) });
       }
     },
-    [applyPreset],
+    [applyPreset, showMap],
   );
 
   useEffect(() => {
@@ -264,9 +269,7 @@ export function useDesignSpace(canStore: boolean) {
       }
       if (token !== computation.current) return;
       const figure = parseFigure(figures?.["map"], "figures.map");
-      setMap({ request: parsed.request, result, figure, revision: `map-${token}`, address });
-      setPoints([]);
-      setMapStatus({ state: "idle" });
+      showMap({ request: parsed.request, result, figure, revision: `map-${token}`, address });
     } catch (error) {
       if (token !== computation.current) return;
       const apiError = asApiError(error);
@@ -283,7 +286,7 @@ export function useDesignSpace(canStore: boolean) {
       if (named !== null) setErrors(named);
       setMapStatus({ state: "failed", error: apiError });
     }
-  }, [system, mapDraft, rows]);
+  }, [system, mapDraft, rows, showMap]);
 
   /** Submit the refused map as a design-map job; its progress and result show from mapJobId. */
   const runAsJob = useCallback(async () => {
@@ -309,17 +312,15 @@ export function useDesignSpace(canStore: boolean) {
       // preset they are filled from has arrived).
       jobRequest.current = request;
       if (preset.state === "ready") applyPreset(presetOfRequest(request, preset.value));
-      setMap({
+      showMap({
         request,
         result,
         figure,
         revision: `job-${jobId}`,
         address: { view: "job", job: jobId },
       });
-      setPoints([]);
-      setMapStatus({ state: "idle" });
     },
-    [preset, applyPreset],
+    [preset, applyPreset, showMap],
   );
 
   const dismissMapJob = useCallback(() => {
