@@ -15,6 +15,7 @@ import { curvesToCsv, mapBaseName, mapToCsv } from "./design-export";
 import { type DesignSpaceState, type ShownMap } from "./useDesignSpace";
 import { ReportButton } from "../../components/ReportButton";
 import { useAction } from "../../app/useAction";
+import { Segmented } from "../../components/Segmented";
 
 const NO_GROUPS: ReadonlySet<string> = new Set();
 
@@ -346,26 +347,15 @@ export function MapResults({ state, shown }: MapResultsProps) {
           <ProblemMessage error={curves.error} context="θ(t) curves" testId="curves-error" />
         )}
         {curves.state === "ready" && curves.value.envelope !== null && (
-          <div class="segmented" role="tablist" aria-label="How θ(t) is drawn">
-            {(
-              [
-                [false, "Each curve"],
-                [true, "Per-period envelope"],
-              ] as const
-            ).map(([value, label]) => (
-              <button
-                key={label}
-                type="button"
-                role="tab"
-                aria-selected={envelope === value}
-                class={envelope === value ? "segment active" : "segment"}
-                data-testid={value ? "curves-view-envelope" : "curves-view-curves"}
-                onClick={() => setEnvelope(value)}
-              >
-                {label}
-              </button>
-            ))}
-          </div>
+          <Segmented<boolean>
+            label="How θ(t) is drawn"
+            value={envelope}
+            segments={[
+              { value: false, label: "Each curve", testId: "curves-view-curves" },
+              { value: true, label: "Per-period envelope", testId: "curves-view-envelope" },
+            ]}
+            onChange={setEnvelope}
+          />
         )}
         {curves.state === "ready" ? (
           <PlotlyChart

@@ -6,6 +6,7 @@ import { formFieldOf } from "./job-forms";
 import type { SubmitHandler } from "./job-submission";
 import { MonteCarloForm } from "./MonteCarloForm";
 import { RefitForm } from "./RefitForm";
+import { Segmented } from "../../components/Segmented";
 
 type FormKind = "monte-carlo" | "refit";
 
@@ -32,26 +33,15 @@ export function SubmitPanel({ submit }: SubmitPanelProps) {
   return (
     <section class="card" aria-labelledby="new-job-heading">
       <h2 id="new-job-heading">New job</h2>
-      <div class="segmented" role="tablist" aria-label="Kind of job">
-        {(
-          [
-            ["monte-carlo", "Monte Carlo"],
-            ["refit", "Refit datasets"],
-          ] as const
-        ).map(([value, label]) => (
-          <button
-            key={value}
-            type="button"
-            role="tab"
-            aria-selected={kind === value}
-            class={kind === value ? "segment active" : "segment"}
-            data-testid={`new-job-${value}`}
-            onClick={() => setKind(value)}
-          >
-            {label}
-          </button>
-        ))}
-      </div>
+      <Segmented<FormKind>
+        label="Kind of job"
+        value={kind}
+        segments={[
+          { value: "monte-carlo", label: "Monte Carlo", testId: "new-job-monte-carlo" },
+          { value: "refit", label: "Refit datasets", testId: "new-job-refit" },
+        ]}
+        onChange={setKind}
+      />
       <div class="field">
         <label for="job-name">Name (optional)</label>
         <input
