@@ -16,6 +16,7 @@ import { type DesignSpaceState, type ShownMap } from "./useDesignSpace";
 import { ReportButton } from "../../components/ReportButton";
 import { useAction } from "../../app/useAction";
 import { Segmented } from "../../components/Segmented";
+import { DownloadButton } from "../../components/DownloadButton";
 
 const NO_GROUPS: ReadonlySet<string> = new Set();
 
@@ -187,24 +188,20 @@ export function MapResults({ state, shown }: MapResultsProps) {
             testId="download-report"
             onClick={() => void downloadReport()}
           />
-          <button
-            type="button"
-            class="button secondary"
-            data-testid="map-export-csv"
-            onClick={() => downloadText(`${baseName}.csv`, "text/csv", mapToCsv(result))}
-          >
-            Map CSV
-          </button>
-          <button
-            type="button"
-            class="button secondary"
-            data-testid="ranked-export-csv"
-            onClick={() =>
-              downloadText(`${baseName}-candidates.csv`, "text/csv", rankedToCsv(result.candidates))
-            }
-          >
-            Candidates CSV
-          </button>
+          <DownloadButton
+            label="Map CSV"
+            fileName={`${baseName}.csv`}
+            mimeType="text/csv"
+            text={() => mapToCsv(result)}
+            testId="map-export-csv"
+          />
+          <DownloadButton
+            label="Candidates CSV"
+            fileName={`${baseName}-candidates.csv`}
+            mimeType="text/csv"
+            text={() => rankedToCsv(result.candidates)}
+            testId="ranked-export-csv"
+          />
           <button
             type="button"
             class="button secondary"

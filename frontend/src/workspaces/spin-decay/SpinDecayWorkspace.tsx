@@ -24,6 +24,7 @@ import { UploadPanel } from "./UploadPanel";
 import { type ShownFit, type SpinDecayState, useSpinDecay } from "./useSpinDecay";
 import { ReportButton } from "../../components/ReportButton";
 import { useAction } from "../../app/useAction";
+import { DownloadButton } from "../../components/DownloadButton";
 
 function EmptyState() {
   return (
@@ -175,22 +176,20 @@ function Results({ state, shown, datasetName }: ResultsProps) {
             testId="download-report"
             onClick={() => void downloadReport()}
           />
-          <button
-            type="button"
-            class="button secondary"
-            data-testid="export-csv"
-            onClick={() => downloadText(`${baseName}.csv`, "text/csv", fitToCsv(fit))}
-          >
-            Export CSV
-          </button>
-          <button
-            type="button"
-            class="button secondary"
-            data-testid="export-json"
-            onClick={() => downloadText(`${baseName}.json`, "application/json", fitToJson(fit))}
-          >
-            Export JSON
-          </button>
+          <DownloadButton
+            label="Export CSV"
+            fileName={`${baseName}.csv`}
+            mimeType="text/csv"
+            text={() => fitToCsv(fit)}
+            testId="export-csv"
+          />
+          <DownloadButton
+            label="Export JSON"
+            fileName={`${baseName}.json`}
+            mimeType="application/json"
+            text={() => fitToJson(fit)}
+            testId="export-json"
+          />
         </div>
       </div>
 
