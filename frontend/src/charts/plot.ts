@@ -91,6 +91,22 @@ function groupOfCurve(data: readonly unknown[], curveNumber: number): string | n
 }
 
 /**
+ * A click on the legend entry of curve `curveNumber`: given to `handler` as the curve's group,
+ * answering false so that plotly does not toggle the curve itself; true (plotly's own toggle)
+ * for a curve of no group or a chart without the handler.
+ */
+export function legendClick(
+  data: readonly unknown[],
+  curveNumber: number,
+  handler: ((group: string) => void) | undefined,
+): boolean {
+  const group = groupOfCurve(data, curveNumber);
+  if (group === null || handler === undefined) return true;
+  handler(group);
+  return false;
+}
+
+/**
  * The server's config of the figure (shared with reports), with the PNG file name of this view.
  * The fallback keeps the cloud and chart-studio buttons and the logo away from a figure that
  * came without a config.
@@ -202,20 +218,12 @@ export class Chart {
         pointIndex: point.pointIndex,
       });
     });
-    graph.on("plotly_legendclick", (event) => {
-      const group = groupOfCurve(event.data, event.curveNumber);
-      const handler = this.#events.onLegendClick;
-      if (group === null || handler === undefined) return true;
-      handler(group);
-      return false;
-    });
-    graph.on("plotly_legenddoubleclick", (event) => {
-      const group = groupOfCurve(event.data, event.curveNumber);
-      const handler = this.#events.onLegendDoubleClick;
-      if (group === null || handler === undefined) return true;
-      handler(group);
-      return false;
-    });
+    graph.on("plotly_legendclick", (event) =>
+      legendClick(event.data, event.curveNumber, this.#events.onLegendClick),
+    );
+    graph.on("plotly_legenddoubleclick", (event) =>
+      legendClick(event.data, event.curveNumber, this.#events.onLegendDoubleClick),
+    );
     graph.on("plotly_relayout", (event) => {
       const range = xRangeFromRelayout(event);
       if (range !== null) this.#events.onXRangeChange?.(range);
