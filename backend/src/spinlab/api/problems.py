@@ -90,9 +90,18 @@ def install_problem_handlers(app: FastAPI) -> None:
     app.add_exception_handler(Exception, _unexpected_error)
 
 
-PROBLEM_RESPONSES: dict[int | str, dict[str, Any]] = {
-    422: {
-        "description": "Invalid input (problem+json naming the field, line or limit)",
-        "content": {PROBLEM_JSON: {"schema": {"$ref": "#/components/schemas/Problem"}}},
-    },
-}
+def problem_responses(status: int, description: str) -> dict[int | str, dict[str, Any]]:
+    """The ``responses`` entry of a route that may answer ``status`` as problem+json."""
+    schema = {"$ref": "#/components/schemas/Problem"}
+    return {status: {"description": description, "content": {PROBLEM_JSON: {"schema": schema}}}}
+
+
+PROBLEM_RESPONSES = problem_responses(
+    422, "Invalid input (problem+json naming the field, line or limit)"
+)
+#: A stored fit named in the body that does not exist.
+FIT_NOT_FOUND = problem_responses(404, "No stored fit of that dataset_id and fit_id")
+#: The figures and the report of a job exist once it has succeeded.
+NOT_SUCCEEDED_RESPONSES = problem_responses(
+    409, "The job has not succeeded (queued, running, failed or cancelled)"
+)

@@ -9,18 +9,10 @@ from starlette.concurrency import run_in_threadpool
 
 from spinlab.api.computations import compute
 from spinlab.api.dependencies import SessionDep, SettingsDep
-from spinlab.api.problems import PROBLEM_JSON
+from spinlab.api.problems import FIT_NOT_FOUND
 from spinlab.errors import InputError
 from spinlab.schemas.identification import IdentifyOut, IdentifyRequest
 from spinlab.services.spin_decay import stored_fits
-
-#: A stored fit named in the body that does not exist.
-FIT_NOT_FOUND: dict[int | str, dict[str, Any]] = {
-    404: {
-        "description": "No stored fit of that dataset_id and fit_id",
-        "content": {PROBLEM_JSON: {"schema": {"$ref": "#/components/schemas/Problem"}}},
-    }
-}
 
 router = APIRouter(prefix="/orientation", tags=["orientation"])
 

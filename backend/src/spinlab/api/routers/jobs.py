@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Annotated, Any
+from typing import Annotated
 
 from fastapi import APIRouter, Query, Request, Response, status
 from starlette.concurrency import run_in_threadpool
@@ -10,7 +10,7 @@ from starlette.concurrency import run_in_threadpool
 from spinlab.api.auth_guard import PrincipalDep
 from spinlab.api.computations import compute
 from spinlab.api.dependencies import SessionDep, SettingsDep
-from spinlab.api.problems import PROBLEM_JSON, PROBLEM_RESPONSES
+from spinlab.api.problems import NOT_SUCCEEDED_RESPONSES, PROBLEM_RESPONSES
 from spinlab.api.reads import read_json
 from spinlab.schemas.common import Offset
 from spinlab.schemas.fits import FigureSet
@@ -29,13 +29,6 @@ from spinlab.services.jobs import submissions as service
 router = APIRouter(tags=["jobs"])
 
 _JOB_PATH = "/api/v1/jobs/{id}"
-#: The figures and the report of a job exist once it has succeeded.
-NOT_SUCCEEDED_RESPONSES: dict[int | str, dict[str, Any]] = {
-    409: {
-        "description": "The job has not succeeded (queued, running, failed or cancelled)",
-        "content": {PROBLEM_JSON: {"schema": {"$ref": "#/components/schemas/Problem"}}},
-    },
-}
 
 
 @router.post(

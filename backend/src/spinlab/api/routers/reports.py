@@ -11,8 +11,7 @@ from starlette.concurrency import run_in_threadpool
 
 from spinlab.api.computations import compute, run_task, worker_settings
 from spinlab.api.dependencies import SessionDep, SettingsDep
-from spinlab.api.problems import PROBLEM_RESPONSES
-from spinlab.api.routers.jobs import NOT_SUCCEEDED_RESPONSES
+from spinlab.api.problems import NOT_SUCCEEDED_RESPONSES, PROBLEM_RESPONSES
 from spinlab.reports.html_report import content_security_policy
 from spinlab.schemas.coaxial import DesignMapRequest, SimulateRequest
 from spinlab.schemas.coaxial_errors import ApproximationErrorsRequest
