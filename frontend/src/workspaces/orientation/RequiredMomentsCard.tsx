@@ -28,7 +28,7 @@ import { Stat } from "./Stat";
 
 import { ReportButton } from "../../components/ReportButton";
 import { SubmitButton, SubmitForm } from "../../components/SubmitForm";
-import { asApiError } from "../../app/api-error";
+import { asApiError, fieldErrorOf } from "../../app/api-error";
 
 const NO_GROUPS: ReadonlySet<string> = new Set();
 
@@ -76,8 +76,10 @@ export function RequiredMomentsCard() {
     } catch (raw) {
       setShown(null);
       const apiError = asApiError(raw);
-      const field = apiError.field === null ? undefined : FORM_FIELDS[apiError.field];
-      if (field !== undefined) setErrors({ [field]: apiError.detail || apiError.title });
+      const named = fieldErrorOf(apiError, (field) =>
+        field === null ? null : (FORM_FIELDS[field] ?? null),
+      );
+      if (named !== null) setErrors(named);
       setError(apiError);
     } finally {
       setBusy(null);
